@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.18...3.31)
 project(iaofc VERSION 0.1.0 LANGUAGES CXX)
 
-# Layers (see docs/architecture.md): fuzzy <- sim <- tuning, optim <- tuning.
+# Layers (see docs/development.md): fuzzy <- sim <- tuning, optim <- tuning.
 # iaofc::fuzzy is the embeddable engine: standard library and Eigen only.
 option(IAOFC_PYTHON "Build the Python extension module iaofc._core" OFF)
 option(IAOFC_BUILD_TESTS "Build the C++ test suite (doctest, ctest)" OFF)
