@@ -1,0 +1,67 @@
+// One navigation episode: the controller loop over a World, its metrics, its cost, and
+// on request the full per-step trace.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "iaofc/sim/controller.hpp"
+#include "iaofc/sim/world.hpp"
+
+namespace iaofc::sim {
+
+enum class Outcome { Goal, Collision, Timeout };
+const char* outcome_name(Outcome o);  // "goal", "collision", "timeout"
+
+struct EpisodeOptions {
+  RobotConfig robot;
+  SensorNoise noise;
+  double goal_tolerance = 10.0;  // goal reached when the centre is this close
+  int max_steps = 2000;          // timeout
+  std::uint64_t seed = 0;        // sensor noise stream
+  bool clearance = true;         // compute min / mean clearance (a b2Distance query per step)
+  double substep_fraction = 0.25;  // collision sub-step length / robot radius
+};
+// Throws std::invalid_argument naming the first bad option.
+void validate_options(const EpisodeOptions& o);
+
+struct EpisodeResult {
+  Outcome outcome = Outcome::Timeout;
+  int steps = 0;
+  double time = 0.0;           // steps * dt
+  double path_length = 0.0;
+  double min_clearance = 0.0;  // NaN if not computed
+  double mean_clearance = 0.0;
+  double heading_smoothness = 0.0;  // sum |d theta| / path length (rad per unit)
+  double omega_smoothness = 0.0;    // mean |d omega| / dt (rad/s^2)
+  double compute_time_per_step = 0.0;  // wall-clock seconds (not deterministic)
+  double final_distance = 0.0;  // to the goal
+  double cost = 0.0;            // episode_cost
+  Pose final_pose;
+};
+
+// Per-step record. Pose arrays (x, y, theta, time, dynamic_*) have steps + 1 entries (the
+// pose before every step and the final one); all others have one entry per step.
+struct Trace {
+  std::vector<double> x, y, theta, time;
+  std::vector<double> v, omega, steer;
+  std::vector<double> distance_front, distance_front_left, distance_front_right;
+  std::vector<double> angle_goal, turn, distance_goal;
+  std::vector<double> clearance;
+  // (steps + 1) x num_dynamic, row-major: reference point x, y and angle.
+  std::vector<double> dynamic_x, dynamic_y, dynamic_angle;
+  std::size_t num_dynamic = 0;
+  void clear();
+  void reserve(std::size_t steps, std::size_t num_dynamic);
+};
+
+// The paper's Eq. 31, made precise (docs/sim.md, Cost): success t/t_ref + s/s_ref, failure
+// 10 + 10 * remaining / s_ref, with s_ref = |goal - start|, t_ref = s_ref / v_max.
+double episode_cost(const EpisodeResult& r, const Map& map, const RobotConfig& robot);
+
+// Runs one episode from the map's start; resets the world and the controller first.
+// Allocates nothing per step unless `trace` is given (its vectors are reserved up front).
+EpisodeResult run_episode(World& world, Controller& controller, const EpisodeOptions& options,
+                          Trace* trace = nullptr);
+
+}  // namespace iaofc::sim

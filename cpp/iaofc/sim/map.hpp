@@ -1,0 +1,94 @@
+// Map: the static obstacles, moving obstacles, start and goal of a navigation world, in map
+// units (x right, y up, [0, width] x [0, height]; the edges are walls). Plain data, validated
+// by validate_map() with messages that name the JSON path of the first problem.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "iaofc/sim/geometry.hpp"
+
+namespace iaofc::sim {
+
+enum class ShapeKind { Polygon, Circle, Rect };
+
+struct Shape {
+  ShapeKind kind = ShapeKind::Circle;
+  Polygon points;          // Polygon: simple, any winding, concave allowed
+  Vec2 center;             // Circle, Rect
+  double radius = 0.0;     // Circle
+  Vec2 size;               // Rect: width, height
+  double angle_deg = 0.0;  // Rect: rotation, degrees counter-clockwise
+
+  static Shape polygon(Polygon pts);
+  static Shape circle(Vec2 center, double radius);
+  static Shape rect(Vec2 center, double w, double h, double angle_deg = 0.0);
+
+  // Polygon points or rectangle corners (not meaningful for a circle).
+  Polygon outline() const;
+  // The point a moving shape carries along its path: the centre, or a polygon's centroid.
+  Vec2 reference_point() const;
+  // Distance from p to the shape (0 inside).
+  double distance_to(Vec2 p) const;
+};
+
+enum class MotionMode { Velocity, Once, Bounce, Loop };
+
+// A shape translating without rotating: at constant `velocity` (mode Velocity), or with its
+// reference point travelling from where it starts through `waypoints` at `speed`
+// (Once: stop at the last; Bounce: back and forth; Loop: back to the start and again).
+struct DynamicObstacle {
+  Shape shape;
+  MotionMode mode = MotionMode::Velocity;
+  Vec2 velocity;            // map units per second
+  Polygon waypoints;        // map units
+  double speed = 0.0;       // map units per second
+  // Displacement from the initial pose at time t (seconds); closed form, deterministic.
+  Vec2 displacement(double t) const;
+};
+
+// How far (map units) the start and goal must be from every obstacle, so that the default
+// robot (radius 5) starts free and the goal is reachable.
+constexpr double kStartGoalClearance = 5.0;
+
+struct Map {
+  std::string name = "map";
+  double width = 500.0, height = 500.0;
+  Vec2 start{10.0, 10.0};
+  std::optional<double> start_heading_deg;  // default: facing the goal
+  Vec2 goal{450.0, 450.0};
+  std::vector<Shape> obstacles;
+  std::vector<DynamicObstacle> dynamic;
+
+  // Start heading in radians (the given one, or facing the goal).
+  double start_heading() const;
+};
+
+// Throws std::invalid_argument "<json path>: <problem>" for the first problem, e.g.
+// "obstacles[3].points: self-intersecting (edges 2 and 5)", "start: inside obstacles[0]".
+// Checks finite numbers, positive sizes, simple polygons that decompose into valid convex
+// pieces, every shape inside the map, start and goal inside and clear of every obstacle
+// (dynamic ones at t = 0) by kStartGoalClearance, valid motions.
+void validate_map(const Map& map);
+
+// "obstacles[i]" / "dynamic[j].shape" problems for one shape, or empty.
+std::string shape_problem(const Shape& s, const Map& map);
+
+struct RandomMapOptions {
+  double width = 500.0, height = 500.0;
+  Vec2 start{10.0, 10.0};
+  Vec2 goal{450.0, 450.0};
+  int num_obstacles = 15;
+  double min_size = 20.0, max_size = 70.0;  // obstacle diameter range
+  double concave_fraction = 0.3;            // share of concave (L / U shaped) polygons
+  int num_dynamic = 0;
+  double dynamic_speed = 20.0;
+  double free_radius = 25.0;  // no obstacle within this distance of start and goal
+};
+
+// A valid map drawn from a Philox stream keyed by `seed`: the same seed, the same map.
+// Start and goal are always free (nothing within free_radius of either).
+Map random_map(std::uint64_t seed, const RandomMapOptions& options = {});
+
+}  // namespace iaofc::sim

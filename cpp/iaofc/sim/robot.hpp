@@ -1,0 +1,49 @@
+// The unicycle robot (paper Eqs. 1-3): pose q = [x, y, theta], command u = [v, omega],
+// integrated exactly over a control period (an arc, or a segment when omega = 0).
+#pragma once
+#include <cmath>
+
+namespace iaofc::sim {
+
+struct Pose {
+  double x = 0.0, y = 0.0, theta = 0.0;  // map units, radians (counter-clockwise from +x)
+};
+
+// Physical robot and sensor geometry; defaults from docs/sim.md (spec: simulation.md).
+struct RobotConfig {
+  double radius = 5.0;           // disc radius
+  double v_max = 30.0;           // units/s
+  double omega_max = 2.0;        // rad/s
+  double dt = 0.1;               // control period, s
+  double ray_range = 100.0;      // from the rim
+  double ray_angle_deg = 45.0;   // side rays at +/- this angle from the heading
+};
+
+// Wraps an angle to [-pi, pi).
+inline double wrap_angle(double a) {
+  constexpr double kPi = 3.14159265358979323846;
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+// Exact solution of x' = v cos(theta), y' = v sin(theta), theta' = omega after time t.
+// theta is not wrapped (the trace keeps the continuous heading).
+inline Pose integrate_unicycle(const Pose& q, double v, double omega, double t) {
+  const double dth = omega * t;
+  Pose out;
+  out.theta = q.theta + dth;
+  if (std::abs(dth) < 1e-9) {
+    // Second-order series of the arc, exact to rounding for tiny turns.
+    const double mid = q.theta + 0.5 * dth;
+    out.x = q.x + v * t * std::cos(mid);
+    out.y = q.y + v * t * std::sin(mid);
+  } else {
+    const double r = v / omega;
+    out.x = q.x + r * (std::sin(out.theta) - std::sin(q.theta));
+    out.y = q.y - r * (std::cos(out.theta) - std::cos(q.theta));
+  }
+  return out;
+}
+
+}  // namespace iaofc::sim

@@ -1,0 +1,68 @@
+// World: a validated Map built into a Box2D 2.4 world (static obstacles as convex-piece
+// fixtures, the boundary as a chain loop) plus the moving obstacles as Box2D shapes whose
+// transforms follow their closed-form motion. Answers the queries an episode needs: rays,
+// swept disc collision, clearance. Box2D works at `scale` Box2D units per map unit; nothing
+// outside World sees Box2D units.
+//
+// Build once per (thread, map) and reuse: set_time(0) resets it for the next episode in
+// well under a microsecond. Not thread-safe: one World per thread. Lives on the heap
+// (b2World is ~100 KB); not copyable.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "iaofc/sim/map.hpp"
+#include "iaofc/sim/robot.hpp"
+#include "iaofc/sim/sensors.hpp"
+
+namespace iaofc::sim {
+
+struct RayHit {
+  double distance = 0.0;        // from the ray origin, map units (range if nothing was hit)
+  int obstacle = kNoObstacle;   // id as in sensors.hpp
+};
+
+class World {
+ public:
+  // Validates the map (std::invalid_argument naming the JSON path) before touching Box2D.
+  explicit World(const Map& map, double scale = 0.1);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const Map& map() const;
+  double scale() const;
+
+  // Moves the dynamic obstacles to their poses at time t (s). set_time(0) = reset.
+  void set_time(double t);
+  void reset() { set_time(0.0); }
+  double time() const;
+
+  std::size_t num_dynamic() const;
+  // Position (of the shape's reference point) and angle (radians) of dynamic obstacle j
+  // at the current time.
+  Pose dynamic_pose(std::size_t j) const;
+
+  // Closest hit of the ray from `from` in direction `angle` (radians) up to `range`.
+  RayHit cast_ray(Vec2 from, double angle, double range) const;
+  // The robot's three rays from its rim (see sensors.hpp for order and normalisation).
+  RayReadings sense(const Pose& q, const RobotConfig& robot) const;
+
+  // Does a disc of radius r at c overlap an obstacle or leave the map (current time)?
+  bool disc_collides(Vec2 c, double r) const;
+  // Swept test over one control period starting at the current time: the disc moving
+  // along the arc (v, omega) for robot.dt while the dynamic obstacles move too, checked at
+  // sub-steps no longer than substep_fraction * radius of relative motion. Returns the
+  // fraction of dt of the first colliding sub-step, or a negative number if none.
+  double sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
+                        double substep_fraction = 0.25) const;
+  // Distance from the disc's rim to the nearest obstacle or map edge (current time);
+  // negative if overlapping the map edge, 0 if touching or overlapping an obstacle.
+  double clearance(Vec2 c, double r) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace iaofc::sim
