@@ -1,0 +1,70 @@
+// evaluate_batch: many input rows through one FuzzySystem. Header-only so that the
+// OpenMP pragma is compiled by the including target: parallel where that target uses
+// OpenMP (the Python extension), serial elsewhere (the embeddable engine has no OpenMP).
+#pragma once
+#include <cstddef>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "iaofc/fuzzy/fuzzy_system.hpp"
+
+namespace iaofc::fuzzy {
+
+// Maximum number of threads evaluate_batch would use (1 without OpenMP).
+inline int batch_max_threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+// X: n_rows x num_inputs (row-major); y: n_rows x num_outputs (row-major).
+// num_threads <= 0 means OpenMP's default. Inputs are checked (finite) before any work.
+inline void evaluate_batch(const FuzzySystem& sys, const double* X, std::size_t n_rows, double* y,
+                           TypeReduction method, int num_threads = 0) {
+  const std::size_t ni = sys.num_inputs(), no = sys.num_outputs();
+  for (std::size_t i = 0; i < n_rows; ++i) sys.check_inputs(X + i * ni);
+  const long n = static_cast<long>(n_rows);
+  const int threads = num_threads > 0 ? num_threads : batch_max_threads();
+  (void)threads;
+#pragma omp parallel num_threads(threads)
+  {
+    Workspace ws = sys.make_workspace();  // one per thread, reused for every row
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i) sys.evaluate(X + i * ni, y + i * no, ws, method);
+  }
+}
+
+inline void evaluate_batch(const FuzzySystem& sys, const double* X, std::size_t n_rows, double* y) {
+  evaluate_batch(sys, X, n_rows, y, sys.type_reduction());
+}
+
+// Interval variant: y_lower and y_upper are n_rows x num_outputs.
+inline void evaluate_batch_interval(const FuzzySystem& sys, const double* X, std::size_t n_rows,
+                                    double* y_lower, double* y_upper, TypeReduction method,
+                                    int num_threads = 0) {
+  const std::size_t ni = sys.num_inputs(), no = sys.num_outputs();
+  for (std::size_t i = 0; i < n_rows; ++i) sys.check_inputs(X + i * ni);
+  const long n = static_cast<long>(n_rows);
+  const int threads = num_threads > 0 ? num_threads : batch_max_threads();
+  (void)threads;
+#pragma omp parallel num_threads(threads)
+  {
+    Workspace ws = sys.make_workspace();
+    Interval* iv = nullptr;
+    std::vector<Interval> buf(no);  // per thread, once
+    iv = buf.data();
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      sys.evaluate_interval(X + i * ni, iv, ws, method);
+      for (std::size_t o = 0; o < no; ++o) {
+        y_lower[i * no + o] = iv[o].lower;
+        y_upper[i * no + o] = iv[o].upper;
+      }
+    }
+  }
+}
+
+}  // namespace iaofc::fuzzy

@@ -1,0 +1,458 @@
+#include "iaofc/fuzzy/fis_format.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace iaofc::fuzzy {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+// Shortest of %.15g / %.17g that reads back to the same double.
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+bool parse_double(const std::string& s, double& out) {
+  const std::string t = trim(s);
+  if (t.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtod(t.c_str(), &end);
+  return end == t.c_str() + t.size() && std::isfinite(out);
+}
+
+bool parse_int(const std::string& s, int& out) {
+  double d;
+  if (!parse_double(s, d) || d != std::floor(d) || std::abs(d) > 1e9) return false;
+  out = static_cast<int>(d);
+  return true;
+}
+
+struct Line {
+  int number;
+  std::string text;
+};
+
+// Parses "[a b c]" at position pos (after optional spaces); advances pos past ']'.
+std::vector<double> parse_vector(const Line& ln, const std::string& s, std::size_t& pos,
+                                 const char* what) {
+  while (pos < s.size() && (s[pos] == ' ' || s[pos] == '\t')) ++pos;
+  if (pos >= s.size() || s[pos] != '[')
+    throw ParseError(ln.number, std::string("expected '[' starting ") + what + " in '" + ln.text + "'");
+  const auto close = s.find(']', pos);
+  if (close == std::string::npos)
+    throw ParseError(ln.number, std::string("expected ']' closing ") + what + " in '" + ln.text + "'");
+  std::istringstream in(s.substr(pos + 1, close - pos - 1));
+  std::vector<double> v;
+  std::string tok;
+  while (in >> tok) {
+    double d;
+    if (!parse_double(tok, d))
+      throw ParseError(ln.number, std::string("expected a finite number in ") + what + ", got '" +
+                                      tok + "'");
+    v.push_back(d);
+  }
+  pos = close + 1;
+  return v;
+}
+
+std::string unquote(const Line& ln, const std::string& value, const char* key) {
+  const std::string v = trim(value);
+  if (v.size() < 2 || v.front() != '\'' || v.back() != '\'')
+    throw ParseError(ln.number, std::string("expected a quoted string for ") + key + ", got '" + v + "'");
+  return v.substr(1, v.size() - 2);
+}
+
+struct MfSpec {
+  int line;
+  std::string name;
+  std::string shape;
+  std::vector<double> params;
+  bool has_lower = false;
+  double scale = 1.0, lag_l = 0.0, lag_r = 0.0;
+};
+
+struct VarSpec {
+  int line = 0;
+  std::string name;
+  bool has_name = false, has_range = false;
+  double min = 0, max = 1;
+  int num_mfs = -1;
+  int num_mfs_line = 0;
+  std::map<int, MfSpec> mfs;
+};
+
+MfSpec parse_mf(const Line& ln, int index, const std::string& value) {
+  // 'Name':'shape',[params]  optionally  ,[scale],[lag_left lag_right]
+  MfSpec mf;
+  mf.line = ln.number;
+  const std::string v = trim(value);
+  std::size_t p = 0;
+  auto quoted = [&](const char* what) {
+    if (p >= v.size() || v[p] != '\'')
+      throw ParseError(ln.number, std::string("expected quoted ") + what + " in MF" +
+                                      std::to_string(index) + " definition '" + ln.text + "'");
+    const auto q = v.find('\'', p + 1);
+    if (q == std::string::npos)
+      throw ParseError(ln.number, std::string("unterminated quote in ") + what);
+    std::string s = v.substr(p + 1, q - p - 1);
+    p = q + 1;
+    return s;
+  };
+  mf.name = quoted("MF name");
+  while (p < v.size() && v[p] == ' ') ++p;
+  if (p >= v.size() || v[p] != ':')
+    throw ParseError(ln.number, "expected ':' between MF name and shape in '" + ln.text + "'");
+  ++p;
+  while (p < v.size() && v[p] == ' ') ++p;
+  mf.shape = quoted("MF shape");
+  auto comma = [&]() {
+    while (p < v.size() && v[p] == ' ') ++p;
+    if (p < v.size() && v[p] == ',') {
+      ++p;
+      return true;
+    }
+    return false;
+  };
+  if (!comma()) throw ParseError(ln.number, "expected ',' and [parameters] after the MF shape");
+  mf.params = parse_vector(ln, v, p, "the MF parameters");
+  if (comma()) {
+    const auto s = parse_vector(ln, v, p, "the lower-MF scale");
+    if (s.size() != 1)
+      throw ParseError(ln.number, "expected one lower-MF scale in [ ], got " + std::to_string(s.size()));
+    if (!comma()) throw ParseError(ln.number, "expected ',' and [lag] after the lower-MF scale");
+    const auto l = parse_vector(ln, v, p, "the lower-MF lag");
+    if (l.size() != 1 && l.size() != 2)
+      throw ParseError(ln.number, "expected one or two lag values in [ ], got " + std::to_string(l.size()));
+    mf.has_lower = true;
+    mf.scale = s[0];
+    mf.lag_l = l[0];
+    mf.lag_r = l.size() == 2 ? l[1] : l[0];
+  }
+  if (trim(v.substr(p)).size() != 0)
+    throw ParseError(ln.number, "unexpected text after the MF definition: '" + trim(v.substr(p)) + "'");
+  return mf;
+}
+
+Rule parse_rule(const Line& ln, std::size_t ni, std::size_t no) {
+  const std::string& s = ln.text;
+  const auto comma = s.find(',');
+  const auto open = s.find('(');
+  const auto close = s.find(')');
+  const auto colon = s.find(':');
+  if (comma == std::string::npos || open == std::string::npos || close == std::string::npos ||
+      colon == std::string::npos || !(comma < open && open < close && close < colon))
+    throw ParseError(ln.number, "expected a rule 'a1 .. an, c1 .. cm (weight) : connective', got '" + s + "'");
+  auto ints = [&](const std::string& part, std::size_t want, const char* what) {
+    std::istringstream in(part);
+    std::vector<int> v;
+    std::string tok;
+    while (in >> tok) {
+      int k;
+      if (!parse_int(tok, k))
+        throw ParseError(ln.number, std::string("expected an integer MF index in the ") + what +
+                                        ", got '" + tok + "'");
+      v.push_back(k);
+    }
+    if (v.size() != want)
+      throw ParseError(ln.number, "expected " + std::to_string(want) + " " + what + " indices, got " +
+                                      std::to_string(v.size()));
+    return v;
+  };
+  Rule r;
+  r.antecedents = ints(s.substr(0, comma), ni, "antecedent");
+  r.consequents = ints(s.substr(comma + 1, open - comma - 1), no, "consequent");
+  if (!parse_double(s.substr(open + 1, close - open - 1), r.weight))
+    throw ParseError(ln.number, "expected a number for the rule weight in ( )");
+  int conn;
+  if (!parse_int(s.substr(colon + 1), conn) || (conn != 1 && conn != 2))
+    throw ParseError(ln.number, "expected connective 1 (AND) or 2 (OR) after ':'");
+  r.connective = conn == 1 ? Connective::And : Connective::Or;
+  return r;
+}
+
+}  // namespace
+
+FuzzySystem parse_fis(const std::string& text) {
+  std::vector<Line> lines;
+  {
+    std::istringstream in(text);
+    std::string s;
+    int n = 0;
+    while (std::getline(in, s)) {
+      ++n;
+      const std::string t = trim(s);
+      if (t.empty() || t[0] == '%' || t[0] == '#') continue;
+      lines.push_back({n, t});
+    }
+  }
+  std::map<std::string, std::pair<int, std::string>> sys;  // key -> (line, value)
+  std::map<int, VarSpec> ins, outs;
+  std::vector<std::pair<Line, bool>> rule_lines;
+  int system_line = 0;
+  enum { None, System, Input, Output, Rules } section = None;
+  VarSpec* cur = nullptr;
+  for (const Line& ln : lines) {
+    const std::string& t = ln.text;
+    if (t.front() == '[') {
+      if (t.back() != ']') throw ParseError(ln.number, "expected ']' closing the section header");
+      const std::string name = t.substr(1, t.size() - 2);
+      int k = 0;
+      if (name == "System") {
+        section = System;
+        system_line = ln.number;
+      } else if (name == "Rules") {
+        section = Rules;
+      } else if (name.rfind("Input", 0) == 0 && parse_int(name.substr(5), k) && k >= 1) {
+        section = Input;
+        if (ins.count(k)) throw ParseError(ln.number, "section [" + name + "] appears twice");
+        cur = &ins[k];
+        cur->line = ln.number;
+      } else if (name.rfind("Output", 0) == 0 && parse_int(name.substr(6), k) && k >= 1) {
+        section = Output;
+        if (outs.count(k)) throw ParseError(ln.number, "section [" + name + "] appears twice");
+        cur = &outs[k];
+        cur->line = ln.number;
+      } else {
+        throw ParseError(ln.number, "unknown section [" + name +
+                                        "] (expected [System], [InputN], [OutputN] or [Rules])");
+      }
+      continue;
+    }
+    if (section == Rules) {
+      rule_lines.push_back({ln, true});
+      continue;
+    }
+    const auto eq = t.find('=');
+    if (eq == std::string::npos)
+      throw ParseError(ln.number, "expected 'Key=value', got '" + t + "'");
+    const std::string key = trim(t.substr(0, eq)), value = trim(t.substr(eq + 1));
+    if (section == None) throw ParseError(ln.number, "expected the [System] section first");
+    if (section == System) {
+      sys[key] = {ln.number, value};
+      continue;
+    }
+    if (key == "Name") {
+      cur->name = unquote(ln, value, "Name");
+      cur->has_name = true;
+    } else if (key == "Range") {
+      std::size_t p = 0;
+      const auto r = parse_vector(ln, value, p, "the range");
+      if (r.size() != 2 || trim(value.substr(p)).size())
+        throw ParseError(ln.number, "expected Range=[min max]");
+      cur->min = r[0];
+      cur->max = r[1];
+      cur->has_range = true;
+    } else if (key == "NumMFs") {
+      if (!parse_int(value, cur->num_mfs) || cur->num_mfs < 0)
+        throw ParseError(ln.number, "expected a non-negative integer for NumMFs, got '" + value + "'");
+      cur->num_mfs_line = ln.number;
+    } else if (key.rfind("MF", 0) == 0) {
+      int k = 0;
+      if (!parse_int(key.substr(2), k) || k < 1)
+        throw ParseError(ln.number, "expected MF<number>=..., got key '" + key + "'");
+      if (cur->mfs.count(k)) throw ParseError(ln.number, key + " defined twice");
+      cur->mfs[k] = parse_mf(ln, k, value);
+    } else {
+      throw ParseError(ln.number, "unknown key '" + key + "' (expected Name, Range, NumMFs or MF<n>)");
+    }
+  }
+  if (!system_line) throw ParseError(lines.empty() ? 1 : lines.front().number, "missing [System] section");
+
+  auto get = [&](const std::string& key, const std::string& fallback = std::string(),
+                 bool required = false) -> std::pair<int, std::string> {
+    auto it = sys.find(key);
+    if (it == sys.end()) {
+      if (required) throw ParseError(system_line, "[System] is missing " + key + "=");
+      return {system_line, fallback};
+    }
+    return it->second;
+  };
+  auto get_str = [&](const std::string& key, const std::string& fallback, bool required = false) {
+    auto [line, v] = get(key, "'" + fallback + "'", required);
+    return std::make_pair(line, unquote(Line{line, v}, v, key.c_str()));
+  };
+  auto get_int = [&](const std::string& key) {
+    auto [line, v] = get(key, "", true);
+    int k;
+    if (!parse_int(v, k) || k < 0)
+      throw ParseError(line, "expected a non-negative integer for " + key + ", got '" + v + "'");
+    return std::make_pair(line, k);
+  };
+
+  const auto [name_line, name] = get_str("Name", "fis");
+  (void)name_line;
+  const auto [type_line, type_s] = get_str("Type", "mamdani", true);
+  SystemType type;
+  bool declared_type2 = false;
+  if (type_s == "mamdani") type = SystemType::Mamdani;
+  else if (type_s == "mamdanitype2") { type = SystemType::Mamdani; declared_type2 = true; }
+  else if (type_s == "sugeno") type = SystemType::Sugeno;
+  else if (type_s == "sugenotype2") { type = SystemType::Sugeno; declared_type2 = true; }
+  else
+    throw ParseError(type_line, "expected Type 'mamdani', 'mamdanitype2', 'sugeno' or 'sugenotype2', got '" +
+                                    type_s + "'");
+  const auto [ni_line, ni] = get_int("NumInputs");
+  const auto [no_line, no] = get_int("NumOutputs");
+  const auto [nr_line, nr] = get_int("NumRules");
+  bool any_lower = false;
+  for (auto* vs : {&ins, &outs})
+    for (auto& [k, v] : *vs)
+      for (auto& [j, mf] : v.mfs) any_lower |= mf.has_lower;
+  const bool type2 = declared_type2 || any_lower;
+
+  FuzzySystem fis(name, type, type2);
+  auto with_line = [](int line, auto&& f) {
+    try {
+      f();
+    } catch (const ParseError&) {
+      throw;
+    } catch (const std::invalid_argument& e) {
+      throw ParseError(line, e.what());
+    }
+  };
+  {
+    auto m = get_str("AndMethod", "min");
+    with_line(m.first, [&] { fis.set_and_method(parse_and_method(m.second)); });
+    m = get_str("OrMethod", "max");
+    with_line(m.first, [&] { fis.set_or_method(parse_or_method(m.second)); });
+    m = get_str("ImpMethod", type == SystemType::Mamdani ? "min" : "prod");
+    with_line(m.first, [&] { fis.set_imp_method(parse_imp_method(m.second)); });
+    m = get_str("AggMethod", type == SystemType::Mamdani ? "max" : "sum");
+    with_line(m.first, [&] { fis.set_agg_method(parse_agg_method(m.second)); });
+    m = get_str("DefuzzMethod", type == SystemType::Mamdani ? "centroid" : "wtaver");
+    const char* want = type == SystemType::Mamdani ? "centroid" : "wtaver";
+    if (m.second != want)
+      throw ParseError(m.first, std::string("expected DefuzzMethod '") + want + "', got '" + m.second +
+                                    "' (only the centroid / weighted average is supported)");
+    auto tr = sys.count("TypeRedMethod") ? get_str("TypeRedMethod", "karnikmendel")
+                                         : get_str("TypeReductionMethod", "karnikmendel");
+    with_line(tr.first, [&] { fis.set_type_reduction(parse_type_reduction(tr.second)); });
+    if (sys.count("NumPoints")) {
+      auto [line, v] = sys["NumPoints"];
+      int n;
+      if (!parse_int(v, n)) throw ParseError(line, "expected an integer for NumPoints, got '" + v + "'");
+      with_line(line, [&] { fis.set_num_points(n); });
+    }
+  }
+
+  auto build_vars = [&](std::map<int, VarSpec>& vs, int count, int count_line, VariableKind kind) {
+    const char* what = kind == VariableKind::Input ? "Input" : "Output";
+    if (static_cast<int>(vs.size()) != count || (count > 0 && vs.rbegin()->first != count))
+      throw ParseError(count_line, std::string("Num") + what + "s=" + std::to_string(count) + " but found " +
+                                       std::to_string(vs.size()) + " [" + what + "N] sections numbered 1..N");
+    for (auto& [k, v] : vs) {
+      if (!v.has_name) throw ParseError(v.line, std::string("[") + what + std::to_string(k) + "] has no Name=");
+      if (!v.has_range) throw ParseError(v.line, std::string("[") + what + std::to_string(k) + "] has no Range=");
+      int idx = 0;
+      with_line(v.line, [&] {
+        idx = kind == VariableKind::Input ? fis.add_input(v.name, v.min, v.max)
+                                          : fis.add_output(v.name, v.min, v.max);
+      });
+      if (v.num_mfs >= 0 && v.num_mfs != static_cast<int>(v.mfs.size()))
+        throw ParseError(v.num_mfs_line, "NumMFs=" + std::to_string(v.num_mfs) + " but " +
+                                             std::to_string(v.mfs.size()) + " MF lines follow");
+      int expect = 1;
+      for (auto& [j, mf] : v.mfs) {
+        if (j != expect++)
+          throw ParseError(mf.line, "MFs must be numbered 1..N in order, found MF" + std::to_string(j));
+        with_line(mf.line, [&] {
+          Membership m(parse_shape(mf.shape), mf.params);
+          const bool sugeno_out = kind == VariableKind::Output && type == SystemType::Sugeno;
+          if (mf.has_lower) {
+            m.scale = mf.scale;
+            m.lag_left = mf.lag_l;
+            m.lag_right = mf.lag_r;
+          } else if (type2 && !sugeno_out) {
+            m.lag_left = m.lag_right = 0.2;  // MATLAB's default lower MF
+          }
+          fis.add_term(kind, idx, mf.name, m);
+        });
+      }
+    }
+  };
+  build_vars(ins, ni, ni_line, VariableKind::Input);
+  build_vars(outs, no, no_line, VariableKind::Output);
+  if (static_cast<int>(rule_lines.size()) != nr)
+    throw ParseError(nr_line, "NumRules=" + std::to_string(nr) + " but found " +
+                                  std::to_string(rule_lines.size()) + " rule lines");
+  for (auto& [ln, _] : rule_lines) {
+    Rule r = parse_rule(ln, fis.num_inputs(), fis.num_outputs());
+    with_line(ln.number, [&] { fis.add_rule(r); });
+  }
+  return fis;
+}
+
+FuzzySystem read_fis(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot open .fis file '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  try {
+    return parse_fis(s.str());
+  } catch (const ParseError& e) {
+    throw ParseError(e.line(), e.detail(), path);
+  }
+}
+
+std::string to_fis(const FuzzySystem& sys) {
+  std::ostringstream out;
+  const bool t2 = sys.is_type2();
+  const bool sugeno = sys.type() == SystemType::Sugeno;
+  out << "[System]\n";
+  out << "Name='" << sys.name() << "'\n";
+  out << "Type='" << (sugeno ? "sugeno" : "mamdani") << (t2 ? "type2" : "") << "'\n";
+  out << "Version=2.0\n";
+  out << "NumInputs=" << sys.num_inputs() << "\n";
+  out << "NumOutputs=" << sys.num_outputs() << "\n";
+  out << "NumRules=" << sys.num_rules() << "\n";
+  out << "AndMethod='" << method_name(sys.and_method()) << "'\n";
+  out << "OrMethod='" << method_name(sys.or_method()) << "'\n";
+  out << "ImpMethod='" << method_name(sys.imp_method()) << "'\n";
+  out << "AggMethod='" << method_name(sys.agg_method()) << "'\n";
+  out << "DefuzzMethod='" << (sugeno ? "wtaver" : "centroid") << "'\n";
+  if (t2) out << "TypeRedMethod='" << type_reduction_name(sys.type_reduction()) << "'\n";
+  if (sys.num_points() != 101) out << "NumPoints=" << sys.num_points() << "\n";
+  auto write_var = [&](const Variable& v, const char* section, std::size_t k, bool lower) {
+    out << "\n[" << section << k << "]\n";
+    out << "Name='" << v.name << "'\n";
+    out << "Range=[" << num(v.min) << " " << num(v.max) << "]\n";
+    out << "NumMFs=" << v.terms.size() << "\n";
+    for (std::size_t t = 0; t < v.terms.size(); ++t) {
+      const Membership& m = v.terms[t].mf;
+      out << "MF" << t + 1 << "='" << v.terms[t].name << "':'" << shape_name(m.shape) << "',[";
+      for (std::size_t i = 0; i < m.params.size(); ++i) out << (i ? " " : "") << num(m.params[i]);
+      out << "]";
+      if (lower)
+        out << ",[" << num(m.scale) << "],[" << num(m.lag_left) << " " << num(m.lag_right) << "]";
+      out << "\n";
+    }
+  };
+  for (std::size_t i = 0; i < sys.num_inputs(); ++i) write_var(sys.input(i), "Input", i + 1, t2);
+  for (std::size_t o = 0; o < sys.num_outputs(); ++o)
+    write_var(sys.output(o), "Output", o + 1, t2 && !sugeno);
+  out << "\n[Rules]\n";
+  for (const Rule& r : sys.rules()) {
+    for (std::size_t i = 0; i < r.antecedents.size(); ++i) out << (i ? " " : "") << r.antecedents[i];
+    out << ",";
+    for (int c : r.consequents) out << " " << c;
+    out << " (" << num(r.weight) << ") : " << static_cast<int>(r.connective) << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace iaofc::fuzzy

@@ -1,0 +1,625 @@
+#include "iaofc/fuzzy/fuzzy_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace iaofc::fuzzy {
+
+namespace {
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
+
+inline double probor(double a, double b) { return a + b - a * b; }
+}  // namespace
+
+const char* method_name(AndMethod m) { return m == AndMethod::Min ? "min" : "prod"; }
+const char* method_name(OrMethod m) { return m == OrMethod::Max ? "max" : "probor"; }
+const char* method_name(ImpMethod m) { return m == ImpMethod::Min ? "min" : "prod"; }
+const char* method_name(AggMethod m) {
+  return m == AggMethod::Max ? "max" : (m == AggMethod::Sum ? "sum" : "probor");
+}
+AndMethod parse_and_method(const std::string& s) {
+  if (s == "min") return AndMethod::Min;
+  if (s == "prod") return AndMethod::Prod;
+  fail("unknown AND method '" + s + "' (expected min or prod)");
+}
+OrMethod parse_or_method(const std::string& s) {
+  if (s == "max") return OrMethod::Max;
+  if (s == "probor") return OrMethod::ProbOr;
+  fail("unknown OR method '" + s + "' (expected max or probor)");
+}
+ImpMethod parse_imp_method(const std::string& s) {
+  if (s == "min") return ImpMethod::Min;
+  if (s == "prod") return ImpMethod::Prod;
+  fail("unknown implication method '" + s + "' (expected min or prod)");
+}
+AggMethod parse_agg_method(const std::string& s) {
+  if (s == "max") return AggMethod::Max;
+  if (s == "sum") return AggMethod::Sum;
+  if (s == "probor") return AggMethod::ProbOr;
+  fail("unknown aggregation method '" + s + "' (expected max, sum or probor)");
+}
+
+FuzzySystem::FuzzySystem(std::string name, SystemType type, bool type2)
+    : name_(std::move(name)), type_(type), type2_(type2) {}
+
+// ---------------------------------------------------------------- building
+
+namespace {
+void check_range(const std::string& what, double min, double max) {
+  if (!std::isfinite(min) || !std::isfinite(max) || !(min < max))
+    fail(what + ": range must be finite with min < max, got [" + fmt(min) + ", " + fmt(max) + "]");
+}
+void check_name(const std::string& what, const std::string& name) {
+  if (name.empty()) fail(what + ": name must not be empty");
+  if (name.find('\'') != std::string::npos || name.find('\n') != std::string::npos)
+    fail(what + " '" + name + "': name must not contain quotes or newlines");
+}
+}  // namespace
+
+int FuzzySystem::add_input(const std::string& name, double min, double max) {
+  check_name("input", name);
+  if (find_input(name) >= 0) fail("input '" + name + "' already exists");
+  check_range("input '" + name + "'", min, max);
+  if (type_ == SystemType::Sugeno)
+    for (const auto& o : outputs_)
+      for (const auto& t : o.terms)
+        if (t.mf.shape == Shape::Linear)
+          fail("input '" + name + "': cannot add an input after linear output terms exist");
+  inputs_.push_back(Variable{name, min, max, {}});
+  for (auto& r : rules_) r.antecedents.push_back(0);
+  input_offset_.clear();
+  int off = 0;
+  for (const auto& v : inputs_) {
+    input_offset_.push_back(off);
+    off += static_cast<int>(v.terms.size());
+  }
+  return static_cast<int>(inputs_.size()) - 1;
+}
+
+int FuzzySystem::add_output(const std::string& name, double min, double max) {
+  check_name("output", name);
+  if (find_output(name) >= 0) fail("output '" + name + "' already exists");
+  check_range("output '" + name + "'", min, max);
+  outputs_.push_back(Variable{name, min, max, {}});
+  for (auto& r : rules_) r.consequents.push_back(0);
+  grids_.emplace_back();
+  samples_up_.emplace_back();
+  samples_lo_.emplace_back();
+  resample(static_cast<int>(outputs_.size()) - 1);
+  return static_cast<int>(outputs_.size()) - 1;
+}
+
+const Variable& FuzzySystem::variable(VariableKind kind, int i) const {
+  const auto& vs = kind == VariableKind::Input ? inputs_ : outputs_;
+  if (i < 0 || i >= static_cast<int>(vs.size()))
+    fail(std::string(kind == VariableKind::Input ? "input" : "output") + " index " +
+         std::to_string(i) + " out of range (have " + std::to_string(vs.size()) + ")");
+  return vs[i];
+}
+
+void FuzzySystem::check_mf_allowed(const std::string& where, VariableKind kind,
+                                   const Membership& mf) const {
+  mf.validate(where, inputs_.size());
+  const bool sugeno_shape = is_sugeno_shape(mf.shape);
+  if (kind == VariableKind::Output && type_ == SystemType::Sugeno && !sugeno_shape)
+    fail(where + ": Sugeno outputs take 'constant' or 'linear' terms, got '" +
+         shape_name(mf.shape) + "'");
+  if (sugeno_shape && !(kind == VariableKind::Output && type_ == SystemType::Sugeno))
+    fail(where + ": '" + shape_name(mf.shape) + "' is only allowed for Sugeno outputs");
+  if (!type2_ && !mf.is_type1())
+    fail(where + ": a type-1 system needs scale 1 and lag 0, got scale " + fmt(mf.scale) +
+         ", lag [" + fmt(mf.lag_left) + " " + fmt(mf.lag_right) + "]");
+}
+
+int FuzzySystem::add_term(VariableKind kind, int variable_index, const std::string& name,
+                          const Membership& mf) {
+  const Variable& v = variable(kind, variable_index);
+  const std::string where =
+      std::string(kind == VariableKind::Input ? "input '" : "output '") + v.name + "', MF '" + name + "'";
+  check_name(where, name);
+  if (v.find_term(name) >= 0) fail(where + ": a term with this name already exists");
+  check_mf_allowed(where, kind, mf);
+  if (kind == VariableKind::Input) {
+    inputs_[variable_index].terms.push_back(Term{name, mf});
+    int off = 0;
+    for (std::size_t i = 0; i < inputs_.size(); ++i) {
+      input_offset_[i] = off;
+      off += static_cast<int>(inputs_[i].terms.size());
+    }
+  } else {
+    outputs_[variable_index].terms.push_back(Term{name, mf});
+    resample(variable_index);
+  }
+  return static_cast<int>(v.terms.size()) - 1;
+}
+
+void FuzzySystem::validate_rule(const Rule& r, std::size_t index) const {
+  const std::string where = "rule " + std::to_string(index + 1);
+  if (r.antecedents.size() != inputs_.size())
+    fail(where + ": needs " + std::to_string(inputs_.size()) + " antecedents (one per input), got " +
+         std::to_string(r.antecedents.size()));
+  if (r.consequents.size() != outputs_.size())
+    fail(where + ": needs " + std::to_string(outputs_.size()) +
+         " consequents (one per output), got " + std::to_string(r.consequents.size()));
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    const int a = r.antecedents[i], n = static_cast<int>(inputs_[i].terms.size());
+    if (a < -n || a > n)
+      fail(where + ": input '" + inputs_[i].name + "' has " + std::to_string(n) +
+           " MFs, got index " + std::to_string(a));
+  }
+  for (std::size_t o = 0; o < outputs_.size(); ++o) {
+    const int c = r.consequents[o], n = static_cast<int>(outputs_[o].terms.size());
+    if (c < -n || c > n)
+      fail(where + ": output '" + outputs_[o].name + "' has " + std::to_string(n) +
+           " MFs, got index " + std::to_string(c));
+    if (c < 0 && type_ == SystemType::Sugeno)
+      fail(where + ": output '" + outputs_[o].name + "': Sugeno consequents cannot be negated");
+  }
+  if (!(r.weight >= 0.0 && r.weight <= 1.0))
+    fail(where + ": weight must be in [0, 1], got " + fmt(r.weight));
+  if (r.connective != Connective::And && r.connective != Connective::Or)
+    fail(where + ": connective must be 1 (AND) or 2 (OR)");
+}
+
+void FuzzySystem::add_rule(const Rule& rule) {
+  validate_rule(rule, rules_.size());
+  rules_.push_back(rule);
+}
+
+void FuzzySystem::set_rules(const std::vector<Rule>& rules) {
+  for (std::size_t i = 0; i < rules.size(); ++i) validate_rule(rules[i], i);
+  rules_ = rules;
+}
+
+void FuzzySystem::clear_rules() { rules_.clear(); }
+
+void FuzzySystem::set_num_points(int n) {
+  if (n < 2) fail("number of output sample points must be >= 2, got " + std::to_string(n));
+  num_points_ = n;
+  for (std::size_t o = 0; o < outputs_.size(); ++o) resample(static_cast<int>(o));
+}
+
+void FuzzySystem::set_range(VariableKind kind, int i, double min, double max) {
+  const Variable& v = variable(kind, i);
+  check_range(std::string(kind == VariableKind::Input ? "input '" : "output '") + v.name + "'",
+              min, max);
+  auto& vs = kind == VariableKind::Input ? inputs_ : outputs_;
+  vs[i].min = min;
+  vs[i].max = max;
+  if (kind == VariableKind::Output) resample(i);
+}
+
+int FuzzySystem::find_input(const std::string& name) const {
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    if (inputs_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+int FuzzySystem::find_output(const std::string& name) const {
+  for (std::size_t i = 0; i < outputs_.size(); ++i)
+    if (outputs_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+// Each output term is cached twice on the grid: as itself and negated (NOT t has
+// upper 1 - LMF and lower 1 - UMF). Writes in place when sizes are unchanged.
+void FuzzySystem::resample(int o) {
+  const Variable& v = outputs_[o];
+  const std::size_t n = static_cast<std::size_t>(num_points_);
+  auto& grid = grids_[o];
+  grid.resize(n);
+  for (std::size_t j = 0; j < n; ++j)
+    grid[j] = j + 1 == n ? v.max : v.min + (v.max - v.min) * static_cast<double>(j) / (n - 1);
+  const std::size_t curves = 2 * v.terms.size();
+  auto& up = samples_up_[o];
+  auto& lo = samples_lo_[o];
+  up.resize(curves * n);
+  lo.resize(curves * n);
+  if (type_ == SystemType::Sugeno) return;
+  for (std::size_t t = 0; t < v.terms.size(); ++t) {
+    const Membership& mf = v.terms[t].mf;
+    double* u = up.data() + 2 * t * n;
+    double* l = lo.data() + 2 * t * n;
+    double* nu = u + n;
+    double* nl = l + n;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double uu = mf.upper(grid[j]);
+      const double ll = mf.lower_from_upper(grid[j], uu);
+      u[j] = uu;
+      l[j] = ll;
+      nu[j] = 1.0 - ll;
+      nl[j] = 1.0 - uu;
+    }
+  }
+}
+
+const double* FuzzySystem::sampled_upper(int o, int t) const {
+  return samples_up_.at(o).data() + 2 * static_cast<std::size_t>(t) * num_points_;
+}
+const double* FuzzySystem::sampled_lower(int o, int t) const {
+  return samples_lo_.at(o).data() + 2 * static_cast<std::size_t>(t) * num_points_;
+}
+
+
+// ---------------------------------------------------------------- parameters
+
+std::vector<MfLocation> FuzzySystem::mf_locations() const {
+  std::vector<MfLocation> out;
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    for (std::size_t t = 0; t < inputs_[i].terms.size(); ++t)
+      out.push_back({VariableKind::Input, static_cast<int>(i), static_cast<int>(t)});
+  for (std::size_t o = 0; o < outputs_.size(); ++o)
+    for (std::size_t t = 0; t < outputs_[o].terms.size(); ++t)
+      out.push_back({VariableKind::Output, static_cast<int>(o), static_cast<int>(t)});
+  return out;
+}
+
+const Membership& FuzzySystem::mf(const MfLocation& at) const {
+  const Variable& v = variable(at.kind, at.variable);
+  if (at.term < 0 || at.term >= static_cast<int>(v.terms.size()))
+    fail(describe(at) + ": MF index out of range");
+  return v.terms[at.term].mf;
+}
+
+std::string FuzzySystem::describe(const MfLocation& at) const {
+  const Variable& v = variable(at.kind, at.variable);
+  std::string s = std::string(at.kind == VariableKind::Input ? "input '" : "output '") + v.name + "'";
+  if (at.term >= 0 && at.term < static_cast<int>(v.terms.size()))
+    s += ", MF '" + v.terms[at.term].name + "'";
+  else
+    s += ", MF #" + std::to_string(at.term + 1);
+  return s;
+}
+
+void FuzzySystem::set_mf(const MfLocation& at, const Membership& m) {
+  set_mf(at, m.shape, m.params.data(), m.params.size(), m.scale, m.lag_left, m.lag_right);
+}
+
+void FuzzySystem::set_mf(const MfLocation& at, Shape shape, const double* params,
+                         std::size_t n_params, double scale, double lag_left, double lag_right) {
+  (void)mf(at);  // range check
+  const std::string where = describe(at);
+  // Validate a candidate without touching the system; reuse the existing storage.
+  auto& vs = at.kind == VariableKind::Input ? inputs_ : outputs_;
+  Membership& target = vs[at.variable].terms[at.term].mf;
+  const std::size_t want = shape_param_count(shape, inputs_.size());
+  if (n_params != want)
+    fail(where + ": " + shape_name(shape) + " takes " + std::to_string(want) +
+         " parameters, got " + std::to_string(n_params));
+  const Shape old_shape = target.shape;
+  const double old_scale = target.scale, old_ll = target.lag_left, old_lr = target.lag_right;
+  // Swap the new values in, validate, roll back on failure (no allocation if same count).
+  double old_params[16];
+  const bool small = target.params.size() <= 16 && target.params.size() == n_params;
+  if (small) {
+    std::copy(target.params.begin(), target.params.end(), old_params);
+    std::copy(params, params + n_params, target.params.begin());
+    target.shape = shape;
+    target.scale = scale;
+    target.lag_left = lag_left;
+    target.lag_right = lag_right;
+    try {
+      check_mf_allowed(where, at.kind, target);
+    } catch (...) {
+      std::copy(old_params, old_params + n_params, target.params.begin());
+      target.shape = old_shape;
+      target.scale = old_scale;
+      target.lag_left = old_ll;
+      target.lag_right = old_lr;
+      throw;
+    }
+  } else {
+    Membership cand(shape, std::vector<double>(params, params + n_params), scale, lag_left, lag_right);
+    check_mf_allowed(where, at.kind, cand);
+    target = std::move(cand);
+  }
+  if (at.kind == VariableKind::Output) resample(at.variable);
+}
+
+// ---------------------------------------------------------------- evaluation
+
+Workspace FuzzySystem::make_workspace() const {
+  Workspace ws;
+  std::size_t terms = 0;
+  for (const auto& v : inputs_) terms += v.terms.size();
+  ws.num_points_ = static_cast<std::size_t>(num_points_);
+  ws.mu_lo_.assign(terms, 0.0);
+  ws.mu_up_.assign(terms, 0.0);
+  ws.fire_lo_.assign(rules_.size(), 0.0);
+  ws.fire_up_.assign(rules_.size(), 0.0);
+  std::size_t curves = 0;
+  for (const auto& v : outputs_) curves = std::max(curves, 2 * v.terms.size());
+  ws.group_lo_.assign(curves, 0.0);
+  ws.group_up_.assign(curves, 0.0);
+  ws.agg_lo_.assign(outputs_.size() * num_points_, 0.0);
+  ws.agg_up_.assign(outputs_.size() * num_points_, 0.0);
+  ws.pt_x_.assign(rules_.size(), 0.0);
+  ws.pt_lo_.assign(rules_.size(), 0.0);
+  ws.pt_up_.assign(rules_.size(), 0.0);
+  ws.intervals_.assign(outputs_.size(), Interval{0.0, 0.0});
+  ws.no_fire_.assign(outputs_.size(), 0);
+  return ws;
+}
+
+void FuzzySystem::check_workspace(const Workspace& ws) const {
+  if (ws.fire_lo_.size() != rules_.size() || ws.intervals_.size() != outputs_.size() ||
+      ws.num_points_ != static_cast<std::size_t>(num_points_) ||
+      ws.mu_lo_.size() != (input_offset_.empty() ? 0
+                                                 : input_offset_.back() + inputs_.back().terms.size()) ||
+      ws.group_lo_.size() < 2 * [&] {
+        std::size_t m = 0;
+        for (const auto& v : outputs_) m = std::max(m, v.terms.size());
+        return m;
+      }())
+    fail("workspace does not match this system (it changed shape); call make_workspace() again");
+}
+
+void FuzzySystem::check_inputs(const double* x) const {
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    if (!std::isfinite(x[i]))
+      fail("input '" + inputs_[i].name + "' must be finite, got " + fmt(x[i]));
+}
+
+double FuzzySystem::evaluate(const double* x, Workspace& ws) const {
+  run(x, ws, tr_);
+  return ws.intervals_.empty() ? 0.0 : ws.intervals_[0].mid();
+}
+
+void FuzzySystem::evaluate(const double* x, double* y, Workspace& ws) const {
+  evaluate(x, y, ws, tr_);
+}
+
+void FuzzySystem::evaluate(const double* x, double* y, Workspace& ws, TypeReduction method) const {
+  run(x, ws, method);
+  for (std::size_t o = 0; o < outputs_.size(); ++o) y[o] = ws.intervals_[o].mid();
+}
+
+Interval FuzzySystem::evaluate_interval(const double* x, Workspace& ws) const {
+  run(x, ws, tr_);
+  return ws.intervals_.empty() ? Interval{0.0, 0.0} : ws.intervals_[0];
+}
+
+void FuzzySystem::evaluate_interval(const double* x, Interval* y, Workspace& ws,
+                                    TypeReduction method) const {
+  run(x, ws, method);
+  for (std::size_t o = 0; o < outputs_.size(); ++o) y[o] = ws.intervals_[o];
+}
+
+void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) const {
+  check_workspace(ws);
+  // 1. Fuzzify: [LMF, UMF] of every input term.
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    const auto& terms = inputs_[i].terms;
+    double* lo = ws.mu_lo_.data() + input_offset_[i];
+    double* up = ws.mu_up_.data() + input_offset_[i];
+    for (std::size_t t = 0; t < terms.size(); ++t) {
+      const double u = terms[t].mf.upper(x[i]);
+      up[t] = u;
+      lo[t] = type2_ ? terms[t].mf.lower_from_upper(x[i], u) : u;
+    }
+  }
+  // 2-3. Firing intervals, operator applied to the lower and upper ends separately.
+  const bool and_min = and_ == AndMethod::Min, or_max = or_ == OrMethod::Max;
+  for (std::size_t r = 0; r < rules_.size(); ++r) {
+    const Rule& rule = rules_[r];
+    const bool is_and = rule.connective == Connective::And;
+    double fl = is_and ? 1.0 : 0.0, fu = fl;
+    bool any = false;
+    for (std::size_t i = 0; i < inputs_.size(); ++i) {
+      const int a = rule.antecedents[i];
+      if (a == 0) continue;
+      any = true;
+      const int k = input_offset_[i] + (a > 0 ? a : -a) - 1;
+      double l = ws.mu_lo_[k], u = ws.mu_up_[k];
+      if (a < 0) {
+        const double nl = 1.0 - u;
+        u = 1.0 - l;
+        l = nl;
+      }
+      if (is_and) {
+        if (and_min) { fl = std::min(fl, l); fu = std::min(fu, u); }
+        else { fl *= l; fu *= u; }
+      } else {
+        if (or_max) { fl = std::max(fl, l); fu = std::max(fu, u); }
+        else { fl = probor(fl, l); fu = probor(fu, u); }
+      }
+    }
+    if (!any) fl = fu = 0.0;  // a rule with no antecedent never fires
+    ws.fire_lo_[r] = fl * rule.weight;
+    ws.fire_up_[r] = fu * rule.weight;
+  }
+  // 4-8. Per output.
+  for (std::size_t o = 0; o < outputs_.size(); ++o) {
+    if (type_ == SystemType::Mamdani)
+      run_mamdani_output(static_cast<int>(o), ws, method);
+    else
+      run_sugeno_output(static_cast<int>(o), x, ws, method);
+  }
+}
+
+void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method) const {
+  const std::size_t n = static_cast<std::size_t>(num_points_);
+  const std::size_t curves = 2 * outputs_[o].terms.size();
+  double* AL = ws.agg_lo_.data() + o * n;
+  double* AU = ws.agg_up_.data() + o * n;
+  std::fill(AL, AL + n, 0.0);
+  std::fill(AU, AU + n, 0.0);
+  const double* SU = samples_up_[o].data();
+  const double* SL = samples_lo_[o].data();
+  const bool imp_min = imp_ == ImpMethod::Min;
+
+  // max_r imp(f_r, m(y)) = imp(max_r f_r, m(y)) for min and prod, and the same holds for
+  // sum with prod: combine the firing of rules sharing a consequent first, then clip
+  // each distinct curve once.
+  const bool grouped = agg_ == AggMethod::Max || (agg_ == AggMethod::Sum && !imp_min);
+  if (grouped) {
+    double* gl = ws.group_lo_.data();
+    double* gu = ws.group_up_.data();
+    std::fill(gl, gl + curves, 0.0);
+    std::fill(gu, gu + curves, 0.0);
+    for (std::size_t r = 0; r < rules_.size(); ++r) {
+      const int c = rules_[r].consequents[o];
+      if (c == 0) continue;
+      const int k = curve_index(c);
+      if (agg_ == AggMethod::Max) {
+        gl[k] = std::max(gl[k], ws.fire_lo_[r]);
+        gu[k] = std::max(gu[k], ws.fire_up_[r]);
+      } else {
+        gl[k] += ws.fire_lo_[r];
+        gu[k] += ws.fire_up_[r];
+      }
+    }
+    for (std::size_t k = 0; k < curves; ++k) {
+      const double fl = gl[k], fu = gu[k];
+      if (fu <= 0.0) continue;  // fl <= fu, so this curve contributes nothing
+      const double* su = SU + k * n;
+      const double* sl = SL + k * n;
+      if (agg_ == AggMethod::Max) {
+        if (imp_min) {
+          for (std::size_t j = 0; j < n; ++j) {
+            AU[j] = std::max(AU[j], std::min(fu, su[j]));
+            AL[j] = std::max(AL[j], std::min(fl, sl[j]));
+          }
+        } else {
+          for (std::size_t j = 0; j < n; ++j) {
+            AU[j] = std::max(AU[j], fu * su[j]);
+            AL[j] = std::max(AL[j], fl * sl[j]);
+          }
+        }
+      } else {
+        for (std::size_t j = 0; j < n; ++j) {
+          AU[j] += fu * su[j];
+          AL[j] += fl * sl[j];
+        }
+      }
+    }
+  } else {
+    for (std::size_t r = 0; r < rules_.size(); ++r) {
+      const int c = rules_[r].consequents[o];
+      if (c == 0) continue;
+      const double fl = ws.fire_lo_[r], fu = ws.fire_up_[r];
+      if (fu <= 0.0) continue;
+      const int k = curve_index(c);
+      const double* su = SU + k * n;
+      const double* sl = SL + k * n;
+      for (std::size_t j = 0; j < n; ++j) {
+        const double u = imp_min ? std::min(fu, su[j]) : fu * su[j];
+        const double l = imp_min ? std::min(fl, sl[j]) : fl * sl[j];
+        if (agg_ == AggMethod::Sum) {
+          AU[j] += u;
+          AL[j] += l;
+        } else {
+          AU[j] = probor(AU[j], u);
+          AL[j] = probor(AL[j], l);
+        }
+      }
+    }
+  }
+
+  const double* grid = grids_[o].data();
+  const double middle = 0.5 * (outputs_[o].min + outputs_[o].max);
+  if (!type2_) {
+    // Type-1: the discrete centroid of the aggregated set.
+    double a = 0.0, b = 0.0;
+    for (std::size_t j = 0; j < n; ++j) { a += grid[j] * AU[j]; b += AU[j]; }
+    const bool none = !(b > 0.0);
+    ws.no_fire_[o] = none;
+    const double y = none ? middle : a / b;
+    ws.intervals_[o] = {y, y};
+    return;
+  }
+  const Reduction red = type_reduce(method, grid, AL, AU, n);
+  ws.no_fire_[o] = red.empty;
+  ws.intervals_[o] = red.empty ? Interval{middle, middle} : red.y;
+}
+
+void FuzzySystem::run_sugeno_output(int o, const double* x, Workspace& ws,
+                                    TypeReduction method) const {
+  const auto& terms = outputs_[o].terms;
+  std::size_t m = 0;
+  for (std::size_t r = 0; r < rules_.size(); ++r) {
+    const int c = rules_[r].consequents[o];
+    if (c <= 0 || !(ws.fire_up_[r] > 0.0)) continue;
+    const Membership& mf = terms[c - 1].mf;
+    double z;
+    if (mf.shape == Shape::Constant) {
+      z = mf.params[0];
+    } else {
+      z = mf.params[inputs_.size()];
+      for (std::size_t i = 0; i < inputs_.size(); ++i) z += mf.params[i] * x[i];
+    }
+    ws.pt_x_[m] = z;
+    ws.pt_lo_[m] = ws.fire_lo_[r];
+    ws.pt_up_[m] = ws.fire_up_[r];
+    ++m;
+  }
+  const double middle = 0.5 * (outputs_[o].min + outputs_[o].max);
+  if (m == 0) {
+    ws.no_fire_[o] = 1;
+    ws.intervals_[o] = {middle, middle};
+    return;
+  }
+  ws.no_fire_[o] = 0;
+  if (!type2_) {
+    double a = 0.0, b = 0.0;
+    for (std::size_t k = 0; k < m; ++k) { a += ws.pt_x_[k] * ws.pt_up_[k]; b += ws.pt_up_[k]; }
+    ws.intervals_[o] = {a / b, a / b};
+    return;
+  }
+  // Insertion sort of the (few) rule outputs with their weights, in place.
+  double* px = ws.pt_x_.data();
+  double* pl = ws.pt_lo_.data();
+  double* pu = ws.pt_up_.data();
+  for (std::size_t k = 1; k < m; ++k) {
+    const double vx = px[k], vl = pl[k], vu = pu[k];
+    std::size_t j = k;
+    for (; j > 0 && px[j - 1] > vx; --j) {
+      px[j] = px[j - 1];
+      pl[j] = pl[j - 1];
+      pu[j] = pu[j - 1];
+    }
+    px[j] = vx;
+    pl[j] = vl;
+    pu[j] = vu;
+  }
+  const Reduction red = type_reduce(method, ws.pt_x_.data(), ws.pt_lo_.data(), ws.pt_up_.data(), m);
+  ws.intervals_[o] = red.empty ? Interval{middle, middle} : red.y;
+  ws.no_fire_[o] = red.empty;
+}
+
+// ---------------------------------------------------------------- conversions
+
+FuzzySystem FuzzySystem::to_type1() const {
+  FuzzySystem t = *this;
+  t.type2_ = false;
+  for (auto* vs : {&t.inputs_, &t.outputs_})
+    for (auto& v : *vs)
+      for (auto& term : v.terms) {
+        term.mf.scale = 1.0;
+        term.mf.lag_left = 0.0;
+        term.mf.lag_right = 0.0;
+      }
+  for (std::size_t o = 0; o < t.outputs_.size(); ++o) t.resample(static_cast<int>(o));
+  return t;
+}
+
+void FuzzySystem::validate() const {
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    for (std::size_t t = 0; t < inputs_[i].terms.size(); ++t)
+      check_mf_allowed(describe({VariableKind::Input, int(i), int(t)}), VariableKind::Input,
+                       inputs_[i].terms[t].mf);
+  for (std::size_t o = 0; o < outputs_.size(); ++o)
+    for (std::size_t t = 0; t < outputs_[o].terms.size(); ++t)
+      check_mf_allowed(describe({VariableKind::Output, int(o), int(t)}), VariableKind::Output,
+                       outputs_[o].terms[t].mf);
+  for (std::size_t r = 0; r < rules_.size(); ++r) validate_rule(rules_[r], r);
+}
+
+}  // namespace iaofc::fuzzy

@@ -1,0 +1,182 @@
+// FuzzySystem: a Mamdani or Sugeno fuzzy inference system, interval type-2 or type-1
+// (MATLAB's mamfistype2 / mamfis / sugfistype2 / sugfis). A copyable value type.
+//
+// Evaluation is const and allocates nothing: all scratch memory lives in a Workspace
+// made once (one per thread) by make_workspace(). Output MFs are sampled on the output
+// grid whenever the system changes, so an evaluation only fuzzifies the inputs, fires
+// the rules, clips and aggregates the cached curves and type-reduces.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "iaofc/fuzzy/membership.hpp"
+#include "iaofc/fuzzy/rule.hpp"
+#include "iaofc/fuzzy/type_reducer.hpp"
+#include "iaofc/fuzzy/variable.hpp"
+
+namespace iaofc::fuzzy {
+
+enum class SystemType { Mamdani, Sugeno };
+enum class AndMethod { Min, Prod };
+enum class OrMethod { Max, ProbOr };
+enum class ImpMethod { Min, Prod };
+enum class AggMethod { Max, Sum, ProbOr };
+enum class VariableKind { Input, Output };
+
+// MATLAB names: "min"/"prod", "max"/"probor", "min"/"prod", "max"/"sum"/"probor".
+const char* method_name(AndMethod m);
+const char* method_name(OrMethod m);
+const char* method_name(ImpMethod m);
+const char* method_name(AggMethod m);
+AndMethod parse_and_method(const std::string& s);  // all parse_* throw std::invalid_argument
+OrMethod parse_or_method(const std::string& s);
+ImpMethod parse_imp_method(const std::string& s);
+AggMethod parse_agg_method(const std::string& s);
+
+// Where an MF lives: input or output variable index, term index (all 0-based).
+struct MfLocation {
+  VariableKind kind;
+  int variable;
+  int term;
+};
+
+class FuzzySystem;
+
+// Per-thread scratch memory for FuzzySystem::evaluate, and after each evaluation the
+// intermediate results (firing intervals, aggregated curves) for introspection.
+class Workspace {
+ public:
+  Workspace() = default;
+  // Firing interval of every rule in the last evaluation (after the rule weight).
+  const std::vector<double>& firing_lower() const { return fire_lo_; }
+  const std::vector<double>& firing_upper() const { return fire_up_; }
+  // Aggregated lower/upper output curves on the output's grid (Mamdani only).
+  const double* aggregate_lower(int output) const { return agg_lo_.data() + output * num_points_; }
+  const double* aggregate_upper(int output) const { return agg_up_.data() + output * num_points_; }
+  std::size_t num_points() const { return num_points_; }
+  // [y_l, y_r] of each output in the last evaluation.
+  Interval interval(int output) const { return intervals_[output]; }
+  // True if no rule fired for this output (the output is then the middle of its range).
+  bool no_rule_fired(int output) const { return no_fire_[output] != 0; }
+
+ private:
+  friend class FuzzySystem;
+  std::size_t num_points_ = 0;
+  std::vector<double> mu_lo_, mu_up_;      // fuzzified inputs, all terms of all inputs
+  std::vector<double> fire_lo_, fire_up_;  // per rule
+  std::vector<double> group_lo_, group_up_;  // per output curve (max/sum of firing)
+  std::vector<double> agg_lo_, agg_up_;    // per output x grid point
+  std::vector<double> pt_x_, pt_lo_, pt_up_;  // Sugeno: rule outputs and weights
+  std::vector<Interval> intervals_;
+  std::vector<char> no_fire_;
+};
+
+class FuzzySystem {
+ public:
+  explicit FuzzySystem(std::string name = "fis", SystemType type = SystemType::Mamdani,
+                       bool type2 = true);
+
+  // ---- building (all validated; on error nothing is changed) ----
+  int add_input(const std::string& name, double min, double max);   // returns its index
+  int add_output(const std::string& name, double min, double max);
+  int add_term(VariableKind kind, int variable, const std::string& name, const Membership& mf);
+  void add_rule(const Rule& rule);
+  void set_rules(const std::vector<Rule>& rules);
+  void clear_rules();
+  void set_name(const std::string& name) { name_ = name; }
+  void set_and_method(AndMethod m) { and_ = m; }
+  void set_or_method(OrMethod m) { or_ = m; }
+  void set_imp_method(ImpMethod m) { imp_ = m; }
+  void set_agg_method(AggMethod m) { agg_ = m; }
+  void set_type_reduction(TypeReduction m) { tr_ = m; }
+  void set_num_points(int n);  // output grid size, >= 2 (default 101)
+  void set_range(VariableKind kind, int variable, double min, double max);
+
+  // ---- inspection ----
+  const std::string& name() const { return name_; }
+  SystemType type() const { return type_; }
+  bool is_type2() const { return type2_; }
+  std::size_t num_inputs() const { return inputs_.size(); }
+  std::size_t num_outputs() const { return outputs_.size(); }
+  std::size_t num_rules() const { return rules_.size(); }
+  const Variable& input(int i) const { return inputs_.at(i); }
+  const Variable& output(int o) const { return outputs_.at(o); }
+  const Variable& variable(VariableKind kind, int i) const;
+  const std::vector<Variable>& inputs() const { return inputs_; }
+  const std::vector<Variable>& outputs() const { return outputs_; }
+  const std::vector<Rule>& rules() const { return rules_; }
+  int find_input(const std::string& name) const;   // -1 if absent
+  int find_output(const std::string& name) const;
+  AndMethod and_method() const { return and_; }
+  OrMethod or_method() const { return or_; }
+  ImpMethod imp_method() const { return imp_; }
+  AggMethod agg_method() const { return agg_; }
+  TypeReduction type_reduction() const { return tr_; }
+  int num_points() const { return num_points_; }
+  // The output grid linspace(min, max, num_points) of a Mamdani output.
+  const std::vector<double>& grid(int output) const { return grids_.at(output); }
+  // Cached samples of output term t on the grid (upper, lower).
+  const double* sampled_upper(int output, int term) const;
+  const double* sampled_lower(int output, int term) const;
+
+  // ---- parameter access for tuning ----
+  // Every MF: inputs in order (terms in order), then outputs.
+  std::vector<MfLocation> mf_locations() const;
+  const Membership& mf(const MfLocation& at) const;
+  // Replace an MF (validated, throws std::invalid_argument naming variable/MF/value and
+  // changes nothing on error). Re-samples the output curves. Allocates nothing when the
+  // shape's parameter count is unchanged.
+  void set_mf(const MfLocation& at, const Membership& mf);
+  void set_mf(const MfLocation& at, Shape shape, const double* params, std::size_t n_params,
+              double scale, double lag_left, double lag_right);
+  // "input 'DistanceFront', MF 'Low'" (used in error messages).
+  std::string describe(const MfLocation& at) const;
+
+  // ---- evaluation: const, thread-safe with one Workspace per thread, allocation-free ----
+  Workspace make_workspace() const;
+  // First output.
+  double evaluate(const double* x, Workspace& ws) const;
+  // All outputs into y[num_outputs()]; method overrides the system's type reduction.
+  void evaluate(const double* x, double* y, Workspace& ws) const;
+  void evaluate(const double* x, double* y, Workspace& ws, TypeReduction method) const;
+  // [y_l, y_r] of the first output / of every output into y[num_outputs()].
+  Interval evaluate_interval(const double* x, Workspace& ws) const;
+  void evaluate_interval(const double* x, Interval* y, Workspace& ws,
+                         TypeReduction method) const;
+  // Throws std::invalid_argument naming the input if any x[i] is NaN or infinite.
+  void check_inputs(const double* x) const;
+
+  // Same rules and variables, every MF with lag 0 and scale 1, as a type-1 system.
+  FuzzySystem to_type1() const;
+  // Whole-system consistency (used by the .fis reader; building keeps it true).
+  void validate() const;
+
+ private:
+  void run(const double* x, Workspace& ws, TypeReduction method) const;
+  void run_mamdani_output(int o, Workspace& ws, TypeReduction method) const;
+  void run_sugeno_output(int o, const double* x, Workspace& ws, TypeReduction method) const;
+  void resample(int output);
+  void validate_rule(const Rule& r, std::size_t index) const;
+  void check_mf_allowed(const std::string& where, VariableKind kind, const Membership& mf) const;
+  void check_workspace(const Workspace& ws) const;
+  // Index of the cached curve for consequent c (> 0 plain, < 0 negated): 2 per term.
+  static int curve_index(int c) { return c > 0 ? 2 * (c - 1) : 2 * (-c - 1) + 1; }
+
+  std::string name_;
+  SystemType type_;
+  bool type2_;
+  AndMethod and_ = AndMethod::Min;
+  OrMethod or_ = OrMethod::Max;
+  ImpMethod imp_ = ImpMethod::Min;
+  AggMethod agg_ = AggMethod::Max;
+  TypeReduction tr_ = TypeReduction::KarnikMendel;
+  int num_points_ = 101;
+  std::vector<Variable> inputs_, outputs_;
+  std::vector<Rule> rules_;
+  std::vector<int> input_offset_;   // first term of input i in the fuzzified arrays
+  std::vector<std::vector<double>> grids_;
+  std::vector<std::vector<double>> samples_up_, samples_lo_;  // per output: curves x points
+};
+
+}  // namespace iaofc::fuzzy

@@ -1,0 +1,44 @@
+// TypeReducer: centroid type reduction of an interval type-2 set given as points x
+// (non-decreasing) with weight intervals [L_i, U_i]:
+//     y_l = min, y_r = max of sum(x theta) / sum(theta), theta_i in [L_i, U_i].
+// KM, EKM, IASC, EIASC and Exact give the same interval (to rounding); NieTan is a
+// closed-form approximation with y_l = y_r. All allocate nothing.
+#pragma once
+#include <cstddef>
+#include <string>
+
+namespace iaofc::fuzzy {
+
+enum class TypeReduction { KarnikMendel, EKM, IASC, EIASC, Exact, NieTan };
+
+// MATLAB names: "karnikmendel", "ekm", "iasc", "eiasc"; ours: "exact", "nietan".
+const char* type_reduction_name(TypeReduction method);
+TypeReduction parse_type_reduction(const std::string& name);  // throws std::invalid_argument
+
+struct Interval {
+  double lower;
+  double upper;
+  double mid() const { return 0.5 * (lower + upper); }
+};
+
+// Result of reducing one set. `empty` means every U_i is 0 (no rule fired): the
+// interval is then undefined and the caller substitutes its fallback.
+struct Reduction {
+  Interval y{0.0, 0.0};
+  bool empty = false;
+};
+
+// Reduce n points. Leading and trailing points with U = 0 are ignored; when all L are 0
+// the result is [first x with U > 0, last x with U > 0]. Requires L_i <= U_i, all >= 0.
+Reduction type_reduce(TypeReduction method, const double* x, const double* L, const double* U,
+                      std::size_t n);
+
+// The individual algorithms on a trimmed set (U[0] > 0, U[n-1] > 0, not all L zero, n >= 1).
+Interval reduce_karnik_mendel(const double* x, const double* L, const double* U, std::size_t n);
+Interval reduce_ekm(const double* x, const double* L, const double* U, std::size_t n);
+Interval reduce_iasc(const double* x, const double* L, const double* U, std::size_t n);
+Interval reduce_eiasc(const double* x, const double* L, const double* U, std::size_t n);
+Interval reduce_exact(const double* x, const double* L, const double* U, std::size_t n);
+Interval reduce_nie_tan(const double* x, const double* L, const double* U, std::size_t n);
+
+}  // namespace iaofc::fuzzy
