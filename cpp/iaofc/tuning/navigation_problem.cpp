@@ -1,0 +1,103 @@
+#include "iaofc/tuning/navigation_problem.hpp"
+
+#include <omp.h>
+
+#include <exception>
+#include <stdexcept>
+
+#include "iaofc/sim/world.hpp"
+
+namespace iaofc::tuning {
+
+struct NavigationProblem::Workspace {
+  fuzzy::FuzzySystem system;                      // decoded into, storage reused
+  std::optional<sim::FuzzyController> controller; // rebuilt when the candidate changes
+  std::vector<std::unique_ptr<sim::World>> worlds;  // one per map
+  long candidate = -1;                            // row the controller was built for
+};
+
+NavigationProblem::NavigationProblem(std::shared_ptr<const ParameterSpace> space,
+                                     std::vector<sim::Map> maps, NavigationOptions options)
+    : space_(std::move(space)), maps_(std::move(maps)), options_(std::move(options)) {
+  if (!space_) throw std::invalid_argument("NavigationProblem: no parameter space");
+  if (maps_.empty()) throw std::invalid_argument("maps: give at least one map");
+  if (options_.seeds.empty()) throw std::invalid_argument("seeds: give at least one episode seed");
+  for (std::size_t i = 0; i < maps_.size(); ++i) {
+    try {
+      sim::validate_map(maps_[i]);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("maps[" + std::to_string(i) + "] ('" + maps_[i].name + "'): " + e.what());
+    }
+  }
+  sim::validate_options(options_.episode);
+  // The base controller must be drivable (six inputs, one output) before any thread starts.
+  sim::FuzzyController probe(space_->base(), options_.speed);
+  (void)probe;
+  threads_ = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+  workspaces_.resize(threads_);
+  for (auto& w : workspaces_) {
+    w = std::make_unique<Workspace>();
+    w->system = options_.type1 ? space_->base().to_type1() : space_->base();
+    for (const auto& m : maps_) w->worlds.push_back(std::make_unique<sim::World>(m));
+  }
+}
+
+NavigationProblem::~NavigationProblem() = default;
+
+void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeResult>& out) const {
+  if (X.cols() != dim())
+    throw std::invalid_argument("candidates have " + std::to_string(X.cols()) + " columns, expected " +
+                                std::to_string(dim()));
+  const long per = episodes_per_candidate();
+  const long n_seeds = static_cast<long>(options_.seeds.size());
+  const long jobs = static_cast<long>(X.rows()) * per;
+  out.resize(jobs);
+  for (auto& w : workspaces_) w->candidate = -1;
+  std::exception_ptr error;
+#pragma omp parallel num_threads(threads_)
+  {
+    Workspace& w = *workspaces_[omp_get_thread_num()];
+    sim::EpisodeOptions eo = options_.episode;
+#pragma omp for schedule(dynamic, 1)
+    for (long j = 0; j < jobs; ++j) {
+      try {
+        const long row = j / per, e = j % per;
+        if (w.candidate != row) {
+          space_->decode_into(X.row(row).data(), w.system);
+          if (options_.type1)
+            w.controller.emplace(sim::FuzzyController::type1(w.system, options_.speed));
+          else
+            w.controller.emplace(w.system, options_.speed);
+          w.candidate = row;
+        }
+        const long map = e / n_seeds, seed = e % n_seeds;
+        eo.seed = options_.seeds[seed];
+        out[j] = sim::run_episode(*w.worlds[map], *w.controller, eo);
+      } catch (...) {
+#pragma omp critical(iaofc_tuning_navigation)
+        if (!error) error = std::current_exception();
+      }
+    }
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+void NavigationProblem::evaluate_batch(const optim::MatrixRef& X, optim::VectorRef f) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  run(X, results_);
+  const long per = episodes_per_candidate();
+  for (Eigen::Index i = 0; i < X.rows(); ++i) {
+    double s = 0.0;  // fixed summation order: thread-count independent
+    for (long e = 0; e < per; ++e) s += results_[i * per + e].cost;
+    f[i] = s / static_cast<double>(per);
+  }
+}
+
+std::vector<sim::EpisodeResult> NavigationProblem::episodes(const optim::MatrixRef& X) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<sim::EpisodeResult> out;
+  run(X, out);
+  return out;
+}
+
+}  // namespace iaofc::tuning
