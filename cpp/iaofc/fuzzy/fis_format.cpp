@@ -93,6 +93,7 @@ struct VarSpec {
   double min = 0, max = 1;
   int num_mfs = -1;
   int num_mfs_line = 0;
+  int range_line = 0;
   std::map<int, MfSpec> mfs;
 };
 
@@ -257,6 +258,7 @@ FuzzySystem parse_fis(const std::string& text) {
       cur->min = r[0];
       cur->max = r[1];
       cur->has_range = true;
+      cur->range_line = ln.number;
     } else if (key == "NumMFs") {
       if (!parse_int(value, cur->num_mfs) || cur->num_mfs < 0)
         throw ParseError(ln.number, "expected a non-negative integer for NumMFs, got '" + value + "'");
@@ -359,7 +361,7 @@ FuzzySystem parse_fis(const std::string& text) {
       if (!v.has_name) throw ParseError(v.line, std::string("[") + what + std::to_string(k) + "] has no Name=");
       if (!v.has_range) throw ParseError(v.line, std::string("[") + what + std::to_string(k) + "] has no Range=");
       int idx = 0;
-      with_line(v.line, [&] {
+      with_line(v.range_line, [&] {
         idx = kind == VariableKind::Input ? fis.add_input(v.name, v.min, v.max)
                                           : fis.add_output(v.name, v.min, v.max);
       });
