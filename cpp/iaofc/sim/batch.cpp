@@ -1,0 +1,69 @@
+#include "iaofc/sim/batch.hpp"
+
+#include <omp.h>
+
+#include <exception>
+#include <memory>
+#include <stdexcept>
+
+namespace iaofc::sim {
+
+std::vector<BatchJob> batch_jobs(std::size_t nc, std::size_t nm, const std::vector<std::uint64_t>& seeds) {
+  std::vector<BatchJob> jobs;
+  jobs.reserve(nc * nm * seeds.size());
+  for (std::size_t c = 0; c < nc; ++c)
+    for (std::size_t m = 0; m < nm; ++m)
+      for (std::uint64_t s : seeds) jobs.push_back({static_cast<int>(c), static_cast<int>(m), s});
+  return jobs;
+}
+
+std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::vector<const Controller*>& controllers,
+                                     const std::vector<BatchJob>& jobs, const EpisodeOptions& options, int threads,
+                                     std::vector<Trace>* traces) {
+  validate_options(options);
+  for (std::size_t k = 0; k < controllers.size(); ++k)
+    if (!controllers[k]) throw std::invalid_argument("controllers[" + std::to_string(k) + "]: null");
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (jobs[k].controller < 0 || static_cast<std::size_t>(jobs[k].controller) >= controllers.size())
+      throw std::invalid_argument("jobs[" + std::to_string(k) + "].controller: out of range");
+    if (jobs[k].map < 0 || static_cast<std::size_t>(jobs[k].map) >= maps.size())
+      throw std::invalid_argument("jobs[" + std::to_string(k) + "].map: out of range");
+  }
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    try {
+      validate_map(maps[m]);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("maps[" + std::to_string(m) + "]: " + e.what());
+    }
+  }
+  std::vector<EpisodeResult> results(jobs.size());
+  if (traces) traces->assign(jobs.size(), Trace{});
+  const int n_threads = threads > 0 ? threads : omp_get_max_threads();
+  std::exception_ptr error;
+#pragma omp parallel num_threads(n_threads)
+  {
+    // Per thread: a World per map (built on first use, reset per episode) and a clone
+    // of every controller.
+    std::vector<std::unique_ptr<World>> worlds(maps.size());
+    std::vector<std::unique_ptr<Controller>> mine(controllers.size());
+#pragma omp for schedule(dynamic, 1)
+    for (long k = 0; k < static_cast<long>(jobs.size()); ++k) {
+      try {
+        const BatchJob& j = jobs[static_cast<std::size_t>(k)];
+        if (!worlds[j.map]) worlds[j.map] = std::make_unique<World>(maps[j.map]);
+        if (!mine[j.controller]) mine[j.controller] = controllers[j.controller]->clone();
+        EpisodeOptions o = options;
+        o.seed = j.seed;
+        results[static_cast<std::size_t>(k)] = run_episode(*worlds[j.map], *mine[j.controller], o,
+                                                           traces ? &(*traces)[static_cast<std::size_t>(k)] : nullptr);
+      } catch (...) {
+#pragma omp critical(iaofc_sim_batch_error)
+        if (!error) error = std::current_exception();
+      }
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  return results;
+}
+
+}  // namespace iaofc::sim

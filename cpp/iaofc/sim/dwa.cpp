@@ -1,0 +1,86 @@
+#include "iaofc/sim/dwa.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace iaofc::sim {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+void positive(double x, const char* name) {
+  if (!(std::isfinite(x) && x > 0)) throw std::invalid_argument(std::string(name) + ": must be > 0, got " + std::to_string(x));
+}
+void non_negative(double x, const char* name) {
+  if (!(std::isfinite(x) && x >= 0)) throw std::invalid_argument(std::string(name) + ": must be >= 0, got " + std::to_string(x));
+}
+}  // namespace
+
+DWA::DWA(DWAParams p) : p_(p), memory_(p.memory_steps) {
+  positive(p.v_accel, "v_accel");
+  positive(p.omega_accel, "omega_accel");
+  positive(p.horizon, "horizon");
+  if (p.v_samples < 2 || p.v_samples > 100) throw std::invalid_argument("v_samples: must be in [2, 100]");
+  if (p.omega_samples < 2 || p.omega_samples > 200) throw std::invalid_argument("omega_samples: must be in [2, 200]");
+  non_negative(p.heading_weight, "heading_weight");
+  non_negative(p.clearance_weight, "clearance_weight");
+  non_negative(p.velocity_weight, "velocity_weight");
+  positive(p.clearance_cap, "clearance_cap");
+  non_negative(p.safety_margin, "safety_margin");
+  if (p.memory_steps < 1 || p.memory_steps > 10000) throw std::invalid_argument("memory_steps: must be in [1, 10000]");
+}
+
+void DWA::reset(const EpisodeContext& ctx) {
+  robot_ = ctx.robot;
+  memory_.clear();
+}
+
+Command DWA::command(const Observation& obs) {
+  memory_.add(obs, robot_);
+  const double dt = robot_.dt;
+  const double v_lo = std::max(0.0, obs.v - p_.v_accel * dt), v_hi = std::min(robot_.v_max, obs.v + p_.v_accel * dt);
+  const double w_lo = std::max(-robot_.omega_max, obs.omega - p_.omega_accel * dt);
+  const double w_hi = std::min(robot_.omega_max, obs.omega + p_.omega_accel * dt);
+  const int n_roll = std::max(1, static_cast<int>(std::ceil(p_.horizon / dt)));
+  double best = -std::numeric_limits<double>::infinity();
+  Command out;
+  out.v = 0.0;
+  out.omega = 0.0;
+  for (int i = 0; i < p_.v_samples; ++i) {
+    const double v = v_lo + (v_hi - v_lo) * i / (p_.v_samples - 1);
+    for (int j = 0; j < p_.omega_samples; ++j) {
+      const double w = w_lo + (w_hi - w_lo) * j / (p_.omega_samples - 1);
+      // Roll out the arc and track the closest remembered obstacle point.
+      double clear = std::numeric_limits<double>::infinity();
+      Pose q = obs.pose;
+      for (int k = 1; k <= n_roll; ++k) {
+        q = integrate_unicycle(obs.pose, v, w, k * dt);
+        for (std::size_t m = 0; m < memory_.size(); ++m) {
+          const Vec2 d = memory_[m] - Vec2{q.x, q.y};
+          clear = std::min(clear, norm(d) - robot_.radius);
+        }
+      }
+      if (clear < p_.safety_margin) continue;  // not admissible
+      const double to_goal = std::atan2(obs.goal.y - q.y, obs.goal.x - q.x);
+      const double heading = 1.0 - std::abs(wrap_angle(to_goal - q.theta)) / kPi;
+      const double score = p_.heading_weight * heading +
+                           p_.clearance_weight * std::min(clear, p_.clearance_cap) / p_.clearance_cap +
+                           p_.velocity_weight * v / robot_.v_max;
+      if (score > best) {
+        best = score;
+        out.v = v;
+        out.omega = w;
+      }
+    }
+  }
+  if (!std::isfinite(best)) {
+    // Everything blocked: stop and turn towards the more open side.
+    out.v = 0.0;
+    out.omega = obs.dleft() >= obs.dright() ? robot_.omega_max : -robot_.omega_max;
+  }
+  return out;
+}
+
+std::unique_ptr<Controller> DWA::clone() const { return std::make_unique<DWA>(*this); }
+
+}  // namespace iaofc::sim

@@ -1,0 +1,258 @@
+#include "iaofc/sim/map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "iaofc/sim/philox_stream.hpp"
+
+namespace iaofc::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+bool inside_map(Vec2 p, const Map& m) {
+  return p.x >= 0 && p.x <= m.width && p.y >= 0 && p.y <= m.height;
+}
+
+}  // namespace
+
+Shape Shape::polygon(Polygon pts) {
+  Shape s;
+  s.kind = ShapeKind::Polygon;
+  s.points = std::move(pts);
+  return s;
+}
+Shape Shape::circle(Vec2 center, double radius) {
+  Shape s;
+  s.kind = ShapeKind::Circle;
+  s.center = center;
+  s.radius = radius;
+  return s;
+}
+Shape Shape::rect(Vec2 center, double w, double h, double angle_deg) {
+  Shape s;
+  s.kind = ShapeKind::Rect;
+  s.center = center;
+  s.size = {w, h};
+  s.angle_deg = angle_deg;
+  return s;
+}
+
+Polygon Shape::outline() const {
+  if (kind == ShapeKind::Polygon) return points;
+  if (kind == ShapeKind::Rect) return rect_corners(center, size.x, size.y, angle_deg * kDeg);
+  return {};
+}
+
+Vec2 Shape::reference_point() const {
+  if (kind == ShapeKind::Polygon) return centroid(points);
+  return center;
+}
+
+double Shape::distance_to(Vec2 p) const {
+  if (kind == ShapeKind::Circle) return std::max(0.0, norm(p - center) - radius);
+  return point_polygon_distance(p, outline());
+}
+
+Vec2 DynamicObstacle::displacement(double t) const {
+  if (mode == MotionMode::Velocity) return t * velocity;
+  const std::size_t n = waypoints.size();
+  if (n == 0) return {};
+  // Path: the reference point, then the waypoints (and back to the start for Loop).
+  const Vec2 ref = shape.reference_point();
+  double open_len = norm(waypoints[0] - ref);
+  for (std::size_t k = 0; k + 1 < n; ++k) open_len += norm(waypoints[k + 1] - waypoints[k]);
+  const double closing = norm(ref - waypoints[n - 1]);
+  double s = speed * t;
+  auto at = [&](double d) -> Vec2 {
+    // Walk ref -> w0 -> ... -> w_{n-1} (-> ref) without building the list.
+    Vec2 a = ref;
+    for (std::size_t k = 0; k <= n; ++k) {
+      const Vec2 b = k < n ? waypoints[k] : ref;
+      const double l = norm(b - a);
+      if (d <= l || k == n) return l > 0 ? a + std::min(d / l, 1.0) * (b - a) : b;
+      d -= l;
+      a = b;
+    }
+    return a;
+  };
+  if (open_len <= 0) return {};
+  switch (mode) {
+    case MotionMode::Once: s = std::min(s, open_len); break;
+    case MotionMode::Bounce: s = std::fmod(s, 2 * open_len); if (s > open_len) s = 2 * open_len - s; break;
+    case MotionMode::Loop: s = std::fmod(s, open_len + closing); break;
+    default: break;
+  }
+  return at(s) - ref;
+}
+
+double Map::start_heading() const {
+  if (start_heading_deg) return *start_heading_deg * kDeg;
+  return std::atan2(goal.y - start.y, goal.x - start.x);
+}
+
+std::string shape_problem(const Shape& s, const Map& map) {
+  switch (s.kind) {
+    case ShapeKind::Circle: {
+      if (!finite(s.center)) return "center: not finite";
+      if (!std::isfinite(s.radius) || !(s.radius >= kMinEdgeLength))
+        return "radius: must be a finite number >= " + num(kMinEdgeLength) + ", got " + num(s.radius);
+      if (!inside_map(s.center, map)) return "center: outside the map";
+      if (s.center.x - s.radius < 0 || s.center.x + s.radius > map.width || s.center.y - s.radius < 0 ||
+          s.center.y + s.radius > map.height)
+        return "radius: the circle extends outside the map";
+      return {};
+    }
+    case ShapeKind::Rect: {
+      if (!finite(s.center)) return "center: not finite";
+      if (!finite(s.size) || !(s.size.x >= kMinEdgeLength) || !(s.size.y >= kMinEdgeLength))
+        return "size: width and height must be finite numbers >= " + num(kMinEdgeLength) + ", got [" +
+               num(s.size.x) + ", " + num(s.size.y) + "]";
+      if (!std::isfinite(s.angle_deg)) return "angle: not finite";
+      const Polygon c = s.outline();
+      for (const Vec2& p : c)
+        if (!inside_map(p, map)) return "size: the rectangle extends outside the map";
+      return {};
+    }
+    case ShapeKind::Polygon: {
+      const std::string p = polygon_problem(s.points);
+      if (!p.empty()) return "points: " + p;
+      for (std::size_t k = 0; k < s.points.size(); ++k)
+        if (!inside_map(s.points[k], map)) return "points[" + std::to_string(k) + "]: outside the map";
+      try {
+        (void)convex_decomposition(s.points);
+      } catch (const std::invalid_argument& e) {
+        return std::string("points: ") + e.what();
+      }
+      return {};
+    }
+  }
+  return "type: unknown shape";
+}
+
+void validate_map(const Map& m) {
+  auto fail = [](const std::string& msg) { throw std::invalid_argument(msg); };
+  if (!std::isfinite(m.width) || !std::isfinite(m.height) || !(m.width > 0) || !(m.height > 0))
+    fail("size: width and height must be finite and > 0, got [" + num(m.width) + ", " + num(m.height) + "]");
+  if (m.width > 1e5 || m.height > 1e5) fail("size: at most 100000 map units a side");
+  if (!finite(m.start)) fail("start: not finite");
+  if (m.start_heading_deg && !std::isfinite(*m.start_heading_deg)) fail("start[2]: heading not finite");
+  if (!finite(m.goal)) fail("goal: not finite");
+  const double c = kStartGoalClearance;
+  auto check_point = [&](Vec2 p, const char* what) {
+    if (p.x < c || p.y < c || p.x > m.width - c || p.y > m.height - c)
+      fail(std::string(what) + ": must be at least " + num(c) + " from the map edge");
+  };
+  check_point(m.start, "start");
+  check_point(m.goal, "goal");
+  for (std::size_t i = 0; i < m.obstacles.size(); ++i) {
+    const std::string path = "obstacles[" + std::to_string(i) + "]";
+    const std::string p = shape_problem(m.obstacles[i], m);
+    if (!p.empty()) fail(path + "." + p);
+    if (m.obstacles[i].distance_to(m.start) < c) fail("start: within " + num(c) + " of " + path);
+    if (m.obstacles[i].distance_to(m.goal) < c) fail("goal: within " + num(c) + " of " + path);
+  }
+  for (std::size_t j = 0; j < m.dynamic.size(); ++j) {
+    const DynamicObstacle& d = m.dynamic[j];
+    const std::string path = "dynamic[" + std::to_string(j) + "]";
+    const std::string p = shape_problem(d.shape, m);
+    if (!p.empty()) fail(path + ".shape." + p);
+    if (d.mode == MotionMode::Velocity) {
+      if (!finite(d.velocity)) fail(path + ".velocity: not finite");
+      if (norm(d.velocity) > 1e4) fail(path + ".velocity: faster than 10000 units/s");
+    } else {
+      if (d.waypoints.empty()) fail(path + ".waypoints: needs at least 1 point");
+      for (std::size_t k = 0; k < d.waypoints.size(); ++k) {
+        if (!finite(d.waypoints[k])) fail(path + ".waypoints[" + std::to_string(k) + "]: not finite");
+        if (!inside_map(d.waypoints[k], m))
+          fail(path + ".waypoints[" + std::to_string(k) + "]: outside the map");
+      }
+      if (!std::isfinite(d.speed) || d.speed < 0 || d.speed > 1e4)
+        fail(path + ".speed: must be a finite number in [0, 10000], got " + num(d.speed));
+    }
+    if (d.shape.distance_to(m.start) < c) fail("start: within " + num(c) + " of " + path + " at t = 0");
+    if (d.shape.distance_to(m.goal) < c) fail("goal: within " + num(c) + " of " + path + " at t = 0");
+  }
+}
+
+Map random_map(std::uint64_t seed, const RandomMapOptions& o) {
+  if (!(o.min_size > 0) || !(o.max_size >= o.min_size) || !std::isfinite(o.max_size))
+    throw std::invalid_argument("min_size, max_size: need 0 < min_size <= max_size");
+  if (o.num_obstacles < 0 || o.num_obstacles > 10000) throw std::invalid_argument("num_obstacles: must be in [0, 10000]");
+  if (o.num_dynamic < 0 || o.num_dynamic > 100) throw std::invalid_argument("num_dynamic: must be in [0, 100]");
+  if (!(o.concave_fraction >= 0 && o.concave_fraction <= 1)) throw std::invalid_argument("concave_fraction: must be in [0, 1]");
+  if (!(o.free_radius >= kStartGoalClearance) || !std::isfinite(o.free_radius))
+    throw std::invalid_argument("free_radius: must be >= " + num(kStartGoalClearance));
+  if (!std::isfinite(o.dynamic_speed) || o.dynamic_speed < 0) throw std::invalid_argument("dynamic_speed: must be >= 0");
+  Map m;
+  m.name = "random-" + std::to_string(seed);
+  m.width = o.width;
+  m.height = o.height;
+  m.start = o.start;
+  m.goal = o.goal;
+  validate_map(m);  // size, start and goal
+  PhiloxStream rng(seed, 0x4d4150u /* "MAP" */);
+  auto clear_of_ends = [&](const Shape& s, double r) {
+    return s.distance_to(m.start) >= r && s.distance_to(m.goal) >= r;
+  };
+  auto draw_shape = [&]() -> Shape {
+    const double size = rng.uniform(o.min_size, o.max_size);
+    const double R = 0.5 * size;
+    const Vec2 c{rng.uniform(R, m.width - R), rng.uniform(R, m.height - R)};
+    const double u = rng.uniform();
+    if (u < o.concave_fraction) {
+      // Star-shaped polygon: sorted angles, radii varying a lot -> concave, always simple.
+      const int n = rng.integer(6, 12);
+      Polygon p;
+      const double phase = rng.uniform(0, 2 * kPi);
+      for (int k = 0; k < n; ++k) {
+        const double a = phase + 2 * kPi * (k + rng.uniform(0.1, 0.9)) / n;
+        const double r = R * (k % 2 == 0 ? rng.uniform(0.75, 1.0) : rng.uniform(0.3, 0.6));
+        p.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+      }
+      return Shape::polygon(std::move(p));
+    }
+    const double k = (u - o.concave_fraction) / std::max(1e-12, 1 - o.concave_fraction);
+    if (k < 0.35) return Shape::circle(c, R);
+    if (k < 0.7) return Shape::rect(c, size, rng.uniform(0.3, 1.0) * size, rng.uniform(0, 180));
+    const int n = rng.integer(3, 8);  // convex: points on a circle in angle order
+    Polygon p;
+    const double phase = rng.uniform(0, 2 * kPi);
+    for (int j = 0; j < n; ++j) {
+      const double a = phase + 2 * kPi * (j + rng.uniform(0.2, 0.8)) / n;
+      p.push_back({c.x + R * std::cos(a), c.y + R * std::sin(a)});
+    }
+    return Shape::polygon(std::move(p));
+  };
+  for (int attempt = 0; static_cast<int>(m.obstacles.size()) < o.num_obstacles && attempt < 100 * o.num_obstacles + 100;
+       ++attempt) {
+    Shape s = draw_shape();
+    if (!shape_problem(s, m).empty() || !clear_of_ends(s, o.free_radius)) continue;
+    m.obstacles.push_back(std::move(s));
+  }
+  for (int attempt = 0; static_cast<int>(m.dynamic.size()) < o.num_dynamic && attempt < 1000; ++attempt) {
+    DynamicObstacle d;
+    const Vec2 c{rng.uniform(30, m.width - 30), rng.uniform(30, m.height - 30)};
+    d.shape = Shape::rect(c, 40, 20, 0);
+    d.mode = MotionMode::Bounce;
+    d.speed = o.dynamic_speed;
+    d.waypoints = {{rng.uniform(30, m.width - 30), rng.uniform(30, m.height - 30)}};
+    if (!shape_problem(d.shape, m).empty() || !clear_of_ends(d.shape, o.free_radius)) continue;
+    m.dynamic.push_back(std::move(d));
+  }
+  validate_map(m);
+  return m;
+}
+
+}  // namespace iaofc::sim

@@ -1,0 +1,316 @@
+#include "iaofc/sim/world.hpp"
+
+#include <box2d/box2d.h>
+#include <box2d/b2_distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace iaofc::sim {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr std::uintptr_t kBoundaryTag = ~std::uintptr_t{0};
+
+struct ClosestRay : b2RayCastCallback {
+  float fraction = 1.0f;
+  std::uintptr_t tag = 0;
+  bool hit = false;
+  float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float frac) override {
+    hit = true;
+    fraction = frac;
+    tag = f->GetUserData().pointer;
+    return frac;  // clip: only closer hits from now on
+  }
+};
+
+struct CollectFixtures : b2QueryCallback {
+  std::vector<b2Fixture*>* out = nullptr;
+  bool ReportFixture(b2Fixture* f) override {
+    if (f->GetUserData().pointer != kBoundaryTag) out->push_back(f);
+    return true;
+  }
+};
+
+// Convex Box2D polygon from map-unit points, relative to `origin`, without skin radius
+// (there are no dynamic bodies, so the skin would only blur distances and overlaps).
+b2PolygonShape make_polygon(const Polygon& piece, Vec2 origin, double scale) {
+  b2Vec2 v[kMaxPieceVertices];
+  for (std::size_t k = 0; k < piece.size(); ++k)
+    v[k].Set(static_cast<float>((piece[k].x - origin.x) * scale), static_cast<float>((piece[k].y - origin.y) * scale));
+  b2PolygonShape s;
+  s.Set(v, static_cast<int32>(piece.size()));
+  s.m_radius = 0.0f;
+  return s;
+}
+
+}  // namespace
+
+struct World::Impl {
+  Map map;
+  double scale = 0.1;
+  double time = 0.0;
+  std::unique_ptr<b2World> world;
+  // Moving obstacles: shapes relative to their reference point, plus the current transform.
+  struct Moving {
+    std::vector<b2PolygonShape> polygons;
+    bool is_circle = false;
+    b2CircleShape circle;
+    Vec2 ref;
+    double angle = 0.0;
+    double max_speed = 0.0;  // units/s, bound for the sweep's sub-steps
+    b2Transform xf;
+    Vec2 pos;
+  };
+  std::vector<Moving> moving;
+  mutable std::vector<b2Fixture*> candidates;
+  mutable CollectFixtures collector;
+
+  b2Vec2 to_b2(Vec2 p) const {
+    return {static_cast<float>(p.x * scale), static_cast<float>(p.y * scale)};
+  }
+
+  void add_shape_fixtures(b2Body* body, const Shape& s, std::uintptr_t tag) {
+    b2FixtureDef fd;
+    fd.userData.pointer = tag;
+    if (s.kind == ShapeKind::Circle) {
+      b2CircleShape c;
+      c.m_p = to_b2(s.center);
+      c.m_radius = static_cast<float>(s.radius * scale);
+      fd.shape = &c;
+      body->CreateFixture(&fd);
+      return;
+    }
+    const std::vector<Polygon> pieces =
+        s.kind == ShapeKind::Rect ? std::vector<Polygon>{s.outline()} : convex_decomposition(s.points);
+    for (const Polygon& piece : pieces) {
+      b2PolygonShape p = make_polygon(piece, {0, 0}, scale);
+      fd.shape = &p;
+      body->CreateFixture(&fd);
+    }
+  }
+
+  // Is the disc (Box2D circle at xf) overlapping any candidate or moving obstacle?
+  bool overlaps(const b2CircleShape& disc, const b2Transform& xf, bool with_static) const {
+    if (with_static)
+      for (b2Fixture* f : candidates)
+        if (b2TestOverlap(&disc, 0, f->GetShape(), 0, xf, f->GetBody()->GetTransform())) return true;
+    for (const Moving& m : moving) {
+      if (m.is_circle) {
+        if (b2TestOverlap(&disc, 0, &m.circle, 0, xf, m.xf)) return true;
+      } else {
+        for (const b2PolygonShape& p : m.polygons)
+          if (b2TestOverlap(&disc, 0, &p, 0, xf, m.xf)) return true;
+      }
+    }
+    return false;
+  }
+
+  void place_moving(double t) {
+    for (std::size_t j = 0; j < moving.size(); ++j) {
+      Moving& m = moving[j];
+      m.pos = m.ref + map.dynamic[j].displacement(t);
+      m.xf.Set(to_b2(m.pos), 0.0f);
+    }
+  }
+};
+
+World::World(const Map& map, double scale) : impl_(std::make_unique<Impl>()) {
+  if (!std::isfinite(scale) || !(scale >= 1e-3 && scale <= 10.0))
+    throw std::invalid_argument("scale: must be in [0.001, 10], got " + std::to_string(scale));
+  validate_map(map);
+  Impl& w = *impl_;
+  w.map = map;
+  w.scale = scale;
+  w.world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+  w.candidates.reserve(64);
+  w.collector.out = &w.candidates;
+
+  b2BodyDef bd;
+  bd.type = b2_staticBody;
+  b2Body* statics = w.world->CreateBody(&bd);
+  for (std::size_t i = 0; i < map.obstacles.size(); ++i)
+    w.add_shape_fixtures(statics, map.obstacles[i], static_cast<std::uintptr_t>(i + 1));
+
+  b2Body* boundary = w.world->CreateBody(&bd);
+  const b2Vec2 corners[4] = {w.to_b2({0, 0}), w.to_b2({map.width, 0}), w.to_b2({map.width, map.height}),
+                             w.to_b2({0, map.height})};
+  b2ChainShape chain;
+  chain.CreateLoop(corners, 4);
+  b2FixtureDef fd;
+  fd.shape = &chain;
+  fd.userData.pointer = kBoundaryTag;
+  boundary->CreateFixture(&fd);
+
+  for (const DynamicObstacle& d : map.dynamic) {
+    Impl::Moving m;
+    m.ref = d.shape.reference_point();
+    m.max_speed = d.mode == MotionMode::Velocity ? norm(d.velocity) : d.speed;
+    if (d.shape.kind == ShapeKind::Circle) {
+      m.is_circle = true;
+      m.circle.m_p.SetZero();
+      m.circle.m_radius = static_cast<float>(d.shape.radius * scale);
+    } else {
+      const std::vector<Polygon> pieces = d.shape.kind == ShapeKind::Rect ? std::vector<Polygon>{d.shape.outline()}
+                                                                          : convex_decomposition(d.shape.points);
+      for (const Polygon& piece : pieces) m.polygons.push_back(make_polygon(piece, m.ref, scale));
+      if (d.shape.kind == ShapeKind::Rect) m.angle = d.shape.angle_deg * kDeg;
+    }
+    w.moving.push_back(std::move(m));
+  }
+  set_time(0.0);
+}
+
+World::~World() = default;
+
+const Map& World::map() const { return impl_->map; }
+double World::scale() const { return impl_->scale; }
+double World::time() const { return impl_->time; }
+std::size_t World::num_dynamic() const { return impl_->moving.size(); }
+
+void World::set_time(double t) {
+  impl_->time = t;
+  impl_->place_moving(t);
+}
+
+Pose World::dynamic_pose(std::size_t j) const {
+  const Impl::Moving& m = impl_->moving.at(j);
+  return {m.pos.x, m.pos.y, m.angle};
+}
+
+RayHit World::cast_ray(Vec2 from, double angle, double range) const {
+  const Impl& w = *impl_;
+  const Vec2 to{from.x + range * std::cos(angle), from.y + range * std::sin(angle)};
+  const b2Vec2 p1 = w.to_b2(from), p2 = w.to_b2(to);
+  RayHit hit{range, kNoObstacle};
+  ClosestRay cb;
+  if ((p2 - p1).LengthSquared() > 0.0f) w.world->RayCast(&cb, p1, p2);
+  float best = 1.0f;
+  if (cb.hit) {
+    best = cb.fraction;
+    hit.obstacle = cb.tag == kBoundaryTag ? kBoundaryId : static_cast<int>(cb.tag - 1);
+  }
+  b2RayCastInput in;
+  in.p1 = p1;
+  in.p2 = p2;
+  for (std::size_t j = 0; j < w.moving.size(); ++j) {
+    const Impl::Moving& m = w.moving[j];
+    in.maxFraction = best;
+    b2RayCastOutput out;
+    auto try_shape = [&](const b2Shape& s) {
+      if (s.RayCast(&out, in, m.xf, 0) && out.fraction < best) {
+        best = out.fraction;
+        in.maxFraction = best;
+        hit.obstacle = kDynamicIdBase + static_cast<int>(j);
+      }
+    };
+    if (m.is_circle) try_shape(m.circle);
+    else for (const b2PolygonShape& p : m.polygons) try_shape(p);
+  }
+  if (hit.obstacle != kNoObstacle) hit.distance = static_cast<double>(best) * range;
+  return hit;
+}
+
+RayReadings World::sense(const Pose& q, const RobotConfig& robot) const {
+  RayReadings r;
+  const double side = robot.ray_angle_deg * kDeg;
+  const double offsets[kNumRays] = {side, 0.0, -side};
+  for (int i = 0; i < kNumRays; ++i) {
+    const double a = q.theta + offsets[i];
+    const Vec2 rim{q.x + robot.radius * std::cos(a), q.y + robot.radius * std::sin(a)};
+    const RayHit h = cast_ray(rim, a, robot.ray_range);
+    r.obstacle[i] = h.obstacle;
+    r.range[i] = h.obstacle == kNoObstacle ? 1.0 : std::clamp(h.distance / robot.ray_range, 0.0, 1.0);
+  }
+  return r;
+}
+
+bool World::disc_collides(Vec2 c, double r) const {
+  const Impl& w = *impl_;
+  if (c.x - r < 0 || c.y - r < 0 || c.x + r > w.map.width || c.y + r > w.map.height) return true;
+  w.candidates.clear();
+  b2AABB box;
+  box.lowerBound = w.to_b2({c.x - r, c.y - r});
+  box.upperBound = w.to_b2({c.x + r, c.y + r});
+  w.world->QueryAABB(&w.collector, box);
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(r * w.scale);
+  b2Transform xf;
+  xf.Set(w.to_b2(c), 0.0f);
+  return w.overlaps(disc, xf, true);
+}
+
+double World::sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
+                             double substep_fraction) const {
+  Impl& w = *impl_;
+  const double r = robot.radius, dt = robot.dt;
+  const double travel = std::abs(v) * dt;
+  double obstacle_travel = 0.0;
+  for (const Impl::Moving& m : w.moving) obstacle_travel = std::max(obstacle_travel, m.max_speed * dt);
+  const double step_len = std::max(1e-6, substep_fraction * r);
+  const int n = std::max(1, static_cast<int>(std::ceil((travel + obstacle_travel) / step_len)));
+  // Every static fixture the disc can touch during the period.
+  w.candidates.clear();
+  b2AABB box;
+  box.lowerBound = w.to_b2({q.x - r - travel, q.y - r - travel});
+  box.upperBound = w.to_b2({q.x + r + travel, q.y + r + travel});
+  w.world->QueryAABB(&w.collector, box);
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(r * w.scale);
+  const double t0 = w.time;
+  double hit = -1.0;
+  for (int k = 1; k <= n && hit < 0; ++k) {
+    const double s = static_cast<double>(k) / n;
+    const Pose p = integrate_unicycle(q, v, omega, s * dt);
+    if (p.x - r < 0 || p.y - r < 0 || p.x + r > w.map.width || p.y + r > w.map.height) {
+      hit = s;
+      break;
+    }
+    if (!w.moving.empty()) w.place_moving(t0 + s * dt);
+    b2Transform xf;
+    xf.Set(w.to_b2({p.x, p.y}), 0.0f);
+    if (w.overlaps(disc, xf, true)) hit = s;
+  }
+  if (!w.moving.empty()) w.place_moving(t0);
+  return hit;
+}
+
+double World::clearance(Vec2 c, double r) const {
+  const Impl& w = *impl_;
+  const double edge = std::min(std::min(c.x, w.map.width - c.x), std::min(c.y, w.map.height - c.y)) - r;
+  double best = edge;
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(r * w.scale);
+  b2DistanceInput in;
+  in.transformA.Set(w.to_b2(c), 0.0f);
+  in.useRadii = true;
+  in.proxyA.Set(&disc, 0);
+  auto distance_to = [&](const b2Shape* s, const b2Transform& xf) {
+    in.proxyB.Set(s, 0);
+    in.transformB = xf;
+    b2SimplexCache cache;
+    cache.count = 0;
+    b2DistanceOutput out;
+    b2Distance(&out, &cache, &in);
+    return static_cast<double>(out.distance) / w.scale;
+  };
+  // Expanding box search: an obstacle within d of the rim lies in the box of half-size
+  // r + d, so the search stops once the best distance found fits in the box.
+  for (double half = r + 16.0;; half *= 2.0) {
+    w.candidates.clear();
+    b2AABB box;
+    box.lowerBound = w.to_b2({c.x - half, c.y - half});
+    box.upperBound = w.to_b2({c.x + half, c.y + half});
+    w.world->QueryAABB(&w.collector, box);
+    for (b2Fixture* f : w.candidates) best = std::min(best, distance_to(f->GetShape(), f->GetBody()->GetTransform()));
+    if (best <= half - r || half - r >= edge) break;
+  }
+  for (const Impl::Moving& m : w.moving) {
+    if (m.is_circle) best = std::min(best, distance_to(&m.circle, m.xf));
+    else for (const b2PolygonShape& p : m.polygons) best = std::min(best, distance_to(&p, m.xf));
+  }
+  return best;
+}
+
+}  // namespace iaofc::sim
