@@ -14,6 +14,8 @@
 //    once with the whole population from a single thread and does not open a
 //    parallel region itself. Such a problem must still give results that do not
 //    depend on the number of threads.
+//  * min_parallel_batch() lets a cheap problem ask for serial evaluation of small
+//    batches (the split never changes values, only speed).
 //  * A problem that is not thread-safe at all returns false from thread_safe();
 //    it is then evaluated serially.
 //  * evaluate_batch must be deterministic (same rows -> same values) and must not
@@ -46,6 +48,10 @@ class Problem {
   // See the contract above.
   virtual bool parallelises_batch() const { return false; }
   virtual bool thread_safe() const { return true; }
+  // Smallest batch worth splitting over threads: cheap analytic functions return a
+  // large number so small populations are evaluated serially (opening a parallel
+  // region costs more than evaluating them). Never changes results, only speed.
+  virtual long long min_parallel_batch() const { return 2; }
   virtual std::string name() const { return "problem"; }
 };
 
