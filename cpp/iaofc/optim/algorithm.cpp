@@ -1,0 +1,123 @@
+#include "iaofc/optim/algorithm.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace iaofc::optim {
+
+namespace {
+constexpr std::uint64_t kPurposeInit = 0xA11;
+}
+
+Algorithm::Algorithm(std::string name, const Vector& lower, const Vector& upper,
+                     const Settings& s)
+    : lb_(lower), ub_(upper), D_(static_cast<int>(lower.size())), N_(s.pop_size),
+      T_(s.max_iter), name_(std::move(name)), seed_(s.seed), run_(s.run),
+      max_evals_(s.max_evals), best_f_(std::numeric_limits<double>::infinity()) {
+  if (lower.size() == 0) throw std::invalid_argument("bounds: dimension must be >= 1");
+  if (lower.size() != upper.size())
+    throw std::invalid_argument("bounds: lower has " + std::to_string(lower.size()) +
+                                " entries but upper has " + std::to_string(upper.size()));
+  for (int j = 0; j < D_; ++j) {
+    if (!std::isfinite(lb_[j]) || !std::isfinite(ub_[j]))
+      throw std::invalid_argument("bounds: dimension " + std::to_string(j) + " is not finite");
+    if (lb_[j] > ub_[j])
+      throw std::invalid_argument("bounds: dimension " + std::to_string(j) + " has lower " +
+                                  std::to_string(lb_[j]) + " > upper " + std::to_string(ub_[j]));
+  }
+  if (N_ < 1) throw std::invalid_argument("pop_size must be >= 1, got " + std::to_string(N_));
+  if (T_ < 0) throw std::invalid_argument("max_iter must be >= 0, got " + std::to_string(T_));
+  if (max_evals_ == 0) throw std::invalid_argument("max_evals must be >= 1 (or None)");
+  best_x_ = 0.5 * (lb_ + ub_);
+  pop_.X.resize(N_, D_);
+  pop_.f.setConstant(N_, std::numeric_limits<double>::infinity());
+}
+
+void Algorithm::prepare_step() {
+  // Steps that propose nothing are accepted at once so ask() never hands out an
+  // empty batch while the run goes on.
+  while (!done_) {
+    if (t_ == 0) {
+      cand_.resize(N_, D_);
+      for (int i = 0; i < N_; ++i) {
+        Stream r(seed_, run_, 0, static_cast<std::uint64_t>(i), kPurposeInit);
+        for (int j = 0; j < D_; ++j) cand_(i, j) = lb_[j] + (ub_[j] - lb_[j]) * r.uniform();
+      }
+    } else {
+      cand_.resize(0, D_);
+      propose(step_, cand_);
+      for (Eigen::Index i = 0; i < cand_.rows(); ++i)
+        for (int j = 0; j < D_; ++j) cand_(i, j) = clip(j, cand_(i, j));
+    }
+    if (cand_.rows() > 0) break;
+    fbuf_.resize(0);
+    if (accept(step_, cand_, fbuf_)) {
+      ++step_;
+    } else {
+      finish_iteration();
+    }
+  }
+  asked_rows_ = cand_.rows();
+  if (max_evals_ > 0) asked_rows_ = std::min(asked_rows_, max_evals_ - nfev_);
+  asked_ = true;
+}
+
+MatrixRef Algorithm::ask() {
+  if (done_) return MatrixRef(cand_.topRows(0));
+  if (!asked_) prepare_step();
+  if (done_) return MatrixRef(cand_.topRows(0));
+  return MatrixRef(cand_.topRows(asked_rows_));
+}
+
+void Algorithm::tell(const Eigen::Ref<const Vector>& f) {
+  if (done_) throw std::invalid_argument("tell: the run is finished (done() is true)");
+  if (!asked_) throw std::invalid_argument("tell: call ask() first");
+  if (f.size() != asked_rows_)
+    throw std::invalid_argument("tell: expected " + std::to_string(asked_rows_) +
+                                " values (one per asked row), got " + std::to_string(f.size()));
+  for (Eigen::Index i = 0; i < f.size(); ++i)
+    if (std::isnan(f[i]))
+      throw std::domain_error("objective returned NaN for candidate " + std::to_string(i));
+  asked_ = false;
+  const Eigen::Index n = cand_.rows();
+  fbuf_.setConstant(n, std::numeric_limits<double>::infinity());
+  fbuf_.head(asked_rows_) = f;
+  nfev_ += asked_rows_;
+  for (Eigen::Index i = 0; i < asked_rows_; ++i)
+    if (fbuf_[i] < best_f_) {
+      best_f_ = fbuf_[i];
+      best_x_ = cand_.row(i).transpose();
+    }
+  if (max_evals_ > 0 && nfev_ >= max_evals_) budget_hit_ = true;
+
+  if (t_ == 0) {
+    pop_.X = cand_;
+    pop_.f = fbuf_;
+    start();
+    t_ = 1;
+    step_ = 0;
+    if (T_ == 0 || budget_hit_) done_ = true;
+    return;
+  }
+  if (accept(step_, cand_, fbuf_)) {
+    ++step_;
+    if (budget_hit_) {  // the budget ended inside an iteration: record it, stop
+      history_.push_back(best_f_);
+      done_ = true;
+    }
+  } else {
+    finish_iteration();
+    if (budget_hit_) done_ = true;
+  }
+}
+
+void Algorithm::finish_iteration() {
+  history_.push_back(best_f_);
+  ++t_;
+  step_ = 0;
+  if (t_ > T_) done_ = true;
+}
+
+}  // namespace iaofc::optim

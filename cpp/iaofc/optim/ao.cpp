@@ -1,0 +1,217 @@
+#include "iaofc/optim/ao.hpp"
+
+#include <cmath>
+
+namespace iaofc::optim {
+
+namespace {
+// Stream purposes (any distinct constants).
+enum : std::uint64_t { kIter = 1, kMain = 2, kScoutPick = 3, kScout = 4, kPerturb = 5 };
+constexpr double kBeta = 1.5;
+constexpr double kEps = 1e-50;  // SSA's "smallest constant"; small enough, no overflow
+}  // namespace
+
+double levy_sigma(double beta) {
+  return std::pow(std::tgamma(1.0 + beta) * std::sin(M_PI * beta / 2.0) /
+                      (std::tgamma((1.0 + beta) / 2.0) * beta * std::pow(2.0, (beta - 1.0) / 2.0)),
+                  1.0 / beta);
+}
+
+std::vector<OptionSpec> AquilaFamily::ao_options() {
+  return {
+      {"variant", std::string("reference"),
+       "reading of AO: 'reference' (authors' AO.m: Eq. 16 with the agent's own mean, "
+       "Levy s=1, r1=10, U=0.0265) or 'equations' (as printed: X_M, s=0.01, r1~U[1,20], "
+       "U=0.00565)",
+       {"reference", "equations"}},
+      {"alpha", 0.1, "Eq. 19 exploitation parameter alpha", {}, 0.0, 1e6},
+      {"delta", 0.1, "Eq. 19 exploitation parameter delta", {}, 0.0, 1e6},
+  };
+}
+
+std::vector<OptionSpec> AquilaFamily::iao_options() {
+  auto v = ao_options();
+  v.push_back({"sd", 0.2, "fraction of agents that act as danger-warning scouts (Eq. 26)", {}, 0.0, 1.0});
+  v.push_back({"theta", 1.05, "Ps = theta - exp((1 - t/T)^20): probability of OBL vs Cauchy (Eq. 24)",
+               {}, 0.0, 10.0});
+  v.push_back({"obl", std::string("box"),
+               "OBL bounds: 'box' (problem bounds) or 'dynamic' (population min/max per dimension)",
+               {"box", "dynamic"}});
+  return v;
+}
+
+AquilaFamily::AquilaFamily(const std::string& name, const Vector& lower, const Vector& upper,
+                           const Settings& s, const Options& options, Parts parts)
+    : Algorithm(name, lower, upper, s), parts_(parts) {
+  std::vector<OptionSpec> specs = ao_options();
+  for (const auto& o : iao_options()) {
+    const bool wanted = (o.name == "sd" && parts.danger) ||
+                        ((o.name == "theta" || o.name == "obl") && parts.perturb);
+    if (wanted) specs.push_back(o);
+  }
+  OptionReader opt(name, specs, options);
+  reference_ = opt.text("variant") == "reference";
+  alpha_ = opt.number("alpha");
+  delta_ = opt.number("delta");
+  if (parts.danger) sd_ = opt.number("sd");
+  if (parts.perturb) {
+    theta_ = opt.number("theta");
+    obl_dynamic_ = opt.text("obl") == "dynamic";
+  }
+  levy_scale_ = reference_ ? 1.0 : 0.01;
+  sigma_ = levy_sigma(kBeta);
+  mean_.resize(D_);
+  levy_.resize(D_);
+  spiral_x_.resize(D_);
+  spiral_y_.resize(D_);
+}
+
+AquilaFamily::Stage AquilaFamily::stage(int step) const {
+  if (step == 0) return Stage::Main;
+  if (step == 1 && parts_.danger) return Stage::Danger;
+  return Stage::Perturb;
+}
+
+void AquilaFamily::propose(int step, RowMatrix& cand) {
+  switch (stage(step)) {
+    case Stage::Main: propose_main(cand); break;
+    case Stage::Danger: propose_danger(cand); break;
+    case Stage::Perturb: propose_perturb(cand); break;
+  }
+}
+
+bool AquilaFamily::accept(int step, const RowMatrix& cand, const Vector& f) {
+  const Stage st = stage(step);
+  if (st == Stage::Main) {
+    for (int i = 0; i < N_; ++i) pop_.greedy(i, cand.row(i), f[i]);
+    return parts_.danger || parts_.perturb;
+  }
+  if (st == Stage::Danger) {
+    for (std::size_t k = 0; k < scouts_.size(); ++k)
+      pop_.greedy(scouts_[k], cand.row(static_cast<Eigen::Index>(k)), f[static_cast<Eigen::Index>(k)]);
+    return parts_.perturb;
+  }
+  if (cand.rows() == 1) pop_.greedy(perturb_target_, cand.row(0), f[0]);
+  return false;
+}
+
+void AquilaFamily::propose_main(RowMatrix& cand) {
+  const double t = t_, T = T_;
+  const Vector& xb = best_x();
+  mean_ = pop_.X.colwise().mean().transpose();
+  Stream it = iteration_stream(kIter);
+  const double QF = std::pow(t, (2.0 * it.uniform() - 1.0) / ((1.0 - T) * (1.0 - T)));
+  const double G1 = 2.0 * it.uniform() - 1.0;
+  const double G2 = 2.0 * (1.0 - t / T);
+  auto make_spiral = [&](double r1, double U) {
+    constexpr double omega = 0.005, theta1 = 3.0 * M_PI / 2.0;
+    for (int j = 0; j < D_; ++j) {
+      const double r = r1 + U * (j + 1);
+      const double th = -omega * (j + 1) + theta1;
+      spiral_x_[j] = r * std::sin(th);
+      spiral_y_[j] = r * std::cos(th);
+    }
+  };
+  if (reference_) make_spiral(10.0, 0.0265);
+  const bool explore = t <= (2.0 / 3.0) * T;
+
+  cand.resize(N_, D_);
+  for (int i = 0; i < N_; ++i) {
+    Stream r = stream(static_cast<std::uint64_t>(i), kMain);
+    auto x = cand.row(i);
+    const auto xi = pop_.X.row(i);
+    auto levy = [&]() {
+      for (int j = 0; j < D_; ++j) {
+        const double u = r.normal() * sigma_, v = r.normal();
+        levy_[j] = levy_scale_ * u / std::cbrt(v * v);  // |v|^(1/beta), beta = 1.5
+      }
+    };
+    if (explore) {
+      if (r.uniform() < 0.5) {  // Eq. 16, expanded exploration
+        const double rr = r.uniform();
+        if (reference_) {
+          const double m = xi.mean();
+          for (int j = 0; j < D_; ++j) x[j] = xb[j] * (1.0 - t / T) + (m - xb[j]) * rr;
+        } else {
+          for (int j = 0; j < D_; ++j) x[j] = xb[j] * (1.0 - t / T) + (mean_[j] - xb[j] * rr);
+        }
+      } else {  // Eq. 18, narrowed exploration (Levy flight + spiral)
+        if (!reference_) make_spiral(r.uniform(1.0, 20.0), 0.00565);
+        levy();
+        const int R = static_cast<int>(r.below(static_cast<std::uint64_t>(N_)));
+        const double rr = r.uniform();
+        for (int j = 0; j < D_; ++j)
+          x[j] = xb[j] * levy_[j] + pop_.X(R, j) + (spiral_y_[j] - spiral_x_[j]) * rr;
+      }
+    } else {
+      if (r.uniform() < 0.5) {  // Eq. 19, expanded exploitation
+        const double r1 = r.uniform(), r2 = r.uniform();
+        for (int j = 0; j < D_; ++j)
+          x[j] = (xb[j] - mean_[j]) * alpha_ - r1 + ((ub_[j] - lb_[j]) * r2 + lb_[j]) * delta_;
+      } else if (parts_.spiral) {  // Eq. 25, WOA spiral around the best (b = 1)
+        const double l = r.uniform(-1.0, 1.0);
+        const double k = std::exp(l) * std::cos(2.0 * M_PI * l);
+        for (int j = 0; j < D_; ++j) x[j] = std::abs(xb[j] - xi[j]) * k + xb[j];
+      } else {  // Eq. 20, narrowed exploitation
+        levy();
+        const double r1 = r.uniform(), r2 = r.uniform();
+        for (int j = 0; j < D_; ++j)
+          x[j] = QF * xb[j] - G1 * xi[j] * r1 - G2 * levy_[j] + r2 * G1;
+      }
+    }
+  }
+}
+
+void AquilaFamily::propose_danger(RowMatrix& cand) {
+  const int n = sd_ > 0.0 ? std::max(1, static_cast<int>(std::lround(sd_ * N_))) : 0;
+  scouts_.resize(static_cast<std::size_t>(N_));
+  for (int i = 0; i < N_; ++i) scouts_[i] = i;
+  Stream pick = iteration_stream(kScoutPick);
+  for (int k = 0; k < n; ++k) {  // partial Fisher-Yates: n distinct agents
+    const int j = k + static_cast<int>(pick.below(static_cast<std::uint64_t>(N_ - k)));
+    std::swap(scouts_[k], scouts_[j]);
+  }
+  scouts_.resize(static_cast<std::size_t>(n));
+  const int ib = pop_.argbest(), iw = pop_.argworst();
+  const double fb = pop_.f[ib], fw = pop_.f[iw];
+  cand.resize(n, D_);
+  for (int k = 0; k < n; ++k) {
+    const int i = scouts_[k];
+    Stream r = stream(static_cast<std::uint64_t>(i), kScout);
+    auto x = cand.row(k);
+    if (pop_.f[i] > fb) {  // at the edge: move toward the best
+      for (int j = 0; j < D_; ++j)
+        x[j] = pop_.X(ib, j) + r.normal() * std::abs(pop_.X(i, j) - pop_.X(ib, j));
+    } else {  // the best itself: step away from the worst
+      const double K = r.uniform(-1.0, 1.0);
+      const double den = (pop_.f[i] - fw) + kEps;
+      for (int j = 0; j < D_; ++j)
+        x[j] = pop_.X(i, j) + K * (std::abs(pop_.X(i, j) - pop_.X(iw, j)) / den);
+    }
+  }
+}
+
+void AquilaFamily::propose_perturb(RowMatrix& cand) {
+  const double t = t_, T = T_;
+  perturb_target_ = pop_.argbest();
+  const auto xb = pop_.X.row(perturb_target_);
+  Stream r = iteration_stream(kPerturb);
+  const double ps = theta_ - std::exp(std::pow(1.0 - t / T, 20.0));
+  cand.resize(1, D_);
+  if (r.uniform() < ps) {  // OBL, Eqs. 21-22
+    const double b3 = std::pow((T - t) / T, t);
+    for (int j = 0; j < D_; ++j) {
+      double lo = lb_[j], hi = ub_[j];
+      if (obl_dynamic_) {
+        lo = pop_.X.col(j).minCoeff();
+        hi = pop_.X.col(j).maxCoeff();
+      }
+      const double star = hi + r.uniform() * (lo - xb[j]);
+      cand(0, j) = star + b3 * (xb[j] - star);
+    }
+  } else {  // Cauchy mutation, Eq. 23
+    for (int j = 0; j < D_; ++j) cand(0, j) = xb[j] * (1.0 + r.cauchy());
+  }
+}
+
+}  // namespace iaofc::optim

@@ -1,0 +1,36 @@
+#include "iaofc/optim/evaluator.hpp"
+
+#include <omp.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace iaofc::optim {
+
+void set_num_threads(int n) {
+  if (n < 1) throw std::invalid_argument("set_num_threads: n must be >= 1, got " + std::to_string(n));
+  omp_set_num_threads(n);
+}
+
+int num_threads() { return omp_get_max_threads(); }
+
+void BatchEvaluator::operator()(const MatrixRef& X, VectorRef f) const {
+  const Eigen::Index n = X.rows();
+  const int threads = omp_in_parallel() ? 1 : omp_get_max_threads();
+  if (p_.parallelises_batch() || !p_.thread_safe() || threads == 1 || n < 2 ||
+      n < p_.min_parallel_batch()) {
+    p_.evaluate_batch(X, f);
+    return;
+  }
+  // A few blocks per thread: coarse enough to amortise the virtual call, fine
+  // enough to balance problems whose cost varies between rows.
+  const Eigen::Index blocks = std::min<Eigen::Index>(n, 4 * threads);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (Eigen::Index b = 0; b < blocks; ++b) {
+    const Eigen::Index begin = b * n / blocks, end = (b + 1) * n / blocks;
+    if (end > begin)
+      p_.evaluate_batch(X.middleRows(begin, end - begin), f.segment(begin, end - begin));
+  }
+}
+
+}  // namespace iaofc::optim
