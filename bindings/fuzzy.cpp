@@ -1,5 +1,196 @@
+// iaofc._core.fuzzy: the fuzzy engine for Python. Converts arguments (names as strings,
+// numpy arrays as buffers) and releases the GIL around batch work; logic is in cpp/.
 #include "common.hpp"
 
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "iaofc/fuzzy/batch.hpp"
+#include "iaofc/fuzzy/fis_format.hpp"
+#include "iaofc/fuzzy/fuzzy_system.hpp"
+#include "iaofc/fuzzy/presets.hpp"
+
 namespace iaofc::bind {
-void init_fuzzy(nb::module_ m) { (void)m; }
+namespace {
+using namespace iaofc::fuzzy;
+using namespace nb::literals;
+using RowsIn = nb::ndarray<const double, nb::ndim<2>, nb::c_contig, nb::device::cpu>;
+using RowsOut = nb::ndarray<double, nb::ndim<2>, nb::c_contig, nb::device::cpu>;
+using VecIn = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
+using VecOut = nb::ndarray<double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
+using TermTuple = std::tuple<std::string, std::string, std::vector<double>, double, double, double>;
+using RuleTuple = std::tuple<std::vector<int>, std::vector<int>, double, int>;
+
+VariableKind kind_of(const std::string& s) {
+  if (s == "input") return VariableKind::Input;
+  if (s == "output") return VariableKind::Output;
+  throw std::invalid_argument("variable kind must be 'input' or 'output', got '" + s + "'");
+}
+SystemType type_of(const std::string& s) {
+  if (s == "mamdani") return SystemType::Mamdani;
+  if (s == "sugeno") return SystemType::Sugeno;
+  throw std::invalid_argument("system type must be 'mamdani' or 'sugeno', got '" + s + "'");
+}
+void check_columns(std::size_t cols, std::size_t want) {
+  if (cols != want)
+    throw std::invalid_argument("x must have " + std::to_string(want) + " columns (one per input), got " +
+                                std::to_string(cols));
+}
+}  // namespace
+
+void init_fuzzy(nb::module_ m) {
+  nb::class_<Workspace>(m, "Workspace", "Per-thread scratch memory for FuzzySystem evaluation.");
+
+  nb::class_<FuzzySystem>(m, "FuzzySystem", "Native Mamdani/Sugeno IT2 or type-1 fuzzy system.")
+      .def("__init__",
+           [](FuzzySystem* self, const std::string& name, const std::string& type, bool type2) {
+             new (self) FuzzySystem(name, type_of(type), type2);
+           },
+           "name"_a, "type"_a = "mamdani", "type2"_a = true)
+      .def("copy", [](const FuzzySystem& f) { return FuzzySystem(f); })
+      .def_prop_rw("name", &FuzzySystem::name, &FuzzySystem::set_name)
+      .def_prop_ro("type", [](const FuzzySystem& f) {
+        return std::string(f.type() == SystemType::Mamdani ? "mamdani" : "sugeno");
+      })
+      .def_prop_ro("is_type2", &FuzzySystem::is_type2)
+      .def_prop_ro("num_inputs", &FuzzySystem::num_inputs)
+      .def_prop_ro("num_outputs", &FuzzySystem::num_outputs)
+      .def_prop_ro("num_rules", &FuzzySystem::num_rules)
+      .def_prop_rw("and_method", [](const FuzzySystem& f) { return std::string(method_name(f.and_method())); },
+                   [](FuzzySystem& f, const std::string& s) { f.set_and_method(parse_and_method(s)); })
+      .def_prop_rw("or_method", [](const FuzzySystem& f) { return std::string(method_name(f.or_method())); },
+                   [](FuzzySystem& f, const std::string& s) { f.set_or_method(parse_or_method(s)); })
+      .def_prop_rw("imp_method", [](const FuzzySystem& f) { return std::string(method_name(f.imp_method())); },
+                   [](FuzzySystem& f, const std::string& s) { f.set_imp_method(parse_imp_method(s)); })
+      .def_prop_rw("agg_method", [](const FuzzySystem& f) { return std::string(method_name(f.agg_method())); },
+                   [](FuzzySystem& f, const std::string& s) { f.set_agg_method(parse_agg_method(s)); })
+      .def_prop_rw("type_reduction",
+                   [](const FuzzySystem& f) { return std::string(type_reduction_name(f.type_reduction())); },
+                   [](FuzzySystem& f, const std::string& s) { f.set_type_reduction(parse_type_reduction(s)); })
+      .def_prop_rw("num_points", &FuzzySystem::num_points, &FuzzySystem::set_num_points)
+      .def("add_input", &FuzzySystem::add_input, "name"_a, "min"_a, "max"_a)
+      .def("add_output", &FuzzySystem::add_output, "name"_a, "min"_a, "max"_a)
+      .def("add_term",
+           [](FuzzySystem& f, const std::string& kind, int var, const std::string& name,
+              const std::string& shape, std::vector<double> params, double scale, double lag_left,
+              double lag_right) {
+             return f.add_term(kind_of(kind), var, name,
+                               Membership(parse_shape(shape), std::move(params), scale, lag_left, lag_right));
+           },
+           "kind"_a, "variable"_a, "name"_a, "shape"_a, "params"_a, "scale"_a, "lag_left"_a, "lag_right"_a)
+      .def("set_mf",
+           [](FuzzySystem& f, const std::string& kind, int var, int term, const std::string& shape,
+              const std::vector<double>& params, double scale, double lag_left, double lag_right) {
+             f.set_mf(MfLocation{kind_of(kind), var, term}, parse_shape(shape), params.data(),
+                      params.size(), scale, lag_left, lag_right);
+           },
+           "kind"_a, "variable"_a, "term"_a, "shape"_a, "params"_a, "scale"_a, "lag_left"_a, "lag_right"_a)
+      .def("set_range",
+           [](FuzzySystem& f, const std::string& kind, int var, double lo, double hi) {
+             f.set_range(kind_of(kind), var, lo, hi);
+           })
+      .def("add_rule",
+           [](FuzzySystem& f, std::vector<int> ants, std::vector<int> cons, double weight, int conn) {
+             if (conn != 1 && conn != 2)
+               throw std::invalid_argument("rule connective must be 1 (AND) or 2 (OR), got " + std::to_string(conn));
+             Rule r{std::move(ants), std::move(cons), weight, conn == 1 ? Connective::And : Connective::Or};
+             f.add_rule(r);
+           },
+           "antecedents"_a, "consequents"_a, "weight"_a = 1.0, "connective"_a = 1)
+      .def("clear_rules", &FuzzySystem::clear_rules)
+      .def("find", [](const FuzzySystem& f, const std::string& kind, const std::string& name) {
+        return kind_of(kind) == VariableKind::Input ? f.find_input(name) : f.find_output(name);
+      })
+      .def("variable",
+           [](const FuzzySystem& f, const std::string& kind, int i) {
+             const Variable& v = f.variable(kind_of(kind), i);
+             std::vector<TermTuple> terms;
+             for (const auto& t : v.terms)
+               terms.emplace_back(t.name, shape_name(t.mf.shape), t.mf.params, t.mf.scale, t.mf.lag_left,
+                                  t.mf.lag_right);
+             return std::make_tuple(v.name, v.min, v.max, terms);
+           },
+           "kind"_a, "index"_a, "(name, min, max, [(term, shape, params, scale, lag_left, lag_right)])")
+      .def("rules",
+           [](const FuzzySystem& f) {
+             std::vector<RuleTuple> out;
+             for (const auto& r : f.rules())
+               out.emplace_back(r.antecedents, r.consequents, r.weight, static_cast<int>(r.connective));
+             return out;
+           })
+      .def("grid",
+           [](const FuzzySystem& f, int o) {
+             const auto& g = f.grid(o);
+             return std::vector<double>(g.begin(), g.end());
+           })
+      .def("membership",
+           [](const FuzzySystem& f, const std::string& kind, int var, int term, VecIn x, VecOut upper,
+              VecOut lower) {
+             const Membership& mf = f.mf(MfLocation{kind_of(kind), var, term});
+             if (upper.shape(0) != x.shape(0) || lower.shape(0) != x.shape(0))
+               throw std::invalid_argument("membership: output buffers must match x");
+             for (std::size_t j = 0; j < x.shape(0); ++j) {
+               const double u = mf.upper(x(j));
+               upper(j) = u;
+               lower(j) = f.is_type2() ? mf.lower_from_upper(x(j), u) : u;
+             }
+           },
+           "kind"_a, "variable"_a, "term"_a, "x"_a, "upper"_a, "lower"_a)
+      .def("make_workspace", &FuzzySystem::make_workspace)
+      .def("evaluate_row",
+           [](const FuzzySystem& f, VecIn x, Workspace& ws, const std::string& method, VecOut yl,
+              VecOut yr) {
+             if (x.shape(0) != f.num_inputs() || yl.shape(0) != f.num_outputs() || yr.shape(0) != f.num_outputs())
+               throw std::invalid_argument("evaluate_row: expected " + std::to_string(f.num_inputs()) + " inputs");
+             f.check_inputs(x.data());
+             double* y = yl.data();  // the midpoints are not needed: read the intervals
+             f.evaluate(x.data(), y, ws, parse_type_reduction(method));
+             for (std::size_t o = 0; o < f.num_outputs(); ++o) {
+               yl(o) = ws.interval(int(o)).lower;
+               yr(o) = ws.interval(int(o)).upper;
+             }
+           })
+      .def("evaluate_batch",
+           [](const FuzzySystem& f, RowsIn X, RowsOut yl, RowsOut yr, const std::string& method,
+              int num_threads) {
+             check_columns(X.shape(1), f.num_inputs());
+             if (yl.shape(0) != X.shape(0) || yr.shape(0) != X.shape(0) || yl.shape(1) != f.num_outputs() ||
+                 yr.shape(1) != f.num_outputs())
+               throw std::invalid_argument("evaluate_batch: output buffers have the wrong shape");
+             const TypeReduction m = parse_type_reduction(method);
+             nb::gil_scoped_release release;
+             evaluate_batch_interval(f, X.data(), X.shape(0), yl.data(), yr.data(), m, num_threads);
+           },
+           "x"_a, "y_lower"_a, "y_upper"_a, "method"_a, "num_threads"_a = 0)
+      .def("trace",
+           [](const FuzzySystem& f, VecIn x, const std::string& method) {
+             if (x.shape(0) != f.num_inputs())
+               throw std::invalid_argument("expected " + std::to_string(f.num_inputs()) + " inputs, got " +
+                                           std::to_string(x.shape(0)));
+             f.check_inputs(x.data());
+             Workspace ws = f.make_workspace();
+             std::vector<Interval> iv(f.num_outputs());
+             f.evaluate_interval(x.data(), iv.data(), ws, parse_type_reduction(method));
+             std::vector<std::tuple<double, double, bool, std::vector<double>, std::vector<double>>> outs;
+             for (std::size_t o = 0; o < f.num_outputs(); ++o) {
+               const double* al = ws.aggregate_lower(int(o));
+               const double* au = ws.aggregate_upper(int(o));
+               const std::size_t n = f.type() == SystemType::Mamdani ? ws.num_points() : 0;
+               outs.emplace_back(iv[o].lower, iv[o].upper, ws.no_rule_fired(int(o)),
+                                 std::vector<double>(al, al + n), std::vector<double>(au, au + n));
+             }
+             return std::make_tuple(ws.firing_lower(), ws.firing_upper(), outs);
+           },
+           "x"_a, "method"_a, "(firing_lower, firing_upper, [(y_l, y_r, no_rule_fired, agg_lower, agg_upper)])")
+      .def("to_type1", &FuzzySystem::to_type1)
+      .def("to_fis", [](const FuzzySystem& f) { return to_fis(f); });
+
+  m.def("parse_fis", &parse_fis, "text"_a, "Parse MATLAB .fis text (ValueError with the line number).");
+  m.def("read_fis", &read_fis, "path"_a, "Read a MATLAB .fis file (ValueError with the line number).");
+  m.def("paper_controller", &paper_controller, "table"_a, "The paper's controller, Table 1 or 7.");
+  m.def("max_threads", &batch_max_threads, "Threads a native batch uses by default.");
+}
+
 }  // namespace iaofc::bind
