@@ -1,0 +1,153 @@
+"""ParameterSpace: a controller's membership-function parameters as a named, bounded vector."""
+from __future__ import annotations
+
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+from . import _inputs
+
+
+def _fmt_num(v: float) -> str:
+    return f"{v:.6g}"
+
+
+def format_mf(shape: str, params: Sequence[float], scale: float, lag_left: float,
+              lag_right: float, type2: bool = True) -> str:
+    """The paper's notation, e.g. ``Gaussmf [0.03635 6.94e-18],[1],[0.2 0.2]``."""
+    up = "[" + " ".join(_fmt_num(p) for p in params) + "]"
+    name = shape[:1].upper() + shape[1:]
+    if not type2:
+        return f"{name} {up}"
+    return f"{name} {up},[{_fmt_num(scale)}],[{_fmt_num(lag_left)} {_fmt_num(lag_right)}]"
+
+
+def mf_rows(system: Any) -> list[dict[str, Any]]:
+    """Every MF of ``system`` in Table 7 order: variable, term, shape, params, scale, lags."""
+    from .._core import tuning as _ct
+
+    native = _inputs.native_system(system)
+    type2 = bool(native.is_type2) if not callable(getattr(native, "is_type2", None)) else bool(native.is_type2())
+    rows = []
+    for r in _ct.mf_table(native):
+        rows.append({"variable": r.variable, "term": r.term, "shape": r.shape,
+                     "input": r.is_input, "params": list(r.params), "scale": r.scale,
+                     "lag": [r.lag_left, r.lag_right],
+                     "text": format_mf(r.shape, r.params, r.scale, r.lag_left, r.lag_right, type2)})
+    return rows
+
+
+def table_rows(system: Any) -> list[list[str]]:
+    """Rows ``[variable, term, membership function, parameters]`` as in the paper's Table 7."""
+    out = []
+    for r in mf_rows(system):
+        shape = r["shape"][:1].upper() + r["shape"][1:]
+        params = r["text"].split(" ", 1)[1]
+        out.append([r["variable"], r["term"], shape, params])
+    return out
+
+
+def table_markdown(system: Any, title: str | None = None) -> str:
+    from ..reproduce.report import markdown_table
+
+    rows, last = [], None
+    for var, term, shape, params in table_rows(system):
+        rows.append([var if var != last else "", term, shape, params])
+        last = var
+    head = f"**{title}**\n\n" if title else ""
+    return head + markdown_table(["Fuzzy variable", "Fuzzy subset", "Membership function",
+                                  "Function parameters"], rows)
+
+
+class ParameterSpace:
+    """The tunable parameters of a controller (upper MF parameters, lower scale, lower lag).
+
+    ``tune`` selects groups: ``"all"``, ``"upper"``, ``"lower"`` (scale and lag), ``"inputs"``,
+    ``"outputs"``, name patterns (``"Steer.*"``), or comma-separated combinations (``"lower,outputs"``).
+    ``freeze`` lists name patterns kept at the controller's values. Names look like
+    ``DistanceFront.Low.sigma``, ``DistanceFront.Low.scale``, ``DistanceFront.Low.lag``.
+
+    Any vector decodes to a valid controller: values are clipped to ``bounds``, triangle and
+    trapezoid feet are sorted, widths stay positive, scale stays in (0, 1] and lag in [0, 1).
+    """
+
+    def __init__(self, controller: Any, tune: str | Sequence[str] = "all",
+                 freeze: Iterable[str] | str | None = None, split_lag: bool = False):
+        from .._core import tuning as _ct
+
+        if not isinstance(tune, str):
+            tune = ",".join(tune)
+        if isinstance(freeze, str):
+            freeze = [freeze]
+        self._controller = controller
+        self.tune = tune
+        self.freeze = list(freeze or [])
+        self.split_lag = bool(split_lag)
+        self._native = _ct.ParameterSpace(_inputs.native_system(controller), tune, self.freeze,
+                                          self.split_lag)
+
+    @property
+    def native(self):
+        return self._native
+
+    @property
+    def names(self) -> list[str]:
+        return list(self._native.names)
+
+    @property
+    def dim(self) -> int:
+        return int(self._native.dim)
+
+    def __len__(self) -> int:
+        return self.dim
+
+    @property
+    def bounds(self) -> np.ndarray:
+        """``(dim, 2)`` array of [lower, upper] per parameter (as ``scipy.optimize`` takes them)."""
+        return np.column_stack([self._native.lower, self._native.upper])
+
+    @property
+    def lower(self) -> np.ndarray:
+        return np.asarray(self._native.lower)
+
+    @property
+    def upper(self) -> np.ndarray:
+        return np.asarray(self._native.upper)
+
+    @property
+    def base(self) -> Any:
+        return self._controller
+
+    def encode(self, system: Any = None) -> np.ndarray:
+        """The free parameters' values in ``system`` (default: the base controller)."""
+        system = self._controller if system is None else system
+        return np.asarray(self._native.encode(_inputs.native_system(system)))
+
+    def _vector(self, x: Any) -> np.ndarray:
+        x = np.asarray(x, dtype=float)
+        if x.ndim != 1 or x.shape[0] != self.dim:
+            raise ValueError(f"x must be a vector of length {self.dim} (one value per name), "
+                             f"got shape {x.shape}")
+        return x
+
+    def decode(self, x: Any) -> Any:
+        """A valid controller for any vector ``x`` (out of bounds and NaN included)."""
+        return _inputs.wrap_system(self._native.decode(self._vector(x)))
+
+    def repair(self, x: Any) -> np.ndarray:
+        """The vector decoding actually uses: clipped and sorted, inside ``bounds``."""
+        return np.asarray(self._native.repair(self._vector(x)))
+
+    def as_dict(self, x: Any) -> dict[str, float]:
+        return dict(zip(self.names, map(float, self.repair(x))))
+
+    def table(self, x: Any = None) -> list[list[str]]:
+        """The decoded controller's MFs in the paper's Table 7 layout (rows of strings)."""
+        return table_rows(self._controller if x is None else self.decode(x))
+
+    def table_markdown(self, x: Any = None, title: str | None = None) -> str:
+        return table_markdown(self._controller if x is None else self.decode(x), title)
+
+    def __repr__(self) -> str:
+        return (f"ParameterSpace(dim={self.dim}, tune={self.tune!r}, freeze={self.freeze!r}, "
+                f"split_lag={self.split_lag})")

@@ -1,0 +1,343 @@
+"""``iaofc.tune``: tune a controller's membership functions with a metaheuristic.
+
+The inner loop is native (``_core.tuning.TuningRun``): the whole population's episodes run in
+parallel in C++ with the GIL released; control comes back to Python after every iteration for
+the progress bar, Ctrl-C, the callback and checkpoints.
+
+Checkpoints: the optimizers have no state export, so a checkpoint holds the run's evaluation
+log (every batch's costs, with a hash of the batch). Resuming builds the same algorithm with the
+same seed and replays the log without running an episode: the result is bit-identical to an
+uninterrupted run.
+"""
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import math
+import os
+import time
+from pathlib import Path
+from typing import Any, Callable, Iterable, Sequence
+
+import numpy as np
+
+from .._io import atomic_write_bytes
+from . import _inputs
+from ._executor import map_tasks
+from ._result import TuneResult
+from ._space import ParameterSpace
+
+CHECKPOINT_FORMAT = "iaofc-tune-checkpoint/1"
+OUTCOMES = ("goal", "collision", "timeout")
+
+
+def _seeds(episode_seeds: int | Sequence[int]) -> list[int]:
+    if isinstance(episode_seeds, (int, np.integer)):
+        if episode_seeds < 1:
+            raise ValueError(f"episode_seeds must be >= 1, got {episode_seeds}")
+        return list(range(int(episode_seeds)))
+    s = [int(v) for v in episode_seeds]
+    if not s:
+        raise ValueError("episode_seeds: give at least one seed")
+    if any(v < 0 for v in s):
+        raise ValueError(f"episode_seeds must be non-negative, got {s}")
+    return s
+
+
+def _algo_options(options: dict[str, Any]) -> dict[str, float | str]:
+    out: dict[str, float | str] = {}
+    for k, v in options.items():
+        if isinstance(v, bool):
+            out[k] = float(v)
+        elif isinstance(v, (int, float, np.integer, np.floating)):
+            out[k] = float(v)
+        elif isinstance(v, str):
+            out[k] = v
+        else:
+            raise TypeError(f"option {k!r} must be a number or a string, got {type(v).__name__}")
+    return out
+
+
+def _fingerprint(cfg: dict[str, Any]) -> str:
+    return hashlib.sha256(json.dumps(cfg, sort_keys=True).encode()).hexdigest()
+
+
+def save_checkpoint(path: str | os.PathLike, cfg: dict[str, Any], run: Any) -> Path:
+    sizes, hashes, values, iters = run.get_log()
+    meta = {"format": CHECKPOINT_FORMAT, "config": cfg, "fingerprint": _fingerprint(cfg),
+            "iterations": int(iters), "nfev": int(run.nfev), "best_cost": float(run.best_f),
+            "saved": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
+    buf = io.BytesIO()
+    np.savez(buf, meta=np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8),
+             sizes=np.asarray(sizes, dtype=np.int64), hashes=np.asarray(hashes, dtype=np.uint64),
+             values=np.asarray(values, dtype=np.float64))
+    return atomic_write_bytes(path, buf.getvalue())
+
+
+def load_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
+    """A checkpoint's metadata and log (``meta``, ``sizes``, ``hashes``, ``values``)."""
+    try:
+        with np.load(Path(path), allow_pickle=False) as z:
+            meta = json.loads(bytes(z["meta"]).decode())
+            out = {"meta": meta, "sizes": z["sizes"], "hashes": z["hashes"], "values": z["values"]}
+    except (OSError, ValueError, KeyError, json.JSONDecodeError) as exc:
+        raise ValueError(f"checkpoint {path}: not an iaofc checkpoint ({exc})") from None
+    if meta.get("format") != CHECKPOINT_FORMAT:
+        raise ValueError(f"checkpoint {path}: format {meta.get('format')!r}, expected {CHECKPOINT_FORMAT!r}")
+    return out
+
+
+def _check_resume(path: Path, ck: dict[str, Any], cfg: dict[str, Any]) -> None:
+    old = ck["meta"]["config"]
+    if ck["meta"]["fingerprint"] == _fingerprint(cfg):
+        return
+    diff = sorted(k for k in set(old) | set(cfg) if old.get(k) != cfg.get(k))
+    raise ValueError(f"checkpoint {path} was written by a different tuning configuration "
+                     f"(differs in: {', '.join(diff)}); delete it or pass another checkpoint file")
+
+
+def _metrics(arrays: dict[str, np.ndarray], map_names: Sequence[str]) -> dict[str, dict[str, Any]]:
+    """Per map: the mean over seeds of every metric, the outcomes, the success rate."""
+    out: dict[str, dict[str, Any]] = {}
+    for m, name in enumerate(map_names):
+        oc = arrays["outcome"][0, m, :]
+        d: dict[str, Any] = {"outcome": OUTCOMES[int(oc[0])] if len(oc) == 1 else
+                             f"{int(np.sum(oc == 0))}/{len(oc)} goal",
+                             "success_rate": float(np.mean(oc == 0)),
+                             "outcomes": [OUTCOMES[int(v)] for v in oc]}
+        for k, v in arrays.items():
+            if k == "outcome":
+                continue
+            d[k] = float(np.mean(v[0, m, :]))
+        key = name
+        i = 2
+        while key in out:
+            key = f"{name}#{i}"
+            i += 1
+        out[key] = d
+    return out
+
+
+def evaluate_controller(controller: Any, maps: Any, episode_seeds: int | Sequence[int] = 1, *,
+                        noise: float = 0.0, dropout: float = 0.0, max_steps: int = 2000,
+                        type1: bool = False, n_threads: int | None = None) -> dict[str, Any]:
+    """A controller's mean cost and per-map metrics on ``maps`` (the same episodes ``tune`` runs)."""
+    from .._core import tuning as _ct
+
+    maps_n, names = _inputs.resolve_maps(maps)
+    space = ParameterSpace(controller)
+    prob = _ct.NavigationProblem(space.native, maps_n, _seeds(episode_seeds), max_steps, 10.0,
+                                 float(noise), float(dropout), True, bool(type1), int(n_threads or 0))
+    x = space.encode()[None, :]
+    arr = prob.episodes(x)
+    return {"cost": float(np.mean(arr["cost"])), "metrics": _metrics(arr, names)}
+
+
+def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_iter: int,
+               seed: int, run_key: int, progress: bool, checkpoint: str | os.PathLike | None,
+               params: str, freeze: Sequence[str], split_lag: bool, seeds: list[int],
+               noise: float, dropout: float, max_steps: int, type1: bool, n_threads: int | None,
+               max_evals: int | None, checkpoint_every: int,
+               callback: Callable[[dict[str, Any]], Any] | None,
+               options: dict[str, float | str], desc: str | None = None) -> TuneResult:
+    from tqdm.auto import tqdm
+
+    from .._core import tuning as _ct
+
+    t0 = time.perf_counter()
+    space = ParameterSpace(controller, tune=params, freeze=freeze, split_lag=split_lag)
+    maps_n, names = _inputs.resolve_maps(maps)
+    threads = int(n_threads or 0)
+    prob = _ct.NavigationProblem(space.native, maps_n, seeds, int(max_steps), 10.0, float(noise),
+                                 float(dropout), False, bool(type1), threads)
+    run = _ct.TuningRun(prob, method, int(pop_size), int(max_iter), int(seed), int(run_key),
+                        -1 if max_evals is None else int(max_evals), options)
+    cfg = {"method": method, "pop_size": int(pop_size), "max_iter": int(max_iter), "seed": int(seed),
+           "run": int(run_key), "options": options, "names": space.names,
+           "bounds": hashlib.sha256(space.bounds.tobytes()).hexdigest(),
+           "controller": hashlib.sha256(_inputs.fis_text(controller).encode()).hexdigest(),
+           "maps": [_inputs.map_fingerprint(m) for m in maps_n], "seeds": seeds,
+           "noise": float(noise), "dropout": float(dropout), "max_steps": int(max_steps),
+           "type1": bool(type1), "max_evals": max_evals}
+    ck_path = Path(checkpoint) if checkpoint is not None else None
+    if ck_path is not None and ck_path.exists():
+        ck = load_checkpoint(ck_path)
+        _check_resume(ck_path, ck, cfg)
+        run.set_replay(ck["sizes"].tolist(), ck["hashes"].tolist(), ck["values"].tolist())
+
+    interrupted = False
+    bar = tqdm(total=int(max_iter), disable=not progress, desc=desc or f"tune {method}",
+               unit="it", leave=False)
+    last_ck = 0
+    try:
+        while not run.done:
+            before = run.iterations
+            run.step(1)
+            if run.iterations > before:
+                bar.update(run.iterations - before)
+                if math.isfinite(run.best_f):
+                    bar.set_postfix(cost=f"{run.best_f:.4g}", refresh=False)
+            if callback is not None:
+                callback({"iteration": run.iterations, "nfev": run.nfev, "cost": run.best_f,
+                          "x": np.asarray(run.best_x), "replaying": run.replaying})
+            if (ck_path is not None and not run.replaying
+                    and run.iterations - last_ck >= checkpoint_every):
+                save_checkpoint(ck_path, cfg, run)
+                last_ck = run.iterations
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        bar.close()
+    if ck_path is not None and run.nfev > 0 and not run.replaying:
+        save_checkpoint(ck_path, cfg, run)  # (mid-replay, the old file holds more)
+    if run.nfev == 0:
+        raise KeyboardInterrupt("interrupted before the first evaluation")
+
+    x = np.asarray(run.best_x, dtype=float)
+    tuned = space.decode(x)
+    # Metrics of the tuned and of the start controller on the tuning episodes (clearance on).
+    mprob = _ct.NavigationProblem(space.native, maps_n, seeds, int(max_steps), 10.0, float(noise),
+                                  float(dropout), True, bool(type1), threads)
+    arr = mprob.episodes(np.vstack([x, space.encode()]))
+    first = {k: v[:1] for k, v in arr.items()}
+    initial_cost = float(np.mean(arr["cost"][1]))
+    history = np.asarray(run.history, dtype=float)
+    return TuneResult(
+        x=x, names=space.names, fun=float(run.best_f), cost=float(run.best_f), controller=tuned,
+        metrics=_metrics(first, names), history=history, nit=int(run.iterations),
+        nfev=int(run.nfev), evaluated=int(run.evaluated), method=method, seed=int(seed),
+        run=int(run_key), pop_size=int(pop_size), max_iter=int(max_iter), maps=list(names),
+        episode_seeds=list(seeds), initial_cost=initial_cost,
+        wall_time=time.perf_counter() - t0, interrupted=interrupted,
+        success=not interrupted, status=1 if interrupted else 0,
+        message="interrupted: best result so far" if interrupted else
+        f"finished {run.iterations} iterations")
+
+
+def make_task(controller_fis: str, maps: Any, *, method: str = "IAO", pop_size: int = 50,
+              max_iter: int = 100, seed: int = 0, run_key: int = 0, params: str = "all",
+              freeze: Sequence[str] = (), split_lag: bool = False,
+              episode_seeds: int | Sequence[int] = 1, noise: float = 0.0, dropout: float = 0.0,
+              max_steps: int = 2000, type1: bool = False, n_threads: int | None = None,
+              max_evals: int | None = None, checkpoint: str | None = None,
+              checkpoint_every: int = 5, **options: Any) -> dict[str, Any]:
+    """One tuning run as a picklable task for :func:`run_task` (executors, Dask)."""
+    return dict(controller_fis=controller_fis, maps=maps, method=str(method),
+                pop_size=int(pop_size), max_iter=int(max_iter), seed=int(seed),
+                run_key=int(run_key), progress=False, checkpoint=checkpoint, params=str(params),
+                freeze=list(freeze), split_lag=bool(split_lag), seeds=_seeds(episode_seeds),
+                noise=float(noise), dropout=float(dropout), max_steps=int(max_steps),
+                type1=bool(type1), n_threads=n_threads, max_evals=max_evals,
+                checkpoint_every=int(checkpoint_every), callback=None,
+                options=_algo_options(options))
+
+
+def run_task(task: dict[str, Any]) -> TuneResult:
+    """Run a task made by :func:`make_task` (what executor workers call)."""
+    return _run_task(task)
+
+
+def _run_task(task: dict[str, Any]) -> TuneResult:
+    """One repeat, as sent to an executor (module-level, so spawned workers can unpickle it)."""
+    task = dict(task)
+    controller = _inputs.parse_fis_text(task.pop("controller_fis"))
+    return _tune_once(controller, task.pop("maps"), **task)
+
+
+def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
+         max_iter: int = 100, seed: int = 0, progress: bool = True,
+         checkpoint: str | os.PathLike | None = None, executor: Any = None, *,
+         repeats: int = 1, params: str | Sequence[str] = "all",
+         freeze: Iterable[str] | str | None = None, split_lag: bool = False,
+         episode_seeds: int | Sequence[int] = 1, noise: float = 0.0, dropout: float = 0.0,
+         max_steps: int = 2000, type1: bool = False, n_threads: int | None = None,
+         max_evals: int | None = None, checkpoint_every: int = 5,
+         callback: Callable[[dict[str, Any]], Any] | None = None, **options: Any) -> TuneResult:
+    """Tune ``controller``'s membership functions so it drives well on ``maps``.
+
+    controller   a FuzzySystem (e.g. ``iaofc.fuzzy.paper_controller(1)``) or a ``.fis`` path
+    maps         a map, a built-in map name (``"static-complex"``), a JSON path, or a list of them
+    method       optimizer name (IAO, AO, PSOGWO, LSSA, FASSA, EOSMICOA, ...); ``**options`` are
+                 that optimizer's options
+    params, freeze, split_lag   which parameters are tuned (see :class:`ParameterSpace`)
+    episode_seeds an int n (seeds 0..n-1) or a list of sensor-noise seeds run on every map;
+                 the cost is the mean over maps x seeds of the paper's episode cost
+    noise, dropout  sensor noise while tuning; max_steps the episode timeout
+    checkpoint   a file written every ``checkpoint_every`` iterations and at the end; if it exists,
+                 the run resumes from it (bit-identical to an uninterrupted run)
+    repeats      independent runs (run keys 0..repeats-1 of ``seed``); the best is returned and all
+                 are summarised in ``result.runs``. With ``executor`` (any concurrent.futures
+                 executor, e.g. :func:`process_pool`, or a dask ``distributed.Client``) they run there.
+    callback     called after every iteration with a dict (iteration, nfev, cost, x); raising
+                 KeyboardInterrupt (or Ctrl-C) stops the run and returns the best so far
+    """
+    if int(pop_size) < 2:
+        raise ValueError(f"pop_size must be >= 2, got {pop_size}")
+    if int(max_iter) < 1:
+        raise ValueError(f"max_iter must be >= 1, got {max_iter}")
+    if int(repeats) < 1:
+        raise ValueError(f"repeats must be >= 1, got {repeats}")
+    if int(checkpoint_every) < 1:
+        raise ValueError(f"checkpoint_every must be >= 1, got {checkpoint_every}")
+    if int(max_steps) < 1:
+        raise ValueError(f"max_steps must be >= 1, got {max_steps}")
+    controller = _inputs.as_controller(controller)
+    if isinstance(params, (list, tuple)):
+        params = ",".join(params)
+    freeze = [freeze] if isinstance(freeze, str) else list(freeze or [])
+    common = dict(method=str(method), pop_size=int(pop_size), max_iter=int(max_iter),
+                  seed=int(seed), params=str(params), freeze=freeze, split_lag=bool(split_lag),
+                  seeds=_seeds(episode_seeds), noise=float(noise), dropout=float(dropout),
+                  max_steps=int(max_steps), type1=bool(type1), n_threads=n_threads,
+                  max_evals=max_evals, checkpoint_every=int(checkpoint_every),
+                  options=_algo_options(options))
+
+    def ck(r: int) -> str | None:
+        if checkpoint is None:
+            return None
+        if repeats == 1:
+            return str(checkpoint)
+        p = Path(checkpoint)
+        return str(p.with_name(f"{p.stem}.run{r}{p.suffix}"))
+
+    if repeats == 1 and executor is None:
+        return _tune_once(controller, maps, run_key=0, progress=progress, checkpoint=ck(0),
+                          callback=callback, **common)
+
+    if executor is None:
+        results = []
+        for r in range(repeats):
+            results.append(_tune_once(controller, maps, run_key=r, progress=progress,
+                                      checkpoint=ck(r), callback=callback,
+                                      desc=f"{method} run {r + 1}/{repeats}", **common))
+            if results[-1].interrupted:
+                break
+    else:
+        if callback is not None:
+            raise ValueError("callback cannot be used with an executor (it would run in the workers)")
+        maps_portable = _inputs.portable_maps(maps)
+        fis = _inputs.fis_text(controller)
+        tasks = [dict(controller_fis=fis, maps=maps_portable, run_key=r, progress=False,
+                      checkpoint=ck(r), callback=None, **common) for r in range(repeats)]
+        from tqdm.auto import tqdm
+
+        with tqdm(total=repeats, disable=not progress, desc=f"tune {method} x{repeats}",
+                  unit="run") as bar:
+            results = map_tasks(_run_task, tasks, executor, progress=lambda i: bar.update(1))
+    return combine_repeats(results)
+
+
+def combine_repeats(results: Sequence[TuneResult]) -> TuneResult:
+    """The best of several repeats, with every repeat summarised in ``runs``."""
+    if len(results) == 1 and "runs" in results[0]:
+        return results[0]
+    best = min(results, key=lambda r: (r.cost, r.run))
+    out = TuneResult(dict(best))
+    out["runs"] = [{"run": r.run, "seed": r.seed, "cost": r.cost, "nit": r.nit, "nfev": r.nfev,
+                    "wall_time": r.wall_time, "history": np.asarray(r.history).tolist(),
+                    "metrics": r.metrics, "x": np.asarray(r.x).tolist()} for r in results]
+    out["cost_mean"] = float(np.mean([r.cost for r in results]))
+    out["cost_std"] = float(np.std([r.cost for r in results], ddof=1)) if len(results) > 1 else 0.0
+    out["interrupted"] = any(r.interrupted for r in results)
+    return out
