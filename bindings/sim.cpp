@@ -1,5 +1,331 @@
+// iaofc._core.sim: the navigation simulator for Python. Converts arguments (points as
+// [x, y] pairs, traces as numpy arrays) and releases the GIL around episodes; the logic
+// lives in cpp/iaofc/sim and python/iaofc/sim.
+#include <nanobind/stl/unique_ptr.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "common.hpp"
+#include "iaofc/fuzzy/fuzzy_system.hpp"
+#include "iaofc/sim/apf.hpp"
+#include "iaofc/sim/batch.hpp"
+#include "iaofc/sim/dwa.hpp"
+#include "iaofc/sim/episode.hpp"
+#include "iaofc/sim/fuzzy_controller.hpp"
+#include "iaofc/sim/geometry.hpp"
+#include "iaofc/sim/map.hpp"
+#include "iaofc/sim/world.hpp"
 
 namespace iaofc::bind {
-void init_sim(nb::module_ m) { (void)m; }
+namespace {
+using namespace iaofc::sim;
+using namespace nb::literals;
+using Pt = std::array<double, 2>;
+using Pts = std::vector<Pt>;
+
+Polygon to_polygon(const Pts& p) {
+  Polygon out;
+  out.reserve(p.size());
+  for (const Pt& q : p) out.push_back({q[0], q[1]});
+  return out;
+}
+Pts from_polygon(const Polygon& p) {
+  Pts out;
+  out.reserve(p.size());
+  for (const Vec2& q : p) out.push_back({q.x, q.y});
+  return out;
+}
+Pt pt(Vec2 v) { return {v.x, v.y}; }
+
+const char* kind_name(ShapeKind k) {
+  return k == ShapeKind::Polygon ? "polygon" : k == ShapeKind::Circle ? "circle" : "rect";
+}
+const char* mode_name(MotionMode m) {
+  switch (m) {
+    case MotionMode::Velocity: return "velocity";
+    case MotionMode::Once: return "once";
+    case MotionMode::Bounce: return "bounce";
+    case MotionMode::Loop: return "loop";
+  }
+  return "?";
+}
+MotionMode mode_of(const std::string& s) {
+  if (s == "once") return MotionMode::Once;
+  if (s == "bounce") return MotionMode::Bounce;
+  if (s == "loop") return MotionMode::Loop;
+  throw std::invalid_argument("mode: must be 'once', 'bounce' or 'loop', got '" + s + "'");
+}
+
+// A copy of a vector as a 1-D (or 2-D: rows x cols) numpy array owned by Python.
+nb::ndarray<nb::numpy, double> to_numpy(const std::vector<double>& v, std::size_t cols = 0) {
+  auto* data = new std::vector<double>(v);
+  nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<double>*>(p); });
+  if (cols == 0) {
+    const std::size_t shape[1] = {data->size()};
+    return nb::ndarray<nb::numpy, double>(data->data(), 1, shape, owner);
+  }
+  const std::size_t shape[2] = {data->size() / cols, cols};
+  return nb::ndarray<nb::numpy, double>(data->data(), 2, shape, owner);
+}
+
+nb::dict trace_dict(const Trace& t) {
+  nb::dict d;
+  d["x"] = to_numpy(t.x);
+  d["y"] = to_numpy(t.y);
+  d["theta"] = to_numpy(t.theta);
+  d["time"] = to_numpy(t.time);
+  d["v"] = to_numpy(t.v);
+  d["omega"] = to_numpy(t.omega);
+  d["Steer"] = to_numpy(t.steer);
+  d["DistanceFront"] = to_numpy(t.distance_front);
+  d["DistanceFrontLeft"] = to_numpy(t.distance_front_left);
+  d["DistanceFrontRight"] = to_numpy(t.distance_front_right);
+  d["AngleGoal"] = to_numpy(t.angle_goal);
+  d["Turn"] = to_numpy(t.turn);
+  d["DistanceGoal"] = to_numpy(t.distance_goal);
+  d["clearance"] = to_numpy(t.clearance);
+  const std::size_t nd = t.num_dynamic > 0 ? t.num_dynamic : 1;
+  d["dynamic_x"] = to_numpy(t.dynamic_x, nd);
+  d["dynamic_y"] = to_numpy(t.dynamic_y, nd);
+  d["dynamic_angle"] = to_numpy(t.dynamic_angle, nd);
+  return d;
+}
+}  // namespace
+
+void init_sim(nb::module_ m) {
+  nb::class_<Shape>(m, "Shape", "An obstacle shape (polygon, circle or rect), map units.")
+      .def_static("polygon", [](const Pts& p) { return Shape::polygon(to_polygon(p)); }, "points"_a)
+      .def_static("circle", [](Pt c, double r) { return Shape::circle({c[0], c[1]}, r); }, "center"_a, "radius"_a)
+      .def_static("rect", [](Pt c, Pt size, double angle) { return Shape::rect({c[0], c[1]}, size[0], size[1], angle); },
+                  "center"_a, "size"_a, "angle"_a = 0.0)
+      .def_prop_ro("kind", [](const Shape& s) { return std::string(kind_name(s.kind)); })
+      .def_prop_ro("points", [](const Shape& s) { return from_polygon(s.points); })
+      .def_prop_ro("center", [](const Shape& s) { return pt(s.center); })
+      .def_prop_ro("radius", [](const Shape& s) { return s.radius; })
+      .def_prop_ro("size", [](const Shape& s) { return pt(s.size); })
+      .def_prop_ro("angle", [](const Shape& s) { return s.angle_deg; })
+      .def("outline", [](const Shape& s) { return from_polygon(s.outline()); })
+      .def("convex_pieces", [](const Shape& s) {
+        std::vector<Pts> out;
+        if (s.kind == ShapeKind::Polygon)
+          for (const Polygon& p : convex_decomposition(s.points)) out.push_back(from_polygon(p));
+        else if (s.kind == ShapeKind::Rect) out.push_back(from_polygon(s.outline()));
+        return out;
+      });
+
+  nb::class_<DynamicObstacle>(m, "DynamicObstacle", "A moving obstacle.")
+      .def_prop_ro("shape", [](const DynamicObstacle& d) { return d.shape; })
+      .def_prop_ro("mode", [](const DynamicObstacle& d) { return std::string(mode_name(d.mode)); })
+      .def_prop_ro("velocity", [](const DynamicObstacle& d) { return pt(d.velocity); })
+      .def_prop_ro("waypoints", [](const DynamicObstacle& d) { return from_polygon(d.waypoints); })
+      .def_prop_ro("speed", [](const DynamicObstacle& d) { return d.speed; })
+      .def("displacement", [](const DynamicObstacle& d, double t) { return pt(d.displacement(t)); }, "t"_a);
+
+  nb::class_<Map>(m, "Map", "A navigation map (native). Build with add_*; validate() names the JSON path.")
+      .def("__init__",
+           [](Map* self, const std::string& name, Pt size, Pt start, std::optional<double> heading, Pt goal) {
+             new (self) Map();
+             self->name = name;
+             self->width = size[0];
+             self->height = size[1];
+             self->start = {start[0], start[1]};
+             self->start_heading_deg = heading;
+             self->goal = {goal[0], goal[1]};
+           },
+           "name"_a, "size"_a, "start"_a, "heading"_a.none(), "goal"_a)
+      .def("add_obstacle", [](Map& mp, const Shape& s) { mp.obstacles.push_back(s); }, "shape"_a)
+      .def("add_moving",
+           [](Map& mp, const Shape& s, Pt v) {
+             DynamicObstacle d;
+             d.shape = s;
+             d.mode = MotionMode::Velocity;
+             d.velocity = {v[0], v[1]};
+             mp.dynamic.push_back(d);
+           },
+           "shape"_a, "velocity"_a)
+      .def("add_path_follower",
+           [](Map& mp, const Shape& s, const Pts& waypoints, double speed, const std::string& mode) {
+             DynamicObstacle d;
+             d.shape = s;
+             d.mode = mode_of(mode);
+             d.waypoints = to_polygon(waypoints);
+             d.speed = speed;
+             mp.dynamic.push_back(d);
+           },
+           "shape"_a, "waypoints"_a, "speed"_a, "mode"_a)
+      .def("validate", [](const Map& mp) { validate_map(mp); })
+      .def_prop_ro("name", [](const Map& mp) { return mp.name; })
+      .def_prop_ro("size", [](const Map& mp) { return Pt{mp.width, mp.height}; })
+      .def_prop_ro("start", [](const Map& mp) { return pt(mp.start); })
+      .def_prop_ro("heading", [](const Map& mp) { return mp.start_heading_deg; })
+      .def_prop_ro("start_heading", &Map::start_heading)
+      .def_prop_ro("goal", [](const Map& mp) { return pt(mp.goal); })
+      .def_prop_ro("obstacles", [](const Map& mp) { return mp.obstacles; })
+      .def_prop_ro("dynamic", [](const Map& mp) { return mp.dynamic; });
+
+  nb::class_<RandomMapOptions>(m, "RandomMapOptions")
+      .def(nb::init<>())
+      .def_prop_rw("size", [](const RandomMapOptions& o) { return Pt{o.width, o.height}; },
+                   [](RandomMapOptions& o, Pt s) { o.width = s[0]; o.height = s[1]; })
+      .def_prop_rw("start", [](const RandomMapOptions& o) { return pt(o.start); },
+                   [](RandomMapOptions& o, Pt s) { o.start = {s[0], s[1]}; })
+      .def_prop_rw("goal", [](const RandomMapOptions& o) { return pt(o.goal); },
+                   [](RandomMapOptions& o, Pt s) { o.goal = {s[0], s[1]}; })
+      .def_rw("num_obstacles", &RandomMapOptions::num_obstacles)
+      .def_rw("min_size", &RandomMapOptions::min_size)
+      .def_rw("max_size", &RandomMapOptions::max_size)
+      .def_rw("concave_fraction", &RandomMapOptions::concave_fraction)
+      .def_rw("num_dynamic", &RandomMapOptions::num_dynamic)
+      .def_rw("dynamic_speed", &RandomMapOptions::dynamic_speed)
+      .def_rw("free_radius", &RandomMapOptions::free_radius);
+  m.def("random_map", &random_map, "seed"_a, "options"_a);
+
+  m.def("polygon_problem", [](const Pts& p) { return polygon_problem(to_polygon(p)); }, "points"_a);
+  m.def("convex_decomposition",
+        [](const Pts& p, int max_vertices) {
+          std::vector<Pts> out;
+          for (const Polygon& q : convex_decomposition(to_polygon(p), max_vertices)) out.push_back(from_polygon(q));
+          return out;
+        },
+        "points"_a, "max_vertices"_a = kMaxPieceVertices);
+
+  nb::class_<World>(m, "World", "A map built into Box2D (reusable: reset() before each episode).")
+      .def(nb::init<const Map&, double>(), "map"_a, "scale"_a = 0.1)
+      .def("set_time", &World::set_time, "t"_a)
+      .def("reset", &World::reset)
+      .def_prop_ro("time", &World::time)
+      .def("cast_ray", [](const World& w, Pt from, double angle, double range) {
+             const RayHit h = w.cast_ray({from[0], from[1]}, angle, range);
+             return std::make_pair(h.distance, h.obstacle);
+           }, "origin"_a, "angle"_a, "range"_a)
+      .def("sense", [](const World& w, std::array<double, 3> q, const RobotConfig& r) {
+             const RayReadings rr = w.sense({q[0], q[1], q[2]}, r);
+             return std::make_pair(rr.range, rr.obstacle);
+           }, "pose"_a, "robot"_a)
+      .def("disc_collides", [](const World& w, Pt c, double r) { return w.disc_collides({c[0], c[1]}, r); },
+           "center"_a, "radius"_a)
+      .def("clearance", [](const World& w, Pt c, double r) { return w.clearance({c[0], c[1]}, r); },
+           "center"_a, "radius"_a)
+      .def("dynamic_pose", [](const World& w, std::size_t j) {
+             const Pose p = w.dynamic_pose(j);
+             return std::array<double, 3>{p.x, p.y, p.theta};
+           }, "index"_a);
+
+  nb::class_<RobotConfig>(m, "RobotConfig")
+      .def(nb::init<>())
+      .def_rw("radius", &RobotConfig::radius)
+      .def_rw("v_max", &RobotConfig::v_max)
+      .def_rw("omega_max", &RobotConfig::omega_max)
+      .def_rw("dt", &RobotConfig::dt)
+      .def_rw("ray_range", &RobotConfig::ray_range)
+      .def_rw("ray_angle_deg", &RobotConfig::ray_angle_deg);
+  nb::class_<SensorNoise>(m, "SensorNoise")
+      .def(nb::init<>())
+      .def_rw("sigma", &SensorNoise::sigma)
+      .def_rw("dropout", &SensorNoise::dropout);
+  nb::class_<EpisodeOptions>(m, "EpisodeOptions")
+      .def(nb::init<>())
+      .def_rw("robot", &EpisodeOptions::robot)
+      .def_rw("noise", &EpisodeOptions::noise)
+      .def_rw("goal_tolerance", &EpisodeOptions::goal_tolerance)
+      .def_rw("max_steps", &EpisodeOptions::max_steps)
+      .def_rw("seed", &EpisodeOptions::seed)
+      .def_rw("clearance", &EpisodeOptions::clearance)
+      .def_rw("substep_fraction", &EpisodeOptions::substep_fraction)
+      .def("validate", [](const EpisodeOptions& o) { validate_options(o); });
+
+  nb::class_<EpisodeResult>(m, "EpisodeResult")
+      .def_prop_ro("outcome", [](const EpisodeResult& r) { return std::string(outcome_name(r.outcome)); })
+      .def_ro("steps", &EpisodeResult::steps)
+      .def_ro("time", &EpisodeResult::time)
+      .def_ro("path_length", &EpisodeResult::path_length)
+      .def_ro("min_clearance", &EpisodeResult::min_clearance)
+      .def_ro("mean_clearance", &EpisodeResult::mean_clearance)
+      .def_ro("heading_smoothness", &EpisodeResult::heading_smoothness)
+      .def_ro("omega_smoothness", &EpisodeResult::omega_smoothness)
+      .def_ro("compute_time_per_step", &EpisodeResult::compute_time_per_step)
+      .def_ro("final_distance", &EpisodeResult::final_distance)
+      .def_ro("cost", &EpisodeResult::cost)
+      .def_prop_ro("final_pose", [](const EpisodeResult& r) {
+        return std::array<double, 3>{r.final_pose.x, r.final_pose.y, r.final_pose.theta};
+      });
+
+  nb::class_<Controller>(m, "Controller", "Native controller interface.")
+      .def_prop_ro("name", &Controller::name);
+  nb::class_<FuzzyController, Controller>(m, "FuzzyController")
+      .def("__init__",
+           [](FuzzyController* self, const fuzzy::FuzzySystem& sys, double slow, double min_fraction) {
+             new (self) FuzzyController(sys, SpeedLaw{slow, min_fraction});
+           },
+           "system"_a, "slow_distance"_a = 0.5, "min_fraction"_a = 0.2)
+      .def_prop_ro("system", [](const FuzzyController& c) { return c.system(); });
+
+  nb::class_<DWAParams>(m, "DWAParams")
+      .def(nb::init<>())
+      .def_rw("v_accel", &DWAParams::v_accel)
+      .def_rw("omega_accel", &DWAParams::omega_accel)
+      .def_rw("horizon", &DWAParams::horizon)
+      .def_rw("v_samples", &DWAParams::v_samples)
+      .def_rw("omega_samples", &DWAParams::omega_samples)
+      .def_rw("heading_weight", &DWAParams::heading_weight)
+      .def_rw("clearance_weight", &DWAParams::clearance_weight)
+      .def_rw("velocity_weight", &DWAParams::velocity_weight)
+      .def_rw("clearance_cap", &DWAParams::clearance_cap)
+      .def_rw("safety_margin", &DWAParams::safety_margin)
+      .def_rw("memory_steps", &DWAParams::memory_steps);
+  nb::class_<DWA, Controller>(m, "DWA").def(nb::init<DWAParams>(), "params"_a);
+
+  nb::class_<APFParams>(m, "APFParams")
+      .def(nb::init<>())
+      .def_rw("attractive_gain", &APFParams::attractive_gain)
+      .def_rw("repulsive_gain", &APFParams::repulsive_gain)
+      .def_rw("influence", &APFParams::influence)
+      .def_rw("heading_gain", &APFParams::heading_gain)
+      .def_rw("tangential", &APFParams::tangential)
+      .def_rw("memory_steps", &APFParams::memory_steps);
+  nb::class_<APF, Controller>(m, "APF").def(nb::init<APFParams>(), "params"_a);
+
+  m.def("run_episode",
+        [](const Map& map, Controller& controller, const EpisodeOptions& o, bool want_trace) {
+          Trace trace;
+          EpisodeResult r;
+          {
+            nb::gil_scoped_release release;
+            World world(map);
+            r = run_episode(world, controller, o, want_trace ? &trace : nullptr);
+          }
+          nb::object t = want_trace ? nb::object(trace_dict(trace)) : nb::none();
+          return std::make_pair(r, t);
+        },
+        "map"_a, "controller"_a, "options"_a, "trace"_a = false,
+        "One episode from the map's start (GIL released). Returns (EpisodeResult, trace dict or None).");
+
+  m.def("run_batch",
+        [](const std::vector<Map>& maps, const nb::list& ctrl_list, const std::vector<std::uint64_t>& seeds,
+           const EpisodeOptions& o, int threads, bool want_traces) {
+          std::vector<const Controller*> ctrls;
+          for (std::size_t k = 0; k < ctrl_list.size(); ++k) {
+            Controller* c = nullptr;
+            if (!nb::try_cast(ctrl_list[k], c) || !c)
+              throw nb::type_error(("controllers[" + std::to_string(k) + "]: not a native Controller").c_str());
+            ctrls.push_back(c);
+          }
+          std::vector<Trace> traces;
+          std::vector<EpisodeResult> res;
+          {
+            nb::gil_scoped_release release;
+            res = run_batch(maps, ctrls, batch_jobs(ctrls.size(), maps.size(), seeds), o, threads,
+                            want_traces ? &traces : nullptr);
+          }
+          nb::list tl;
+          for (const Trace& t : traces) tl.append(trace_dict(t));
+          return std::make_pair(res, tl);
+        },
+        "maps"_a, "controllers"_a, "seeds"_a, "options"_a, "threads"_a = 0, "traces"_a = false,
+        "Every (controller, map, seed) episode in parallel (GIL released), controller-major order.");
+}
+
 }  // namespace iaofc::bind

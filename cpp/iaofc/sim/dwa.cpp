@@ -33,6 +33,8 @@ DWA::DWA(DWAParams p) : p_(p), memory_(p.memory_steps) {
 void DWA::reset(const EpisodeContext& ctx) {
   robot_ = ctx.robot;
   memory_.clear();
+  near_.clear();
+  near_.reserve(static_cast<std::size_t>(p_.memory_steps) * kNumRays);
 }
 
 Command DWA::command(const Observation& obs) {
@@ -42,29 +44,36 @@ Command DWA::command(const Observation& obs) {
   const double w_lo = std::max(-robot_.omega_max, obs.omega - p_.omega_accel * dt);
   const double w_hi = std::min(robot_.omega_max, obs.omega + p_.omega_accel * dt);
   const int n_roll = std::max(1, static_cast<int>(std::ceil(p_.horizon / dt)));
+  // Only remembered points a rollout can come near matter.
+  const double reach = v_hi * p_.horizon + robot_.radius + p_.clearance_cap;
+  near_.clear();
+  for (std::size_t m = 0; m < memory_.size(); ++m)
+    if (norm(memory_[m] - Vec2{obs.pose.x, obs.pose.y}) <= reach) near_.push_back(memory_[m]);
+  const double v_move = 0.05 * robot_.v_max;  // standing still is never chosen while moving is safe
   double best = -std::numeric_limits<double>::infinity();
   Command out;
-  out.v = 0.0;
-  out.omega = 0.0;
   for (int i = 0; i < p_.v_samples; ++i) {
     const double v = v_lo + (v_hi - v_lo) * i / (p_.v_samples - 1);
+    if (v < v_move && v_hi >= v_move) continue;
     for (int j = 0; j < p_.omega_samples; ++j) {
       const double w = w_lo + (w_hi - w_lo) * j / (p_.omega_samples - 1);
-      // Roll out the arc and track the closest remembered obstacle point.
-      double clear = std::numeric_limits<double>::infinity();
+      // Roll out the arc: the closest remembered point, and how far the robot gets before
+      // coming within the safety margin of one.
+      double clear = p_.clearance_cap, free_run = std::numeric_limits<double>::infinity();
       Pose q = obs.pose;
       for (int k = 1; k <= n_roll; ++k) {
         q = integrate_unicycle(obs.pose, v, w, k * dt);
-        for (std::size_t m = 0; m < memory_.size(); ++m) {
-          const Vec2 d = memory_[m] - Vec2{q.x, q.y};
-          clear = std::min(clear, norm(d) - robot_.radius);
-        }
+        double c = p_.clearance_cap;
+        for (const Vec2& pnt : near_) c = std::min(c, norm(pnt - Vec2{q.x, q.y}) - robot_.radius);
+        clear = std::min(clear, c);
+        if (c < p_.safety_margin && !std::isfinite(free_run)) free_run = v * (k - 1) * dt;
       }
-      if (clear < p_.safety_margin) continue;  // not admissible
+      // Admissible: the robot can still brake before the unsafe point.
+      if (std::isfinite(free_run) && v > std::sqrt(2.0 * p_.v_accel * free_run)) continue;
+      if (std::isfinite(free_run) && free_run <= 0.0) continue;
       const double to_goal = std::atan2(obs.goal.y - q.y, obs.goal.x - q.x);
       const double heading = 1.0 - std::abs(wrap_angle(to_goal - q.theta)) / kPi;
-      const double score = p_.heading_weight * heading +
-                           p_.clearance_weight * std::min(clear, p_.clearance_cap) / p_.clearance_cap +
+      const double score = p_.heading_weight * heading + p_.clearance_weight * std::max(0.0, clear) / p_.clearance_cap +
                            p_.velocity_weight * v / robot_.v_max;
       if (score > best) {
         best = score;

@@ -11,8 +11,8 @@ struct DWAParams {
   double v_accel = 60.0;         // units/s^2 (the window half-width is accel * dt)
   double omega_accel = 10.0;     // rad/s^2
   double horizon = 1.5;          // s of simulated motion per candidate
-  int v_samples = 7;
-  int omega_samples = 21;
+  int v_samples = 5;
+  int omega_samples = 15;
   double heading_weight = 1.0;   // goal heading after the horizon, in [0, 1]
   double clearance_weight = 1.2; // clearance, saturating at clearance_cap
   double velocity_weight = 0.3;  // v / v_max
@@ -34,6 +34,7 @@ class DWA : public Controller {
   DWAParams p_;
   RobotConfig robot_;
   ObstacleMemory memory_;
+  std::vector<Vec2> near_;  // scratch, reserved in reset()
 };
 
 }  // namespace iaofc::sim

@@ -1,0 +1,176 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "iaofc/fuzzy/presets.hpp"
+#include "iaofc/sim/apf.hpp"
+#include "iaofc/sim/batch.hpp"
+#include "iaofc/sim/dwa.hpp"
+#include "iaofc/sim/episode.hpp"
+#include "iaofc/sim/fuzzy_controller.hpp"
+
+using namespace iaofc::sim;
+
+namespace {
+// Drives at a fixed command (a controller with no decisions, for physics tests).
+class Constant : public Controller {
+ public:
+  Constant(double v, double w) : v_(v), w_(w) {}
+  void reset(const EpisodeContext&) override {}
+  Command command(const Observation&) override { return {v_, w_}; }
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<Constant>(*this); }
+  std::string name() const override { return "constant"; }
+
+ private:
+  double v_, w_;
+};
+
+Map simple_map() {
+  Map m;
+  m.name = "simple";
+  m.obstacles.push_back(Shape::circle({150, 170}, 30));
+  m.obstacles.push_back(Shape::rect({300, 260}, 60, 60, 20));
+  m.obstacles.push_back(Shape::circle({380, 400}, 25));
+  return m;
+}
+
+void check_same(const Trace& a, const Trace& b) {
+  REQUIRE(a.x.size() == b.x.size());
+  for (std::size_t i = 0; i < a.x.size(); ++i) {
+    CHECK(a.x[i] == b.x[i]);
+    CHECK(a.y[i] == b.y[i]);
+    CHECK(a.theta[i] == b.theta[i]);
+  }
+  REQUIRE(a.omega.size() == b.omega.size());
+  for (std::size_t i = 0; i < a.omega.size(); ++i) CHECK(a.omega[i] == b.omega[i]);
+}
+}  // namespace
+
+TEST_CASE("episode with a constant command follows the closed-form path") {
+  Map m;
+  m.start_heading_deg = 0.0;
+  m.start = {50, 250};
+  m.goal = {450, 250};
+  World w(m);
+  Constant c(30, 0);
+  EpisodeOptions o;
+  Trace tr;
+  const EpisodeResult r = run_episode(w, c, o, &tr);
+  CHECK(r.outcome == Outcome::Goal);
+  // 390 units at 3 per step -> 130 steps.
+  CHECK(r.steps == 130);
+  CHECK(r.path_length == doctest::Approx(390));
+  CHECK(r.time == doctest::Approx(13.0));
+  CHECK(tr.x.size() == 131);
+  CHECK(tr.v.size() == 130);
+  CHECK(r.min_clearance == doctest::Approx(53 - 5).epsilon(1e-6));  // after step 1, x = 53: 48 to the left edge
+  // Cost of a success: t / t_ref + s / s_ref.
+  const double s_ref = 400, t_ref = 400 / 30.0;
+  CHECK(r.cost == doctest::Approx(13.0 / t_ref + 390 / s_ref));
+  CHECK(r.heading_smoothness == 0.0);
+
+  // Turning on the spot forever: timeout, and the cost of a failure.
+  Constant spin(0, 1);
+  o.max_steps = 50;
+  const EpisodeResult t = run_episode(w, spin, o);
+  CHECK(t.outcome == Outcome::Timeout);
+  CHECK(t.steps == 50);
+  CHECK(t.cost == doctest::Approx(10 + 10 * 400 / s_ref));
+}
+
+TEST_CASE("collision with a thin wall at full speed ends the episode before the wall") {
+  Map m;
+  m.start = {50, 250};
+  m.goal = {450, 250};
+  m.obstacles.push_back(Shape::rect({200, 250}, 0.2, 200));
+  World w(m);
+  Constant c(30, 0);
+  EpisodeOptions o;
+  o.robot.dt = 0.5;  // 15 units a step: without sub-steps the disc would hop the wall
+  const EpisodeResult r = run_episode(w, c, o);
+  CHECK(r.outcome == Outcome::Collision);
+  CHECK(r.final_pose.x < 200);
+  CHECK(r.final_pose.x > 190);
+  CHECK(r.min_clearance == 0.0);
+  CHECK(r.cost > 10);
+}
+
+TEST_CASE("collision with the moving car") {
+  Map m;
+  m.start = {50, 250};
+  m.goal = {450, 250};
+  m.start_heading_deg = 0.0;
+  DynamicObstacle car;
+  car.shape = Shape::rect({200, 450}, 40, 20);
+  car.velocity = {0, -20};  // drives down across the robot's line
+  m.dynamic.push_back(car);
+  World w(m);
+  Constant c(15, 0);
+  Trace tr;
+  const EpisodeResult r = run_episode(w, c, {}, &tr);
+  CHECK(r.outcome == Outcome::Collision);
+  CHECK(r.final_pose.x > 170);
+  CHECK(r.final_pose.x < 225);
+  CHECK(tr.dynamic_y.size() == tr.x.size());
+  CHECK(tr.dynamic_y[0] == doctest::Approx(450));
+  CHECK(tr.dynamic_y[10] == doctest::Approx(430));
+}
+
+TEST_CASE("the paper's Table 1 controller reaches the goal in open space and on a simple map") {
+  FuzzyController fc(iaofc::fuzzy::paper_controller(1));
+  Map open;
+  World wo(open);
+  Trace tr;
+  const EpisodeResult r = run_episode(wo, fc, {}, &tr);
+  CHECK(r.outcome == Outcome::Goal);
+  CHECK(r.path_length < 1.1 * norm(open.goal - open.start));
+  // omega = -Steer * omega_max on every step.
+  for (std::size_t i = 0; i < tr.omega.size(); ++i) CHECK(tr.omega[i] == doctest::Approx(-2.0 * tr.steer[i]));
+  World ws(simple_map());
+  const EpisodeResult s = run_episode(ws, fc, {});
+  CHECK(s.outcome == Outcome::Goal);
+}
+
+TEST_CASE("baselines reach the goal on a simple map") {
+  World ws(simple_map());
+  DWA dwa;
+  const EpisodeResult d = run_episode(ws, dwa, {});
+  CHECK(outcome_name(d.outcome) == std::string("goal"));
+  APF apf;
+  const EpisodeResult a = run_episode(ws, apf, {});
+  CHECK(outcome_name(a.outcome) == std::string("goal"));
+}
+
+TEST_CASE("determinism: same seed, batch vs single, 1 vs 2 threads") {
+  const Map m = simple_map();
+  FuzzyController fc(iaofc::fuzzy::paper_controller(1));
+  EpisodeOptions o;
+  o.noise.sigma = 0.05;
+  o.noise.dropout = 0.05;
+  o.seed = 7;
+  World w(m);
+  Trace a, b, c;
+  run_episode(w, fc, o, &a);
+  run_episode(w, fc, o, &b);
+  check_same(a, b);
+  o.seed = 8;
+  run_episode(w, fc, o, &c);
+  bool differ = c.x.size() != a.x.size();
+  for (std::size_t i = 0; !differ && i < a.x.size(); ++i) differ = a.x[i] != c.x[i];
+  CHECK(differ);
+
+  DWA dwa;
+  const std::vector<const Controller*> ctrls{&fc, &dwa};
+  const std::vector<Map> maps{m, Map{}};
+  const auto jobs = batch_jobs(2, 2, {7, 8, 9});
+  std::vector<Trace> t1, t2;
+  const auto r1 = run_batch(maps, ctrls, jobs, o, 1, &t1);
+  const auto r2 = run_batch(maps, ctrls, jobs, o, 2, &t2);
+  REQUIRE(r1.size() == 12);
+  for (std::size_t k = 0; k < r1.size(); ++k) {
+    CHECK(r1[k].cost == r2[k].cost);
+    check_same(t1[k], t2[k]);
+  }
+  // Job 0 is (fuzzy, map 0, seed 7): the same as the single run with seed 7.
+  check_same(t1[0], a);
+}

@@ -1,0 +1,149 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "iaofc/sim/world.hpp"
+
+using namespace iaofc::sim;
+
+namespace {
+const double kPi = 3.14159265358979323846;
+
+Map open_map() {
+  Map m;
+  m.name = "test";
+  return m;
+}
+}  // namespace
+
+TEST_CASE("rays against hand-computed geometry") {
+  Map m = open_map();
+  m.obstacles.push_back(Shape::rect({205, 250}, 10, 200));   // wall face at x = 200
+  m.obstacles.push_back(Shape::rect({100, 310}, 150, 20));   // wall face at y = 300
+  m.obstacles.push_back(Shape::circle({100, 120}, 20));      // circle below
+  World w(m);
+  RobotConfig robot;
+
+  // Front ray from the rim (105, 250) to the wall at x = 200.
+  const RayReadings r = w.sense({100, 250, 0}, robot);
+  CHECK(r.range[kRayFront] == doctest::Approx(95.0 / 100).epsilon(1e-5));
+  CHECK(r.obstacle[kRayFront] == 0);
+  // Left ray at +45 degrees from the rim (5 along it) hits y = 300 after 50 sqrt2 - 5.
+  const double left = (300 - 250) * std::sqrt(2.0) - 5;
+  CHECK(r.range[kRayLeft] == doctest::Approx(left / 100).epsilon(1e-5));
+  CHECK(r.obstacle[kRayLeft] == 1);
+  // Right ray at -45 degrees: reaches x = 200 at y = 155 (outside the 100-range? 95 * sqrt2 > 100).
+  CHECK(r.range[kRayRight] == 1.0);
+  CHECK(r.obstacle[kRayRight] == kNoObstacle);
+
+  // Facing down towards the circle: rim at y = 245 - ... from (100, 200): rim (100, 195),
+  // circle top at y = 140: 55 units.
+  const RayReadings d = w.sense({100, 200, -kPi / 2}, robot);
+  CHECK(d.range[kRayFront] == doctest::Approx(0.55).epsilon(1e-5));
+  CHECK(d.obstacle[kRayFront] == 2);
+  // Circle hit off-centre: ray along y = 130 from x = 40 hits x = 100 - sqrt(20^2 - 10^2).
+  const RayHit h = w.cast_ray({40, 130}, 0, 100);
+  CHECK(h.distance == doctest::Approx(60 - std::sqrt(300.0)).epsilon(1e-5));
+  // The map boundary (chain loop) is hit from the inside.
+  const RayHit b = w.cast_ray({450, 50}, 0, 100);
+  CHECK(b.obstacle == kBoundaryId);
+  CHECK(b.distance == doctest::Approx(50).epsilon(1e-5));
+}
+
+TEST_CASE("disc collision and clearance") {
+  Map m = open_map();
+  m.obstacles.push_back(Shape::rect({205, 250}, 10, 200));
+  m.obstacles.push_back(Shape::polygon({{300, 100}, {400, 100}, {400, 200}, {380, 200}, {380, 120}, {320, 120}, {320, 200}, {300, 200}}));
+  World w(m);
+  CHECK(!w.disc_collides({150, 250}, 5));
+  CHECK(w.disc_collides({196, 250}, 5));
+  CHECK(!w.disc_collides({194, 250}, 5));
+  CHECK(w.disc_collides({3, 250}, 5));  // leaves the map
+  CHECK(w.clearance({150, 250}, 5) == doctest::Approx(45).epsilon(1e-5));
+  CHECK(w.clearance({100, 30}, 5) == doctest::Approx(25));  // the map edge is nearest
+  // Inside the U's notch (concave polygon): free, 15 from the arms' inner faces.
+  CHECK(!w.disc_collides({350, 160}, 5));
+  CHECK(w.clearance({350, 160}, 5) == doctest::Approx(25).epsilon(1e-5));
+  CHECK(w.disc_collides({350, 116}, 5));
+  // Far from everything: the expanding search still finds the exact distance.
+  Map lone = open_map();
+  lone.obstacles.push_back(Shape::circle({400, 250}, 10));
+  World wl(lone);
+  CHECK(wl.clearance({250, 250}, 5) == doctest::Approx(135).epsilon(1e-5));
+}
+
+TEST_CASE("swept collision catches a thin wall at full speed and large steps") {
+  Map m = open_map();
+  m.obstacles.push_back(Shape::rect({300, 250}, 0.2, 100));  // 0.2 units thick
+  World w(m);
+  RobotConfig robot;
+  // 30 units/s for dt = 1 s: the disc jumps 30 units, well past the wall.
+  robot.dt = 1.0;
+  const double hit = w.sweep_collides({280, 250, 0}, 30, 0, robot);
+  REQUIRE(hit >= 0);
+  const Pose at = integrate_unicycle({280, 250, 0}, 30, 0, hit * robot.dt);
+  CHECK(at.x + robot.radius >= 299.9);
+  CHECK(at.x <= 300.0);
+  // Not touching: no collision.
+  CHECK(w.sweep_collides({200, 250, 0}, 30, 0, robot) < 0);
+}
+
+TEST_CASE("moving car: poses follow the motion, rays and sweeps see it") {
+  Map m = open_map();
+  DynamicObstacle car;
+  car.shape = Shape::rect({100, 250}, 40, 20);
+  car.velocity = {20, 0};
+  m.dynamic.push_back(car);
+  World w(m);
+  w.set_time(2.0);
+  CHECK(w.dynamic_pose(0).x == doctest::Approx(140));
+  // Ray from (200, 250) pointing left hits the car's right face at x = 160.
+  RayHit h = w.cast_ray({200, 250}, kPi, 100);
+  CHECK(h.obstacle == kDynamicIdBase);
+  CHECK(h.distance == doctest::Approx(40).epsilon(1e-5));
+  w.reset();
+  CHECK(w.dynamic_pose(0).x == doctest::Approx(100));
+  h = w.cast_ray({200, 250}, kPi, 100);
+  CHECK(h.distance == doctest::Approx(80).epsilon(1e-5));
+  // A robot standing still in the car's path is hit during the period in which the gap
+  // closes, even with a long period (the car moves 20 units per second).
+  RobotConfig robot;
+  robot.dt = 2.0;
+  w.set_time(0.0);
+  const double hit = w.sweep_collides({150, 250, kPi / 2}, 0, 0, robot);
+  REQUIRE(hit >= 0);
+  CHECK(hit * 2.0 >= (150 - 5 - 120) / 20.0 - 0.1);
+  CHECK(hit * 2.0 <= (150 - 5 - 120) / 20.0 + 0.2);
+  CHECK(w.time() == 0.0);  // the sweep leaves the world where it was
+  // A crossing car that passes the robot's lane between two samples is still caught:
+  // robot crossing y = 250 upwards while the car sweeps through x = 150.
+  Map cross = open_map();
+  DynamicObstacle fast;
+  fast.shape = Shape::rect({60, 250}, 40, 20);
+  fast.velocity = {200, 0};  // 20 units a 0.1 s step
+  cross.dynamic.push_back(fast);
+  World wc(cross);
+  RobotConfig r2;
+  wc.set_time(0.4);  // car at x = 140 (spans 120..160)
+  CHECK(wc.sweep_collides({150, 236, kPi / 2}, 30, 0, r2) >= 0);
+}
+
+TEST_CASE("World rejects invalid maps before Box2D sees them") {
+  Map m = open_map();
+  m.obstacles.push_back(Shape::polygon({{100, 100}, {200, 200}, {200, 100}, {100, 200}}));
+  CHECK_THROWS_WITH_AS(World{m}, doctest::Contains("obstacles[0].points: self-intersecting"), std::invalid_argument);
+  Map n = open_map();
+  n.obstacles.push_back(Shape::polygon({{100, 100}, {NAN, 200}, {200, 100}}));
+  CHECK_THROWS_AS(World{n}, std::invalid_argument);
+  Map big = open_map();  // a 40-vertex concave star goes through decomposition
+  Polygon star;
+  for (int k = 0; k < 40; ++k) {
+    const double r = k % 2 ? 20 : 40, a = 2 * kPi * k / 40;
+    star.push_back({250 + r * std::cos(a), 250 + r * std::sin(a)});
+  }
+  big.obstacles.push_back(Shape::polygon(star));
+  World wb(big);
+  CHECK(wb.disc_collides({250, 250}, 5));
+  CHECK(!wb.disc_collides({250, 310}, 5));
+}
