@@ -1,0 +1,145 @@
+// Streams, options, functions at their optima, the ask/tell contract.
+#include <doctest/doctest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <set>
+
+#include "iaofc/optim/ao.hpp"
+#include "iaofc/optim/driver.hpp"
+#include "iaofc/optim/functions.hpp"
+#include "iaofc/optim/registry.hpp"
+#include "iaofc/optim/stream.hpp"
+
+using namespace iaofc::optim;
+
+TEST_CASE("Stream: a pure function of its key, uniform in [0, 1), normal moments") {
+  Stream a(7, 1, 2, 3, 4), b(7, 1, 2, 3, 4), c(7, 1, 2, 4, 4);
+  bool differs = false;
+  for (int k = 0; k < 100; ++k) {
+    const double x = a.uniform();
+    CHECK(x == b.uniform());
+    differs = differs || x != c.uniform();
+    CHECK(x >= 0.0);
+    CHECK(x < 1.0);
+  }
+  CHECK(differs);
+  Stream n(1, 0, 0, 0, 0);
+  double s = 0, s2 = 0;
+  const int M = 200000;
+  for (int k = 0; k < M; ++k) {
+    const double z = n.normal();
+    s += z;
+    s2 += z * z;
+  }
+  CHECK(std::abs(s / M) < 0.01);
+  CHECK(std::abs(s2 / M - 1.0) < 0.02);
+}
+
+TEST_CASE("levy_sigma matches the closed form for beta = 1.5") {
+  // Gamma(2.5) = 1.32934038817913702, Gamma(1.25) = 0.906402477055477
+  const double num = 1.32934038817913702 * std::sin(M_PI * 0.75);
+  const double den = 0.906402477055477 * 1.5 * std::pow(2.0, 0.25);
+  CHECK(levy_sigma(1.5) == doctest::Approx(std::pow(num / den, 1.0 / 1.5)).epsilon(1e-14));
+  CHECK(levy_sigma(1.5) == doctest::Approx(0.6965745025576967).epsilon(1e-12));
+}
+
+TEST_CASE("every function reaches its known optimum at x_opt") {
+  for (const auto& name : BenchmarkFunction::names()) {
+    BenchmarkFunction f(name);
+    CAPTURE(name);
+    REQUIRE(f.x_opt().size() == f.dim());
+    const double v = f.value(f.x_opt().data());
+    if (name == "F7") {
+      CHECK(v >= 0.0);
+      CHECK(v < 1.0);  // 0 + noise
+    } else {
+      CHECK(v == doctest::Approx(f.optimum()).epsilon(1e-6).scale(1.0));
+    }
+    if (f.id() <= 13) {
+      BenchmarkFunction g(name, 10, 42u);
+      CHECK(g.shifted());
+      const double vs = g.value(g.x_opt().data());
+      if (name == "F7") {
+        CHECK(vs >= 0.0);
+        CHECK(vs < 1.0);
+      } else {
+        CHECK(vs == doctest::Approx(g.optimum()).epsilon(1e-6).scale(1.0));
+      }
+      for (int j = 0; j < 10; ++j) {
+        CHECK(g.x_opt()[j] >= g.lower()[j]);
+        CHECK(g.x_opt()[j] <= g.upper()[j]);
+      }
+    }
+  }
+}
+
+TEST_CASE("function errors name the problem") {
+  CHECK_THROWS_WITH_AS(BenchmarkFunction("F99"), doctest::Contains("F99"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(BenchmarkFunction("F14", 3), doctest::Contains("fixed dimension 2"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(BenchmarkFunction("F15", 0, 3u), doctest::Contains("F1..F13"),
+                       std::invalid_argument);
+}
+
+TEST_CASE("F7 noise is a deterministic function of the point and the noise seed") {
+  BenchmarkFunction a("F7", 5), b("F7", 5, std::nullopt, 1);
+  Vector x = Vector::Constant(5, 0.1);
+  CHECK(a.value(x.data()) == a.value(x.data()));
+  CHECK(a.value(x.data()) != b.value(x.data()));
+}
+
+TEST_CASE("options: unknown names, wrong types, choices and ranges are rejected by name") {
+  const Vector lb = Vector::Constant(3, -1), ub = Vector::Constant(3, 1);
+  Settings s;
+  CHECK_THROWS_WITH_AS(make_algorithm("NOPE", lb, ub, s, {}), doctest::Contains("NOPE"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(make_algorithm("IAO", lb, ub, s, {{"sdd", 0.1}}), doctest::Contains("'sdd'"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(make_algorithm("IAO", lb, ub, s, {{"obl", std::string("x")}}),
+                       doctest::Contains("'obl'"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(make_algorithm("IAO", lb, ub, s, {{"sd", 2.0}}), doctest::Contains("'sd'"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(make_algorithm("AO", lb, ub, s, {{"variant", 1.0}}),
+                       doctest::Contains("string"), std::invalid_argument);
+  CHECK_THROWS_AS(make_algorithm("AO", lb, ub, s, {{"sd", 0.1}}), std::invalid_argument);
+  Vector bad = ub;
+  bad[1] = -2;
+  CHECK_THROWS_WITH_AS(make_algorithm("AO", lb, bad, s, {}), doctest::Contains("dimension 1"),
+                       std::invalid_argument);
+}
+
+TEST_CASE("ask/tell: clipped candidates, exact evaluation count, tell length checked") {
+  BenchmarkFunction f("F1", 4);
+  Settings s;
+  s.pop_size = 7;
+  s.max_iter = 20;
+  s.max_evals = 100;
+  auto algo = make_algorithm("IAO", f.lower(), f.upper(), s, {});
+  long long asked = 0;
+  while (!algo->done()) {
+    RowMatrix X = algo->ask();
+    if (algo->done()) break;
+    CHECK((X.array() >= -100.0).all());
+    CHECK((X.array() <= 100.0).all());
+    Vector v(X.rows());
+    f.evaluate_batch(X, v);
+    asked += X.rows();
+    if (asked == 7) CHECK_THROWS_AS(algo->tell(Vector(1)), std::invalid_argument);
+    algo->tell(v);
+  }
+  CHECK(algo->nfev() == 100);
+  CHECK(asked == 100);
+  CHECK(algo->budget_exhausted());
+  CHECK(algo->ask().rows() == 0);
+  CHECK_THROWS_AS(algo->tell(Vector(0)), std::invalid_argument);
+}
+
+TEST_CASE("NaN from the objective is an error") {
+  const Vector lb = Vector::Constant(2, -1), ub = Vector::Constant(2, 1);
+  auto algo = make_algorithm("AO", lb, ub, Settings{}, {});
+  algo->ask();
+  Vector v = Vector::Zero(30);
+  v[3] = std::nan("");
+  CHECK_THROWS_WITH_AS(algo->tell(v), doctest::Contains("candidate 3"), std::domain_error);
+}
