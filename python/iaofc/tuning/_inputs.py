@@ -22,7 +22,7 @@ def native_system(obj: Any) -> Any:
 
     if isinstance(obj, _cf.FuzzySystem):
         return obj
-    for attr in ("_native", "native", "_system"):
+    for attr in ("_sys", "_native", "native"):
         inner = getattr(obj, attr, None)
         if isinstance(inner, _cf.FuzzySystem):
             return inner
@@ -32,8 +32,10 @@ def native_system(obj: Any) -> Any:
 
 
 def wrap_system(native: Any) -> Any:
-    """The user-facing FuzzySystem for a native one."""
-    return native
+    """The user-facing :class:`iaofc.fuzzy.FuzzySystem` for a native one."""
+    from ..fuzzy import FuzzySystem
+
+    return FuzzySystem._wrap(native)
 
 
 def as_controller(obj: Any) -> Any:
@@ -69,3 +71,122 @@ def parse_fis_text(text: str) -> Any:
     from .._core import fuzzy as _cf
 
     return wrap_system(_cf.parse_fis(text))
+
+
+# ------------------------------------------------------------------ maps
+
+def load_map(spec: Any) -> Any:
+    """A :class:`iaofc.sim.maps.Map` from a Map, a built-in name, a JSON path or a dict."""
+    from .._core import sim as _cs
+    from ..sim import maps as _maps
+
+    if isinstance(spec, _cs.Map):
+        return _maps.Map._from_native(spec)
+    return _maps.load_map(spec)
+
+
+def _map_list(maps: Any) -> list[Any]:
+    if maps is None:
+        raise ValueError("maps: give at least one map")
+    if isinstance(maps, (str, os.PathLike, dict)) or not isinstance(maps, Sequence):
+        maps = [maps]
+    maps = list(maps)
+    if not maps:
+        raise ValueError("maps: give at least one map")
+    out = []
+    for i, m in enumerate(maps):
+        try:
+            out.append(load_map(m))
+        except (ValueError, TypeError) as exc:
+            raise type(exc)(f"maps[{i}]: {exc}") from None
+    return out
+
+
+def resolve_maps(maps: Any) -> tuple[list[Any], list[str]]:
+    """(native maps, names) for whatever ``tune`` was given."""
+    ms = _map_list(maps)
+    return [m.native for m in ms], [m.name for m in ms]
+
+
+def portable_maps(maps: Any) -> list[Any]:
+    """The maps in a picklable form for other processes: built-in names stay names, the rest
+    become their JSON dicts."""
+    from ..sim import maps as _maps
+
+    if isinstance(maps, (str, os.PathLike, dict)) or not isinstance(maps, Sequence):
+        maps = [maps]
+    builtin = set(_maps.builtin_maps())
+    out = []
+    for m in maps:
+        if isinstance(m, str) and m in builtin:
+            out.append(m)
+        else:
+            out.append(_map_list([m])[0].to_dict())
+    return out
+
+
+def map_fingerprint(native_map: Any) -> str:
+    from ..sim import maps as _maps
+
+    d = _maps.Map._from_native(native_map).to_dict()
+    import json
+
+    return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def random_map(seed: int) -> Any:
+    from ..sim import maps as _maps
+
+    return _maps.random_map(int(seed))
+
+
+# ------------------------------------------------------------------ single episodes
+
+def episode_options(seed: int = 0, noise: float = 0.0, dropout: float = 0.0,
+                    max_steps: int = 2000) -> Any:
+    from .._core import sim as _cs
+
+    o = _cs.EpisodeOptions()
+    n = o.noise
+    n.sigma = float(noise)
+    n.dropout = float(dropout)
+    o.noise = n
+    o.seed = int(seed)
+    o.max_steps = int(max_steps)
+    return o
+
+
+def run_episode(controller: Any, world_map: Any, *, seed: int = 0, noise: float = 0.0,
+                dropout: float = 0.0, max_steps: int = 2000, trace: bool = True
+                ) -> tuple[dict[str, Any], dict[str, Any] | None]:
+    """One episode of ``controller`` on ``world_map``: (metrics dict, trace dict or None)."""
+    from .._core import sim as _cs
+
+    m = load_map(world_map)
+    c = _cs.FuzzyController(native_system(controller))
+    r, tr = _cs.run_episode(m.native, c, episode_options(seed, noise, dropout, max_steps), trace)
+    metrics = {k: getattr(r, k) for k in ("outcome", "steps", "time", "path_length",
+                                         "min_clearance", "mean_clearance", "heading_smoothness",
+                                         "omega_smoothness", "compute_time_per_step",
+                                         "final_distance", "cost")}
+    return metrics, tr
+
+
+def format_metrics(name: str, m: dict[str, Any]) -> str:
+    return (f"{name}: {m['outcome']} after {m['steps']} steps, length {m['path_length']:.1f}, "
+            f"time {m['time']:.1f} s, min clearance {m['min_clearance']:.2f}, cost {m['cost']:.4f}")
+
+
+def save_path_plot(world_map: Any, trace: dict[str, Any], path: str | os.PathLike,
+                   label: str = "path") -> Path:
+    from .._io import atomic_savefig
+    from ..reproduce.figures import plot_paths
+
+    fig = plot_paths(world_map, {label: trace})
+    return atomic_savefig(fig, path)
+
+
+def save_gif(world_map: Any, trace: dict[str, Any], path: str | os.PathLike) -> Path:
+    from ..reproduce.figures import episode_gif
+
+    return episode_gif(world_map, trace, path)

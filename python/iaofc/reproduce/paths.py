@@ -1,0 +1,311 @@
+"""Section V.B of the paper: tuning the IT2 controller with six algorithms, static and dynamic.
+
+For each environment every algorithm tunes the Table 1 controller ``repeats`` times (the paper:
+population 50, 100 iterations, 10 repeats); the runs are independent and go to any executor.
+Outputs: Table 7 (IAO's tuned MFs beside the paper's), Table 8 / 9 (length and time per
+algorithm beside the paper's), the paper's normalised total-cost reduction recomputed for ours,
+Figures 15-19, convergence curves, and beyond the paper a generalisation table (each tuned
+controller on unseen random maps) and a robustness table (IT2 against type-1 under sensor noise).
+"""
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from .report import Report
+
+ALGORITHMS = ("IAO", "AO", "PSOGWO", "LSSA", "FASSA", "EOSMICOA")
+ENVIRONMENTS = {
+    # The paper tunes "on different maps" and shows the static results on a simple and a
+    # complex map (Fig. 16); Table 8 / Fig. 18 use the complex one.
+    "static": {"tune_maps": ("static-simple", "static-complex"), "table_map": "static-complex",
+               "table": 8, "figure_all": 18},
+    "dynamic": {"tune_maps": ("dynamic",), "table_map": "dynamic", "table": 9, "figure_all": 19},
+}
+
+
+@dataclass(frozen=True)
+class Profile:
+    name: str
+    pop_size: int
+    max_iter: int
+    repeats: int
+    unseen_maps: int          # random maps for the generalisation table
+    noise_levels: tuple[float, ...]
+    noise_seeds: int          # seeds per noise level in the robustness table
+    algorithms: tuple[str, ...] = ALGORITHMS
+    max_steps: int = 2000
+
+    def scaled(self, **kw: Any) -> "Profile":
+        d = asdict(self)
+        d.update(kw)
+        return Profile(**d)
+
+
+PROFILES = {
+    "quick": Profile("quick", pop_size=10, max_iter=8, repeats=1, unseen_maps=4,
+                     noise_levels=(0.0, 0.05, 0.1), noise_seeds=2),
+    "paper": Profile("paper", pop_size=50, max_iter=100, repeats=10, unseen_maps=20,
+                     noise_levels=(0.0, 0.02, 0.05, 0.1), noise_seeds=10),
+}
+
+
+def get_profile(profile: str | Profile) -> Profile:
+    if isinstance(profile, Profile):
+        return profile
+    try:
+        return PROFILES[profile]
+    except KeyError:
+        raise ValueError(f"unknown profile {profile!r}; choose from {', '.join(PROFILES)}") from None
+
+
+def paper_tables() -> dict[str, Any]:
+    """The paper's Tables 7, 8 and 9 as printed (python/iaofc/data/paper_tables_7_9.json)."""
+    text = resources.files("iaofc").joinpath("data/paper_tables_7_9.json").read_text()
+    return json.loads(text)
+
+
+def total_cost_reduction(lengths: dict[str, float], times: dict[str, float],
+                         reference: str = "IAO") -> dict[str, Any]:
+    """The paper's Section VI figure: normalise length and time cost by their maximum over the
+    algorithms, add them, and average the reference's relative reduction against each other
+    algorithm. On the paper's own Tables 8 and 9 this gives 15.6 % and 5.6 % ("about 15 %" and
+    "about 6 %"), which is how we read the paper's unstated normalisation.
+    """
+    names = list(lengths)
+    if reference not in names:
+        raise ValueError(f"no {reference!r} among {names}")
+    lmax = max(lengths.values())
+    tmax = max(times.values())
+    total = {a: lengths[a] / lmax + times[a] / tmax for a in names}
+    others = [a for a in names if a != reference]
+    per = {a: 1.0 - total[reference] / total[a] for a in others}
+    return {"total": total, "reduction_vs": per,
+            "mean_reduction": float(np.mean(list(per.values()))) if per else float("nan")}
+
+
+def _paper_rows(table: int) -> dict[str, dict[str, Any]]:
+    return {r["algorithm"]: r for r in paper_tables()[f"table{table}"]}
+
+
+# ------------------------------------------------------------------ running
+
+
+def tuning_tasks(env: str, profile: Profile, controller_fis: str, maps: Any,
+                 seed: int = 0) -> list[tuple[str, int, dict[str, Any]]]:
+    """(algorithm, repeat, task) for every tuning run of ``env``: algorithms x repeats."""
+    from ..tuning._tune import make_task
+
+    out = []
+    for a, algo in enumerate(profile.algorithms):
+        for r in range(profile.repeats):
+            out.append((algo, r, make_task(controller_fis, maps, method=algo,
+                                           pop_size=profile.pop_size, max_iter=profile.max_iter,
+                                           seed=seed, run_key=r, max_steps=profile.max_steps)))
+    return out
+
+
+def run_tuning(env: str, profile: Profile, executor: Any = None, progress: bool = True,
+               seed: int = 0) -> dict[str, list[Any]]:
+    """Every algorithm's repeats on ``env``'s maps: {algorithm: [TuneResult, ...]}."""
+    from tqdm.auto import tqdm
+
+    from ..tuning import _inputs
+    from ..tuning._executor import map_tasks
+    from ..tuning._tune import _run_task
+
+    controller = _inputs.load_controller("table1")
+    maps = _inputs.portable_maps(list(ENVIRONMENTS[env]["tune_maps"]))
+    tasks = tuning_tasks(env, profile, _inputs.fis_text(controller), maps, seed)
+    with tqdm(total=len(tasks), disable=not progress, desc=f"{env}: tuning runs", unit="run") as bar:
+        results = map_tasks(_run_task, [t for _, _, t in tasks], executor,
+                            progress=lambda i: bar.update(1))
+    out: dict[str, list[Any]] = {a: [] for a in profile.algorithms}
+    for (algo, _, _), res in zip(tasks, results):
+        out[algo].append(res)
+    return out
+
+
+def _type1_tuning(env: str, profile: Profile, seed: int = 0) -> Any:
+    """IAO tuning a type-1 controller (same rules, no FOU) with the same budget: the fair
+    type-1 opponent in the robustness table."""
+    from ..tuning import _inputs, tune
+
+    t1 = _inputs.native_system(_inputs.load_controller("table1")).to_type1()
+    return tune(_inputs.wrap_system(t1), list(ENVIRONMENTS[env]["tune_maps"]), method="IAO",
+                pop_size=profile.pop_size, max_iter=profile.max_iter, seed=seed, progress=False,
+                max_steps=profile.max_steps)
+
+
+def _best(results: Sequence[Any]) -> Any:
+    return min(results, key=lambda r: (r.cost, r.run))
+
+
+def _evaluate(controller: Any, maps: Any, seeds: Any = 1, **kw: Any) -> dict[str, Any]:
+    from ..tuning import evaluate_controller
+
+    return evaluate_controller(controller, maps, seeds, **kw)
+
+
+def generalisation(controllers: dict[str, Any], n_maps: int, seed0: int = 1000,
+                   max_steps: int = 2000) -> list[list[Any]]:
+    """Each controller on ``n_maps`` unseen random maps: success rate, mean cost, mean length
+    of the successful episodes."""
+    from ..tuning import _inputs
+
+    maps = [_inputs.random_map(seed0 + k) for k in range(n_maps)]
+    rows = []
+    for name, c in controllers.items():
+        ev = _evaluate(c, maps, 1, max_steps=max_steps)
+        ms = list(ev["metrics"].values())
+        ok = [m for m in ms if m["success_rate"] == 1.0]
+        rows.append([name, n_maps, float(np.mean([m["success_rate"] for m in ms])), ev["cost"],
+                     float(np.mean([m["path_length"] for m in ok])) if ok else None,
+                     float(np.mean([m["time"] for m in ok])) if ok else None])
+    return rows
+
+
+def robustness(controllers: dict[str, Any], maps: Any, levels: Sequence[float], n_seeds: int,
+               max_steps: int = 2000) -> list[list[Any]]:
+    """Each controller under Gaussian sensor noise of every level: success rate and mean cost
+    over maps x noise seeds."""
+    rows = []
+    for name, c in controllers.items():
+        row: list[Any] = [name]
+        for s in levels:
+            ev = _evaluate(c, maps, list(range(n_seeds)), noise=s, max_steps=max_steps)
+            rate = float(np.mean([m["success_rate"] for m in ev["metrics"].values()]))
+            row += [rate, ev["cost"]]
+        rows.append(row)
+    return rows
+
+
+def run(env: str, out_dir: str | Path, profile: str | Profile = "quick", executor: Any = None,
+        progress: bool = True, seed: int = 0) -> Path:
+    """Reproduce Section V.B for ``env`` ("static" or "dynamic") into ``out_dir``; returns the
+    path of ``out_dir/report.md``."""
+    from ..tuning import _inputs
+    from . import figures
+
+    if env not in ENVIRONMENTS:
+        raise ValueError(f"unknown environment {env!r}; choose 'static' or 'dynamic'")
+    prof = get_profile(profile)
+    spec = ENVIRONMENTS[env]
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    results = run_tuning(env, prof, executor, progress, seed)
+    best = {a: _best(rs) for a, rs in results.items()}
+    table_map = spec["table_map"]
+    paper_tab = _paper_rows(spec["table"])
+
+    rep = Report(out / "report.md", f"Path planning, {env} environment (paper Section V.B)")
+    rep.text(f"Profile `{prof.name}`: population {prof.pop_size}, {prof.max_iter} iterations, "
+             f"{prof.repeats} repeat(s) per algorithm; tuned from the paper's Table 1 controller on "
+             f"{', '.join(f'`{m}`' for m in spec['tune_maps'])}. Cost per episode: the paper's Eq. 31 "
+             "made precise (t/t_ref + s/s_ref on success, 10 + 10·remaining/s_ref on failure), the mean "
+             "over the maps. The paper's numbers are shown beside ours, never in place of them; its "
+             "'time cost' has no stated unit (ours is the robot's travel time in seconds, and the "
+             "controller's compute time per episode is listed too).")
+
+    # ---- Table 8 / 9: per algorithm, mean over repeats on the table map
+    rows, lengths, times = [], {}, {}
+    for a in prof.algorithms:
+        ms = [r.metrics[table_map] for r in results[a] if table_map in r.metrics]
+        costs = [r.cost for r in results[a]]
+        succ = float(np.mean([m["success_rate"] for m in ms]))
+        L = float(np.mean([m["path_length"] for m in ms]))
+        T = float(np.mean([m["time"] for m in ms]))
+        comp = float(np.mean([m["compute_time_per_step"] * m["steps"] for m in ms])) * 1e3
+        lengths[a], times[a] = L, T
+        p = paper_tab.get(a, {})
+        rows.append([f"{a}FC", "[10,10]", "[450,450]", L, T, succ, float(np.mean(costs)),
+                     float(np.std(costs, ddof=1)) if len(costs) > 1 else 0.0, comp,
+                     p.get("length_cost"), p.get("time_cost")])
+    rep.heading(f"Table {spec['table']}: length and time cost per algorithm ({table_map})")
+    rep.table(f"table{spec['table']}",
+              ["Path planning algorithm", "Start", "Goal", "Length cost (ours)", "Time cost (ours, s)",
+               "Success rate", "Tuning cost mean", "Tuning cost std", "Compute (ms/episode)",
+               "Length cost (paper)", "Time cost (paper)"], rows)
+
+    red_ours = total_cost_reduction(lengths, times) if "IAO" in lengths else None
+    pl = {a: r["length_cost"] for a, r in paper_tab.items()}
+    pt = {a: r["time_cost"] for a, r in paper_tab.items()}
+    red_paper = total_cost_reduction(pl, pt)
+    rep.heading("Normalised total-cost reduction of IAOFC against the others")
+    rows = []
+    for a in prof.algorithms:
+        if a == "IAO":
+            continue
+        rows.append([f"{a}FC", red_ours["reduction_vs"].get(a) if red_ours else None,
+                     red_paper["reduction_vs"].get(a)])
+    rows.append(["mean", red_ours["mean_reduction"] if red_ours else None,
+                 red_paper["mean_reduction"]])
+    rep.text("Length and time cost each divided by their maximum over the algorithms and added; "
+             "the reduction is 1 − total(IAOFC)/total(other), averaged over the others. The paper "
+             f"states about {paper_tables()['total_cost_reduction'][env]:.0%} for this environment; "
+             "its own table gives the value in the last column.")
+    rep.table(f"total_cost_reduction_{env}", ["Against", "Reduction (ours)", "Reduction (paper's table)"],
+              rows)
+
+    # ---- Table 7: IAO's tuned MFs beside the paper's
+    if "IAO" in best:
+        from ..tuning._space import table_rows
+
+        ours = table_rows(best["IAO"].controller)
+        paper7 = paper_tables()["table7"]
+        rows = []
+        for (var, term, shape, params), p in zip(ours, paper7):
+            ptxt = ("[" + " ".join(f"{v:g}" for v in p["params"]) + f"],[{p['scale']:g}],"
+                    f"[{p['lag'][0]:g} {p['lag'][1]:g}]")
+            rows.append([var, term, shape, params, ptxt])
+        rep.heading("Table 7: IAO's tuned membership functions")
+        rep.text(f"Best of {len(results['IAO'])} IAO run(s) (cost {best['IAO'].cost:.4g}; the Table 1 "
+                 f"controller's cost on the same episodes: {best['IAO'].initial_cost:.4g}).")
+        rep.table(f"table7_{env}", ["Fuzzy variable", "Fuzzy subset", "Membership function",
+                                    "Function parameters (ours)", "Function parameters (paper)"], rows)
+        best["IAO"].save_controller(out / f"iaofc_{env}.fis")
+        rep.link(out / f"iaofc_{env}.fis", f"IAO-tuned controller (.fis)")
+    for a, r in best.items():
+        r.save(out / f"tune_{a}_{env}.json")
+
+    # ---- figures
+    figures.add_environment_figures(rep, env, spec, best, results, out)
+
+    # ---- beyond the paper
+    start = _inputs.load_controller("table1")
+    ctrls = {"Table 1 (untuned)": start, **{f"{a}FC": best[a].controller for a in prof.algorithms}}
+    rep.heading("Beyond the paper: generalisation to unseen random maps")
+    rep.text(f"Each tuned controller (best run per algorithm) on {prof.unseen_maps} random maps it "
+             "never saw (seeds 1000, 1001, ...; `iaofc.sim` random map generator).")
+    rep.table(f"generalisation_{env}", ["Controller", "Maps", "Success rate", "Mean cost",
+                                        "Mean length (successes)", "Mean time (successes, s)"],
+              generalisation(ctrls, prof.unseen_maps, max_steps=prof.max_steps))
+
+    t1 = _type1_tuning(env, prof, seed)
+    rob = {"Table 1 IT2": start,
+           "Table 1 type-1": _inputs.wrap_system(_inputs.native_system(start).to_type1())}
+    if "IAO" in best:
+        rob["IAO-tuned IT2"] = best["IAO"].controller
+        rob["IAO-tuned IT2 as type-1"] = _inputs.wrap_system(
+            _inputs.native_system(best["IAO"].controller).to_type1())
+    rob["IAO-tuned type-1"] = t1.controller
+    heads = ["Controller"]
+    for s in prof.noise_levels:
+        heads += [f"success σ={s:g}", f"cost σ={s:g}"]
+    rep.heading("Beyond the paper: IT2 against type-1 under sensor noise")
+    rep.text(f"Gaussian noise σ on the normalised readings, {prof.noise_seeds} noise seed(s) per level, "
+             f"on {', '.join(spec['tune_maps'])}. 'IAO-tuned type-1' is a type-1 controller (same rules) "
+             "tuned by IAO with the same budget, the fair type-1 opponent; 'as type-1' drops the "
+             "tuned IT2 controller's footprint of uncertainty.")
+    rep.table(f"robustness_{env}", heads,
+              robustness(rob, list(spec["tune_maps"]), prof.noise_levels, prof.noise_seeds,
+                         prof.max_steps))
+    rep.text(f"_Wall time: {time.perf_counter() - t0:.1f} s._")
+    return rep.write()
