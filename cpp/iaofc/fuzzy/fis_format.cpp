@@ -427,7 +427,9 @@ std::string to_fis(const FuzzySystem& sys) {
   out << "ImpMethod='" << method_name(sys.imp_method()) << "'\n";
   out << "AggMethod='" << method_name(sys.agg_method()) << "'\n";
   out << "DefuzzMethod='" << (sugeno ? "wtaver" : "centroid") << "'\n";
-  if (t2) out << "TypeRedMethod='" << type_reduction_name(sys.type_reduction()) << "'\n";
+  // A type-1 system ignores it; written there only if changed, so that round trips are exact.
+  if (t2 || sys.type_reduction() != TypeReduction::KarnikMendel)
+    out << "TypeRedMethod='" << type_reduction_name(sys.type_reduction()) << "'\n";
   if (sys.num_points() != 101) out << "NumPoints=" << sys.num_points() << "\n";
   auto write_var = [&](const Variable& v, const char* section, std::size_t k, bool lower) {
     out << "\n[" << section << k << "]\n";

@@ -1,0 +1,109 @@
+""".fis and JSON round trips, the shipped preset files, malformed files."""
+import json
+import pickle
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import iaofc
+from iaofc.fuzzy import FuzzySystem, paper_controller, parse_fis, read_fis
+
+DATA = Path(iaofc.__file__).parent / "data"
+
+
+def inputs(n=200, seed=1):
+    rng = np.random.default_rng(seed)
+    X = rng.uniform(0, 1, (n, 6))
+    X[:, 3:5] = rng.uniform(-1, 1, (n, 2))
+    return X
+
+
+def custom_system():
+    fis = FuzzySystem("custom", and_method="prod", or_method="probor", agg_method="probor",
+                      type_reduction="eiasc", num_points=77)
+    fis.add_input("a", (-2, 3))
+    fis.add_input("b", (0, 1))
+    fis.add_output("y", (-1, 1))
+    shapes = [("gauss2mf", [0.3, -1, 0.5, 0.2]), ("gbellmf", [0.7, 2, 1]), ("dsigmf", [4, -1, 4, 1.5]),
+              ("psigmf", [5, -1, -5, 2]), ("smf", [-1, 1]), ("zmf", [-1, 2]), ("pimf", [-2, -1, 0, 2])]
+    for k, (s, p) in enumerate(shapes):
+        fis.add_mf("a", f"m{k}", s, p, scale=0.9 - 0.1 * k, lag=[0.1 * k, 0.05 * k])
+    fis.add_mf("b", "lo", "linzmf", [0.1, 0.6], lag=0.3)
+    fis.add_mf("b", "hi", "linsmf", [0.4, 0.9], scale=0.7)
+    fis.add_mf("y", "l", "trapmf", [-1, -0.8, -0.4, 0.1], lag=[0.2, 0.4])
+    fis.add_mf("y", "r", "trimf", [-0.2, 0.4, 1], scale=0.6, lag=0.1)
+    for k in range(7):
+        fis.add_rule([k + 1, 1 + k % 2], [1 + k % 2], weight=0.3 + 0.1 * k, connective="and" if k % 3 else "or")
+    fis.add_rule([-3, -1], [-1])
+    return fis
+
+
+def test_shipped_files_equal_the_presets():
+    for t in (1, 7):
+        path = DATA / f"paper_table{t}.fis"
+        assert path.read_text() == paper_controller(t).to_fis()
+        assert read_fis(path) == paper_controller(t)
+
+
+@pytest.mark.parametrize("make", [lambda: paper_controller(1), lambda: paper_controller(7), custom_system,
+                                  lambda: custom_system().to_type1()])
+def test_round_trips_give_identical_outputs(make, tmp_path):
+    fis = make()
+    X = inputs() if fis.num_inputs == 6 else np.random.default_rng(2).uniform([-2, 0], [3, 1], (300, 2))
+    y0, l0, r0 = fis.evaluate(X, interval=True)
+    p = fis.write_fis(tmp_path / "sys.fis")
+    assert p.exists() and not list(tmp_path.glob(".*.tmp"))
+    for other in (read_fis(p), parse_fis(fis.to_fis()), FuzzySystem.from_json(fis.to_json()),
+                  pickle.loads(pickle.dumps(fis)), fis.copy()):
+        y, l, r = other.evaluate(X, interval=True)
+        np.testing.assert_array_equal(y, y0)
+        np.testing.assert_array_equal(l, l0)
+        np.testing.assert_array_equal(r, r0)
+        assert other == fis
+    d = json.loads(fis.to_json())
+    assert d["format"] == "iaofc.fuzzy" and len(d["rules"]) == fis.num_rules
+
+
+def test_copy_is_independent():
+    a = paper_controller(1)
+    b = a.copy()
+    b.set_mf("Steer", "No", [0.2, 0.1])
+    assert a.variable("Steer").mfs[1].params == (0.0692, 0.0)
+    assert b.variable("Steer").mfs[1].params == (0.2, 0.1)
+    assert a.evaluate([1, 1, 1, 0, 0, 0.5]) != b.evaluate([1, 1, 1, 0, 0, 0.5])
+
+
+def test_malformed_fis_names_the_line(tmp_path):
+    text = paper_controller(1).to_fis().splitlines()
+    bad = list(text)
+    bad[19] = "MF2='Medium':'gaussmf',[0.0641 0.194],[1.5],[0.2 0.2]"
+    with pytest.raises(ValueError, match=r"line 20: input 'DistanceFront', MF 'Medium': lower scale"):
+        parse_fis("\n".join(bad))
+    bad = list(text)
+    bad[-1] = "0 0 0 5 0 2, 4 (1)"
+    with pytest.raises(ValueError, match=rf"line {len(text)}: expected a rule"):
+        parse_fis("\n".join(bad))
+    p = tmp_path / "bad.fis"
+    p.write_text("\n".join(text[:6] + ["NumRules=x"] + text[7:]))
+    with pytest.raises(ValueError, match=r"bad.fis, line 7: expected a non-negative integer for NumRules"):
+        read_fis(p)
+    with pytest.raises(ValueError, match="cannot open"):
+        read_fis(tmp_path / "missing.fis")
+    with pytest.raises(TypeError):
+        parse_fis(b"[System]")
+
+
+def test_bad_json():
+    with pytest.raises(ValueError, match="invalid JSON"):
+        FuzzySystem.from_json("{")
+    with pytest.raises(ValueError, match="not an iaofc.fuzzy"):
+        FuzzySystem.from_json("{}")
+    d = paper_controller(1).to_dict()
+    d["inputs"][0]["mfs"][0]["params"] = [-1, 0]
+    with pytest.raises(ValueError, match="input 'DistanceFront', MF 'Low': sigma must be > 0, got -1"):
+        FuzzySystem.from_dict(d)
+    d = paper_controller(1).to_dict()
+    del d["inputs"][1]["range"]
+    with pytest.raises(ValueError, match=r"inputs\[1\]: missing key 'range'"):
+        FuzzySystem.from_dict(d)
