@@ -1,0 +1,13 @@
+"""iaofc.sim: the Box2D navigation simulator (docs/sim.md).
+
+Maps (:func:`load_map`, :func:`builtin_maps`, :func:`random_map`), controllers (a FuzzySystem,
+:class:`FuzzyController`, the :class:`DWA` and :class:`APF` baselines), episodes
+(:func:`run_episode`, :func:`run_batch`). Plots are in :mod:`iaofc.sim.plotting`, the example
+report in :mod:`iaofc.sim.report`.
+"""
+from .controllers import APF, DWA, FuzzyController
+from .episode import OPTION_NAMES, BatchResult, Episode, run_batch, run_episode
+from .maps import Map, builtin_maps, load_map, random_map
+
+__all__ = ["Map", "load_map", "builtin_maps", "random_map", "FuzzyController", "DWA", "APF",
+           "Episode", "BatchResult", "run_episode", "run_batch", "OPTION_NAMES"]

@@ -1,0 +1,110 @@
+"""Controllers the simulator drives: the fuzzy controllers (IT2 or type-1, from a FuzzySystem)
+and the DWA / APF baselines. Each wraps a native controller; parameters are documented in
+docs/sim.md."""
+from __future__ import annotations
+
+from typing import Any
+
+from .._core import fuzzy as _fuzzy
+from .._core import sim as _sim
+
+__all__ = ["FuzzyController", "DWA", "APF", "as_controller"]
+
+
+def _native_system(system: Any) -> Any:
+    """The native FuzzySystem behind an iaofc.fuzzy.FuzzySystem (or a native one)."""
+    if isinstance(system, _fuzzy.FuzzySystem):
+        return system
+    for attr in ("native", "_sys"):
+        n = getattr(system, attr, None)
+        if isinstance(n, _fuzzy.FuzzySystem):
+            return n
+    raise TypeError(f"expected a FuzzySystem, got {type(system).__name__}")
+
+
+def _params(native_cls: Any, owner: str, kwargs: dict) -> Any:
+    p = native_cls()
+    for k, v in kwargs.items():
+        if k.startswith("_") or not hasattr(p, k):
+            names = ", ".join(n for n in dir(p) if not n.startswith("_"))
+            raise TypeError(f"{owner}: unknown parameter {k!r} (parameters: {names})")
+        cur = getattr(p, k)
+        if isinstance(cur, int):
+            ok = isinstance(v, int) and not isinstance(v, bool)
+        else:
+            ok = isinstance(v, (int, float)) and not isinstance(v, bool)
+        if not ok:
+            raise TypeError(f"{owner}: parameter {k!r} expects {type(cur).__name__}, got {v!r}")
+        setattr(p, k, type(cur)(v))
+    return p
+
+
+class _Wrapped:
+    _native: Any
+
+    @property
+    def native(self) -> Any:
+        """The native iaofc._core.sim controller."""
+        return self._native
+
+    @property
+    def name(self) -> str:
+        return self._native.name
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.name!r})"
+
+
+class FuzzyController(_Wrapped):
+    """A fuzzy system driving the robot as in the paper (docs/sim.md, Fuzzy controller).
+
+    ``type1=True`` drives with the same rules and every MF made type-1 (lag 0, scale 1).
+    Speed law: v = v_max * clamp(min(DF, DLF, DRF) / slow_distance, min_fraction, 1).
+    """
+
+    def __init__(self, system: Any, *, type1: bool = False, slow_distance: float = 0.5,
+                 min_fraction: float = 0.2):
+        native = _native_system(system)
+        if type1:
+            native = native.to_type1()
+        self.system = system
+        self.type1 = bool(type1)
+        self._native = _sim.FuzzyController(native, float(slow_distance), float(min_fraction))
+
+
+class DWA(_Wrapped):
+    """Dynamic Window Approach baseline on the three rays (keyword parameters: see docs/sim.md).
+
+    Defaults: v_accel=60, omega_accel=10, horizon=1.5, v_samples=5, omega_samples=15,
+    heading_weight=1, clearance_weight=1.2, velocity_weight=0.3, clearance_cap=40,
+    safety_margin=3, memory_steps=25.
+    """
+
+    def __init__(self, **params: Any):
+        self.params = _params(_sim.DWAParams, "DWA", params)
+        self._native = _sim.DWA(self.params)
+
+
+class APF(_Wrapped):
+    """Artificial Potential Field baseline on the three rays (keyword parameters: see docs/sim.md).
+
+    Defaults: attractive_gain=1, repulsive_gain=600, influence=50, heading_gain=3,
+    tangential=0.5, memory_steps=10.
+    """
+
+    def __init__(self, **params: Any):
+        self.params = _params(_sim.APFParams, "APF", params)
+        self._native = _sim.APF(self.params)
+
+
+def as_controller(controller: Any) -> Any:
+    """The native controller for a FuzzySystem, a FuzzyController / DWA / APF, or a native one."""
+    if isinstance(controller, _Wrapped):
+        return controller._native
+    if isinstance(controller, _sim.Controller):
+        return controller
+    try:
+        return FuzzyController(controller)._native
+    except TypeError:
+        raise TypeError("controller: expected a FuzzySystem, iaofc.sim.FuzzyController, DWA or APF, "
+                        f"got {type(controller).__name__}") from None

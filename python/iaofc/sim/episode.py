@@ -1,0 +1,180 @@
+"""Episodes: one run of a controller on a map (:func:`run_episode`), or many at once in parallel
+natively (:func:`run_batch`). Metrics and cost are defined in docs/sim.md."""
+from __future__ import annotations
+
+import math
+from typing import Any, Sequence
+
+import numpy as np
+
+from .._core import sim as _sim
+from .controllers import as_controller
+from .maps import Map, load_map
+
+__all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_options", "OPTION_NAMES"]
+
+_ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg")
+_NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}
+_EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction")
+OPTION_NAMES = (*_ROBOT, *_NOISE, *_EPISODE)
+
+_METRICS = ("outcome", "steps", "time", "path_length", "cost", "min_clearance", "mean_clearance",
+            "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance")
+
+
+def episode_options(seed: int = 0, **options: Any) -> Any:
+    """Native EpisodeOptions from keyword options (names in OPTION_NAMES; TypeError otherwise)."""
+    o = _sim.EpisodeOptions()
+    for k, v in options.items():
+        if k not in OPTION_NAMES:
+            raise TypeError(f"unknown option {k!r} (options: {', '.join(OPTION_NAMES)})")
+        if k == "clearance":
+            if not isinstance(v, bool):
+                raise TypeError(f"option 'clearance' expects a bool, got {v!r}")
+        elif k == "max_steps":
+            if not isinstance(v, (int, np.integer)) or isinstance(v, bool):
+                raise TypeError(f"option 'max_steps' expects an int, got {v!r}")
+        elif not isinstance(v, (int, float, np.integer, np.floating)) or isinstance(v, bool):
+            raise TypeError(f"option {k!r} expects a number, got {v!r}")
+        if k in _ROBOT:
+            r = o.robot
+            setattr(r, k, float(v))
+            o.robot = r
+        elif k in _NOISE:
+            n = o.noise
+            setattr(n, _NOISE[k], float(v))
+            o.noise = n
+        else:
+            setattr(o, k, v if k == "clearance" else (int(v) if k == "max_steps" else float(v)))
+    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or not 0 <= int(seed) < 2**64:
+        raise ValueError(f"seed: expected an integer in [0, 2**64), got {seed!r}")
+    o.seed = int(seed)
+    o.validate()
+    return o
+
+
+class Episode:
+    """The outcome and metrics of one episode (and its per-step ``trace`` when asked for).
+
+    ``trace`` maps variable names to numpy arrays: x, y, theta, time and dynamic_x / _y /
+    _angle (steps + 1 rows: the pose before each step and the final one); v, omega, Steer,
+    DistanceFront, DistanceFrontLeft, DistanceFrontRight, AngleGoal, Turn, DistanceGoal,
+    clearance (one per step).
+    """
+
+    def __init__(self, native: Any, trace: dict | None, map_name: str, controller: str, seed: int):
+        for k in _METRICS:
+            setattr(self, k, getattr(native, k))
+        self.final_pose = tuple(native.final_pose)
+        self.trace = trace
+        self.map = map_name
+        self.controller = controller
+        self.seed = seed
+
+    @property
+    def success(self) -> bool:
+        return self.outcome == "goal"
+
+    def metrics(self) -> dict:
+        """The metrics as a plain dict (JSON-friendly)."""
+        d = {k: getattr(self, k) for k in _METRICS}
+        d.update(map=self.map, controller=self.controller, seed=self.seed)
+        return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in d.items()}
+
+    def path(self) -> np.ndarray:
+        """(steps + 1) x 2 array of positions (needs trace=True)."""
+        if self.trace is None:
+            raise ValueError("this episode was run without trace=True")
+        return np.column_stack([self.trace["x"], self.trace["y"]])
+
+    def __repr__(self) -> str:
+        return (f"Episode({self.controller!r} on {self.map!r}: {self.outcome} after {self.steps} steps, "
+                f"length {self.path_length:.1f}, cost {self.cost:.4f})")
+
+
+def _map(m: Any) -> Map:
+    return m if isinstance(m, Map) else load_map(m)
+
+
+def run_episode(map: Any, controller: Any, seed: int = 0, trace: bool = False, **robot_options: Any) -> Episode:
+    """Run one episode of ``controller`` (a FuzzySystem, FuzzyController, DWA or APF) on ``map``
+    (a Map, built-in name, path or dict). ``seed`` keys the sensor noise. Options: radius,
+    v_max, omega_max, dt, ray_range, ray_angle_deg, noise_sigma, dropout, goal_tolerance,
+    max_steps, clearance, substep_fraction (docs/sim.md)."""
+    m = _map(map)
+    native = as_controller(controller)
+    o = episode_options(seed, **robot_options)
+    r, t = _sim.run_episode(m.native, native, o, bool(trace))
+    return Episode(r, t, m.name, native.name, int(seed))
+
+
+class BatchResult:
+    """Episodes of every (controller, map, seed) combination.
+
+    ``episodes[c][m][s]`` is an :class:`Episode`; ``cost``, ``path_length``, ``time``,
+    ``steps``, ``min_clearance`` are arrays of shape (controllers, maps, seeds) and
+    ``outcome`` an array of strings of that shape. ``mean_cost()`` averages over maps and
+    seeds (the tuning cost), per controller.
+    """
+
+    def __init__(self, episodes: list, shape: tuple[int, int, int]):
+        self.episodes = episodes
+        self.shape = shape
+        flat = [e for per_c in episodes for per_m in per_c for e in per_m]
+        for k in ("cost", "path_length", "time", "steps", "min_clearance", "mean_clearance",
+                  "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance"):
+            setattr(self, k, np.array([getattr(e, k) for e in flat]).reshape(shape))
+        self.outcome = np.array([e.outcome for e in flat], dtype=object).reshape(shape)
+
+    def mean_cost(self) -> np.ndarray:
+        return self.cost.reshape(self.shape[0], -1).mean(axis=1)
+
+    def success_rate(self) -> np.ndarray:
+        return (self.outcome == "goal").reshape(self.shape[0], -1).mean(axis=1)
+
+    def __getitem__(self, idx: tuple[int, int, int]) -> Episode:
+        c, m, s = idx
+        return self.episodes[c][m][s]
+
+    def __len__(self) -> int:
+        return int(np.prod(self.shape))
+
+    def __repr__(self) -> str:
+        return f"BatchResult(shape={self.shape}, mean cost per controller={np.round(self.mean_cost(), 4).tolist()})"
+
+
+def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[int] = (0,), *,
+              threads: int | None = None, trace: bool = False, **robot_options: Any) -> BatchResult:
+    """Run every (controller, map, seed) episode natively in parallel (OpenMP, GIL released).
+
+    Results do not depend on ``threads`` (default: OpenMP's, i.e. OMP_NUM_THREADS or all cores).
+    Native work runs one controller at a time so that Ctrl-C is honoured between them.
+    """
+    if isinstance(maps, (str, Map, dict)):
+        maps = [maps]
+    if not isinstance(controllers, (list, tuple)):
+        controllers = [controllers]
+    ms = [_map(m) for m in maps]
+    natives = [as_controller(c) for c in controllers]
+    seeds = [int(s) for s in seeds]
+    if not ms or not natives or not seeds:
+        raise ValueError("run_batch: need at least one map, one controller and one seed")
+    for s in seeds:
+        if not 0 <= s < 2**64:
+            raise ValueError(f"seeds: {s} is outside [0, 2**64)")
+    if threads is not None and (not isinstance(threads, int) or threads < 1):
+        raise ValueError(f"threads: expected a positive int, got {threads!r}")
+    o = episode_options(0, **robot_options)
+    native_maps = [m.native for m in ms]
+    episodes = []
+    for c, nc in enumerate(natives):
+        res, traces = _sim.run_batch(native_maps, [nc], seeds, o, threads or 0, bool(trace))
+        per_c = []
+        for mi, m in enumerate(ms):
+            row = []
+            for si, s in enumerate(seeds):
+                k = mi * len(seeds) + si
+                row.append(Episode(res[k], traces[k] if trace else None, m.name, nc.name, s))
+            per_c.append(row)
+        episodes.append(per_c)
+    return BatchResult(episodes, (len(natives), len(ms), len(seeds)))

@@ -1,0 +1,263 @@
+"""Maps: JSON loading with validation that names the JSON path of the first problem,
+the built-in maps, and the seeded random map generator (native)."""
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+from typing import Any, Iterable
+
+from .._core import sim as _sim
+
+__all__ = ["Map", "load_map", "builtin_maps", "random_map"]
+
+_MAPS_DIR = Path(__file__).resolve().parent.parent / "data" / "maps"
+_SHAPE_TYPES = ("polygon", "circle", "rect")
+_MODES = ("once", "bounce", "loop")
+
+
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _number(d: dict, key: str, path: str, default: Any = None) -> float:
+    if key not in d:
+        if default is not None:
+            return float(default)
+        raise ValueError(f"{path}.{key}: missing")
+    v = d[key]
+    if not _is_number(v):
+        raise ValueError(f"{path}.{key}: expected a number, got {type(v).__name__}")
+    return float(v)
+
+
+def _point(v: Any, path: str, lengths: Iterable[int] = (2,)) -> list[float]:
+    lengths = tuple(lengths)
+    if not isinstance(v, (list, tuple)) or len(v) not in lengths:
+        want = " or ".join(str(n) for n in lengths)
+        raise ValueError(f"{path}: expected a list of {want} numbers")
+    for i, x in enumerate(v):
+        if not _is_number(x):
+            raise ValueError(f"{path}[{i}]: expected a number, got {type(x).__name__}")
+    return [float(x) for x in v]
+
+
+def _points(v: Any, path: str) -> list[list[float]]:
+    if not isinstance(v, (list, tuple)):
+        raise ValueError(f"{path}: expected a list of [x, y] points")
+    return [_point(p, f"{path}[{i}]") for i, p in enumerate(v)]
+
+
+def _shape(d: Any, path: str) -> tuple[dict, Any]:
+    """Checks JSON types of one shape; returns (normalised dict, native Shape)."""
+    if not isinstance(d, dict):
+        raise ValueError(f"{path}: expected an object")
+    t = d.get("type")
+    if t not in _SHAPE_TYPES:
+        raise ValueError(f"{path}.type: expected one of {', '.join(_SHAPE_TYPES)}, got {t!r}")
+    if t == "polygon":
+        if "points" not in d:
+            raise ValueError(f"{path}.points: missing")
+        pts = _points(d["points"], f"{path}.points")
+        return {"type": t, "points": pts}, _sim.Shape.polygon(pts)
+    if "center" not in d:
+        raise ValueError(f"{path}.center: missing")
+    c = _point(d["center"], f"{path}.center")
+    if t == "circle":
+        r = _number(d, "radius", path)
+        return {"type": t, "center": c, "radius": r}, _sim.Shape.circle(c, r)
+    if "size" not in d:
+        raise ValueError(f"{path}.size: missing")
+    size = _point(d["size"], f"{path}.size")
+    angle = _number(d, "angle", path, default=0.0)
+    return {"type": t, "center": c, "size": size, "angle": angle}, _sim.Shape.rect(c, size, angle)
+
+
+def _build(data: Any) -> tuple[dict, Any]:
+    """JSON object -> (normalised dict, validated native map). Raises ValueError(path: problem)."""
+    if not isinstance(data, dict):
+        raise ValueError("map: expected a JSON object")
+    name = data.get("name", "map")
+    if not isinstance(name, str):
+        raise ValueError(f"name: expected a string, got {type(name).__name__}")
+    for key in ("size", "goal"):
+        if key not in data:
+            raise ValueError(f"{key}: missing")
+    size = _point(data["size"], "size")
+    start = _point(data.get("start", [10.0, 10.0]), "start", (2, 3))
+    goal = _point(data["goal"], "goal")
+    heading = start[2] if len(start) == 3 else None
+    out: dict[str, Any] = {"name": name, "size": size, "start": start, "goal": goal,
+                           "obstacles": [], "dynamic": []}
+    native = _sim.Map(name, size, start[:2], heading, goal)
+    obstacles = data.get("obstacles", [])
+    if not isinstance(obstacles, list):
+        raise ValueError("obstacles: expected a list")
+    for i, o in enumerate(obstacles):
+        d, s = _shape(o, f"obstacles[{i}]")
+        out["obstacles"].append(d)
+        native.add_obstacle(s)
+    dynamic = data.get("dynamic", [])
+    if not isinstance(dynamic, list):
+        raise ValueError("dynamic: expected a list")
+    for j, o in enumerate(dynamic):
+        path = f"dynamic[{j}]"
+        if not isinstance(o, dict):
+            raise ValueError(f"{path}: expected an object")
+        if "shape" not in o:
+            raise ValueError(f"{path}.shape: missing")
+        d, s = _shape(o["shape"], f"{path}.shape")
+        if ("velocity" in o) == ("waypoints" in o):
+            raise ValueError(f"{path}: give exactly one of 'velocity' or 'waypoints'")
+        if "velocity" in o:
+            v = _point(o["velocity"], f"{path}.velocity")
+            out["dynamic"].append({"shape": d, "velocity": v})
+            native.add_moving(s, v)
+        else:
+            wps = _points(o["waypoints"], f"{path}.waypoints")
+            speed = _number(o, "speed", path)
+            mode = o.get("mode", "once")
+            if mode not in _MODES:
+                raise ValueError(f"{path}.mode: expected one of {', '.join(_MODES)}, got {mode!r}")
+            out["dynamic"].append({"shape": d, "waypoints": wps, "speed": speed, "mode": mode})
+            native.add_path_follower(s, wps, speed, mode)
+    native.validate()  # geometry: C++ names the same JSON paths
+    return out, native
+
+
+def _shape_dict(s: Any) -> dict:
+    if s.kind == "polygon":
+        return {"type": "polygon", "points": [list(p) for p in s.points]}
+    if s.kind == "circle":
+        return {"type": "circle", "center": list(s.center), "radius": s.radius}
+    return {"type": "rect", "center": list(s.center), "size": list(s.size), "angle": s.angle}
+
+
+def _dict_from_native(m: Any) -> dict:
+    start = list(m.start) + ([m.heading] if m.heading is not None else [])
+    dyn = []
+    for d in m.dynamic:
+        if d.mode == "velocity":
+            dyn.append({"shape": _shape_dict(d.shape), "velocity": list(d.velocity)})
+        else:
+            dyn.append({"shape": _shape_dict(d.shape), "waypoints": [list(p) for p in d.waypoints],
+                        "speed": d.speed, "mode": d.mode})
+    return {"name": m.name, "size": list(m.size), "start": start, "goal": list(m.goal),
+            "obstacles": [_shape_dict(s) for s in m.obstacles], "dynamic": dyn}
+
+
+class Map:
+    """A validated navigation map (map units; see docs/sim.md for the JSON format).
+
+    Build with :func:`load_map`, :meth:`from_dict`, or :func:`random_map`. Immutable.
+    """
+
+    __slots__ = ("_data", "_native")
+
+    def __init__(self, data: dict, native: Any):
+        self._data = data
+        self._native = native
+
+    @classmethod
+    def from_dict(cls, data: Any) -> "Map":
+        """Validate a JSON-like dict; ValueError names the JSON path of the first problem."""
+        d, n = _build(data)
+        return cls(d, n)
+
+    @classmethod
+    def _from_native(cls, native: Any) -> "Map":
+        return cls(_dict_from_native(native), native)
+
+    name = property(lambda self: self._data["name"])
+    size = property(lambda self: tuple(self._data["size"]))
+    start = property(lambda self: tuple(self._data["start"][:2]))
+    goal = property(lambda self: tuple(self._data["goal"]))
+    start_heading = property(lambda self: self._native.start_heading, doc="radians")
+    obstacles = property(lambda self: [dict(o) for o in self._data["obstacles"]])
+    dynamic = property(lambda self: [dict(o) for o in self._data["dynamic"]])
+    native = property(lambda self: self._native, doc="The native iaofc._core.sim.Map.")
+
+    def to_dict(self) -> dict:
+        return json.loads(json.dumps(self._data))
+
+    def to_json(self, indent: int | None = 2) -> str:
+        """The map as JSON text that :func:`load_map` reads back to the same map."""
+        return json.dumps(self._data, indent=indent)
+
+    def convex_pieces(self, index: int) -> list[list[tuple[float, float]]]:
+        """The convex pieces (at most 8 vertices) Box2D gets for static obstacle ``index``."""
+        return [list(map(tuple, p)) for p in self._native.obstacles[index].convex_pieces()]
+
+    def dynamic_displacement(self, index: int, t: float) -> tuple[float, float]:
+        """How far dynamic obstacle ``index`` has moved from its initial pose at time t (s)."""
+        return tuple(self._native.dynamic[index].displacement(float(t)))
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Map) and self._data == other._data
+
+    def __repr__(self) -> str:
+        return (f"Map({self.name!r}, size={self.size}, {len(self._data['obstacles'])} obstacles, "
+                f"{len(self._data['dynamic'])} dynamic)")
+
+
+def builtin_maps() -> list[str]:
+    """Names of the maps shipped with iaofc (package data, python/iaofc/data/maps)."""
+    return sorted(p.stem for p in _MAPS_DIR.glob("*.json"))
+
+
+def load_map(source: "str | os.PathLike | dict | Map") -> Map:
+    """Load a map: a built-in name (see :func:`builtin_maps`), a JSON file path, or a dict.
+
+    Raises ValueError naming the JSON path of the first problem (e.g.
+    ``obstacles[3].points: self-intersecting (edges 2 and 5)``); nothing is loaded on error.
+    """
+    if isinstance(source, Map):
+        return source
+    if isinstance(source, dict):
+        return Map.from_dict(source)
+    if not isinstance(source, (str, os.PathLike)):
+        raise TypeError(f"load_map: expected a map name, a path or a dict, got {type(source).__name__}")
+    name = os.fspath(source)
+    if isinstance(source, str) and name in builtin_maps():
+        text = (_MAPS_DIR / f"{name}.json").read_text(encoding="utf-8")
+        where = f"built-in map {name!r}"
+    else:
+        p = Path(name)
+        if not p.is_file():
+            raise ValueError(f"no such map: {name!r} (not a file, and not one of {', '.join(builtin_maps())})")
+        text = p.read_text(encoding="utf-8")
+        where = str(p)
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise ValueError(f"{where}: invalid JSON at line {e.lineno}, column {e.colno}: {e.msg}") from None
+    return Map.from_dict(data)
+
+
+def random_map(seed: int, *, num_obstacles: int = 15, min_size: float = 20.0, max_size: float = 70.0,
+               concave_fraction: float = 0.3, num_dynamic: int = 0, dynamic_speed: float = 20.0,
+               free_radius: float = 25.0, size: tuple[float, float] = (500.0, 500.0),
+               start: tuple[float, float] = (10.0, 10.0), goal: tuple[float, float] = (450.0, 450.0)) -> Map:
+    """A random valid map from a seeded Philox stream: the same seed gives the same map.
+
+    Circles, rotated rectangles, convex polygons and (``concave_fraction`` of them) concave
+    star-shaped polygons of diameters in [min_size, max_size]; nothing within
+    ``free_radius`` of start or goal. ``num_dynamic`` 40 x 20 cars bounce along random segments.
+    """
+    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0 or seed >= 2**64:
+        raise ValueError(f"seed: expected an integer in [0, 2**64), got {seed!r}")
+    o = _sim.RandomMapOptions()
+    o.size = tuple(map(float, size))
+    o.start = tuple(map(float, start))
+    o.goal = tuple(map(float, goal))
+    o.num_obstacles = int(num_obstacles)
+    o.min_size = float(min_size)
+    o.max_size = float(max_size)
+    o.concave_fraction = float(concave_fraction)
+    o.num_dynamic = int(num_dynamic)
+    o.dynamic_speed = float(dynamic_speed)
+    o.free_radius = float(free_radius)
+    if not all(math.isfinite(x) for x in (*o.size, *o.start, *o.goal)):
+        raise ValueError("size, start, goal: must be finite")
+    return Map._from_native(_sim.random_map(seed, o))
