@@ -166,12 +166,13 @@ WOA::WOA(const Vector& lower, const Vector& upper, const Settings& s, const Opti
 
 void WOA::propose(int, RowMatrix& cand) {
   const double a = 2.0 - 2.0 * t_ / T_;
+  const double a2 = -1.0 - static_cast<double>(t_) / T_;  // l ~ U[a2, 1], as in WOA.m
   const Vector& xb = best_x();
   cand.resize(N_, D_);
   for (int i = 0; i < N_; ++i) {
     Stream r = stream(static_cast<std::uint64_t>(i), kMove);
     const double A = 2.0 * a * r.uniform() - a, C = 2.0 * r.uniform();
-    const double l = r.uniform(-1.0, 1.0), p = r.uniform();
+    const double l = (a2 - 1.0) * r.uniform() + 1.0, p = r.uniform();
     const int R = static_cast<int>(r.below(static_cast<std::uint64_t>(N_)));
     for (int j = 0; j < D_; ++j) {
       const double x = pop_.X(i, j);

@@ -72,7 +72,8 @@ class PSOGWO : public Algorithm {
 
 // WOA (Mirjalili & Lewis 2016): a = 2 - 2t/T, scalar A, C per whale; p < 0.5:
 // encircle the best (|A| < 1) or a random whale (|A| >= 1); else the logarithmic
-// spiral (b = 1, l ~ U[-1, 1]). No greedy selection.
+// spiral (b = 1, l ~ U[a2, 1], a2 from -1 to -2,
+// as in WOA.m). No greedy selection.
 class WOA : public Algorithm {
  public:
   WOA(const Vector& lower, const Vector& upper, const Settings& s, const Options& o);
