@@ -69,15 +69,17 @@ void init_tuning(nb::module_ m) {
   nb::class_<ParameterSpace>(m, "ParameterSpace")
       .def("__init__",
            [](ParameterSpace* self, const fuzzy::FuzzySystem& sys, const std::string& tune,
-              const std::vector<std::string>& freeze, bool split_lag) {
-             new (self) ParameterSpace(sys, tuning::Selection::parse(tune, freeze, split_lag));
+              const std::vector<std::string>& freeze, bool split_lag, double radius) {
+             new (self) ParameterSpace(sys, tuning::Selection::parse(tune, freeze, split_lag, radius));
            },
            nb::arg("system"), nb::arg("tune") = "all", nb::arg("freeze") = std::vector<std::string>{},
-           nb::arg("split_lag") = false)
+           nb::arg("split_lag") = false, nb::arg("radius") = 0.0)
       .def_prop_ro("dim", &ParameterSpace::dim)
       .def_prop_ro("names", &ParameterSpace::names)
       .def_prop_ro("lower", [](const ParameterSpace& s) { return optim::Vector(s.lower()); })
       .def_prop_ro("upper", [](const ParameterSpace& s) { return optim::Vector(s.upper()); })
+      .def_prop_ro("hard_lower", [](const ParameterSpace& s) { return optim::Vector(s.hard_lower()); })
+      .def_prop_ro("hard_upper", [](const ParameterSpace& s) { return optim::Vector(s.hard_upper()); })
       .def_prop_ro("base", &ParameterSpace::base)
       .def("encode", &ParameterSpace::encode, nb::arg("system"))
       .def("decode",

@@ -50,6 +50,8 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--tune", default="all", help="which parameters: all, upper, lower, inputs, output, ...")
     t.add_argument("--freeze", action="append", default=[], metavar="PATTERN",
                    help="parameter-name pattern to keep fixed (e.g. 'Steer.*'); repeatable")
+    t.add_argument("--radius", type=float, default=0.1,
+                   help="search box: start value +/- RADIUS x full range (0 = full bounds; default 0.1)")
     t.add_argument("--episode-seeds", type=int, default=1, help="noise seeds per map")
     t.add_argument("--noise", type=float, default=0.0, help="sensor noise sigma during tuning")
     t.add_argument("--checkpoint", default=None, metavar="FILE",
@@ -123,7 +125,7 @@ def _cmd_tune(a: argparse.Namespace) -> int:
         raise UserError(f"--max-iter must be >= 1, got {a.max_iter}")
     res = tuning.tune(controller, maps, method=a.method, pop_size=a.pop_size, max_iter=a.max_iter,
                       seed=a.seed, progress=not a.no_progress, checkpoint=a.checkpoint,
-                      tune_params=a.tune, freeze=a.freeze, episode_seeds=a.episode_seeds,
+                      params=a.tune, freeze=a.freeze, radius=a.radius, episode_seeds=a.episode_seeds,
                       noise=a.noise, n_threads=a.threads)
     res.save_controller(a.out)
     if a.result:

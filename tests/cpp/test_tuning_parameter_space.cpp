@@ -176,3 +176,26 @@ TEST_CASE("type-1 systems have no lower-MF parameters; a foreign system is rejec
   other.add_input("a", 0, 1);
   CHECK_THROWS_AS(ParameterSpace(paper_controller(1)).encode(other), std::invalid_argument);
 }
+
+TEST_CASE("radius narrows the search box around the base, decoding keeps the full bounds") {
+  const FuzzySystem t1 = paper_controller(1);
+  const ParameterSpace full(t1);
+  const ParameterSpace near(t1, Selection::parse("all", {}, false, 0.1));
+  REQUIRE(near.dim() == full.dim());
+  const auto x0 = near.encode(t1);
+  for (int i = 0; i < near.dim(); ++i) {
+    INFO(near.names()[i]);
+    const double w = full.upper()[i] - full.lower()[i];
+    CHECK(near.lower()[i] == std::max(full.lower()[i], x0[i] - 0.1 * w));
+    CHECK(near.upper()[i] == std::min(full.upper()[i], x0[i] + 0.1 * w));
+    CHECK(near.hard_lower()[i] == full.lower()[i]);
+    CHECK(near.hard_upper()[i] == full.upper()[i]);
+    CHECK(near.lower()[i] <= x0[i]);
+    CHECK(x0[i] <= near.upper()[i]);
+  }
+  // Outside the search box but inside the full bounds: decoded as given, not clipped to the box.
+  Eigen::VectorXd x = x0;
+  x[0] = full.upper()[0];
+  CHECK(near.repair(x.data())[0] == full.upper()[0]);
+  CHECK_THROWS_AS(Selection::parse("all", {}, false, 1.5), std::invalid_argument);
+}

@@ -88,10 +88,14 @@ bool glob_match(const std::string& p, const std::string& s) {
 }
 
 Selection Selection::parse(const std::string& spec, const std::vector<std::string>& freeze,
-                           bool split_lag) {
+                           bool split_lag, double radius) {
+  if (!(radius >= 0.0 && radius <= 1.0))
+    throw std::invalid_argument("radius must be in [0, 1] (0 = the full bounds), got " +
+                                std::to_string(radius));
   Selection sel;
   sel.freeze = freeze;
   sel.split_lag = split_lag;
+  sel.radius = radius;
   bool any_kind = false, any_side = false, upper = false, lower = false, inputs = false, outputs = false;
   std::stringstream ss(spec);
   std::string tok;
@@ -190,13 +194,23 @@ ParameterSpace::ParameterSpace(const fuzzy::FuzzySystem& base, const Selection& 
   if (free_.empty())
     throw std::invalid_argument("nothing to tune: the selection leaves no free parameter");
 
+  if (!(sel.radius >= 0.0 && sel.radius <= 1.0))
+    throw std::invalid_argument("radius must be in [0, 1], got " + std::to_string(sel.radius));
   lower_.resize(dim());
   upper_.resize(dim());
+  hard_lower_.resize(dim());
+  hard_upper_.resize(dim());
   for (int k = 0; k < dim(); ++k) {
     const Parameter& p = all_[free_[k]];
     names_.push_back(p.name);
-    lower_[k] = p.lower;
-    upper_[k] = p.upper;
+    hard_lower_[k] = lower_[k] = p.lower;
+    hard_upper_[k] = upper_[k] = p.upper;
+    if (sel.radius > 0.0) {
+      const double c = clip(base_value_[free_[k]], p.lower, p.upper);
+      const double r = sel.radius * (p.upper - p.lower);
+      lower_[k] = std::max(p.lower, c - r);
+      upper_[k] = std::min(p.upper, c + r);
+    }
   }
 }
 

@@ -35,9 +35,13 @@ struct Selection {
   std::vector<std::string> only;    // if non-empty, a name must match one of these
   std::vector<std::string> freeze;  // a name matching one of these is fixed at the base value
   bool split_lag = false;           // one lag per side (lag_left, lag_right) instead of one shared lag
+  // Search box: 0 = the full bounds; r in (0, 1] = the base value +/- r * (full width), cut to the
+  // full bounds (a trust region around the designed controller). Decoding still accepts the
+  // full bounds, so any vector stays valid.
+  double radius = 0.0;
 
   static Selection parse(const std::string& spec, const std::vector<std::string>& freeze = {},
-                         bool split_lag = false);  // throws std::invalid_argument on an empty spec
+                         bool split_lag = false, double radius = 0.0);  // throws std::invalid_argument on an empty spec
 };
 
 // '*' matches any run of characters, '?' one character; the whole name must match.
@@ -64,8 +68,11 @@ class ParameterSpace {
 
   int dim() const { return static_cast<int>(free_.size()); }
   const std::vector<std::string>& names() const { return names_; }
+  // The search box (see Selection::radius) and the full bounds decoding clips to.
   const Vector& lower() const { return lower_; }
   const Vector& upper() const { return upper_; }
+  const Vector& hard_lower() const { return hard_lower_; }
+  const Vector& hard_upper() const { return hard_upper_; }
   const fuzzy::FuzzySystem& base() const { return base_; }
   // Every parameter of the controller (free and frozen) and which of them are free.
   const std::vector<Parameter>& all_parameters() const { return all_; }
@@ -100,7 +107,7 @@ class ParameterSpace {
   std::vector<double> base_value_; // all_ index -> the base's value
   std::vector<MfSlot> slots_;
   std::vector<std::string> names_;
-  Vector lower_, upper_;
+  Vector lower_, upper_, hard_lower_, hard_upper_;
 };
 
 }  // namespace iaofc::tuning

@@ -190,9 +190,10 @@ def add_environment_figures(rep: Any, env: str, spec: Mapping[str, Any], best: M
             sub = "ab"[k] if k < 2 else str(k)
             rep.figure(plot_paths(name, {"IAOFC": tr}, title=f"IAOFC on {name}"),
                        f"fig{fig_no}{sub}_path_{name}", f"Figure {fig_no}({sub}): IAOFC's path on {name}")
+            tsub = ("cd"[k] if k < 2 else str(k)) if fig_no == 16 else "c"
             rep.figure(plot_traces(tr, title=f"IAOFC on {name}: controller variables per step"),
-                       f"fig{fig_no}_traces_{name}",
-                       f"Figure {fig_no}: the controller's inputs and output per step on {name}")
+                       f"fig{fig_no}{tsub}_traces_{name}",
+                       f"Figure {fig_no}({tsub}): the controller's inputs and output per step on {name}")
     table_map = spec["table_map"]
     traces = {f"{a}FC": run_episode(r.controller, table_map)[1] for a, r in best.items()}
     rep.figure(plot_paths(table_map, traces, title=f"All tuned controllers on {table_map}"),

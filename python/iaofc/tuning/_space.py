@@ -64,7 +64,9 @@ class ParameterSpace:
 
     ``tune`` selects groups: ``"all"``, ``"upper"``, ``"lower"`` (scale and lag), ``"inputs"``,
     ``"outputs"``, name patterns (``"Steer.*"``), or comma-separated combinations (``"lower,outputs"``).
-    ``freeze`` lists name patterns kept at the controller's values. Names look like
+    ``freeze`` lists name patterns kept at the controller's values. ``radius`` in (0, 1] narrows
+    the search box to the controller's value ± radius × the full width (a trust region around the
+    designed controller); 0 searches the full bounds. Names look like
     ``DistanceFront.Low.sigma``, ``DistanceFront.Low.scale``, ``DistanceFront.Low.lag``.
 
     Any vector decodes to a valid controller: values are clipped to ``bounds``, triangle and
@@ -72,7 +74,8 @@ class ParameterSpace:
     """
 
     def __init__(self, controller: Any, tune: str | Sequence[str] = "all",
-                 freeze: Iterable[str] | str | None = None, split_lag: bool = False):
+                 freeze: Iterable[str] | str | None = None, split_lag: bool = False,
+                 radius: float = 0.0):
         from .._core import tuning as _ct
 
         if not isinstance(tune, str):
@@ -83,8 +86,9 @@ class ParameterSpace:
         self.tune = tune
         self.freeze = list(freeze or [])
         self.split_lag = bool(split_lag)
+        self.radius = float(radius)
         self._native = _ct.ParameterSpace(_inputs.native_system(controller), tune, self.freeze,
-                                          self.split_lag)
+                                          self.split_lag, self.radius)
 
     @property
     def native(self):
@@ -105,6 +109,11 @@ class ParameterSpace:
     def bounds(self) -> np.ndarray:
         """``(dim, 2)`` array of [lower, upper] per parameter (as ``scipy.optimize`` takes them)."""
         return np.column_stack([self._native.lower, self._native.upper])
+
+    @property
+    def hard_bounds(self) -> np.ndarray:
+        """The full bounds decoding clips to (equal to ``bounds`` when ``radius`` is 0)."""
+        return np.column_stack([self._native.hard_lower, self._native.hard_upper])
 
     @property
     def lower(self) -> np.ndarray:
@@ -150,4 +159,4 @@ class ParameterSpace:
 
     def __repr__(self) -> str:
         return (f"ParameterSpace(dim={self.dim}, tune={self.tune!r}, freeze={self.freeze!r}, "
-                f"split_lag={self.split_lag})")
+                f"split_lag={self.split_lag}, radius={self.radius})")

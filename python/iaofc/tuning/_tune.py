@@ -136,7 +136,8 @@ def evaluate_controller(controller: Any, maps: Any, episode_seeds: int | Sequenc
 
 def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_iter: int,
                seed: int, run_key: int, progress: bool, checkpoint: str | os.PathLike | None,
-               params: str, freeze: Sequence[str], split_lag: bool, seeds: list[int],
+               params: str, freeze: Sequence[str], split_lag: bool, radius: float,
+               seeds: list[int],
                noise: float, dropout: float, max_steps: int, type1: bool, n_threads: int | None,
                max_evals: int | None, checkpoint_every: int,
                callback: Callable[[dict[str, Any]], Any] | None,
@@ -146,7 +147,8 @@ def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_it
     from .._core import tuning as _ct
 
     t0 = time.perf_counter()
-    space = ParameterSpace(controller, tune=params, freeze=freeze, split_lag=split_lag)
+    space = ParameterSpace(controller, tune=params, freeze=freeze, split_lag=split_lag,
+                           radius=radius)
     maps_n, names = _inputs.resolve_maps(maps)
     threads = int(n_threads or 0)
     prob = _ct.NavigationProblem(space.native, maps_n, seeds, int(max_steps), 10.0, float(noise),
@@ -154,7 +156,7 @@ def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_it
     run = _ct.TuningRun(prob, method, int(pop_size), int(max_iter), int(seed), int(run_key),
                         -1 if max_evals is None else int(max_evals), options)
     cfg = {"method": method, "pop_size": int(pop_size), "max_iter": int(max_iter), "seed": int(seed),
-           "run": int(run_key), "options": options, "names": space.names,
+           "run": int(run_key), "options": options, "names": space.names, "radius": float(radius),
            "bounds": hashlib.sha256(space.bounds.tobytes()).hexdigest(),
            "controller": hashlib.sha256(_inputs.fis_text(controller).encode()).hexdigest(),
            "maps": [_inputs.map_fingerprint(m) for m in maps_n], "seeds": seeds,
@@ -217,7 +219,7 @@ def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_it
 
 def make_task(controller_fis: str, maps: Any, *, method: str = "IAO", pop_size: int = 50,
               max_iter: int = 100, seed: int = 0, run_key: int = 0, params: str = "all",
-              freeze: Sequence[str] = (), split_lag: bool = False,
+              freeze: Sequence[str] = (), split_lag: bool = False, radius: float = 0.1,
               episode_seeds: int | Sequence[int] = 1, noise: float = 0.0, dropout: float = 0.0,
               max_steps: int = 2000, type1: bool = False, n_threads: int | None = None,
               max_evals: int | None = None, checkpoint: str | None = None,
@@ -226,7 +228,8 @@ def make_task(controller_fis: str, maps: Any, *, method: str = "IAO", pop_size: 
     return dict(controller_fis=controller_fis, maps=maps, method=str(method),
                 pop_size=int(pop_size), max_iter=int(max_iter), seed=int(seed),
                 run_key=int(run_key), progress=False, checkpoint=checkpoint, params=str(params),
-                freeze=list(freeze), split_lag=bool(split_lag), seeds=_seeds(episode_seeds),
+                freeze=list(freeze), split_lag=bool(split_lag), radius=float(radius),
+                seeds=_seeds(episode_seeds),
                 noise=float(noise), dropout=float(dropout), max_steps=int(max_steps),
                 type1=bool(type1), n_threads=n_threads, max_evals=max_evals,
                 checkpoint_every=int(checkpoint_every), callback=None,
@@ -249,7 +252,7 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
          max_iter: int = 100, seed: int = 0, progress: bool = True,
          checkpoint: str | os.PathLike | None = None, executor: Any = None, *,
          repeats: int = 1, params: str | Sequence[str] = "all",
-         freeze: Iterable[str] | str | None = None, split_lag: bool = False,
+         freeze: Iterable[str] | str | None = None, split_lag: bool = False, radius: float = 0.1,
          episode_seeds: int | Sequence[int] = 1, noise: float = 0.0, dropout: float = 0.0,
          max_steps: int = 2000, type1: bool = False, n_threads: int | None = None,
          max_evals: int | None = None, checkpoint_every: int = 5,
@@ -261,6 +264,9 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
     method       optimizer name (IAO, AO, PSOGWO, LSSA, FASSA, EOSMICOA, ...); ``**options`` are
                  that optimizer's options
     params, freeze, split_lag   which parameters are tuned (see :class:`ParameterSpace`)
+    radius       the search box: the start controller's values +/- radius x each parameter's full
+                 range (default 0.1: tuning refines the designed controller, as the paper does;
+                 random controllers from the full box rarely reach the goal); 0 = the full box
     episode_seeds an int n (seeds 0..n-1) or a list of sensor-noise seeds run on every map;
                  the cost is the mean over maps x seeds of the paper's episode cost
     noise, dropout  sensor noise while tuning; max_steps the episode timeout
@@ -288,6 +294,7 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
     freeze = [freeze] if isinstance(freeze, str) else list(freeze or [])
     common = dict(method=str(method), pop_size=int(pop_size), max_iter=int(max_iter),
                   seed=int(seed), params=str(params), freeze=freeze, split_lag=bool(split_lag),
+                  radius=float(radius),
                   seeds=_seeds(episode_seeds), noise=float(noise), dropout=float(dropout),
                   max_steps=int(max_steps), type1=bool(type1), n_threads=n_threads,
                   max_evals=max_evals, checkpoint_every=int(checkpoint_every),
