@@ -60,14 +60,15 @@ MotionMode mode_of(const std::string& s) {
 }
 
 // A copy of a vector as a 1-D (or 2-D: rows x cols) numpy array owned by Python.
-nb::ndarray<nb::numpy, double> to_numpy(const std::vector<double>& v, std::size_t cols = 0) {
+nb::ndarray<nb::numpy, double> to_numpy(const std::vector<double>& v, std::size_t rows = 0,
+                                        std::size_t cols = 0, bool matrix = false) {
   auto* data = new std::vector<double>(v);
   nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<double>*>(p); });
-  if (cols == 0) {
+  if (!matrix) {
     const std::size_t shape[1] = {data->size()};
     return nb::ndarray<nb::numpy, double>(data->data(), 1, shape, owner);
   }
-  const std::size_t shape[2] = {data->size() / cols, cols};
+  const std::size_t shape[2] = {rows, cols};
   return nb::ndarray<nb::numpy, double>(data->data(), 2, shape, owner);
 }
 
@@ -87,10 +88,11 @@ nb::dict trace_dict(const Trace& t) {
   d["Turn"] = to_numpy(t.turn);
   d["DistanceGoal"] = to_numpy(t.distance_goal);
   d["clearance"] = to_numpy(t.clearance);
-  const std::size_t nd = t.num_dynamic > 0 ? t.num_dynamic : 1;
-  d["dynamic_x"] = to_numpy(t.dynamic_x, nd);
-  d["dynamic_y"] = to_numpy(t.dynamic_y, nd);
-  d["dynamic_angle"] = to_numpy(t.dynamic_angle, nd);
+  // (steps + 1) x num_dynamic, also when there is no moving obstacle.
+  const std::size_t rows = t.x.size(), nd = t.num_dynamic;
+  d["dynamic_x"] = to_numpy(t.dynamic_x, rows, nd, true);
+  d["dynamic_y"] = to_numpy(t.dynamic_y, rows, nd, true);
+  d["dynamic_angle"] = to_numpy(t.dynamic_angle, rows, nd, true);
   return d;
 }
 }  // namespace

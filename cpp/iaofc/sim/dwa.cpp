@@ -63,8 +63,12 @@ Command DWA::command(const Observation& obs) {
       Pose q = obs.pose;
       for (int k = 1; k <= n_roll; ++k) {
         q = integrate_unicycle(obs.pose, v, w, k * dt);
-        double c = p_.clearance_cap;
-        for (const Vec2& pnt : near_) c = std::min(c, norm(pnt - Vec2{q.x, q.y}) - robot_.radius);
+        double d2 = std::numeric_limits<double>::infinity();
+        for (const Vec2& pnt : near_) {
+          const double dx = pnt.x - q.x, dy = pnt.y - q.y;
+          d2 = std::min(d2, dx * dx + dy * dy);
+        }
+        const double c = std::min(p_.clearance_cap, std::sqrt(d2) - robot_.radius);
         clear = std::min(clear, c);
         if (c < p_.safety_margin && !std::isfinite(free_run)) free_run = v * (k - 1) * dt;
       }
