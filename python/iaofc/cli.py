@@ -86,6 +86,9 @@ def _cmd_reproduce(a: argparse.Namespace) -> int:
     try:
         path = runner.reproduce(a.part, out, profile=a.profile, executor=executor,
                                 progress=not a.no_progress)
+    except runner.PartUnavailable as exc:
+        print(f"iaofc: some parts were not produced: {exc}", file=sys.stderr)
+        return 1
     finally:
         if closer is not None:
             closer()

@@ -1,0 +1,163 @@
+"""iaofc.tune: improves the paper's controller, deterministic, resumable, interruptible, and the
+same through any executor (threads, spawned processes, a Dask cluster)."""
+from __future__ import annotations
+
+import concurrent.futures as cf
+import math
+import pickle
+
+import numpy as np
+import pytest
+
+import iaofc
+from iaofc.fuzzy import paper_controller
+from iaofc.tuning import TuneResult, evaluate_controller, load_checkpoint, process_pool, tune
+from iaofc.tuning import _inputs
+
+SMALL = dict(pop_size=8, max_iter=4, progress=False)
+
+
+def _spec_cost(metrics, world_map, v_max=30.0):
+    """The cost of spec simulation.md (Cost), from an episode's metrics, written independently."""
+    m = _inputs.load_map(world_map)
+    (sx, sy), (gx, gy) = m.start, m.goal
+    s_ref = math.hypot(gx - sx, gy - sy)
+    t_ref = s_ref / v_max
+    if metrics["outcome"] == "goal":
+        return metrics["time"] / t_ref + metrics["path_length"] / s_ref
+    return 10.0 + 10.0 * metrics["final_distance"] / s_ref
+
+
+@pytest.fixture(scope="module")
+def tuned():
+    return tune(paper_controller(1), "static-complex", pop_size=10, max_iter=5, seed=0,
+                progress=False)
+
+
+def test_tuning_improves_table1_on_static_complex(tuned):
+    start = evaluate_controller(paper_controller(1), "static-complex")
+    assert tuned.initial_cost == pytest.approx(start["cost"])
+    assert tuned.cost < start["cost"]
+    # Independent check of the reported cost: rerun the tuned controller's episode and apply
+    # the spec's formula to its metrics.
+    metrics, _ = _inputs.run_episode(tuned.controller, "static-complex", trace=False)
+    assert tuned.cost == pytest.approx(_spec_cost(metrics, "static-complex"), rel=1e-12)
+    assert tuned.metrics["static-complex"]["path_length"] == pytest.approx(metrics["path_length"])
+    # Convergence history: one entry per iteration, never increasing, ends at the cost.
+    h = np.asarray(tuned.history)
+    assert len(h) == tuned.nit == 5
+    assert np.all(np.diff(h) <= 0) and h[-1] == tuned.cost
+    assert tuned.nfev > 10 * 5
+    assert isinstance(tuned.controller, iaofc.fuzzy.FuzzySystem)
+    assert len(tuned.table()) == 22 and tuned.table()[0][:3] == ["DistanceFront", "Low", "Gaussmf"]
+    assert "| DistanceFront | Low | Gaussmf |" in tuned.table_markdown()
+
+
+def test_result_round_trips(tuned, tmp_path):
+    p = tuned.save(tmp_path / "r.json")
+    back = TuneResult.load(p)
+    assert back.cost == tuned.cost and np.array_equal(back.x, tuned.x)
+    assert back.controller == tuned.controller
+    clone = pickle.loads(pickle.dumps(tuned))
+    assert clone.controller == tuned.controller and clone.metrics == tuned.metrics
+    fis = tuned.save_controller(tmp_path / "t.fis")
+    again = evaluate_controller(str(fis), "static-complex")
+    assert again["cost"] == tuned.cost  # the .fis round trip is exact
+    assert '"table7"' in tuned.to_json()
+
+
+def test_same_seed_same_result_and_thread_count_independent():
+    a = tune("table1", "static-simple", seed=3, n_threads=1, **SMALL)
+    b = tune("table1", "static-simple", seed=3, n_threads=2, **SMALL)
+    c = tune("table1", "static-simple", seed=4, n_threads=2, **SMALL)
+    assert np.array_equal(a.x, b.x) and np.array_equal(a.history, b.history)
+    assert a.nfev == b.nfev
+    assert not np.array_equal(a.x, c.x)
+
+
+def test_checkpoint_resume_equals_uninterrupted(tmp_path):
+    full = tune("table1", "static-complex", seed=1, **SMALL)
+    ck = tmp_path / "run.ckpt"
+    seen = []
+
+    def stop_at_2(info):
+        seen.append(info["iteration"])
+        if info["iteration"] >= 2:
+            raise KeyboardInterrupt
+
+    part = tune("table1", "static-complex", seed=1, checkpoint=ck, callback=stop_at_2,
+                checkpoint_every=1, **SMALL)
+    assert part.interrupted and part.nit == 2 and not part.success
+    assert ck.exists() and load_checkpoint(ck)["meta"]["iterations"] == 2
+    resumed = tune("table1", "static-complex", seed=1, checkpoint=ck, **SMALL)
+    assert not resumed.interrupted
+    assert np.array_equal(resumed.x, full.x)
+    assert np.array_equal(resumed.history, full.history)
+    assert resumed.nfev == full.nfev
+    assert resumed.evaluated < full.nfev  # the first two iterations were replayed, not re-run
+    # A checkpoint from another configuration is refused, naming what differs.
+    with pytest.raises(ValueError, match="pop_size"):
+        tune("table1", "static-complex", seed=1, checkpoint=ck, pop_size=9, max_iter=4,
+             progress=False)
+
+
+def test_ctrl_c_keeps_best_so_far():
+    calls = []
+
+    def interrupt(info):
+        calls.append(info)
+        if len(calls) == 3:
+            raise KeyboardInterrupt
+
+    r = tune("table1", "static-complex", seed=2, callback=interrupt, pop_size=8, max_iter=50,
+             progress=False)
+    assert r.interrupted and r.nit < 50
+    assert math.isfinite(r.cost) and r.cost <= r.initial_cost + 20
+    assert r.cost == min(c["cost"] for c in calls)
+
+
+def test_executors_give_the_serial_result():
+    serial = tune("table1", "static-simple", seed=5, repeats=2, **SMALL)
+    with cf.ThreadPoolExecutor(2) as ex:
+        threaded = tune("table1", "static-simple", seed=5, repeats=2, executor=ex, **SMALL)
+    assert [r["cost"] for r in serial.runs] == [r["cost"] for r in threaded.runs]
+    assert np.array_equal(serial.x, threaded.x)
+    assert len(serial.runs) == 2 and serial.cost == min(r["cost"] for r in serial.runs)
+    assert serial.runs[0]["x"] != serial.runs[1]["x"]  # repeats differ (run keys 0, 1)
+
+
+def test_spawned_process_pool():
+    pool = process_pool(2)
+    assert pool._mp_context.get_start_method() == "spawn"
+    with pool:
+        r = tune("table1", "static-simple", seed=5, repeats=2, executor=pool, **SMALL)
+    serial = tune("table1", "static-simple", seed=5, repeats=2, **SMALL)
+    assert [x["cost"] for x in r.runs] == [x["cost"] for x in serial.runs]
+    with pytest.raises(ValueError):
+        process_pool(0)
+
+
+def test_dask_local_cluster():
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        r = tune("table1", "static-simple", seed=5, repeats=2, executor=client, **SMALL)
+    serial = tune("table1", "static-simple", seed=5, repeats=2, **SMALL)
+    assert [x["cost"] for x in r.runs] == [x["cost"] for x in serial.runs]
+    assert np.array_equal(r.x, serial.x)
+
+
+def test_bad_input_names_the_problem(tmp_path):
+    with pytest.raises(ValueError, match="NoSuchMethod"):
+        tune("table1", "static-simple", method="NoSuchMethod", **SMALL)
+    with pytest.raises(ValueError, match=r"maps\[1\]"):
+        tune("table1", ["static-simple", "no-such-map"], **SMALL)
+    with pytest.raises(ValueError, match="pop_size"):
+        tune("table1", "static-simple", pop_size=1, max_iter=2, progress=False)
+    with pytest.raises(FileNotFoundError, match="nope.fis"):
+        tune(str(tmp_path / "nope.fis"), "static-simple", **SMALL)
+    with pytest.raises(ValueError, match="freeze"):
+        tune("table1", "static-simple", freeze=["Nope.*"], **SMALL)
+    with pytest.raises(TypeError, match="option"):
+        tune("table1", "static-simple", bogus=[1], **SMALL)
