@@ -11,6 +11,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from .._io import atomic_write_bytes
+from .episode import Episode
 from .maps import Map, load_map
 
 __all__ = ["plot_map", "plot_dynamic_track", "plot_trace", "animate_episode", "TRACE_VARIABLES"]
@@ -49,7 +50,7 @@ def _shape_patch(shape: dict, offset=(0.0, 0.0), **style: Any):
 
 
 def _path_of(p: Any) -> np.ndarray:
-    if hasattr(p, "trace"):
+    if isinstance(p, Episode):
         if p.trace is None:
             raise ValueError("plot_map: an Episode needs trace=True to be drawn")
         return np.column_stack([p.trace["x"], p.trace["y"]])
@@ -101,13 +102,14 @@ def plot_map(map: Any, paths: Sequence[Any] | Any = (), labels: Sequence[str] | 
     _draw_map(ax, m)
     for k, p in enumerate(paths):
         xy = _path_of(p)
-        label = labels[k] if labels else (getattr(p, "controller", None) or f"path {k + 1}")
-        if hasattr(p, "outcome"):
+        is_episode = isinstance(p, Episode)
+        label = labels[k] if labels else (p.controller if is_episode else f"path {k + 1}")
+        if is_episode:
             label = f"{label} ({p.outcome})"
         line, = ax.plot(xy[:, 0], xy[:, 1], linewidth=1.6, label=label)
         ax.add_patch(_shape_patch({"type": "circle", "center": xy[-1], "radius": robot_radius},
                                   facecolor=line.get_color(), alpha=0.5))
-        if dynamic_track and hasattr(p, "trace") and p.trace["dynamic_x"].size and m.dynamic:
+        if dynamic_track and is_episode and p.trace["dynamic_x"].size and m.dynamic:
             dx, dy = p.trace["dynamic_x"], p.trace["dynamic_y"]
             for j in range(min(dx.shape[1], len(m.dynamic))):
                 ax.plot(dx[:, j], dy[:, j], color="red", linewidth=0.8, alpha=0.7)
