@@ -27,17 +27,23 @@ class Stream {
   // U(0, 1]: safe for log.
   double uniform_open0() { return static_cast<double>((bits() >> 11) + 1) * 0x1.0p-53; }
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
-  // N(0, 1) by Box-Muller (both values used; deterministic, libm only).
+  // N(0, 1) by Marsaglia's polar method (both values used; no sin/cos, so about
+  // twice as fast as Box-Muller; the rejection loop is deterministic per stream).
   double normal() {
     if (has_spare_) {
       has_spare_ = false;
       return spare_;
     }
-    const double r = std::sqrt(-2.0 * std::log(uniform_open0()));
-    const double a = 2.0 * M_PI * uniform();
-    spare_ = r * std::sin(a);
+    double u, v, s;
+    do {
+      u = 2.0 * uniform() - 1.0;
+      v = 2.0 * uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double m = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * m;
     has_spare_ = true;
-    return r * std::cos(a);
+    return u * m;
   }
   // Standard Cauchy by inversion.
   double cauchy() { return std::tan(M_PI * (uniform() - 0.5)); }
