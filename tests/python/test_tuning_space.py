@@ -8,10 +8,10 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from hypothesis.extra.numpy import arrays
 
-from iaofc._core import fuzzy as cf
+from iaofc.fuzzy import paper_controller
 from iaofc.tuning import ParameterSpace
 
-T1 = cf.paper_controller(1)
+T1 = paper_controller(1)
 SPACE = ParameterSpace(T1)
 D = SPACE.dim
 
@@ -36,9 +36,8 @@ def _check_valid(sys):
             assert p[0] <= p[1] <= p[2] <= p[3], r
     # And it evaluates to a finite steer on a few inputs.
     X = np.array([[0.2, 0.5, 0.9, -0.3, 0.0, 0.7], [1, 1, 1, 1, 1, 1], [0, 0, 0, -1, -1, 0]], float)
-    yl, yr = np.empty((3, 1)), np.empty((3, 1))
-    sys.evaluate_batch(X, yl, yr, "karnikmendel")
-    assert np.all(np.isfinite(yl)) and np.all(np.isfinite(yr)) and np.all(yl <= yr + 1e-12)
+    y, yl, yr = sys.evaluate(X, interval=True)
+    assert np.all(np.isfinite(y)) and np.all(yl <= yr + 1e-12)
 
 
 def test_names_and_bounds():

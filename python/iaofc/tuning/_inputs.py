@@ -142,51 +142,41 @@ def random_map(seed: int) -> Any:
 
 # ------------------------------------------------------------------ single episodes
 
-def episode_options(seed: int = 0, noise: float = 0.0, dropout: float = 0.0,
-                    max_steps: int = 2000) -> Any:
-    from .._core import sim as _cs
-
-    o = _cs.EpisodeOptions()
-    n = o.noise
-    n.sigma = float(noise)
-    n.dropout = float(dropout)
-    o.noise = n
-    o.seed = int(seed)
-    o.max_steps = int(max_steps)
-    return o
-
-
 def run_episode(controller: Any, world_map: Any, *, seed: int = 0, noise: float = 0.0,
                 dropout: float = 0.0, max_steps: int = 2000, trace: bool = True
-                ) -> tuple[dict[str, Any], dict[str, Any] | None]:
-    """One episode of ``controller`` on ``world_map``: (metrics dict, trace dict or None)."""
-    from .._core import sim as _cs
+                ) -> tuple[dict[str, Any], Any]:
+    """One episode of ``controller`` on ``world_map`` with the simulator's own runner:
+    (metrics dict, :class:`iaofc.sim.Episode`)."""
+    from .. import sim
 
-    m = load_map(world_map)
-    c = _cs.FuzzyController(native_system(controller))
-    r, tr = _cs.run_episode(m.native, c, episode_options(seed, noise, dropout, max_steps), trace)
-    metrics = {k: getattr(r, k) for k in ("outcome", "steps", "time", "path_length",
-                                         "min_clearance", "mean_clearance", "heading_smoothness",
-                                         "omega_smoothness", "compute_time_per_step",
-                                         "final_distance", "cost")}
-    return metrics, tr
+    ep = sim.run_episode(load_map(world_map), as_controller(controller), seed=int(seed),
+                         trace=trace, noise_sigma=float(noise), dropout=float(dropout),
+                         max_steps=int(max_steps))
+    return ep.metrics(), ep
 
 
 def format_metrics(name: str, m: dict[str, Any]) -> str:
+    mc = m.get("min_clearance")
+    clear = f"{mc:.2f}" if isinstance(mc, float) else "n/a"
     return (f"{name}: {m['outcome']} after {m['steps']} steps, length {m['path_length']:.1f}, "
-            f"time {m['time']:.1f} s, min clearance {m['min_clearance']:.2f}, cost {m['cost']:.4f}")
+            f"time {m['time']:.1f} s, min clearance {clear}, cost {m['cost']:.4f}")
 
 
-def save_path_plot(world_map: Any, trace: dict[str, Any], path: str | os.PathLike,
-                   label: str = "path") -> Path:
+def save_path_plot(world_map: Any, episode: Any, path: str | os.PathLike,
+                   label: str | None = None) -> Path:
     from .._io import atomic_savefig
-    from ..reproduce.figures import plot_paths
+    from ..sim.plotting import plot_map
 
-    fig = plot_paths(world_map, {label: trace})
-    return atomic_savefig(fig, path)
+    import matplotlib.pyplot as plt
+
+    fig = plot_map(load_map(world_map), [episode], labels=[label or episode.controller])
+    try:
+        return atomic_savefig(fig, path)
+    finally:
+        plt.close(fig)
 
 
-def save_gif(world_map: Any, trace: dict[str, Any], path: str | os.PathLike) -> Path:
-    from ..reproduce.figures import episode_gif
+def save_gif(world_map: Any, episode: Any, path: str | os.PathLike) -> Path:
+    from ..sim.plotting import animate_episode
 
-    return episode_gif(world_map, trace, path)
+    return animate_episode(load_map(world_map), episode, path, fps=10, max_frames=40)

@@ -1,0 +1,74 @@
+"""Speed of controller tuning (iaofc.tune), against the targets of the project's issue 5.
+
+1. Wall time of one IAO tuning run, population 50, 100 iterations, on static-complex, with
+   2 threads. Target: <= 15 s on 2 cores.
+2. Its speed-up with 2 threads over 1. Target: >= 1.7x. (Both runs give the same result,
+   which is checked.)
+3. The paper profile of the path-planning reproduction (6 algorithms x 10 repeats x static
+   and dynamic, population 50, 100 iterations): estimated from 10-iteration runs on each
+   environment, or measured with --paper (`iaofc reproduce static` and `dynamic`, paper profile).
+
+    PYTHONPATH=python:build/tuning python benchmarks/bench_tuning.py [--paper] [--iters 100]
+"""
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+
+import numpy as np
+
+import iaofc
+from iaofc.reproduce import paths
+
+TARGET_RUN_S = 15.0
+TARGET_SPEEDUP = 1.7
+
+
+def one_run(threads: int, iters: int, maps="static-complex", method="IAO"):
+    t = time.perf_counter()
+    r = iaofc.tune("table1", maps, method=method, pop_size=50, max_iter=iters, seed=0,
+                   progress=False, n_threads=threads)
+    return time.perf_counter() - t, r
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--iters", type=int, default=100, help="iterations of the timed run (default 100)")
+    ap.add_argument("--paper", action="store_true", help="run the paper profile (takes a while)")
+    a = ap.parse_args()
+
+    t2, r2 = one_run(2, a.iters)
+    t1, r1 = one_run(1, a.iters)
+    assert np.array_equal(r1.x, r2.x) and r1.cost == r2.cost, "thread count changed the result"
+    eps = r2.nfev
+    print(f"IAO tuning, pop 50 x {a.iters} iterations on static-complex: {r2.nfev} controllers, "
+          f"cost {r2.initial_cost:.4g} -> {r2.cost:.4g}")
+    print(f"  2 threads: {t2:.2f} s ({1e3 * t2 / eps:.2f} ms per controller evaluation)   "
+          f"target <= {TARGET_RUN_S:.0f} s: ratio {t2 / TARGET_RUN_S:.2f} "
+          f"[{'OK' if t2 <= TARGET_RUN_S else 'MISSED'}]")
+    sp = t1 / t2
+    print(f"  1 thread:  {t1:.2f} s   speed-up 2 vs 1 threads: {sp:.2f}x   target >= {TARGET_SPEEDUP}x "
+          f"[{'OK' if sp >= TARGET_SPEEDUP else 'MISSED'}]")
+
+    prof = paths.PROFILES["paper"]
+    runs = len(prof.algorithms) * prof.repeats
+    if a.paper:
+        with tempfile.TemporaryDirectory() as d:
+            t = time.perf_counter()
+            for env in ("static", "dynamic"):
+                paths.run(env, f"{d}/{env}", profile="paper", progress=True)
+            print(f"paper profile (static + dynamic, {2 * runs} tuning runs + tables and figures): "
+                  f"{time.perf_counter() - t:.0f} s")
+        return
+    est = 0.0
+    for env, spec in paths.ENVIRONMENTS.items():
+        t, _ = one_run(2, 10, list(spec["tune_maps"]))
+        est += runs * t * prof.max_iter / 10
+    print(f"paper profile estimate (static + dynamic, {2 * runs} runs of pop 50 x 100, from 10-iteration "
+          f"runs, IAO's cost per iteration for every algorithm): {est:.0f} s (~{est / 60:.0f} min); "
+          "measure with --paper")
+
+
+if __name__ == "__main__":
+    main()
