@@ -1,6 +1,5 @@
 # One doctest executable per layer: tests/cpp/test_<layer>_*.cpp, plus main.cpp.
 find_package(doctest REQUIRED)
-include(doctest)
 
 function(iaofc_layer_tests layer)
   file(GLOB _src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_${layer}_*.cpp")
@@ -11,7 +10,9 @@ function(iaofc_layer_tests layer)
   target_link_libraries(test_${layer} PRIVATE iaofc_${layer} doctest::doctest)
   target_compile_definitions(test_${layer} PRIVATE
     IAOFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  doctest_discover_tests(test_${layer} TEST_PREFIX "${layer}: ")
+  # One ctest per layer executable (doctest reports every case itself);
+  # doctest_discover_tests mis-parses test names containing brackets.
+  add_test(NAME ${layer} COMMAND test_${layer} --no-intro=true)
 endfunction()
 
 iaofc_layer_tests(fuzzy)
