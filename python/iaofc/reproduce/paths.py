@@ -98,7 +98,7 @@ def _paper_rows(table: int) -> dict[str, dict[str, Any]]:
 
 
 def tuning_tasks(env: str, profile: Profile, controller_fis: str, maps: Any,
-                 seed: int = 0) -> list[tuple[str, int, dict[str, Any]]]:
+                 seed: int = 0, n_threads: int | None = None) -> list[tuple[str, int, dict[str, Any]]]:
     """(algorithm, repeat, task) for every tuning run of ``env``: algorithms x repeats."""
     from ..tuning._tune import make_task
 
@@ -107,7 +107,8 @@ def tuning_tasks(env: str, profile: Profile, controller_fis: str, maps: Any,
         for r in range(profile.repeats):
             out.append((algo, r, make_task(controller_fis, maps, method=algo,
                                            pop_size=profile.pop_size, max_iter=profile.max_iter,
-                                           seed=seed, run_key=r, max_steps=profile.max_steps)))
+                                           seed=seed, run_key=r, max_steps=profile.max_steps,
+                                           n_threads=n_threads)))
     return out
 
 
@@ -122,7 +123,10 @@ def run_tuning(env: str, profile: Profile, executor: Any = None, progress: bool 
 
     controller = _inputs.load_controller("table1")
     maps = _inputs.portable_maps(list(ENVIRONMENTS[env]["tune_maps"]))
-    tasks = tuning_tasks(env, profile, _inputs.fis_text(controller), maps, seed)
+    # Spread over an executor, each run takes one thread (the runs are the parallelism);
+    # serially, each run's episodes use every core.
+    tasks = tuning_tasks(env, profile, _inputs.fis_text(controller), maps, seed,
+                         n_threads=1 if executor is not None else None)
     with tqdm(total=len(tasks), disable=not progress, desc=f"{env}: tuning runs", unit="run") as bar:
         results = map_tasks(_run_task, [t for _, _, t in tasks], executor,
                             progress=lambda i: bar.update(1))
