@@ -144,3 +144,33 @@ def test_reproduce_all_quick_profile(tmp_path):
     _check_part(out, "dynamic", EXPECTED_DYNAMIC)
     for f in _linked_files(out / "report.md"):
         assert f.exists(), f
+
+
+def test_sigint_stops_tune_and_keeps_best(tmp_path):
+    """A real Ctrl-C (SIGINT) during `iaofc tune`: exit 130, the best controller so far and the
+    checkpoint are written."""
+    import os
+    import signal
+    import time
+
+    out, ck = tmp_path / "best.fis", tmp_path / "run.ckpt"
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    p = subprocess.Popen([sys.executable, "-m", "iaofc.cli", "tune", "--map", "static-complex",
+                          "--pop-size", "20", "--max-iter", "100000", "--checkpoint", str(ck),
+                          "--out", str(out), "--no-progress"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    deadline = time.time() + 60
+    while not ck.exists() and time.time() < deadline:  # first checkpoint: the run is under way
+        time.sleep(0.2)
+    assert ck.exists()
+    p.send_signal(signal.SIGINT)
+    stdout, stderr = p.communicate(timeout=60)
+    assert p.returncode == 130, stderr
+    assert "[interrupted]" in stdout and "Traceback" not in stderr
+    assert out.read_text().startswith("[System]")
+
+
+def test_top_level_tune_is_tuning_tune():
+    import iaofc.tuning
+
+    assert iaofc.tune is iaofc.tuning.tune and iaofc.TuneResult is iaofc.tuning.TuneResult
