@@ -53,7 +53,7 @@ TEST_CASE("every algorithm solves a shifted 5-D sphere") {
   }
 }
 
-TEST_CASE("ask/tell reproduces the native driver, and 1 thread == 2 threads") {
+TEST_CASE("ask/tell reproduces the native driver and 1 thread gives the 2-thread result") {
   BenchmarkFunction f("F10", 12);
   Settings s;
   s.pop_size = 64;  // large enough that evaluation may split over threads
@@ -86,7 +86,7 @@ TEST_CASE("ask/tell reproduces the native driver, and 1 thread == 2 threads") {
   }
 }
 
-TEST_CASE("run_many: run r is the same as a single run with run key r, for any thread count") {
+TEST_CASE("run_many run r equals a single run with run key r for any thread count") {
   BenchmarkFunction f("F9", 6);
   Settings s;
   s.pop_size = 20;

@@ -13,7 +13,7 @@
 
 using namespace iaofc::optim;
 
-TEST_CASE("Stream: a pure function of its key, uniform in [0, 1), normal moments") {
+TEST_CASE("Stream is a pure function of its key with uniform and normal moments") {
   Stream a(7, 1, 2, 3, 4), b(7, 1, 2, 3, 4), c(7, 1, 2, 4, 4);
   bool differs = false;
   for (int k = 0; k < 100; ++k) {
@@ -89,7 +89,7 @@ TEST_CASE("F7 noise is a deterministic function of the point and the noise seed"
   CHECK(a.value(x.data()) != b.value(x.data()));
 }
 
-TEST_CASE("options: unknown names, wrong types, choices and ranges are rejected by name") {
+TEST_CASE("options with unknown names or wrong types or values are rejected by name") {
   const Vector lb = Vector::Constant(3, -1), ub = Vector::Constant(3, 1);
   Settings s;
   CHECK_THROWS_WITH_AS(make_algorithm("NOPE", lb, ub, s, {}), doctest::Contains("NOPE"),
@@ -109,7 +109,7 @@ TEST_CASE("options: unknown names, wrong types, choices and ranges are rejected 
                        std::invalid_argument);
 }
 
-TEST_CASE("ask/tell: clipped candidates, exact evaluation count, tell length checked") {
+TEST_CASE("ask/tell hands out clipped candidates and counts evaluations exactly") {
   BenchmarkFunction f("F1", 4);
   Settings s;
   s.pop_size = 7;
