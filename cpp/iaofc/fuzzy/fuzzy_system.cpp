@@ -48,7 +48,7 @@ AggMethod parse_agg_method(const std::string& s) {
 }
 
 FuzzySystem::FuzzySystem(std::string name, SystemType type, bool type2)
-    : name_(std::move(name)), type_(type), type2_(type2) {}
+    : name_(std::move(name)), type_(type), type2_(type2), ant_offset_(1, 0) {}
 
 // ---------------------------------------------------------------- building
 
@@ -75,12 +75,7 @@ int FuzzySystem::add_input(const std::string& name, double min, double max) {
           fail("input '" + name + "': cannot add an input after linear output terms exist");
   inputs_.push_back(Variable{name, min, max, {}});
   for (auto& r : rules_) r.antecedents.push_back(0);
-  input_offset_.clear();
-  int off = 0;
-  for (const auto& v : inputs_) {
-    input_offset_.push_back(off);
-    off += static_cast<int>(v.terms.size());
-  }
+  compile_inputs();
   return static_cast<int>(inputs_.size()) - 1;
 }
 
@@ -129,11 +124,8 @@ int FuzzySystem::add_term(VariableKind kind, int variable_index, const std::stri
   check_mf_allowed(where, kind, mf);
   if (kind == VariableKind::Input) {
     inputs_[variable_index].terms.push_back(Term{name, mf});
-    int off = 0;
-    for (std::size_t i = 0; i < inputs_.size(); ++i) {
-      input_offset_[i] = off;
-      off += static_cast<int>(inputs_[i].terms.size());
-    }
+    compile_inputs();
+    compile_rules();
   } else {
     outputs_[variable_index].terms.push_back(Term{name, mf});
     resample(variable_index);
@@ -172,14 +164,60 @@ void FuzzySystem::validate_rule(const Rule& r, std::size_t index) const {
 void FuzzySystem::add_rule(const Rule& rule) {
   validate_rule(rule, rules_.size());
   rules_.push_back(rule);
+  compile_rules();
 }
 
 void FuzzySystem::set_rules(const std::vector<Rule>& rules) {
   for (std::size_t i = 0; i < rules.size(); ++i) validate_rule(rules[i], i);
   rules_ = rules;
+  compile_rules();
 }
 
-void FuzzySystem::clear_rules() { rules_.clear(); }
+void FuzzySystem::clear_rules() {
+  rules_.clear();
+  compile_rules();
+}
+
+void FuzzySystem::compile_term(int i, int t) {
+  const Membership& m = inputs_[i].terms[t].mf;
+  CompiledTerm& c = compiled_terms_[input_offset_[i] + t];
+  c.shape = m.shape;
+  std::fill(c.p, c.p + 4, 0.0);
+  std::copy(m.params.begin(), m.params.begin() + std::min<std::size_t>(4, m.params.size()), c.p);
+  c.scale = m.scale;
+  c.lag_left = type2_ ? m.lag_left : 0.0;
+  c.lag_right = type2_ ? m.lag_right : 0.0;
+  c.core_left = m.core_left();
+  c.core_right = m.core_right();
+  c.inv_left = 1.0 / (1.0 - c.lag_left);
+  c.inv_right = 1.0 / (1.0 - c.lag_right);
+}
+
+void FuzzySystem::compile_inputs() {
+  input_offset_.assign(inputs_.size(), 0);
+  int off = 0;
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    input_offset_[i] = off;
+    off += static_cast<int>(inputs_[i].terms.size());
+  }
+  compiled_terms_.resize(off);
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    for (std::size_t t = 0; t < inputs_[i].terms.size(); ++t) compile_term(int(i), int(t));
+}
+
+void FuzzySystem::compile_rules() {
+  ant_term_.clear();
+  ant_offset_.assign(1, 0);
+  for (const Rule& r : rules_) {
+    for (std::size_t i = 0; i < r.antecedents.size(); ++i) {
+      const int a = r.antecedents[i];
+      if (a == 0) continue;
+      const int k = input_offset_[i] + (a > 0 ? a : -a) - 1;
+      ant_term_.push_back(a > 0 ? k : ~k);
+    }
+    ant_offset_.push_back(static_cast<int>(ant_term_.size()));
+  }
+}
 
 void FuzzySystem::set_num_points(int n) {
   if (n < 2) fail("number of output sample points must be >= 2, got " + std::to_string(n));
@@ -212,23 +250,24 @@ int FuzzySystem::find_output(const std::string& name) const {
 // upper 1 - LMF and lower 1 - UMF). Writes in place when sizes are unchanged.
 void FuzzySystem::resample(int o) {
   const Variable& v = outputs_[o];
-  const std::size_t n = static_cast<std::size_t>(num_points_);
+  const std::size_t n = static_cast<std::size_t>(num_points_), stride = this->stride();
   auto& grid = grids_[o];
   grid.resize(n);
   for (std::size_t j = 0; j < n; ++j)
     grid[j] = j + 1 == n ? v.max : v.min + (v.max - v.min) * static_cast<double>(j) / (n - 1);
   const std::size_t curves = 2 * v.terms.size();
+  max_curves_ = std::max(max_curves_, curves);
   auto& up = samples_up_[o];
   auto& lo = samples_lo_[o];
-  up.resize(curves * n);
-  lo.resize(curves * n);
+  up.assign(curves * stride, 0.0);  // same size as before: no reallocation
+  lo.assign(curves * stride, 0.0);
   if (type_ == SystemType::Sugeno) return;
   for (std::size_t t = 0; t < v.terms.size(); ++t) {
     const Membership& mf = v.terms[t].mf;
-    double* u = up.data() + 2 * t * n;
-    double* l = lo.data() + 2 * t * n;
-    double* nu = u + n;
-    double* nl = l + n;
+    double* u = up.data() + 2 * t * stride;
+    double* l = lo.data() + 2 * t * stride;
+    double* nu = u + stride;
+    double* nl = l + stride;
     for (std::size_t j = 0; j < n; ++j) {
       const double uu = mf.upper(grid[j]);
       const double ll = mf.lower_from_upper(grid[j], uu);
@@ -241,10 +280,10 @@ void FuzzySystem::resample(int o) {
 }
 
 const double* FuzzySystem::sampled_upper(int o, int t) const {
-  return samples_up_.at(o).data() + 2 * static_cast<std::size_t>(t) * num_points_;
+  return samples_up_.at(o).data() + 2 * static_cast<std::size_t>(t) * stride();
 }
 const double* FuzzySystem::sampled_lower(int o, int t) const {
-  return samples_lo_.at(o).data() + 2 * static_cast<std::size_t>(t) * num_points_;
+  return samples_lo_.at(o).data() + 2 * static_cast<std::size_t>(t) * stride();
 }
 
 
@@ -320,7 +359,10 @@ void FuzzySystem::set_mf(const MfLocation& at, Shape shape, const double* params
     check_mf_allowed(where, at.kind, cand);
     target = std::move(cand);
   }
-  if (at.kind == VariableKind::Output) resample(at.variable);
+  if (at.kind == VariableKind::Output)
+    resample(at.variable);
+  else
+    compile_term(at.variable, at.term);
 }
 
 // ---------------------------------------------------------------- evaluation
@@ -338,8 +380,13 @@ Workspace FuzzySystem::make_workspace() const {
   for (const auto& v : outputs_) curves = std::max(curves, 2 * v.terms.size());
   ws.group_lo_.assign(curves, 0.0);
   ws.group_up_.assign(curves, 0.0);
-  ws.agg_lo_.assign(outputs_.size() * num_points_, 0.0);
-  ws.agg_up_.assign(outputs_.size() * num_points_, 0.0);
+  ws.stride_ = stride();
+  ws.agg_lo_.assign(outputs_.size() * ws.stride_, 0.0);
+  ws.agg_up_.assign(outputs_.size() * ws.stride_, 0.0);
+  const std::size_t items = std::max(rules_.size(), curves);
+  ws.item_curve_.assign(items, 0);
+  ws.item_lo_.assign(items, 0.0);
+  ws.item_up_.assign(items, 0.0);
   ws.pt_x_.assign(rules_.size(), 0.0);
   ws.pt_lo_.assign(rules_.size(), 0.0);
   ws.pt_up_.assign(rules_.size(), 0.0);
@@ -351,13 +398,8 @@ Workspace FuzzySystem::make_workspace() const {
 void FuzzySystem::check_workspace(const Workspace& ws) const {
   if (ws.fire_lo_.size() != rules_.size() || ws.intervals_.size() != outputs_.size() ||
       ws.num_points_ != static_cast<std::size_t>(num_points_) ||
-      ws.mu_lo_.size() != (input_offset_.empty() ? 0
-                                                 : input_offset_.back() + inputs_.back().terms.size()) ||
-      ws.group_lo_.size() < 2 * [&] {
-        std::size_t m = 0;
-        for (const auto& v : outputs_) m = std::max(m, v.terms.size());
-        return m;
-      }())
+      ws.mu_lo_.size() != compiled_terms_.size() ||
+      ws.group_lo_.size() < max_curves_)
     fail("workspace does not match this system (it changed shape); call make_workspace() again");
 }
 
@@ -396,32 +438,39 @@ void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) cons
   check_workspace(ws);
   // 1. Fuzzify: [LMF, UMF] of every input term.
   for (std::size_t i = 0; i < inputs_.size(); ++i) {
-    const auto& terms = inputs_[i].terms;
-    double* lo = ws.mu_lo_.data() + input_offset_[i];
-    double* up = ws.mu_up_.data() + input_offset_[i];
-    for (std::size_t t = 0; t < terms.size(); ++t) {
-      const double u = terms[t].mf.upper(x[i]);
-      up[t] = u;
-      lo[t] = type2_ ? terms[t].mf.lower_from_upper(x[i], u) : u;
+    const double xi = x[i];
+    const int begin = input_offset_[i];
+    const int end = begin + static_cast<int>(inputs_[i].terms.size());
+    for (int k = begin; k < end; ++k) {
+      const CompiledTerm& c = compiled_terms_[k];
+      const double u = upper_membership(c.shape, c.p, xi);
+      const bool right = xi > c.core_right && !(xi < c.core_left);
+      const double v = right ? (u - c.lag_right) * c.inv_right : (u - c.lag_left) * c.inv_left;
+      ws.mu_up_[k] = u;
+      ws.mu_lo_[k] = v > 0.0 ? c.scale * v : 0.0;
     }
   }
   // 2-3. Firing intervals, operator applied to the lower and upper ends separately.
   const bool and_min = and_ == AndMethod::Min, or_max = or_ == OrMethod::Max;
+  const double* mlo = ws.mu_lo_.data();
+  const double* mup = ws.mu_up_.data();
   for (std::size_t r = 0; r < rules_.size(); ++r) {
-    const Rule& rule = rules_[r];
-    const bool is_and = rule.connective == Connective::And;
+    const int b = ant_offset_[r], e = ant_offset_[r + 1];
+    if (b == e) {  // a rule with no antecedent never fires
+      ws.fire_lo_[r] = ws.fire_up_[r] = 0.0;
+      continue;
+    }
+    const bool is_and = rules_[r].connective == Connective::And;
     double fl = is_and ? 1.0 : 0.0, fu = fl;
-    bool any = false;
-    for (std::size_t i = 0; i < inputs_.size(); ++i) {
-      const int a = rule.antecedents[i];
-      if (a == 0) continue;
-      any = true;
-      const int k = input_offset_[i] + (a > 0 ? a : -a) - 1;
-      double l = ws.mu_lo_[k], u = ws.mu_up_[k];
-      if (a < 0) {
-        const double nl = 1.0 - u;
-        u = 1.0 - l;
-        l = nl;
+    for (int q = b; q < e; ++q) {
+      const int k = ant_term_[q];
+      double l, u;
+      if (k >= 0) {
+        l = mlo[k];
+        u = mup[k];
+      } else {
+        l = 1.0 - mup[~k];
+        u = 1.0 - mlo[~k];
       }
       if (is_and) {
         if (and_min) { fl = std::min(fl, l); fu = std::min(fu, u); }
@@ -431,9 +480,9 @@ void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) cons
         else { fl = probor(fl, l); fu = probor(fu, u); }
       }
     }
-    if (!any) fl = fu = 0.0;  // a rule with no antecedent never fires
-    ws.fire_lo_[r] = fl * rule.weight;
-    ws.fire_up_[r] = fu * rule.weight;
+    const double w = rules_[r].weight;
+    ws.fire_lo_[r] = fl * w;
+    ws.fire_up_[r] = fu * w;
   }
   // 4-8. Per output.
   for (std::size_t o = 0; o < outputs_.size(); ++o) {
@@ -444,20 +493,49 @@ void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) cons
   }
 }
 
+namespace {
+// AL/AU over the padded grid, one block of kBlock points at a time with the accumulators in
+// registers: every item (a curve clipped at a firing interval) is combined by imp, then agg.
+template <class Imp, class Agg>
+void aggregate_blocks(std::size_t stride, std::size_t items, const int* curve, const double* flo,
+                      const double* fup, const double* SL, const double* SU, double* AL, double* AU,
+                      Imp imp, Agg agg) {
+  constexpr std::size_t B = FuzzySystem::kBlock;
+  for (std::size_t j0 = 0; j0 < stride; j0 += B) {
+    double l[B] = {}, u[B] = {};
+    for (std::size_t q = 0; q < items; ++q) {
+      const double fl = flo[q], fu = fup[q];
+      const double* sl = SL + static_cast<std::size_t>(curve[q]) * stride + j0;
+      const double* su = SU + static_cast<std::size_t>(curve[q]) * stride + j0;
+      for (std::size_t t = 0; t < B; ++t) {
+        u[t] = agg(u[t], imp(fu, su[t]));
+        l[t] = agg(l[t], imp(fl, sl[t]));
+      }
+    }
+    for (std::size_t t = 0; t < B; ++t) {
+      AU[j0 + t] = u[t];
+      AL[j0 + t] = l[t];
+    }
+  }
+}
+}  // namespace
+
 void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method) const {
-  const std::size_t n = static_cast<std::size_t>(num_points_);
+  const std::size_t n = static_cast<std::size_t>(num_points_), stride = ws.stride_;
   const std::size_t curves = 2 * outputs_[o].terms.size();
-  double* AL = ws.agg_lo_.data() + o * n;
-  double* AU = ws.agg_up_.data() + o * n;
-  std::fill(AL, AL + n, 0.0);
-  std::fill(AU, AU + n, 0.0);
+  double* AL = ws.agg_lo_.data() + o * stride;
+  double* AU = ws.agg_up_.data() + o * stride;
   const double* SU = samples_up_[o].data();
   const double* SL = samples_lo_[o].data();
-  const bool imp_min = imp_ == ImpMethod::Min;
+  int* item = ws.item_curve_.data();
+  double* ilo = ws.item_lo_.data();
+  double* iup = ws.item_up_.data();
+  std::size_t items = 0;
 
   // max_r imp(f_r, m(y)) = imp(max_r f_r, m(y)) for min and prod, and the same holds for
   // sum with prod: combine the firing of rules sharing a consequent first, then clip
-  // each distinct curve once.
+  // each distinct curve once. Otherwise every fired rule is its own item.
+  const bool imp_min = imp_ == ImpMethod::Min;
   const bool grouped = agg_ == AggMethod::Max || (agg_ == AggMethod::Sum && !imp_min);
   if (grouped) {
     double* gl = ws.group_lo_.data();
@@ -476,51 +554,37 @@ void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method)
         gu[k] += ws.fire_up_[r];
       }
     }
-    for (std::size_t k = 0; k < curves; ++k) {
-      const double fl = gl[k], fu = gu[k];
-      if (fu <= 0.0) continue;  // fl <= fu, so this curve contributes nothing
-      const double* su = SU + k * n;
-      const double* sl = SL + k * n;
-      if (agg_ == AggMethod::Max) {
-        if (imp_min) {
-          for (std::size_t j = 0; j < n; ++j) {
-            AU[j] = std::max(AU[j], std::min(fu, su[j]));
-            AL[j] = std::max(AL[j], std::min(fl, sl[j]));
-          }
-        } else {
-          for (std::size_t j = 0; j < n; ++j) {
-            AU[j] = std::max(AU[j], fu * su[j]);
-            AL[j] = std::max(AL[j], fl * sl[j]);
-          }
-        }
-      } else {
-        for (std::size_t j = 0; j < n; ++j) {
-          AU[j] += fu * su[j];
-          AL[j] += fl * sl[j];
-        }
+    for (std::size_t k = 0; k < curves; ++k)
+      if (gu[k] > 0.0) {  // fl <= fu, so a curve with fu = 0 contributes nothing
+        item[items] = static_cast<int>(k);
+        ilo[items] = gl[k];
+        iup[items] = gu[k];
+        ++items;
       }
-    }
   } else {
     for (std::size_t r = 0; r < rules_.size(); ++r) {
       const int c = rules_[r].consequents[o];
-      if (c == 0) continue;
-      const double fl = ws.fire_lo_[r], fu = ws.fire_up_[r];
-      if (fu <= 0.0) continue;
-      const int k = curve_index(c);
-      const double* su = SU + k * n;
-      const double* sl = SL + k * n;
-      for (std::size_t j = 0; j < n; ++j) {
-        const double u = imp_min ? std::min(fu, su[j]) : fu * su[j];
-        const double l = imp_min ? std::min(fl, sl[j]) : fl * sl[j];
-        if (agg_ == AggMethod::Sum) {
-          AU[j] += u;
-          AL[j] += l;
-        } else {
-          AU[j] = probor(AU[j], u);
-          AL[j] = probor(AL[j], l);
-        }
-      }
+      if (c == 0 || !(ws.fire_up_[r] > 0.0)) continue;
+      item[items] = curve_index(c);
+      ilo[items] = ws.fire_lo_[r];
+      iup[items] = ws.fire_up_[r];
+      ++items;
     }
+  }
+  auto vmin = [](double a, double b) { return a < b ? a : b; };
+  auto vmul = [](double a, double b) { return a * b; };
+  auto vmax = [](double a, double b) { return a > b ? a : b; };
+  auto vsum = [](double a, double b) { return a + b; };
+  auto vprobor = [](double a, double b) { return a + b - a * b; };
+  if (agg_ == AggMethod::Max) {
+    if (imp_min) aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmin, vmax);
+    else aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmul, vmax);
+  } else if (agg_ == AggMethod::Sum) {
+    if (imp_min) aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmin, vsum);
+    else aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmul, vsum);
+  } else {
+    if (imp_min) aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmin, vprobor);
+    else aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmul, vprobor);
   }
 
   const double* grid = grids_[o].data();
@@ -607,6 +671,7 @@ FuzzySystem FuzzySystem::to_type1() const {
         term.mf.lag_right = 0.0;
       }
   for (std::size_t o = 0; o < t.outputs_.size(); ++o) t.resample(static_cast<int>(o));
+  t.compile_inputs();
   return t;
 }
 

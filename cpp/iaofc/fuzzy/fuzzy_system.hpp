@@ -52,8 +52,8 @@ class Workspace {
   const std::vector<double>& firing_lower() const { return fire_lo_; }
   const std::vector<double>& firing_upper() const { return fire_up_; }
   // Aggregated lower/upper output curves on the output's grid (Mamdani only).
-  const double* aggregate_lower(int output) const { return agg_lo_.data() + output * num_points_; }
-  const double* aggregate_upper(int output) const { return agg_up_.data() + output * num_points_; }
+  const double* aggregate_lower(int output) const { return agg_lo_.data() + output * stride_; }
+  const double* aggregate_upper(int output) const { return agg_up_.data() + output * stride_; }
   std::size_t num_points() const { return num_points_; }
   // [y_l, y_r] of each output in the last evaluation.
   Interval interval(int output) const { return intervals_[output]; }
@@ -63,10 +63,13 @@ class Workspace {
  private:
   friend class FuzzySystem;
   std::size_t num_points_ = 0;
+  std::size_t stride_ = 0;                 // num_points_ rounded up to the block size
   std::vector<double> mu_lo_, mu_up_;      // fuzzified inputs, all terms of all inputs
   std::vector<double> fire_lo_, fire_up_;  // per rule
   std::vector<double> group_lo_, group_up_;  // per output curve (max/sum of firing)
-  std::vector<double> agg_lo_, agg_up_;    // per output x grid point
+  std::vector<double> agg_lo_, agg_up_;    // per output x grid point (stride_ apart)
+  std::vector<int> item_curve_;            // clipped curves of this output: which, and
+  std::vector<double> item_lo_, item_up_;  // the firing they are clipped at
   std::vector<double> pt_x_, pt_lo_, pt_up_;  // Sugeno: rule outputs and weights
   std::vector<Interval> intervals_;
   std::vector<char> no_fire_;
@@ -114,6 +117,9 @@ class FuzzySystem {
   AggMethod agg_method() const { return agg_; }
   TypeReduction type_reduction() const { return tr_; }
   int num_points() const { return num_points_; }
+  // Samples are stored in blocks of kBlock points (zero padded) so aggregation runs in registers.
+  static constexpr std::size_t kBlock = 8;
+  std::size_t stride() const { return (static_cast<std::size_t>(num_points_) + kBlock - 1) / kBlock * kBlock; }
   // The output grid linspace(min, max, num_points) of a Mamdani output.
   const std::vector<double>& grid(int output) const { return grids_.at(output); }
   // Cached samples of output term t on the grid (upper, lower).
@@ -163,6 +169,18 @@ class FuzzySystem {
   // Index of the cached curve for consequent c (> 0 plain, < 0 negated): 2 per term.
   static int curve_index(int c) { return c > 0 ? 2 * (c - 1) : 2 * (-c - 1) + 1; }
 
+  // Input terms and rule antecedents in a flat form for the hot loop, rebuilt (in place
+  // where possible) whenever inputs, input MFs or rules change.
+  struct CompiledTerm {
+    Shape shape;
+    double p[4];
+    double scale, lag_left, lag_right, core_left, core_right;
+    double inv_left, inv_right;  // 1 / (1 - lag), so fuzzification multiplies
+  };
+  void compile_term(int input, int term);
+  void compile_inputs();
+  void compile_rules();
+
   std::string name_;
   SystemType type_;
   bool type2_;
@@ -175,6 +193,10 @@ class FuzzySystem {
   std::vector<Variable> inputs_, outputs_;
   std::vector<Rule> rules_;
   std::vector<int> input_offset_;   // first term of input i in the fuzzified arrays
+  std::vector<CompiledTerm> compiled_terms_;  // all input terms, input by input
+  std::vector<int> ant_term_;       // per antecedent (don't-cares dropped): term index, ~index if NOT
+  std::vector<int> ant_offset_;     // rule r's antecedents: [ant_offset_[r], ant_offset_[r + 1])
+  std::size_t max_curves_ = 0;      // 2 x the most terms of any output (workspace size check)
   std::vector<std::vector<double>> grids_;
   std::vector<std::vector<double>> samples_up_, samples_lo_;  // per output: curves x points
 };

@@ -22,26 +22,6 @@ constexpr ShapeInfo kShapes[] = {
     {Shape::LinZ, "linzmf", 2},     {Shape::Constant, "constant", 1}, {Shape::Linear, "linear", 0},
 };
 
-inline double gauss(double x, double sigma, double c) {
-  const double d = (x - c) / sigma;
-  return std::exp(-0.5 * d * d);
-}
-inline double sig(double x, double a, double c) { return 1.0 / (1.0 + std::exp(-a * (x - c))); }
-
-// MATLAB smf / zmf (a <= b; a == b is a step at a).
-inline double smf(double x, double a, double b) {
-  if (x <= a) return 0.0;
-  if (x >= b) return 1.0;
-  const double m = 0.5 * (a + b);
-  if (x <= m) {
-    const double t = (x - a) / (b - a);
-    return 2.0 * t * t;
-  }
-  const double t = (x - b) / (b - a);
-  return 1.0 - 2.0 * t * t;
-}
-inline double zmf(double x, double a, double b) { return 1.0 - smf(x, a, b); }
-
 std::string fmt(double v) {
   std::ostringstream s;
   s.precision(17);
@@ -73,61 +53,9 @@ std::size_t shape_param_count(Shape shape, std::size_t num_inputs) {
 
 bool is_sugeno_shape(Shape shape) { return shape == Shape::Constant || shape == Shape::Linear; }
 
-double Membership::upper(double x) const {
-  const double* p = params.data();
-  switch (shape) {
-    case Shape::Gauss:
-      return gauss(x, p[0], p[1]);
-    case Shape::Gauss2: {
-      const double f1 = x < p[1] ? gauss(x, p[0], p[1]) : 1.0;
-      const double f2 = x > p[3] ? gauss(x, p[2], p[3]) : 1.0;
-      return f1 * f2;
-    }
-    case Shape::GBell: {
-      const double t = std::abs((x - p[2]) / p[0]);
-      return 1.0 / (1.0 + std::pow(t, 2.0 * p[1]));
-    }
-    case Shape::Tri: {
-      const double a = p[0], b = p[1], c = p[2];
-      if (x < b) return (x <= a) ? 0.0 : (x - a) / (b - a);
-      if (x > b) return (x >= c) ? 0.0 : (c - x) / (c - b);
-      return 1.0;
-    }
-    case Shape::Trap: {
-      const double a = p[0], b = p[1], c = p[2], d = p[3];
-      if (x < b) return (x <= a) ? 0.0 : (x - a) / (b - a);
-      if (x > c) return (x >= d) ? 0.0 : (d - x) / (d - c);
-      return 1.0;
-    }
-    case Shape::Sig:
-      return sig(x, p[0], p[1]);
-    case Shape::DSig:
-      return std::abs(sig(x, p[0], p[1]) - sig(x, p[2], p[3]));
-    case Shape::PSig:
-      return sig(x, p[0], p[1]) * sig(x, p[2], p[3]);
-    case Shape::S:
-      return smf(x, p[0], p[1]);
-    case Shape::Z:
-      return zmf(x, p[0], p[1]);
-    case Shape::Pi:
-      return smf(x, p[0], p[1]) * zmf(x, p[2], p[3]);
-    case Shape::LinS:
-      if (x <= p[0]) return x < p[0] || p[0] < p[1] ? 0.0 : 1.0;
-      return x >= p[1] ? 1.0 : (x - p[0]) / (p[1] - p[0]);
-    case Shape::LinZ:
-      if (x >= p[1]) return x > p[1] || p[0] < p[1] ? 0.0 : 1.0;
-      return x <= p[0] ? 1.0 : (p[1] - x) / (p[1] - p[0]);
-    case Shape::Constant:
-    case Shape::Linear:
-      return 0.0;  // not functions of the output value; Sugeno evaluates them itself
-  }
-  return 0.0;
-}
-
 // The core splits the two lag sides. Shapes that need not reach 1 between two centres
 // (gauss2mf with c1 > c2, dsigmf, psigmf) split at the midpoint of their centres.
-double Membership::core_left() const {
-  const double* p = params.data();
+double core_left_of(Shape shape, const double* p) {
   switch (shape) {
     case Shape::Gauss: return p[1];
     case Shape::Gauss2: return p[1] <= p[3] ? p[1] : 0.5 * (p[1] + p[3]);
@@ -146,8 +74,7 @@ double Membership::core_left() const {
   }
 }
 
-double Membership::core_right() const {
-  const double* p = params.data();
+double core_right_of(Shape shape, const double* p) {
   switch (shape) {
     case Shape::Gauss: return p[1];
     case Shape::Gauss2: return p[1] <= p[3] ? p[3] : 0.5 * (p[1] + p[3]);

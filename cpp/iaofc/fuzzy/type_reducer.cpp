@@ -24,21 +24,6 @@ inline std::size_t switch_index(const double* x, std::size_t n, double c) {
   return std::clamp<std::size_t>(k, 1, n - 1);
 }
 
-// y_l(k): first k points take U, the rest L. y_r(k): first k take L, the rest U.
-inline double centroid_left(const double* x, const double* L, const double* U, std::size_t n,
-                            std::size_t k) {
-  double a = 0.0, b = 0.0;
-  for (std::size_t i = 0; i < k; ++i) { a += x[i] * U[i]; b += U[i]; }
-  for (std::size_t i = k; i < n; ++i) { a += x[i] * L[i]; b += L[i]; }
-  return a / b;
-}
-inline double centroid_right(const double* x, const double* L, const double* U, std::size_t n,
-                             std::size_t k) {
-  double a = 0.0, b = 0.0;
-  for (std::size_t i = 0; i < k; ++i) { a += x[i] * L[i]; b += L[i]; }
-  for (std::size_t i = k; i < n; ++i) { a += x[i] * U[i]; b += U[i]; }
-  return a / b;
-}
 }  // namespace
 
 const char* type_reduction_name(TypeReduction method) {
@@ -54,90 +39,84 @@ TypeReduction parse_type_reduction(const std::string& name) {
                               "' (expected karnikmendel, ekm, iasc, eiasc, exact, nietan)");
 }
 
+namespace {
+// Sums over all points: sum x L, sum L, sum x U, sum U.
+struct Totals {
+  double xl = 0.0, l = 0.0, xu = 0.0, u = 0.0;
+};
+inline Totals totals(const double* x, const double* L, const double* U, std::size_t n) {
+  Totals t;
+  for (std::size_t i = 0; i < n; ++i) {
+    t.xl += x[i] * L[i];
+    t.l += L[i];
+    t.xu += x[i] * U[i];
+    t.u += U[i];
+  }
+  return t;
+}
+
+// The KM fixed-point iteration from switch point k, given the sums a/b of the weights for
+// that k; moves the sums incrementally between successive switch points.
+// left: the first k points take U (y_l); otherwise the first k take L (y_r).
+double km_iterate(const double* x, const double* L, const double* U, std::size_t n, std::size_t k,
+                  double a, double b, bool left) {
+  const double s = left ? 1.0 : -1.0;  // moving a point into the head adds U - L for y_l
+  double y = a / b;
+  for (std::size_t it = 0; it <= n; ++it) {
+    const std::size_t k2 = switch_index(x, n, y);
+    if (k2 == k) break;
+    double da = 0.0, db = 0.0;
+    if (k2 > k) {
+      for (std::size_t i = k; i < k2; ++i) { da += x[i] * (U[i] - L[i]); db += U[i] - L[i]; }
+    } else {
+      for (std::size_t i = k2; i < k; ++i) { da -= x[i] * (U[i] - L[i]); db -= U[i] - L[i]; }
+    }
+    a += s * da;
+    b += s * db;
+    k = k2;
+    y = a / b;
+  }
+  return y;
+}
+
+// Both ends from one start k: head sums of (U - L) serve y_l (+) and y_r (-).
+Interval km_from(const double* x, const double* L, const double* U, std::size_t n, const Totals& t,
+                 std::size_t k_left, std::size_t k_right) {
+  auto head = [&](std::size_t k, double& da, double& db) {
+    da = db = 0.0;
+    for (std::size_t i = 0; i < k; ++i) { da += x[i] * (U[i] - L[i]); db += U[i] - L[i]; }
+  };
+  double dal, dbl, dar, dbr;
+  head(k_left, dal, dbl);
+  if (k_right == k_left) {
+    dar = dal;
+    dbr = dbl;
+  } else {
+    head(k_right, dar, dbr);
+  }
+  return {km_iterate(x, L, U, n, k_left, t.xl + dal, t.l + dbl, true),
+          km_iterate(x, L, U, n, k_right, t.xu - dar, t.u - dbr, false)};
+}
+}  // namespace
+
 // Karnik-Mendel: start from the mean weights, move the switch point to the current
 // centroid and recompute until it stops moving (finite, at most n steps).
 Interval reduce_karnik_mendel(const double* x, const double* L, const double* U, std::size_t n) {
   if (n == 1) return {x[0], x[0]};
-  double a = 0.0, b = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = 0.5 * (L[i] + U[i]);
-    a += x[i] * t;
-    b += t;
-  }
-  const double c0 = a / b;
-  Interval out{};
-  {
-    std::size_t k = switch_index(x, n, c0);
-    double y = centroid_left(x, L, U, n, k);
-    for (std::size_t it = 0; it <= n; ++it) {
-      const std::size_t k2 = switch_index(x, n, y);
-      if (k2 == k) break;
-      k = k2;
-      y = centroid_left(x, L, U, n, k);
-    }
-    out.lower = y;
-  }
-  {
-    std::size_t k = switch_index(x, n, c0);
-    double y = centroid_right(x, L, U, n, k);
-    for (std::size_t it = 0; it <= n; ++it) {
-      const std::size_t k2 = switch_index(x, n, y);
-      if (k2 == k) break;
-      k = k2;
-      y = centroid_right(x, L, U, n, k);
-    }
-    out.upper = y;
-  }
-  return out;
+  const Totals t = totals(x, L, U, n);
+  const std::size_t k0 = switch_index(x, n, (t.xl + t.xu) / (t.l + t.u));
+  return km_from(x, L, U, n, t, k0, k0);
 }
 
-// Enhanced KM (Wu & Mendel 2009): better start, then incremental sums over only the
-// indices between the old and the new switch point.
+// Enhanced KM (Wu & Mendel 2009): the same iteration with incremental sums, started at
+// k = round(n / 2.4) for y_l and round(n / 1.7) for y_r.
 Interval reduce_ekm(const double* x, const double* L, const double* U, std::size_t n) {
   if (n == 1) return {x[0], x[0]};
-  Interval out{};
-  {
-    std::size_t k = std::clamp<std::size_t>(
-        static_cast<std::size_t>(std::lround(static_cast<double>(n) / 2.4)), 1, n - 1);
-    double a = 0.0, b = 0.0;
-    for (std::size_t i = 0; i < k; ++i) { a += x[i] * U[i]; b += U[i]; }
-    for (std::size_t i = k; i < n; ++i) { a += x[i] * L[i]; b += L[i]; }
-    double y = a / b;
-    for (std::size_t it = 0; it <= n; ++it) {
-      const std::size_t k2 = switch_index(x, n, y);
-      if (k2 == k) break;
-      // Points [k, k2) move from L to U when k2 > k; [k2, k) move from U to L otherwise.
-      if (k2 > k) {
-        for (std::size_t i = k; i < k2; ++i) { a += x[i] * (U[i] - L[i]); b += U[i] - L[i]; }
-      } else {
-        for (std::size_t i = k2; i < k; ++i) { a -= x[i] * (U[i] - L[i]); b -= U[i] - L[i]; }
-      }
-      k = k2;
-      y = a / b;
-    }
-    out.lower = y;
-  }
-  {
-    std::size_t k = std::clamp<std::size_t>(
-        static_cast<std::size_t>(std::lround(static_cast<double>(n) / 1.7)), 1, n - 1);
-    double a = 0.0, b = 0.0;
-    for (std::size_t i = 0; i < k; ++i) { a += x[i] * L[i]; b += L[i]; }
-    for (std::size_t i = k; i < n; ++i) { a += x[i] * U[i]; b += U[i]; }
-    double y = a / b;
-    for (std::size_t it = 0; it <= n; ++it) {
-      const std::size_t k2 = switch_index(x, n, y);
-      if (k2 == k) break;
-      if (k2 > k) {
-        for (std::size_t i = k; i < k2; ++i) { a -= x[i] * (U[i] - L[i]); b -= U[i] - L[i]; }
-      } else {
-        for (std::size_t i = k2; i < k; ++i) { a += x[i] * (U[i] - L[i]); b += U[i] - L[i]; }
-      }
-      k = k2;
-      y = a / b;
-    }
-    out.upper = y;
-  }
-  return out;
+  auto start = [n](double div) {
+    return std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(static_cast<double>(n) / div)), 1,
+                                   n - 1);
+  };
+  return km_from(x, L, U, n, totals(x, L, U, n), start(2.4), start(1.7));
 }
 
 namespace {
