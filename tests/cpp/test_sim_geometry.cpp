@@ -65,7 +65,7 @@ TEST_CASE("unicycle arc matches RK4 and closed-form special cases") {
   CHECK(line.y == doctest::Approx(12));
 }
 
-TEST_CASE("wrap_angle maps to [-pi, pi)") {
+TEST_CASE("wrap_angle maps angles into -pi .. pi") {
   const double pi = 3.14159265358979323846;
   CHECK(wrap_angle(3 * pi / 2) == doctest::Approx(-pi / 2));
   CHECK(wrap_angle(-3 * pi / 2) == doctest::Approx(pi / 2));
