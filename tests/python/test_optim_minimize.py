@@ -297,3 +297,21 @@ def test_plot_convergence_returns_figure(tmp_path):
     assert fig2.axes[0].get_yscale() == "linear"  # negative values
     with pytest.raises(ValueError, match="labels"):
         optim.plot_convergence([res["AO"]], labels=["a", "b"])
+
+
+def test_real_sigint_stops_a_native_run():
+    import signal
+    import time
+
+    code = ("from iaofc import optim, benchmarks\n"
+            "import sys\n"
+            "print('ready', flush=True)\n"
+            "r = optim.minimize(benchmarks.get('F5', dim=30), method='IAO', max_iter=10**9)\n"
+            "print('RESULT', r.status, r.nit, flush=True)\n")
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(1.0)
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=30)
+    status, nit = out.split()[1:3]
+    assert p.returncode == 0 and int(status) == optim.STATUS_INTERRUPTED and int(nit) > 0
