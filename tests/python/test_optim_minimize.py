@@ -315,3 +315,23 @@ def test_real_sigint_stops_a_native_run():
     out, _ = p.communicate(timeout=30)
     status, nit = out.split()[1:3]
     assert p.returncode == 0 and int(status) == optim.STATUS_INTERRUPTED and int(nit) > 0
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+
+@settings(max_examples=60, deadline=None)
+@given(method=st.sampled_from(ALL), pop_size=st.integers(1, 6), max_iter=st.integers(0, 6),
+       dim=st.integers(1, 4), max_evals=st.one_of(st.none(), st.integers(1, 40)), seed=st.integers(0, 2 ** 32),
+       degenerate=st.booleans())
+def test_small_and_degenerate_configurations(method, pop_size, max_iter, dim, max_evals, seed, degenerate):
+    bounds = np.array([(-2.0, 3.0)] * dim)
+    if degenerate:
+        bounds[0] = (0.5, 0.5)  # a zero-width dimension
+    r = optim.minimize(optim.vectorized(lambda X: np.sum(X ** 2, axis=1)), bounds, method=method,
+                       pop_size=pop_size, max_iter=max_iter, max_evals=max_evals, seed=seed)
+    assert np.isfinite(r.fun) and r.fun == pytest.approx(np.sum(r.x ** 2))
+    assert np.all(r.x >= bounds[:, 0]) and np.all(r.x <= bounds[:, 1])
+    assert len(r.history) == r.nit <= max_iter
+    assert r.nfev <= (max_evals if max_evals is not None else 10 ** 9)
+    assert r.nfev >= min(pop_size, max_evals or pop_size)
