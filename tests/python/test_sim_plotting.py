@@ -56,3 +56,19 @@ def test_gif(tmp_path, dynamic_episode):
     with Image.open(p) as im:
         assert im.format == "GIF" and im.n_frames == 12
     assert [f.name for f in tmp_path.iterdir()] == ["ep.gif"]  # no temporary left behind
+
+
+def test_report_dynamic_writes_pictures_and_metrics(tmp_path):
+    import json
+
+    from iaofc.sim import report
+
+    ctrls = {"IT2 Table 1": fuzzy.paper_controller(1), "APF": sim.APF()}
+    files = report.run_dynamic(tmp_path, ctrls, gif=False)
+    names = sorted(p.name for p in files)
+    assert names == sorted(["dynamic_paths.png", "dynamic_trace.png", "dynamic_track.png",
+                            "dynamic_metrics.csv", "dynamic_metrics.json"])
+    assert all(p.stat().st_size > 0 for p in files)
+    rows = json.loads((tmp_path / "dynamic_metrics.json").read_text())
+    direct = sim.run_episode("dynamic", fuzzy.paper_controller(1))
+    assert rows[0]["label"] == "IT2 Table 1" and rows[0]["cost"] == direct.cost
