@@ -152,6 +152,23 @@ void init_fuzzy(nb::module_ m) {
                yr(o) = ws.interval(int(o)).upper;
              }
            })
+      .def("evaluate_first",
+           [](const FuzzySystem& f, VecIn x, Workspace& ws, const std::string& method) {
+             if (x.shape(0) != f.num_inputs() || f.num_outputs() == 0)
+               throw std::invalid_argument("x must have " + std::to_string(f.num_inputs()) + " values, got " +
+                                           std::to_string(x.shape(0)));
+             f.check_inputs(x.data());
+             double y;  // all outputs are computed; the first one's interval is returned
+             std::vector<double> dummy;
+             if (f.num_outputs() == 1) {
+               f.evaluate(x.data(), &y, ws, method.empty() ? f.type_reduction() : parse_type_reduction(method));
+             } else {
+               dummy.resize(f.num_outputs());
+               f.evaluate(x.data(), dummy.data(), ws, method.empty() ? f.type_reduction() : parse_type_reduction(method));
+             }
+             return std::make_pair(ws.interval(0).lower, ws.interval(0).upper);
+           },
+           "x"_a, "workspace"_a, "method"_a, "(y_l, y_r) of the first output; method '' = the system's")
       .def("evaluate_batch",
            [](const FuzzySystem& f, RowsIn X, RowsOut yl, RowsOut yr, const std::string& method,
               int num_threads) {

@@ -144,18 +144,19 @@ class FuzzySystem:
         self.agg_method = agg_method or ("sum" if sugeno else "max")
         self.type_reduction = type_reduction
         self.num_points = num_points
-        self._ws = None
+        self._changed()
 
     @classmethod
     def _wrap(cls, native: Any) -> "FuzzySystem":
         obj = cls.__new__(cls)
         obj._sys = native
-        obj._ws = None
+        obj._changed()
         return obj
 
     # ------------------------------------------------------------------ properties
     def _changed(self) -> None:
         self._ws = None
+        self._single_output = False
 
     name = property(lambda self: self._sys.name,
                     lambda self, v: setattr(self._sys, "name", v), doc="System name.")
@@ -427,6 +428,16 @@ class FuzzySystem:
         ``interval=True`` returns ``(y, y_l, y_r)``. ``method`` overrides :attr:`type_reduction`
         for this call. Batches run natively, in parallel (``num_threads``: default all).
         """
+        # Fast path for the common single call: one vector, one output. Finiteness is
+        # checked natively (ValueError naming the input).
+        if type(x) is not np.ndarray or x.dtype != np.float64 or x.ndim != 1:
+            x = np.asarray(x) if not isinstance(x, np.ndarray) else x
+            if x.ndim == 1 and x.dtype.kind in "iuf":
+                x = np.ascontiguousarray(x, dtype=np.float64)
+        if (x.ndim == 1 and x.dtype == np.float64 and x.flags.c_contiguous and self._ws is not None
+                and method is None and self._single_output):
+            yl, yr = self._sys.evaluate_first(x, self._ws, "")
+            return (0.5 * (yl + yr), yl, yr) if interval else 0.5 * (yl + yr)
         arr = self._as_inputs(x)
         m = self._method(method)
         no = self.num_outputs
@@ -435,6 +446,7 @@ class FuzzySystem:
         if arr.ndim == 1:
             if self._ws is None:
                 self._ws = self._sys.make_workspace()
+                self._single_output = no == 1
             yl = np.empty(no)
             yr = np.empty(no)
             self._sys.evaluate_row(arr, self._ws, m, yl, yr)
@@ -513,7 +525,8 @@ class FuzzySystem:
 
     def __setstate__(self, state: dict) -> None:
         other = FuzzySystem.from_json(state["json"])
-        self._sys, self._ws = other._sys, None
+        self._sys = other._sys
+        self._changed()
 
     def to_type1(self) -> "FuzzySystem":
         """Same rules and MFs with lag 0 and scale 1, as a type-1 system."""
