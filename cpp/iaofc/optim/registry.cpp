@@ -4,9 +4,13 @@
 #include <stdexcept>
 
 #include "iaofc/optim/ao.hpp"
-#include "iaofc/optim/classic.hpp"
+#include "iaofc/optim/de.hpp"
 #include "iaofc/optim/eosma_coa.hpp"
+#include "iaofc/optim/gwo.hpp"
+#include "iaofc/optim/pso.hpp"
+#include "iaofc/optim/psogwo.hpp"
 #include "iaofc/optim/sparrow.hpp"
+#include "iaofc/optim/woa.hpp"
 
 namespace iaofc::optim {
 

@@ -1,0 +1,30 @@
+#include "iaofc/optim/leaders.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace iaofc::optim {
+
+void Leaders::reset(int D) {
+  for (int k = 0; k < 3; ++k) {
+    x[k] = Vector::Zero(D);
+    f[k] = std::numeric_limits<double>::infinity();
+  }
+}
+
+void Leaders::offer(const Eigen::Ref<const Vector>& p, double fp) {
+  for (int k = 0; k < 3; ++k) {
+    if (fp < f[k]) {
+      for (int m = 2; m > k; --m) {
+        x[m] = x[m - 1];
+        f[m] = f[m - 1];
+      }
+      x[k] = p;
+      f[k] = fp;
+      return;
+    }
+    if (fp == f[k] && p == x[k]) return;  // already a leader
+  }
+}
+
+}  // namespace iaofc::optim
