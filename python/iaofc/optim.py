@@ -238,10 +238,12 @@ def _python_evaluator(fun: Callable) -> Callable[[np.ndarray], np.ndarray]:
         out = np.empty(X.shape[0])
         for i, x in enumerate(X):
             y = fun(x)
-            try:
-                y = float(np.asarray(y, dtype=float).reshape(()))
-            except (TypeError, ValueError):
-                raise ValueError(f"objective must return a real scalar, got {y!r} at x={x.tolist()}") from None
+            if type(y) is not float and not isinstance(y, (np.floating, np.integer, int)) or isinstance(y, bool):
+                try:  # 0-d / 1-element arrays and other real scalars
+                    y = np.asarray(y, dtype=float).reshape(())
+                except (TypeError, ValueError):
+                    raise ValueError(f"objective must return a real scalar, got {y!r} at x={x.tolist()}") from None
+            y = float(y)
             if y != y:
                 raise ValueError(f"objective returned NaN at x={x.tolist()}")
             out[i] = y
