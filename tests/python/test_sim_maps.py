@@ -63,6 +63,10 @@ BAD = [
     (base_map(obstacles=[{"type": "polygon", "points": [[100, 100], [600, 100], [200, 200]]}]), "obstacles[0].points[1]: outside the map"),
     (base_map(obstacles=[{"type": "rect", "center": [100, 300], "size": [0, 10]}]), "obstacles[0].size:"),
     (base_map(obstacles={"a": 1}), "obstacles: expected a list"),
+    # A sliver: area above the minimum, but 1e-5 thick and rotated, which Box2D's float hull
+    # would collapse (and abort on); refused instead.
+    (base_map(obstacles=[{"type": "polygon", "points": [[100, 100], [400, 400], [250.00001, 250]]}]),
+     "obstacles[0].points: too thin"),
     (base_map(goal=[600, 100]), "goal: must be at least 5 from the map edge"),
     (base_map(goal="x"), "goal: expected a list of 2 numbers"),
     (base_map(size=[500, -1]), "size: width and height must be finite and > 0"),

@@ -229,11 +229,18 @@ std::vector<Polygon> convex_decomposition(const Polygon& p, int max_vertices) {
   }
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const Polygon& q = pieces[k];
-    bool ok = q.size() >= 3 && static_cast<int>(q.size()) <= max_vertices &&
-              signed_area(q) >= kMinPieceArea;
+    const double a = signed_area(q);
+    bool ok = q.size() >= 3 && static_cast<int>(q.size()) <= max_vertices && a >= kMinPieceArea;
+    double diameter = 0.0;
     for (std::size_t i = 0; ok && i < q.size(); ++i)
-      for (std::size_t j = i + 1; ok && j < q.size(); ++j)
-        if (norm(q[i] - q[j]) < kMinEdgeLength) ok = false;
+      for (std::size_t j = i + 1; ok && j < q.size(); ++j) {
+        const double d = norm(q[i] - q[j]);
+        diameter = std::max(diameter, d);
+        if (d < kMinEdgeLength) ok = false;
+      }
+    // A convex piece of width w fits in w x diameter, so area / diameter bounds its width
+    // from below: slivers thinner than kMinEdgeLength would collapse in Box2D's float hull.
+    if (ok && a / diameter < kMinEdgeLength) ok = false;
     if (!ok)
       throw std::invalid_argument("too thin to split into convex pieces (piece " + std::to_string(k) +
                                   " would be degenerate)");

@@ -51,7 +51,8 @@ Polygon normalized_polygon(const Polygon& p);
 
 // Convex pieces (counter-clockwise, each with 3..max_vertices vertices) whose union is the
 // simple polygon `p` (any winding); their areas sum to |signed_area(p)|. Throws
-// std::invalid_argument if polygon_problem(p) is not empty or a piece would be degenerate.
+// std::invalid_argument if polygon_problem(p) is not empty or a piece would be degenerate
+// (area < kMinPieceArea, two vertices closer than kMinEdgeLength, or thinner than that).
 std::vector<Polygon> convex_decomposition(const Polygon& p, int max_vertices = kMaxPieceVertices);
 
 // The four corners of a w x h rectangle centred at c, rotated by angle_rad, counter-clockwise.
