@@ -139,14 +139,11 @@ def write_index(out_dir: str | os.PathLike, parts: Sequence[tuple[str, str, Path
         folder = Path(folder)
         files = files_under(folder) if folder.exists() else []
         sub = folder / "report.md"
+        items = []
         if sub.exists():
-            rep.link(sub, f"{name}: full report")
-        for f in files:
-            if f == sub:
-                continue
-            rep.link(f, f.relative_to(out_dir).as_posix())
-        if not files:
-            rep.text("_(this part produced no files)_")
+            items.append(f"- **[{name}: full report]({rep._rel(sub)})**")
+        items += [f"- [{f.relative_to(out_dir).as_posix()}]({rep._rel(f)})" for f in files if f != sub]
+        rep.text("\n".join(items) if items else "_(this part produced no files)_")
     return rep.write()
 
 
