@@ -351,7 +351,8 @@ def plot_convergence(results: Any, labels: Sequence[str] | None = None, ax: Any 
 
     results: an OptimizeResult, a history array (1-D, or 2-D runs x iterations:
     the mean over runs is drawn), a list of those, or a dict label -> one of those.
-    log: log y axis; default: when every plotted value - offset is positive.
+    log: log y axis; default: when every plotted value - offset is >= 0 (zeros are
+    not drawn).
     offset: subtracted before plotting (e.g. the known optimum).
     """
     import matplotlib.pyplot as plt
@@ -374,11 +375,11 @@ def plot_convergence(results: Any, labels: Sequence[str] | None = None, ax: Any 
     else:
         fig = ax.figure
     if log is None:
-        log = all(c.size and np.all(c > 0) for c in curves)
+        log = all(np.all(c >= 0) for c in curves) and any(np.any(c > 0) for c in curves)
     for c, lab in zip(curves, labels):
         ax.plot(np.arange(1, c.size + 1), c, label=lab)
     if log:
-        ax.set_yscale("log")
+        ax.set_yscale("log", nonpositive="mask")  # exact zeros are not drawn
     ax.set_xlabel("iteration")
     ax.set_ylabel("best value" + (f" - {offset:g}" if offset else ""))
     if title:

@@ -99,11 +99,12 @@ def _convergence_figure(curves: dict[str, dict[str, np.ndarray]], functions: Seq
     for k, f in enumerate(functions):
         ax = axes[k // cols][k % cols]
         ys = [curves[f][a] for a in algorithms]
-        log = all(np.all(y > 0) for y in ys)
+        # log scale where the values are non-negative (zeros, i.e. exact optima, are not drawn)
+        log = all(np.all(y >= 0) for y in ys) and any(np.any(y > 0) for y in ys)
         for a, y in zip(algorithms, ys):
             ax.plot(np.arange(1, y.size + 1), y, label=a, lw=1.2)
         if log:
-            ax.set_yscale("log")
+            ax.set_yscale("log", nonpositive="mask")
         ax.set_title(f"({chr(97 + k)}) {f}", fontsize=9)
         ax.set_xlabel("iteration", fontsize=8)
         ax.tick_params(labelsize=7)
