@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <exception>
 #include <stdexcept>
 
@@ -54,7 +55,11 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
   out.resize(jobs);
   for (auto& w : workspaces_) w->candidate = -1;
   std::exception_ptr error;
-#pragma omp parallel num_threads(threads_)
+  // No more threads than jobs: a thread with nothing to do still has to be woken up and
+  // joined, which on a busy machine costs a scheduler time slice (the 1-candidate batches
+  // of IAO's perturbation step would otherwise wait ~10 ms each).
+  const int team = static_cast<int>(std::min<long>(threads_, jobs));
+#pragma omp parallel num_threads(team) if (team > 1)
   {
     Workspace& w = *workspaces_[omp_get_thread_num()];
     sim::EpisodeOptions eo = options_.episode;
