@@ -44,6 +44,18 @@ TEST_CASE("levy_sigma matches the closed form for beta = 1.5") {
   CHECK(levy_sigma(1.5) == doctest::Approx(0.6965745025576967).epsilon(1e-12));
 }
 
+TEST_CASE("cbrt_positive agrees with std::cbrt to a few ulp over the whole range") {
+  Stream r(3, 0, 0, 0, 0);
+  for (int k = 0; k < 200000; ++k) {
+    const double z = r.normal();
+    const double x = k % 2 ? z * z : std::exp(r.uniform(-600.0, 600.0));
+    CAPTURE(x);
+    CHECK(std::abs(cbrt_positive(x) - std::cbrt(x)) <= 1e-15 * std::cbrt(x));
+  }
+  CHECK(cbrt_positive(0.0) == 0.0);
+  CHECK(cbrt_positive(8.0) == doctest::Approx(2.0).epsilon(1e-15));
+}
+
 TEST_CASE("every function reaches its known optimum at x_opt") {
   for (const auto& name : BenchmarkFunction::names()) {
     BenchmarkFunction f(name);

@@ -1,6 +1,7 @@
 #include "iaofc/optim/ao.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace iaofc::optim {
 
@@ -10,6 +11,25 @@ enum : std::uint64_t { kIter = 1, kMain = 2, kScoutPick = 3, kScout = 4, kPertur
 constexpr double kBeta = 1.5;
 constexpr double kEps = 1e-50;  // SSA's "smallest constant"; small enough, no overflow
 }  // namespace
+
+double cbrt_positive(double x) {
+  // fdlibm's initial guess on the high word (about 5 bits), then three Halley steps
+  // (cubic convergence: 5 -> 15 -> 45 -> 53 bits). glibc's cbrt and pow are several
+  // times slower and dominated AO's run time.
+  if (!(x >= 1e-100 && x <= 1e100)) return std::cbrt(x);  // y^3 stays in range below
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  std::uint64_t hi = bits >> 32;
+  hi = hi / 3 + 715094163u;
+  bits = hi << 32;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int k = 0; k < 3; ++k) {
+    const double y3 = y * y * y;
+    y = y * (y3 + 2.0 * x) / (2.0 * y3 + x);
+  }
+  return y;
+}
 
 double levy_sigma(double beta) {
   return std::pow(std::tgamma(1.0 + beta) * std::sin(M_PI * beta / 2.0) /
@@ -123,7 +143,7 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
     auto levy = [&]() {
       for (int j = 0; j < D_; ++j) {
         const double u = r.normal() * sigma_, v = r.normal();
-        levy_[j] = levy_scale_ * u / std::cbrt(v * v);  // |v|^(1/beta), beta = 1.5
+        levy_[j] = levy_scale_ * u / cbrt_positive(v * v);  // |v|^(1/beta), beta = 1.5
       }
     };
     if (explore) {

@@ -24,6 +24,9 @@
 
 namespace iaofc::optim {
 
+// x^(1/3) for x > 0, to about 1 ulp (faster than std::cbrt; used for |v|^(2/3)).
+double cbrt_positive(double x);
+
 // sigma of Mantegna's Levy step for beta (AO: beta = 1.5).
 double levy_sigma(double beta);
 
