@@ -137,7 +137,6 @@ ParameterSpace::ParameterSpace(const fuzzy::FuzzySystem& base, const Selection& 
     const Membership& mf = base_.mf(at);
     ShapeInfo info;
     if (!shape_info(mf.shape, info)) continue;
-    const bool is_input = at.kind == VariableKind::Input;
     const std::string prefix = var.name + "." + var.terms[at.term].name + ".";
     MfSlot slot{at, static_cast<int>(all_.size()), 0};
     for (std::size_t k = 0; k < info.names.size(); ++k) {
@@ -162,7 +161,6 @@ ParameterSpace::ParameterSpace(const fuzzy::FuzzySystem& base, const Selection& 
     }
     slot.count = static_cast<int>(all_.size()) - slot.first;
     slots_.push_back(slot);
-    (void)is_input;
   }
 
   std::vector<char> used_only(sel.only.size(), 0), used_freeze(sel.freeze.size(), 0);
