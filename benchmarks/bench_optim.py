@@ -109,6 +109,10 @@ def main() -> None:
     p.add_argument("--repeat", type=int, default=3, help="best of this many repetitions")
     p.add_argument("--cost", type=int, default=200, help="cost knob of the speed-up objective")
     a = p.parse_args()
+    import os
+
+    print(f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f} (other processes distort the "
+          f"timings, the 2-thread ones most), OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY', 'unset')}")
     overhead(a.repeat)
     speedup(a.repeat, a.cost)
     if a.paper:
