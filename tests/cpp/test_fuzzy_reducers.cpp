@@ -98,6 +98,41 @@ TEST_CASE("KM, EKM, IASC, EIASC and exact agree to 1e-12 on 101-point footprints
   }
 }
 
+TEST_CASE("tiny lower weights beside large upper ones stay exact") {
+  // Long-double brute force as the reference; the double algorithms must not lose the
+  // small denominators to cancellation against the large totals. (Not tested: upper
+  // weights so small that two candidate switch points differ by less than the rounding of
+  // the centroid; there only the exact method still separates them.)
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t n = 2 + rng() % 11;
+    std::vector<double> x(n), L(n), U(n);
+    const double lscale = std::pow(10.0, -static_cast<double>(rng() % 13));
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = static_cast<double>(i) / (n - 1);
+      U[i] = u01(rng) < 0.2 ? 1e-3 * u01(rng) : u01(rng);
+      L[i] = u01(rng) < 0.5 ? 0.0 : U[i] * lscale * u01(rng);
+    }
+    long double lo = INFINITY, hi = -INFINITY;
+    for (unsigned mask = 0; mask < (1u << n); ++mask) {
+      long double a = 0, b = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const long double t = (mask >> i & 1u) ? U[i] : L[i];
+        a += x[i] * t;
+        b += t;
+      }
+      if (b > 0) { lo = std::min(lo, a / b); hi = std::max(hi, a / b); }
+    }
+    for (TypeReduction m : kExact) {
+      const Reduction r = type_reduce(m, x.data(), L.data(), U.data(), n);
+      INFO("method " << std::string(type_reduction_name(m)) << " trial " << trial << " lscale " << lscale);
+      CHECK(std::abs(r.y.lower - static_cast<double>(lo)) <= 1e-12);
+      CHECK(std::abs(r.y.upper - static_cast<double>(hi)) <= 1e-12);
+    }
+  }
+}
+
 TEST_CASE("edge cases: all zero, lower all zero, type-1, single point, Nie-Tan") {
   std::vector<double> x{0, 1, 2, 3, 4}, Z(5, 0.0);
   CHECK(type_reduce(TypeReduction::KarnikMendel, x.data(), Z.data(), Z.data(), 5).empty);

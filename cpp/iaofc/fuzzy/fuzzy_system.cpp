@@ -1,6 +1,8 @@
 #include "iaofc/fuzzy/fuzzy_system.hpp"
 
 #include <algorithm>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -86,6 +88,7 @@ int FuzzySystem::add_output(const std::string& name, double min, double max) {
   outputs_.push_back(Variable{name, min, max, {}});
   for (auto& r : rules_) r.consequents.push_back(0);
   grids_.emplace_back();
+  grids_pad_.emplace_back();
   samples_up_.emplace_back();
   samples_lo_.emplace_back();
   resample(static_cast<int>(outputs_.size()) - 1);
@@ -255,6 +258,8 @@ void FuzzySystem::resample(int o) {
   grid.resize(n);
   for (std::size_t j = 0; j < n; ++j)
     grid[j] = j + 1 == n ? v.max : v.min + (v.max - v.min) * static_cast<double>(j) / (n - 1);
+  grids_pad_[o].assign(stride, 0.0);  // zero-padded copy for the blocked sums
+  std::copy(grid.begin(), grid.end(), grids_pad_[o].begin());
   const std::size_t curves = 2 * v.terms.size();
   max_curves_ = std::max(max_curves_, curves);
   auto& up = samples_up_[o];
@@ -496,27 +501,32 @@ void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) cons
 namespace {
 // AL/AU over the padded grid, one block of kBlock points at a time with the accumulators in
 // registers: every item (a curve clipped at a firing interval) is combined by imp, then agg.
+// Also returns the totals the type reducers start from (sum y AL, sum AL, sum y AU, sum AU).
 template <class Imp, class Agg>
-void aggregate_blocks(std::size_t stride, std::size_t items, const int* curve, const double* flo,
-                      const double* fup, const double* SL, const double* SU, double* AL, double* AU,
-                      Imp imp, Agg agg) {
-  constexpr std::size_t B = FuzzySystem::kBlock;
+Sums aggregate_blocks(std::size_t stride, std::size_t items, const int* curve, const double* flo,
+                      const double* fup, const double* SL, const double* SU, const double* Y,
+                      double* AL, double* AU, Imp imp, Agg agg) {
+  constexpr int B = static_cast<int>(FuzzySystem::kBlock);
+  using Block = Eigen::Array<double, B, 1>;  // fixed size: SIMD packets, no allocation
+  using In = Eigen::Map<const Block>;
+  using Out = Eigen::Map<Block>;
+  Block syl = Block::Zero(), sl = Block::Zero(), syu = Block::Zero(), su = Block::Zero();
   for (std::size_t j0 = 0; j0 < stride; j0 += B) {
-    double l[B] = {}, u[B] = {};
+    Block l = Block::Zero(), u = Block::Zero();
     for (std::size_t q = 0; q < items; ++q) {
-      const double fl = flo[q], fu = fup[q];
-      const double* sl = SL + static_cast<std::size_t>(curve[q]) * stride + j0;
-      const double* su = SU + static_cast<std::size_t>(curve[q]) * stride + j0;
-      for (std::size_t t = 0; t < B; ++t) {
-        u[t] = agg(u[t], imp(fu, su[t]));
-        l[t] = agg(l[t], imp(fl, sl[t]));
-      }
+      const std::size_t off = static_cast<std::size_t>(curve[q]) * stride + j0;
+      u = agg(u, imp(fup[q], In(SU + off)));
+      l = agg(l, imp(flo[q], In(SL + off)));
     }
-    for (std::size_t t = 0; t < B; ++t) {
-      AU[j0 + t] = u[t];
-      AL[j0 + t] = l[t];
-    }
+    Out(AU + j0) = u;
+    Out(AL + j0) = l;
+    const In y(Y + j0);
+    syl += y * l;
+    sl += l;
+    syu += y * u;
+    su += u;
   }
+  return Sums{syl.sum(), sl.sum(), syu.sum(), su.sum()};
 }
 }  // namespace
 
@@ -571,35 +581,36 @@ void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method)
       ++items;
     }
   }
-  auto vmin = [](double a, double b) { return a < b ? a : b; };
-  auto vmul = [](double a, double b) { return a * b; };
-  auto vmax = [](double a, double b) { return a > b ? a : b; };
-  auto vsum = [](double a, double b) { return a + b; };
-  auto vprobor = [](double a, double b) { return a + b - a * b; };
+  using Block = Eigen::Array<double, static_cast<int>(kBlock), 1>;
+  auto vmin = [](double f, const auto& s) -> Block { return s.min(f); };
+  auto vmul = [](double f, const auto& s) -> Block { return s * f; };
+  auto vmax = [](const Block& a, const Block& b) -> Block { return a.max(b); };
+  auto vsum = [](const Block& a, const Block& b) -> Block { return a + b; };
+  auto vprobor = [](const Block& a, const Block& b) -> Block { return a + b - a * b; };
+  const double* Y = grids_pad_[o].data();
+  Sums sums;
   if (agg_ == AggMethod::Max) {
-    if (imp_min) aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmin, vmax);
-    else aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmul, vmax);
+    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmin, vmax);
+    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmul, vmax);
   } else if (agg_ == AggMethod::Sum) {
-    if (imp_min) aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmin, vsum);
-    else aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmul, vsum);
+    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmin, vsum);
+    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmul, vsum);
   } else {
-    if (imp_min) aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmin, vprobor);
-    else aggregate_blocks(stride, items, item, ilo, iup, SL, SU, AL, AU, vmul, vprobor);
+    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmin, vprobor);
+    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmul, vprobor);
   }
 
   const double* grid = grids_[o].data();
   const double middle = 0.5 * (outputs_[o].min + outputs_[o].max);
   if (!type2_) {
     // Type-1: the discrete centroid of the aggregated set.
-    double a = 0.0, b = 0.0;
-    for (std::size_t j = 0; j < n; ++j) { a += grid[j] * AU[j]; b += AU[j]; }
-    const bool none = !(b > 0.0);
+    const bool none = !(sums.u > 0.0);
     ws.no_fire_[o] = none;
-    const double y = none ? middle : a / b;
+    const double y = none ? middle : sums.xu / sums.u;
     ws.intervals_[o] = {y, y};
     return;
   }
-  const Reduction red = type_reduce(method, grid, AL, AU, n);
+  const Reduction red = type_reduce(method, grid, AL, AU, n, sums);
   ws.no_fire_[o] = red.empty;
   ws.intervals_[o] = red.empty ? Interval{middle, middle} : red.y;
 }

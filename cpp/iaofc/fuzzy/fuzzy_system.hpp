@@ -197,7 +197,7 @@ class FuzzySystem {
   std::vector<int> ant_term_;       // per antecedent (don't-cares dropped): term index, ~index if NOT
   std::vector<int> ant_offset_;     // rule r's antecedents: [ant_offset_[r], ant_offset_[r + 1])
   std::size_t max_curves_ = 0;      // 2 x the most terms of any output (workspace size check)
-  std::vector<std::vector<double>> grids_;
+  std::vector<std::vector<double>> grids_, grids_pad_;
   std::vector<std::vector<double>> samples_up_, samples_lo_;  // per output: curves x points
 };
 

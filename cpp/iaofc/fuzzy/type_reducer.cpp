@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace iaofc::fuzzy {
@@ -17,13 +18,165 @@ constexpr MethodName kMethods[] = {
     {TypeReduction::Exact, "exact"},               {TypeReduction::NieTan, "nietan"},
 };
 
-// Switch index k (0-based count of leading points): largest k in [1, n-1] with
-// x[k-1] <= c, i.e. the first k points lie at or left of c.
+
+// Switch index k: largest k in [1, n-1] with x[k-1] <= c (the first k points lie at or
+// left of c). Found from an interpolated guess, corrected by stepping: exact for any sorted
+// x, and one or two steps on the uniform output grid (a binary search costs more here).
 inline std::size_t switch_index(const double* x, std::size_t n, double c) {
-  const std::size_t k = static_cast<std::size_t>(std::upper_bound(x, x + n, c) - x);
+  std::size_t k;
+  if (!(c >= x[0])) {  // also NaN
+    k = 0;
+  } else if (c >= x[n - 1]) {
+    k = n;
+  } else {
+    const double g = (c - x[0]) / (x[n - 1] - x[0]) * static_cast<double>(n - 1);
+    k = std::min<std::size_t>(static_cast<std::size_t>(g) + 1, n - 1);
+    while (k < n && x[k] <= c) ++k;
+    while (k > 0 && x[k - 1] > c) --k;
+  }
   return std::clamp<std::size_t>(k, 1, n - 1);
 }
 
+// Sums of x U, U, x L, L over a range of points.
+struct Part {
+  double xu = 0.0, u = 0.0, xl = 0.0, l = 0.0;
+  void add(const double* x, const double* L, const double* U, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      xu += x[i] * U[i];
+      u += U[i];
+      xl += x[i] * L[i];
+      l += L[i];
+    }
+  }
+  static Part of(const double* x, const double* L, const double* U, std::size_t b, std::size_t e) {
+    Part p;
+    p.add(x, L, U, b, e);
+    return p;
+  }
+};
+
+Sums sums_of(const double* x, const double* L, const double* U, std::size_t n) {
+  const Part p = Part::of(x, L, U, 0, n);
+  return Sums{p.xl, p.l, p.xu, p.u};
+}
+
+// y_l at switch k from the prefix [0, k) (takes U; the rest takes L).
+inline double left_value(const Part& prefix, const Sums& t) {
+  return (prefix.xu + (t.xl - prefix.xl)) / (prefix.u + (t.l - prefix.l));
+}
+// y_r at switch k from the suffix [k, n) (takes U; the head takes L).
+inline double right_value(const Part& suffix, const Sums& t) {
+  return ((t.xl - suffix.xl) + suffix.xu) / ((t.l - suffix.l) + suffix.u);
+}
+
+// The KM fixed-point iteration for y_l from switch point k. A growing prefix is extended,
+// a shrinking one recomputed (it is then the smaller side), so no sum loses precision.
+double km_left(const double* x, const double* L, const double* U, std::size_t n, std::size_t k,
+               const Sums& t) {
+  Part pre = Part::of(x, L, U, 0, k);
+  double y = left_value(pre, t);
+  for (std::size_t it = 0; it <= n; ++it) {
+    const std::size_t k2 = switch_index(x, n, y);
+    if (k2 == k) break;
+    if (k2 > k) pre.add(x, L, U, k, k2);
+    else pre = Part::of(x, L, U, 0, k2);
+    k = k2;
+    y = left_value(pre, t);
+  }
+  return y;
+}
+
+double km_right(const double* x, const double* L, const double* U, std::size_t n, std::size_t k,
+                const Sums& t) {
+  Part suf = Part::of(x, L, U, k, n);
+  double y = right_value(suf, t);
+  for (std::size_t it = 0; it <= n; ++it) {
+    const std::size_t k2 = switch_index(x, n, y);
+    if (k2 == k) break;
+    if (k2 < k) suf.add(x, L, U, k2, k);
+    else suf = Part::of(x, L, U, k2, n);
+    k = k2;
+    y = right_value(suf, t);
+  }
+  return y;
+}
+
+Interval karnik_mendel(const double* x, const double* L, const double* U, std::size_t n, const Sums& t) {
+  if (n == 1) return {x[0], x[0]};
+  // Start at the centroid of the mean weights (L + U) / 2.
+  const std::size_t k0 = switch_index(x, n, (t.xl + t.xu) / (t.l + t.u));
+  return {km_left(x, L, U, n, k0, t), km_right(x, L, U, n, k0, t)};
+}
+
+Interval ekm(const double* x, const double* L, const double* U, std::size_t n, const Sums& t) {
+  if (n == 1) return {x[0], x[0]};
+  auto start = [n](double div) {
+    return std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(static_cast<double>(n) / div)), 1,
+                                   n - 1);
+  };
+  return {km_left(x, L, U, n, start(2.4), t), km_right(x, L, U, n, start(1.7), t)};
+}
+
+// Left end, searched upward from "all L": giving point i its upper weight lowers the
+// average exactly when x_i lies below it, and once x_i >= average no later point can.
+double iasc_left(const double* x, const double* L, const double* U, std::size_t n, const Sums& t) {
+  Part pre;
+  double y = t.l > 0.0 ? t.xl / t.l : std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (x[i] >= y) break;
+    pre.add(x, L, U, i, i + 1);
+    y = left_value(pre, t);
+  }
+  return y;
+}
+
+Interval iasc(const double* x, const double* L, const double* U, std::size_t n, const Sums& t) {
+  // Right end, also from the left: from "all U" give point i its lower weight while that
+  // raises the average. The walk decides with running sums; the result at the stopping
+  // point is recomputed from its own (smaller) suffix.
+  double a = t.xu, b = t.u;
+  std::size_t k = 0;
+  for (; k + 1 < n; ++k) {
+    const double d = U[k] - L[k];
+    if (x[k] >= a / b || !(b - d > 0.0)) break;
+    a -= x[k] * d;
+    b -= d;
+  }
+  return {iasc_left(x, L, U, n, t), right_value(Part::of(x, L, U, k, n), t)};
+}
+
+Interval eiasc(const double* x, const double* L, const double* U, std::size_t n, const Sums& t) {
+  // Right end searched from the right: the suffix taking U grows while x_i > average.
+  Part suf;
+  double y = t.l > 0.0 ? t.xl / t.l : -std::numeric_limits<double>::infinity();
+  for (std::size_t i = n; i-- > 0;) {
+    if (x[i] <= y) break;
+    suf.add(x, L, U, i, i + 1);
+    y = right_value(suf, t);
+  }
+  return {iasc_left(x, L, U, n, t), y};
+}
+
+// Exact: the optimum is at a switch point, so score every k = 0..n: y_l with a growing
+// prefix, y_r with a growing suffix.
+Interval exact(const double* x, const double* L, const double* U, std::size_t n, const Sums& t) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double lo = t.l > 0.0 ? t.xl / t.l : inf;  // k = 0: all L
+  double hi = t.l > 0.0 ? t.xl / t.l : -inf;  // k = n: all L
+  Part pre, suf;
+  for (std::size_t k = 0, j = n - 1; k < n; ++k, --j) {
+    pre.xu += x[k] * U[k]; pre.u += U[k]; pre.xl += x[k] * L[k]; pre.l += L[k];
+    suf.xu += x[j] * U[j]; suf.u += U[j]; suf.xl += x[j] * L[j]; suf.l += L[j];
+    lo = std::min(lo, left_value(pre, t));
+    hi = std::max(hi, right_value(suf, t));
+  }
+  return {lo, hi};
+}
+
+Interval nie_tan(const Sums& t) {
+  const double y = (t.xl + t.xu) / (t.l + t.u);
+  return {y, y};
+}
 }  // namespace
 
 const char* type_reduction_name(TypeReduction method) {
@@ -39,167 +192,33 @@ TypeReduction parse_type_reduction(const std::string& name) {
                               "' (expected karnikmendel, ekm, iasc, eiasc, exact, nietan)");
 }
 
-namespace {
-// Sums over all points: sum x L, sum L, sum x U, sum U.
-struct Totals {
-  double xl = 0.0, l = 0.0, xu = 0.0, u = 0.0;
-};
-inline Totals totals(const double* x, const double* L, const double* U, std::size_t n) {
-  Totals t;
-  for (std::size_t i = 0; i < n; ++i) {
-    t.xl += x[i] * L[i];
-    t.l += L[i];
-    t.xu += x[i] * U[i];
-    t.u += U[i];
-  }
-  return t;
-}
-
-// The KM fixed-point iteration from switch point k, given the sums a/b of the weights for
-// that k; moves the sums incrementally between successive switch points.
-// left: the first k points take U (y_l); otherwise the first k take L (y_r).
-double km_iterate(const double* x, const double* L, const double* U, std::size_t n, std::size_t k,
-                  double a, double b, bool left) {
-  const double s = left ? 1.0 : -1.0;  // moving a point into the head adds U - L for y_l
-  double y = a / b;
-  for (std::size_t it = 0; it <= n; ++it) {
-    const std::size_t k2 = switch_index(x, n, y);
-    if (k2 == k) break;
-    double da = 0.0, db = 0.0;
-    if (k2 > k) {
-      for (std::size_t i = k; i < k2; ++i) { da += x[i] * (U[i] - L[i]); db += U[i] - L[i]; }
-    } else {
-      for (std::size_t i = k2; i < k; ++i) { da -= x[i] * (U[i] - L[i]); db -= U[i] - L[i]; }
-    }
-    a += s * da;
-    b += s * db;
-    k = k2;
-    y = a / b;
-  }
-  return y;
-}
-
-// Both ends from one start k: head sums of (U - L) serve y_l (+) and y_r (-).
-Interval km_from(const double* x, const double* L, const double* U, std::size_t n, const Totals& t,
-                 std::size_t k_left, std::size_t k_right) {
-  auto head = [&](std::size_t k, double& da, double& db) {
-    da = db = 0.0;
-    for (std::size_t i = 0; i < k; ++i) { da += x[i] * (U[i] - L[i]); db += U[i] - L[i]; }
-  };
-  double dal, dbl, dar, dbr;
-  head(k_left, dal, dbl);
-  if (k_right == k_left) {
-    dar = dal;
-    dbr = dbl;
-  } else {
-    head(k_right, dar, dbr);
-  }
-  return {km_iterate(x, L, U, n, k_left, t.xl + dal, t.l + dbl, true),
-          km_iterate(x, L, U, n, k_right, t.xu - dar, t.u - dbr, false)};
-}
-}  // namespace
-
-// Karnik-Mendel: start from the mean weights, move the switch point to the current
+// Karnik-Mendel (2001): start from the mean weights, move the switch point to the current
 // centroid and recompute until it stops moving (finite, at most n steps).
 Interval reduce_karnik_mendel(const double* x, const double* L, const double* U, std::size_t n) {
-  if (n == 1) return {x[0], x[0]};
-  const Totals t = totals(x, L, U, n);
-  const std::size_t k0 = switch_index(x, n, (t.xl + t.xu) / (t.l + t.u));
-  return km_from(x, L, U, n, t, k0, k0);
+  return karnik_mendel(x, L, U, n, sums_of(x, L, U, n));
 }
-
-// Enhanced KM (Wu & Mendel 2009): the same iteration with incremental sums, started at
-// k = round(n / 2.4) for y_l and round(n / 1.7) for y_r.
+// Enhanced KM (Wu & Mendel 2009): the same iteration started at k = round(n / 2.4) for y_l
+// and round(n / 1.7) for y_r, with sums updated only between the old and the new k.
 Interval reduce_ekm(const double* x, const double* L, const double* U, std::size_t n) {
-  if (n == 1) return {x[0], x[0]};
-  auto start = [n](double div) {
-    return std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(static_cast<double>(n) / div)), 1,
-                                   n - 1);
-  };
-  return km_from(x, L, U, n, totals(x, L, U, n), start(2.4), start(1.7));
+  return ekm(x, L, U, n, sums_of(x, L, U, n));
 }
-
-namespace {
-// Left end, searched upward from "all L": giving point i its upper weight lowers the
-// average exactly when x_i lies below it, and once x_i >= average no later point can.
-double iasc_left_from_start(const double* x, const double* L, const double* U, std::size_t n) {
-  double a = 0.0, b = 0.0;
-  for (std::size_t i = 0; i < n; ++i) { a += x[i] * L[i]; b += L[i]; }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (b > 0.0 && x[i] >= a / b) break;
-    a += x[i] * (U[i] - L[i]);
-    b += U[i] - L[i];
-  }
-  return a / b;
-}
-}  // namespace
-
-// IASC (Duran, Bernal & Melgarejo 2008): both ends searched from the left end.
+// IASC (Duran, Bernal & Melgarejo 2008): both ends searched incrementally from the left.
 Interval reduce_iasc(const double* x, const double* L, const double* U, std::size_t n) {
-  Interval out{};
-  out.lower = iasc_left_from_start(x, L, U, n);
-  // Right end: from "all U", give point i its lower weight while that raises the average.
-  double a = 0.0, b = 0.0;
-  for (std::size_t i = 0; i < n; ++i) { a += x[i] * U[i]; b += U[i]; }
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const double d = U[i] - L[i];
-    if (x[i] >= a / b || b - d <= 0.0) break;
-    a -= x[i] * d;
-    b -= d;
-  }
-  out.upper = a / b;
-  return out;
+  return iasc(x, L, U, n, sums_of(x, L, U, n));
 }
-
-// EIASC (Wu & Nie 2011): the right end is searched from the right end instead.
+// EIASC (Wu & Nie 2011): y_l from the left end, y_r from the right end.
 Interval reduce_eiasc(const double* x, const double* L, const double* U, std::size_t n) {
-  Interval out{};
-  out.lower = iasc_left_from_start(x, L, U, n);
-  double a = 0.0, b = 0.0;
-  for (std::size_t i = 0; i < n; ++i) { a += x[i] * L[i]; b += L[i]; }
-  for (std::size_t i = n; i-- > 0;) {
-    if (b > 0.0 && x[i] <= a / b) break;
-    a += x[i] * (U[i] - L[i]);
-    b += U[i] - L[i];
-  }
-  out.upper = a / b;
-  return out;
+  return eiasc(x, L, U, n, sums_of(x, L, U, n));
 }
-
-// Exact: the optimum is at a switch point, so score every k = 0..n with running sums.
 Interval reduce_exact(const double* x, const double* L, const double* U, std::size_t n) {
-  double aL = 0.0, bL = 0.0, aU = 0.0, bU = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    aL += x[i] * L[i]; bL += L[i];
-    aU += x[i] * U[i]; bU += U[i];
-  }
-  // k = 0: y_l candidate all L, y_r candidate all U.
-  double lo = bL > 0.0 ? aL / bL : std::numeric_limits<double>::infinity();
-  double hi = bU > 0.0 ? aU / bU : -std::numeric_limits<double>::infinity();
-  double al = aL, bl = bL, ar = aU, br = bU;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double d = U[k] - L[k];
-    al += x[k] * d; bl += d;  // first k+1 points take U
-    ar -= x[k] * d; br -= d;  // first k+1 points take L
-    if (bl > 0.0) lo = std::min(lo, al / bl);
-    if (br > 0.0) hi = std::max(hi, ar / br);
-  }
-  return {lo, hi};
+  return exact(x, L, U, n, sums_of(x, L, U, n));
 }
-
 Interval reduce_nie_tan(const double* x, const double* L, const double* U, std::size_t n) {
-  double a = 0.0, b = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = L[i] + U[i];
-    a += x[i] * t;
-    b += t;
-  }
-  const double y = a / b;
-  return {y, y};
+  return nie_tan(sums_of(x, L, U, n));
 }
 
 Reduction type_reduce(TypeReduction method, const double* x, const double* L, const double* U,
-                      std::size_t n) {
+                      std::size_t n, const Sums& sums) {
   Reduction r;
   std::size_t first = 0, last = n;
   while (first < n && !(U[first] > 0.0)) ++first;
@@ -208,23 +227,27 @@ Reduction type_reduce(TypeReduction method, const double* x, const double* L, co
     r.empty = true;
     return r;
   }
+  // Trimmed points have U = 0 and so L = 0: the totals are unchanged.
   x += first; L += first; U += first;
   const std::size_t m = last - first;
-  bool any_lower = false;
-  for (std::size_t i = 0; i < m && !any_lower; ++i) any_lower = L[i] > 0.0;
-  if (!any_lower && method != TypeReduction::NieTan) {
-    r.y = {x[0], x[m - 1]};
+  if (!(sums.l > 0.0) && method != TypeReduction::NieTan) {
+    r.y = {x[0], x[m - 1]};  // no lower weight: the ends of the upper support
     return r;
   }
   switch (method) {
-    case TypeReduction::KarnikMendel: r.y = reduce_karnik_mendel(x, L, U, m); break;
-    case TypeReduction::EKM: r.y = reduce_ekm(x, L, U, m); break;
-    case TypeReduction::IASC: r.y = reduce_iasc(x, L, U, m); break;
-    case TypeReduction::EIASC: r.y = reduce_eiasc(x, L, U, m); break;
-    case TypeReduction::Exact: r.y = reduce_exact(x, L, U, m); break;
-    case TypeReduction::NieTan: r.y = reduce_nie_tan(x, L, U, m); break;
+    case TypeReduction::KarnikMendel: r.y = karnik_mendel(x, L, U, m, sums); break;
+    case TypeReduction::EKM: r.y = ekm(x, L, U, m, sums); break;
+    case TypeReduction::IASC: r.y = iasc(x, L, U, m, sums); break;
+    case TypeReduction::EIASC: r.y = eiasc(x, L, U, m, sums); break;
+    case TypeReduction::Exact: r.y = exact(x, L, U, m, sums); break;
+    case TypeReduction::NieTan: r.y = nie_tan(sums); break;
   }
   return r;
+}
+
+Reduction type_reduce(TypeReduction method, const double* x, const double* L, const double* U,
+                      std::size_t n) {
+  return type_reduce(method, x, L, U, n, sums_of(x, L, U, n));
 }
 
 }  // namespace iaofc::fuzzy

@@ -28,11 +28,22 @@ struct Reduction {
   bool empty = false;
 };
 
+// Totals over all n points (sum x L, sum L, sum x U, sum U), if the caller has them already.
+struct Sums {
+  double xl = 0.0, l = 0.0, xu = 0.0, u = 0.0;
+};
+
 // Reduce n points. Leading and trailing points with U = 0 are ignored; when all L are 0
 // the result is [first x with U > 0, last x with U > 0]. Requires L_i <= U_i, all >= 0.
 Reduction type_reduce(TypeReduction method, const double* x, const double* L, const double* U,
                       std::size_t n);
+Reduction type_reduce(TypeReduction method, const double* x, const double* L, const double* U,
+                      std::size_t n, const Sums& sums);
 
+// Running sums are kept so that no denominator is formed by cancellation against a larger
+// total (the y_l weights' sum is >= sum L, built from a growing prefix of U and sum L minus a
+// prefix of L; y_r mirrored), so tiny lower weights next to large upper ones stay accurate.
+//
 // The individual algorithms on a trimmed set (U[0] > 0, U[n-1] > 0, not all L zero, n >= 1).
 Interval reduce_karnik_mendel(const double* x, const double* L, const double* U, std::size_t n);
 Interval reduce_ekm(const double* x, const double* L, const double* U, std::size_t n);
