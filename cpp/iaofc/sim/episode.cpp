@@ -93,7 +93,9 @@ EpisodeResult run_episode(World& world, Controller& controller, const EpisodeOpt
   const std::size_t nd = world.num_dynamic();
   if (trace) {
     trace->clear();
-    trace->reserve(static_cast<std::size_t>(o.max_steps), nd);
+    // Reserved up front so that recording does not allocate per step (capped: very long
+    // timeouts grow the vectors past the cap instead of reserving gigabytes).
+    trace->reserve(static_cast<std::size_t>(std::min(o.max_steps, 20000)), nd);
     trace->num_dynamic = nd;
   }
   auto record_pose = [&](double t) {
@@ -152,9 +154,8 @@ EpisodeResult run_episode(World& world, Controller& controller, const EpisodeOpt
     world.set_time(t + frac * robot.dt);
 
     double clear = std::numeric_limits<double>::quiet_NaN();
-    if (hit >= 0) clear = 0.0;
-    else if (o.clearance) clear = world.clearance({q.x, q.y}, robot.radius);
-    if (o.clearance || hit >= 0) {
+    if (o.clearance) {
+      clear = hit >= 0 ? 0.0 : world.clearance({q.x, q.y}, robot.radius);
       min_clear = std::min(min_clear, clear);
       sum_clear += clear;
     }
@@ -191,11 +192,14 @@ EpisodeResult run_episode(World& world, Controller& controller, const EpisodeOpt
   res.final_distance = norm(map.goal - Vec2{q.x, q.y});
   res.heading_smoothness = res.path_length > 0 ? sum_heading / res.path_length : 0.0;
   res.omega_smoothness = step > 1 ? sum_domega / (step - 1) / robot.dt : 0.0;
-  if (step == 0 && res.outcome == Outcome::Collision) min_clear = 0.0;
-  const int n_clear = step;
-  if (o.clearance || res.outcome == Outcome::Collision) {
-    res.min_clearance = std::isfinite(min_clear) ? min_clear : std::numeric_limits<double>::quiet_NaN();
-    res.mean_clearance = n_clear > 0 && o.clearance ? sum_clear / n_clear : res.min_clearance;
+  if (o.clearance) {
+    if (step == 0) {  // collided at the start (or no step): the start pose is all there is
+      res.min_clearance = res.mean_clearance =
+          res.outcome == Outcome::Collision ? 0.0 : world.clearance({q.x, q.y}, robot.radius);
+    } else {
+      res.min_clearance = min_clear;
+      res.mean_clearance = sum_clear / step;
+    }
   } else {
     res.min_clearance = res.mean_clearance = std::numeric_limits<double>::quiet_NaN();
   }

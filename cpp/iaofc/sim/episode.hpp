@@ -30,7 +30,7 @@ struct EpisodeResult {
   int steps = 0;
   double time = 0.0;           // steps * dt
   double path_length = 0.0;
-  double min_clearance = 0.0;  // NaN if not computed
+  double min_clearance = 0.0;  // after each step, 0 at a collision; NaN if options.clearance is off
   double mean_clearance = 0.0;
   double heading_smoothness = 0.0;  // sum |d theta| / path length (rad per unit)
   double omega_smoothness = 0.0;    // mean |d omega| / dt (rad/s^2)
@@ -60,7 +60,7 @@ struct Trace {
 double episode_cost(const EpisodeResult& r, const Map& map, const RobotConfig& robot);
 
 // Runs one episode from the map's start; resets the world and the controller first.
-// Allocates nothing per step unless `trace` is given (its vectors are reserved up front).
+// Allocates nothing per step (a trace, if given, is reserved up front for up to 20000 steps).
 EpisodeResult run_episode(World& world, Controller& controller, const EpisodeOptions& options,
                           Trace* trace = nullptr);
 
