@@ -183,3 +183,26 @@ TEST_CASE("malformed .fis: line number and what was expected") {
   // ParseError is an invalid_argument (Python: ValueError).
   CHECK_THROWS_AS(parse_fis("[System]\nType='mamdani'\n"), std::invalid_argument);
 }
+
+TEST_CASE("Sugeno type-2 and type-1 systems round-trip through .fis") {
+  FuzzySystem f("sg", SystemType::Sugeno, true);
+  f.add_input("x", 0, 1);
+  f.add_input("w", -1, 1);
+  f.add_output("z", -10, 10);
+  f.add_term(VK::Input, 0, "lo", Membership(Shape::LinZ, {0, 1}, 0.8, 0.2, 0.3));
+  f.add_term(VK::Input, 0, "hi", Membership(Shape::LinS, {0, 1}, 0.9, 0.1, 0.2));
+  f.add_term(VK::Input, 1, "any", Membership(Shape::Gauss, {0.7, 0}, 1, 0.2, 0.2));
+  f.add_term(VK::Output, 0, "c", Membership(Shape::Constant, {2}));
+  f.add_term(VK::Output, 0, "l", Membership(Shape::Linear, {3, -1, 1}));
+  Rule a{{1, 1}, {2}, 1.0, Connective::And}, b{{2, 0}, {1}, 0.7, Connective::And};
+  f.add_rule(a);
+  f.add_rule(b);
+  const std::string text = to_fis(f);
+  CHECK(text.find("Type='sugenotype2'") != std::string::npos);
+  CHECK(text.find("MF2='l':'linear',[3 -1 1]\n") != std::string::npos);  // outputs: no lower groups
+  const FuzzySystem g = parse_fis(text);
+  CHECK(g.type() == SystemType::Sugeno);
+  check_same_outputs(f, g);
+  const FuzzySystem t1 = f.to_type1();
+  check_same_outputs(t1, parse_fis(to_fis(t1)));
+}

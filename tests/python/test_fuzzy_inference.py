@@ -254,3 +254,15 @@ def test_sugeno_type2():
     assert yl == pytest.approx((2 * uh + 3.1 * ll) / (uh + ll))
     assert yr == pytest.approx((2 * lh + 3.1 * ul) / (lh + ul))
     assert FuzzySystem.from_json(fis.to_json()).evaluate([0.7]) == fis.evaluate([0.7])
+
+
+def test_large_batches_are_chunked_without_changing_results(monkeypatch):
+    import iaofc.fuzzy.system as system
+
+    fis = paper_controller(7)
+    X = random_inputs(100, 8)
+    ref = fis.evaluate(X, interval=True)
+    monkeypatch.setattr(system, "_CHUNK", 7)
+    got = fis.evaluate(X, interval=True)
+    for a, b in zip(ref, got):
+        np.testing.assert_array_equal(a, b)

@@ -29,7 +29,7 @@ inline void evaluate_batch(const FuzzySystem& sys, const double* X, std::size_t 
   const long n = static_cast<long>(n_rows);
   const int threads = num_threads > 0 ? num_threads : batch_max_threads();
   (void)threads;
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) if (n > 64)
   {
     Workspace ws = sys.make_workspace();  // one per thread, reused for every row
 #pragma omp for schedule(static)
@@ -50,7 +50,7 @@ inline void evaluate_batch_interval(const FuzzySystem& sys, const double* X, std
   const long n = static_cast<long>(n_rows);
   const int threads = num_threads > 0 ? num_threads : batch_max_threads();
   (void)threads;
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) if (n > 64)
   {
     Workspace ws = sys.make_workspace();
     Interval* iv = nullptr;

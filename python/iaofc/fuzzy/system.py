@@ -41,6 +41,7 @@ SHAPES: dict[str, int | None] = {
 TYPE_REDUCTIONS = ("karnikmendel", "ekm", "iasc", "eiasc", "exact", "nietan")
 
 _DEFAULT_LAG = 0.2  # MATLAB's default lower MF: scale 1, lag 0.2
+_CHUNK = 1 << 18    # rows per native batch call (about 0.3 s of work on one core)
 
 VarRef = Union[str, int]
 
@@ -459,7 +460,10 @@ class FuzzySystem:
             raise ValueError(f"num_threads must be >= 0, got {num_threads}")
         yl = np.empty((arr.shape[0], no))
         yr = np.empty((arr.shape[0], no))
-        self._sys.evaluate_batch(arr, yl, yr, m, threads)
+        # Chunks, so that Ctrl-C is seen between them on very large batches.
+        for a in range(0, arr.shape[0], _CHUNK):
+            b = min(a + _CHUNK, arr.shape[0])
+            self._sys.evaluate_batch(arr[a:b], yl[a:b], yr[a:b], m, threads)
         y = 0.5 * (yl + yr)
         if no == 1:
             y, yl, yr = y[:, 0], yl[:, 0], yr[:, 0]
