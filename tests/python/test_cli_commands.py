@@ -174,3 +174,24 @@ def test_top_level_tune_is_tuning_tune():
     import iaofc.tuning
 
     assert iaofc.tune is iaofc.tuning.tune and iaofc.TuneResult is iaofc.tuning.TuneResult
+
+
+def test_reproduce_through_a_dask_scheduler(tmp_path, monkeypatch):
+    """`--dask ADDRESS` sends the tuning runs to a scheduler; the tables equal a serial run's."""
+    distributed = pytest.importorskip("distributed")
+    from iaofc.reproduce import paths
+
+    small = paths.PROFILES["quick"].scaled(pop_size=6, max_iter=2, algorithms=("IAO", "AO"),
+                                           unseen_maps=1, noise_levels=(0.0,), noise_seeds=1)
+    monkeypatch.setitem(paths.PROFILES, "quick", small)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster:
+        assert main(["reproduce", "dynamic", "--out", str(tmp_path / "d"), "--dask",
+                     cluster.scheduler_address, "--no-progress"]) == 0
+    assert main(["reproduce", "dynamic", "--out", str(tmp_path / "s"), "--no-progress"]) == 0
+    a = (tmp_path / "d" / "dynamic" / "table9.csv").read_text().splitlines()
+    b = (tmp_path / "s" / "dynamic" / "table9.csv").read_text().splitlines()
+    # Same tuned controllers: identical lengths, times, success and tuning costs (the compute-time
+    # column is wall-clock and may differ).
+    strip = lambda rows: [r.split(",")[:8] for r in rows]  # noqa: E731
+    assert strip(a) == strip(b)
