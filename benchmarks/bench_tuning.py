@@ -3,7 +3,10 @@
 1. Wall time of one IAO tuning run, population 50, 100 iterations, on static-complex, with
    2 threads. Target: <= 15 s on 2 cores.
 2. Its speed-up with 2 threads over 1. Target: >= 1.7x. (Both runs give the same result,
-   which is checked.)
+   which is checked.) Also the speed-up of the parallel loop alone on one batch of 200
+   candidates. IAO asks for batches of 50, 10 and 1 candidates per iteration, so every
+   iteration joins the thread team three times: on a machine shared with other work the
+   full-run speed-up drops far below the batch speed-up (measure on an idle machine).
 3. The paper profile of the path-planning reproduction (6 algorithms x 10 repeats x static
    and dynamic, population 50, 100 iterations): estimated from 10-iteration runs on each
    environment, or measured with --paper (`iaofc reproduce static` and `dynamic`, paper profile).
@@ -32,6 +35,12 @@ def one_run(threads: int, iters: int, maps="static-complex", method="IAO"):
     return time.perf_counter() - t, r
 
 
+def _timed(fn) -> float:
+    t = time.perf_counter()
+    fn()
+    return time.perf_counter() - t
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--iters", type=int, default=100, help="iterations of the timed run (default 100)")
@@ -50,6 +59,20 @@ def main() -> None:
     sp = t1 / t2
     print(f"  1 thread:  {t1:.2f} s   speed-up 2 vs 1 threads: {sp:.2f}x   target >= {TARGET_SPEEDUP}x "
           f"[{'OK' if sp >= TARGET_SPEEDUP else 'MISSED'}]")
+
+    # The parallel loop alone: one batch of 200 candidates (random in the tuning box).
+    from iaofc._core import tuning as ct
+    from iaofc.tuning import ParameterSpace, _inputs
+
+    space = ParameterSpace(iaofc.fuzzy.paper_controller(1), radius=0.1)
+    maps, _ = _inputs.resolve_maps(["static-complex"])
+    X = space.lower + np.random.default_rng(0).random((200, space.dim)) * (space.upper - space.lower)
+    tb = {}
+    for th in (1, 2):
+        prob = ct.NavigationProblem(space.native, maps, threads=th)
+        tb[th] = min(_timed(lambda: prob.evaluate(X)) for _ in range(3))
+    print(f"  one batch of 200 candidates: 1 thread {1e3 * tb[1]:.0f} ms, 2 threads {1e3 * tb[2]:.0f} ms, "
+          f"speed-up {tb[1] / tb[2]:.2f}x")
 
     prof = paths.PROFILES["paper"]
     runs = len(prof.algorithms) * prof.repeats
