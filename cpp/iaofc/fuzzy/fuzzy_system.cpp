@@ -515,8 +515,8 @@ Sums aggregate_blocks(std::size_t stride, std::size_t items, const int* curve, c
     Block l = Block::Zero(), u = Block::Zero();
     for (std::size_t q = 0; q < items; ++q) {
       const std::size_t off = static_cast<std::size_t>(curve[q]) * stride + j0;
-      u = agg(u, imp(fup[q], In(SU + off)));
-      l = agg(l, imp(flo[q], In(SL + off)));
+      agg(u, imp(fup[q], In(SU + off)));
+      agg(l, imp(flo[q], In(SL + off)));
     }
     Out(AU + j0) = u;
     Out(AL + j0) = l;
@@ -582,11 +582,12 @@ void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method)
     }
   }
   using Block = Eigen::Array<double, static_cast<int>(kBlock), 1>;
-  auto vmin = [](double f, const auto& s) -> Block { return s.min(f); };
-  auto vmul = [](double f, const auto& s) -> Block { return s * f; };
-  auto vmax = [](const Block& a, const Block& b) -> Block { return a.max(b); };
-  auto vsum = [](const Block& a, const Block& b) -> Block { return a + b; };
-  auto vprobor = [](const Block& a, const Block& b) -> Block { return a + b - a * b; };
+  // imp returns an expression; agg folds it into the accumulator in place.
+  auto vmin = [](double f, const auto& s) { return s.min(f); };
+  auto vmul = [](double f, const auto& s) { return s * f; };
+  auto vmax = [](Block& a, const auto& b) { a = a.max(b); };
+  auto vsum = [](Block& a, const auto& b) { a += b; };
+  auto vprobor = [](Block& a, const auto& b) { a = a + b - a * b; };
   const double* Y = grids_pad_[o].data();
   Sums sums;
   if (agg_ == AggMethod::Max) {
