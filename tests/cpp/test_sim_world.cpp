@@ -147,3 +147,33 @@ TEST_CASE("World rejects invalid maps before Box2D sees them") {
   CHECK(wb.disc_collides({250, 250}, 5));
   CHECK(!wb.disc_collides({250, 310}, 5));
 }
+
+TEST_CASE("disc overlap agrees with the distance to the original (concave) shapes") {
+  // Independent reference: Shape::distance_to on the undecomposed polygons, circles, rects.
+  RandomMapOptions o;
+  o.num_obstacles = 25;
+  o.concave_fraction = 0.5;
+  const Map m = random_map(5, o);
+  World w(m);
+  std::uint64_t state = 12345;
+  auto uniform = [&]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int hits = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const Vec2 c{10 + 480 * uniform(), 10 + 480 * uniform()};
+    double d = 1e9;
+    for (const Shape& s : m.obstacles) d = std::min(d, s.distance_to(c));
+    if (std::abs(d - 5.0) < 1e-6) continue;  // tangent: either answer is right
+    const bool expected = d < 5.0;
+    CHECK(w.disc_collides(c, 5.0) == expected);
+    hits += expected;
+    // Clearance (b2Distance on the convex pieces, float) matches the reference distance.
+    if (!expected) {
+      const double edge = std::min(std::min(c.x, 500 - c.x), std::min(c.y, 500 - c.y));
+      CHECK(w.clearance(c, 5.0) == doctest::Approx(std::min(d, edge) - 5.0).epsilon(1e-4).scale(1.0));
+    }
+  }
+  CHECK(hits > 100);
+}

@@ -45,6 +45,61 @@ b2PolygonShape make_polygon(const Polygon& piece, Vec2 origin, double scale) {
   return s;
 }
 
+// One convex piece of an obstacle in map units (double precision), for the exact
+// disc-overlap test of the collision sweep. b2TestOverlap would do, but it goes through
+// b2Distance, which bumps global counters on every call: with several threads those shared
+// cache lines cost more than the test itself.
+struct Piece {
+  int obstacle = kNoObstacle;
+  bool is_circle = false;
+  Vec2 center;
+  double radius = 0.0;
+  Polygon poly;     // counter-clockwise
+  Polygon normals;  // outward unit normal of edge k (poly[k] -> poly[k + 1])
+};
+
+Piece circle_piece(int obstacle, Vec2 c, double r) {
+  Piece p;
+  p.obstacle = obstacle;
+  p.is_circle = true;
+  p.center = c;
+  p.radius = r;
+  return p;
+}
+
+Piece polygon_piece(int obstacle, const Polygon& ccw, Vec2 origin) {
+  Piece p;
+  p.obstacle = obstacle;
+  for (const Vec2& v : ccw) p.poly.push_back(v - origin);
+  const std::size_t n = p.poly.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 e = p.poly[(k + 1) % n] - p.poly[k];
+    const double l = norm(e);
+    p.normals.push_back({e.y / l, -e.x / l});
+  }
+  return p;
+}
+
+// Does the open disc (c, r) overlap the piece? (c in the piece's frame.)
+bool disc_overlaps(const Piece& p, Vec2 c, double r) {
+  if (p.is_circle) {
+    const Vec2 d = c - p.center;
+    const double rr = r + p.radius;
+    return dot(d, d) < rr * rr;
+  }
+  const std::size_t n = p.poly.size();
+  bool inside = true;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double s = dot(c - p.poly[k], p.normals[k]);
+    if (s >= r) return false;  // this edge's line separates them
+    if (s > 0) inside = false;
+  }
+  if (inside) return true;
+  for (std::size_t k = 0; k < n; ++k)
+    if (point_segment_distance(c, p.poly[k], p.poly[(k + 1) % n]) < r) return true;
+  return false;
+}
+
 }  // namespace
 
 struct World::Impl {
@@ -60,10 +115,12 @@ struct World::Impl {
     Vec2 ref;
     double angle = 0.0;
     double max_speed = 0.0;  // units/s, bound for the sweep's sub-steps
+    std::vector<Piece> pieces;  // relative to the reference point
     b2Transform xf;
     Vec2 pos;
   };
   std::vector<Moving> moving;
+  std::vector<Piece> pieces;  // static pieces; fixture user data = index + 1
   mutable std::vector<b2Fixture*> candidates;
   mutable CollectFixtures collector;
 
@@ -71,38 +128,41 @@ struct World::Impl {
     return {static_cast<float>(p.x * scale), static_cast<float>(p.y * scale)};
   }
 
-  void add_shape_fixtures(b2Body* body, const Shape& s, std::uintptr_t tag) {
+  void add_shape_fixtures(b2Body* body, const Shape& s, int obstacle) {
     b2FixtureDef fd;
-    fd.userData.pointer = tag;
     if (s.kind == ShapeKind::Circle) {
       b2CircleShape c;
       c.m_p = to_b2(s.center);
       c.m_radius = static_cast<float>(s.radius * scale);
       fd.shape = &c;
+      pieces.push_back(circle_piece(obstacle, s.center, s.radius));
+      fd.userData.pointer = pieces.size();
       body->CreateFixture(&fd);
       return;
     }
-    const std::vector<Polygon> pieces =
-        s.kind == ShapeKind::Rect ? std::vector<Polygon>{s.outline()} : convex_decomposition(s.points);
-    for (const Polygon& piece : pieces) {
+    const std::vector<Polygon> convex =
+        s.kind == ShapeKind::Rect ? std::vector<Polygon>{normalized_polygon(s.outline())} : convex_decomposition(s.points);
+    for (const Polygon& piece : convex) {
       b2PolygonShape p = make_polygon(piece, {0, 0}, scale);
       fd.shape = &p;
+      pieces.push_back(polygon_piece(obstacle, piece, {0, 0}));
+      fd.userData.pointer = pieces.size();
       body->CreateFixture(&fd);
     }
   }
 
-  // Is the disc (Box2D circle at xf) overlapping any candidate or moving obstacle?
-  bool overlaps(const b2CircleShape& disc, const b2Transform& xf, bool with_static) const {
+  const Piece& piece_of(b2Fixture* f) const { return pieces[f->GetUserData().pointer - 1]; }
+
+  // Is the disc (c, r) overlapping a static candidate or a moving obstacle (at its current
+  // transform)?
+  bool overlaps(Vec2 c, double r, bool with_static) const {
     if (with_static)
       for (b2Fixture* f : candidates)
-        if (b2TestOverlap(&disc, 0, f->GetShape(), 0, xf, f->GetBody()->GetTransform())) return true;
+        if (disc_overlaps(piece_of(f), c, r)) return true;
     for (const Moving& m : moving) {
-      if (m.is_circle) {
-        if (b2TestOverlap(&disc, 0, &m.circle, 0, xf, m.xf)) return true;
-      } else {
-        for (const b2PolygonShape& p : m.polygons)
-          if (b2TestOverlap(&disc, 0, &p, 0, xf, m.xf)) return true;
-      }
+      const Vec2 rel = c - m.pos;
+      for (const Piece& p : m.pieces)
+        if (disc_overlaps(p, rel, r)) return true;
     }
     return false;
   }
@@ -130,8 +190,7 @@ World::World(const Map& map, double scale) : impl_(std::make_unique<Impl>()) {
   b2BodyDef bd;
   bd.type = b2_staticBody;
   b2Body* statics = w.world->CreateBody(&bd);
-  for (std::size_t i = 0; i < map.obstacles.size(); ++i)
-    w.add_shape_fixtures(statics, map.obstacles[i], static_cast<std::uintptr_t>(i + 1));
+  for (std::size_t i = 0; i < map.obstacles.size(); ++i) w.add_shape_fixtures(statics, map.obstacles[i], static_cast<int>(i));
 
   b2Body* boundary = w.world->CreateBody(&bd);
   const b2Vec2 corners[4] = {w.to_b2({0, 0}), w.to_b2({map.width, 0}), w.to_b2({map.width, map.height}),
@@ -143,7 +202,9 @@ World::World(const Map& map, double scale) : impl_(std::make_unique<Impl>()) {
   fd.userData.pointer = kBoundaryTag;
   boundary->CreateFixture(&fd);
 
-  for (const DynamicObstacle& d : map.dynamic) {
+  for (std::size_t j = 0; j < map.dynamic.size(); ++j) {
+    const DynamicObstacle& d = map.dynamic[j];
+    const int id = kDynamicIdBase + static_cast<int>(j);
     Impl::Moving m;
     m.ref = d.shape.reference_point();
     m.max_speed = d.mode == MotionMode::Velocity ? norm(d.velocity) : d.speed;
@@ -151,10 +212,15 @@ World::World(const Map& map, double scale) : impl_(std::make_unique<Impl>()) {
       m.is_circle = true;
       m.circle.m_p.SetZero();
       m.circle.m_radius = static_cast<float>(d.shape.radius * scale);
+      m.pieces.push_back(circle_piece(id, {0, 0}, d.shape.radius));
     } else {
-      const std::vector<Polygon> pieces = d.shape.kind == ShapeKind::Rect ? std::vector<Polygon>{d.shape.outline()}
-                                                                          : convex_decomposition(d.shape.points);
-      for (const Polygon& piece : pieces) m.polygons.push_back(make_polygon(piece, m.ref, scale));
+      const std::vector<Polygon> pieces = d.shape.kind == ShapeKind::Rect
+                                              ? std::vector<Polygon>{normalized_polygon(d.shape.outline())}
+                                              : convex_decomposition(d.shape.points);
+      for (const Polygon& piece : pieces) {
+        m.polygons.push_back(make_polygon(piece, m.ref, scale));
+        m.pieces.push_back(polygon_piece(id, piece, m.ref));
+      }
       if (d.shape.kind == ShapeKind::Rect) m.angle = d.shape.angle_deg * kDeg;
     }
     w.moving.push_back(std::move(m));
@@ -189,7 +255,7 @@ RayHit World::cast_ray(Vec2 from, double angle, double range) const {
   float best = 1.0f;
   if (cb.hit) {
     best = cb.fraction;
-    hit.obstacle = cb.tag == kBoundaryTag ? kBoundaryId : static_cast<int>(cb.tag - 1);
+    hit.obstacle = cb.tag == kBoundaryTag ? kBoundaryId : w.pieces[cb.tag - 1].obstacle;
   }
   b2RayCastInput in;
   in.p1 = p1;
@@ -234,11 +300,7 @@ bool World::disc_collides(Vec2 c, double r) const {
   box.lowerBound = w.to_b2({c.x - r, c.y - r});
   box.upperBound = w.to_b2({c.x + r, c.y + r});
   w.world->QueryAABB(&w.collector, box);
-  b2CircleShape disc;
-  disc.m_radius = static_cast<float>(r * w.scale);
-  b2Transform xf;
-  xf.Set(w.to_b2(c), 0.0f);
-  return w.overlaps(disc, xf, true);
+  return w.overlaps(c, r, true);
 }
 
 double World::sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
@@ -256,8 +318,6 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   box.lowerBound = w.to_b2({q.x - r - travel, q.y - r - travel});
   box.upperBound = w.to_b2({q.x + r + travel, q.y + r + travel});
   w.world->QueryAABB(&w.collector, box);
-  b2CircleShape disc;
-  disc.m_radius = static_cast<float>(r * w.scale);
   const double t0 = w.time;
   double hit = -1.0;
   for (int k = 1; k <= n && hit < 0; ++k) {
@@ -268,9 +328,7 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
       break;
     }
     if (!w.moving.empty()) w.place_moving(t0 + s * dt);
-    b2Transform xf;
-    xf.Set(w.to_b2({p.x, p.y}), 0.0f);
-    if (w.overlaps(disc, xf, true)) hit = s;
+    if (w.overlaps({p.x, p.y}, r, true)) hit = s;
   }
   if (!w.moving.empty()) w.place_moving(t0);
   return hit;
