@@ -150,6 +150,7 @@ def test_random_map_is_seeded_valid_and_keeps_start_and_goal_free():
     assert len(a.obstacles) == 25 and len(a.dynamic) == 1
     again = sim.load_map(json.loads(a.to_json()))  # round trip through the validating loader
     assert again == a
+    assert sim.load_map(a.native) == a == sim.Map.from_native(a.native)
     w = _native.World(a.native)
     for p in (a.start, a.goal):  # rays from start and goal: only the map edge within 25
         for ang in np.linspace(0, 2 * math.pi, 90, endpoint=False):

@@ -166,8 +166,12 @@ class Map:
         return cls(d, n)
 
     @classmethod
-    def _from_native(cls, native: Any) -> "Map":
+    def from_native(cls, native: Any) -> "Map":
+        """Wrap a native ``iaofc._core.sim.Map`` (validated first)."""
+        native.validate()
         return cls(_dict_from_native(native), native)
+
+    _from_native = from_native
 
     name = property(lambda self: self._data["name"])
     size = property(lambda self: tuple(self._data["size"]))
@@ -207,13 +211,16 @@ def builtin_maps() -> list[str]:
 
 
 def load_map(source: "str | os.PathLike | dict | Map") -> Map:
-    """Load a map: a built-in name (see :func:`builtin_maps`), a JSON file path, or a dict.
+    """Load a map: a built-in name (see :func:`builtin_maps`), a JSON file path, a dict (or a
+    Map, or a native map, returned as a Map).
 
     Raises ValueError naming the JSON path of the first problem (e.g.
     ``obstacles[3].points: self-intersecting (edges 2 and 5)``); nothing is loaded on error.
     """
     if isinstance(source, Map):
         return source
+    if isinstance(source, _sim.Map):
+        return Map.from_native(source)
     if isinstance(source, dict):
         return Map.from_dict(source)
     if not isinstance(source, (str, os.PathLike)):
