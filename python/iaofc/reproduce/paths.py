@@ -136,15 +136,22 @@ def run_tuning(env: str, profile: Profile, executor: Any = None, progress: bool 
     return out
 
 
-def _type1_tuning(env: str, profile: Profile, seed: int = 0) -> Any:
-    """IAO tuning a type-1 controller (same rules, no FOU) with the same budget: the fair
-    type-1 opponent in the robustness table."""
+ROBUST_TUNING_NOISE = 0.05  # sensor-noise sigma of the "noisy tuning" rows
+
+
+def _iao_tuning(env: str, profile: Profile, seed: int = 0, type1: bool = False,
+                noise: float = 0.0) -> Any:
+    """IAO tuning the Table 1 controller (or its type-1 version: same rules, no FOU) with the
+    profile's budget, optionally under sensor noise (then over ``noise_seeds`` noise seeds)."""
     from ..tuning import _inputs, tune
 
-    t1 = _inputs.native_system(_inputs.load_controller("table1")).to_type1()
-    return tune(_inputs.wrap_system(t1), list(ENVIRONMENTS[env]["tune_maps"]), method="IAO",
+    c = _inputs.load_controller("table1")
+    if type1:
+        c = _inputs.wrap_system(_inputs.native_system(c).to_type1())
+    return tune(c, list(ENVIRONMENTS[env]["tune_maps"]), method="IAO",
                 pop_size=profile.pop_size, max_iter=profile.max_iter, seed=seed, progress=False,
-                max_steps=profile.max_steps)
+                max_steps=profile.max_steps, noise=noise,
+                episode_seeds=profile.noise_seeds if noise > 0 else 1)
 
 
 def _best(results: Sequence[Any]) -> Any:
@@ -292,7 +299,7 @@ def run(env: str, out_dir: str | Path, profile: str | Profile = "quick", executo
                                         "Mean length (successes)", "Mean time (successes, s)"],
               generalisation(ctrls, prof.unseen_maps, max_steps=prof.max_steps))
 
-    t1 = _type1_tuning(env, prof, seed)
+    t1 = _iao_tuning(env, prof, seed, type1=True)
     rob = {"Table 1 IT2": start,
            "Table 1 type-1": _inputs.wrap_system(_inputs.native_system(start).to_type1())}
     if "IAO" in best:
@@ -300,6 +307,10 @@ def run(env: str, out_dir: str | Path, profile: str | Profile = "quick", executo
         rob["IAO-tuned IT2 as type-1"] = _inputs.wrap_system(
             _inputs.native_system(best["IAO"].controller).to_type1())
     rob["IAO-tuned type-1"] = t1.controller
+    sn = ROBUST_TUNING_NOISE
+    rob[f"IAO-tuned IT2, noisy tuning (σ={sn:g})"] = _iao_tuning(env, prof, seed, noise=sn).controller
+    rob[f"IAO-tuned type-1, noisy tuning (σ={sn:g})"] = _iao_tuning(env, prof, seed, type1=True,
+                                                                   noise=sn).controller
     heads = ["Controller"]
     for s in prof.noise_levels:
         heads += [f"success σ={s:g}", f"cost σ={s:g}"]
@@ -307,7 +318,8 @@ def run(env: str, out_dir: str | Path, profile: str | Profile = "quick", executo
     rep.text(f"Gaussian noise σ on the normalised readings, {prof.noise_seeds} noise seed(s) per level, "
              f"on {', '.join(spec['tune_maps'])}. 'IAO-tuned type-1' is a type-1 controller (same rules) "
              "tuned by IAO with the same budget, the fair type-1 opponent; 'as type-1' drops the "
-             "tuned IT2 controller's footprint of uncertainty.")
+             "tuned IT2 controller's footprint of uncertainty; 'noisy tuning' rows were tuned under "
+             f"σ={ROBUST_TUNING_NOISE:g} sensor noise (the mean cost over {prof.noise_seeds} noise seeds).")
     rep.table(f"robustness_{env}", heads,
               robustness(rob, list(spec["tune_maps"]), prof.noise_levels, prof.noise_seeds,
                          prof.max_steps))
