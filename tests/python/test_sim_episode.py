@@ -127,6 +127,16 @@ def test_determinism_same_seed_batch_and_threads(table1):
     single = r1[0, 0, 0]
     assert single.cost == a.cost and np.array_equal(single.trace["x"], a.trace["x"])
     assert r1.mean_cost().shape == (2,) and r1.success_rate().shape == (2,)
+    # Split into several native calls: the same results in the same places.
+    from iaofc.sim import episode as episode_mod
+
+    old = episode_mod._CHUNK
+    episode_mod._CHUNK = 2  # one seed per call
+    try:
+        r3 = sim.run_batch(maps, ctrls, [11, 12], threads=2, **opts)
+    finally:
+        episode_mod._CHUNK = old
+    assert np.array_equal(r3.cost, r1.cost) and r3[1, 1, 1].seed == 12
 
 
 def test_baselines_and_type1_reach_the_goal_on_static_simple(table1):

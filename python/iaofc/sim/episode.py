@@ -148,7 +148,7 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
     """Run every (controller, map, seed) episode natively in parallel (OpenMP, GIL released).
 
     Results do not depend on ``threads`` (default: OpenMP's, i.e. OMP_NUM_THREADS or all cores).
-    Native work runs one controller at a time so that Ctrl-C is honoured between them.
+    Native work runs in calls of a few hundred episodes so that Ctrl-C is honoured between them.
     """
     if isinstance(maps, (str, Map, dict)):
         maps = [maps]
@@ -166,15 +166,20 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
         raise ValueError(f"threads: expected a positive int, got {threads!r}")
     o = episode_options(0, **robot_options)
     native_maps = [m.native for m in ms]
+    # Native calls of at most ~_CHUNK episodes, so that Ctrl-C is seen between them.
+    per_call = max(1, _CHUNK // len(ms))
     episodes = []
-    for c, nc in enumerate(natives):
-        res, traces = _sim.run_batch(native_maps, [nc], seeds, o, threads or 0, bool(trace))
-        per_c = []
-        for mi, m in enumerate(ms):
-            row = []
-            for si, s in enumerate(seeds):
-                k = mi * len(seeds) + si
-                row.append(Episode(res[k], traces[k] if trace else None, m.name, nc.name, s))
-            per_c.append(row)
+    for nc in natives:
+        per_c = [[None] * len(seeds) for _ in ms]
+        for lo in range(0, len(seeds), per_call):
+            group = seeds[lo:lo + per_call]
+            res, traces = _sim.run_batch(native_maps, [nc], group, o, threads or 0, bool(trace))
+            for mi, m in enumerate(ms):
+                for gi, s in enumerate(group):
+                    k = mi * len(group) + gi
+                    per_c[mi][lo + gi] = Episode(res[k], traces[k] if trace else None, m.name, nc.name, s)
         episodes.append(per_c)
     return BatchResult(episodes, (len(natives), len(ms), len(seeds)))
+
+
+_CHUNK = 256
