@@ -328,6 +328,33 @@ void init_sim(nb::module_ m) {
         },
         "maps"_a, "controllers"_a, "seeds"_a, "options"_a, "threads"_a = 0, "traces"_a = false,
         "Every (controller, map, seed) episode in parallel (GIL released), controller-major order.");
+
+  m.def("run_jobs",
+        [](const std::vector<Map>& maps, const nb::list& ctrl_list,
+           const std::vector<std::tuple<int, int, std::uint64_t>>& job_list, const EpisodeOptions& o, int threads,
+           bool want_traces) {
+          std::vector<const Controller*> ctrls;
+          for (std::size_t k = 0; k < ctrl_list.size(); ++k) {
+            Controller* c = nullptr;
+            if (!nb::try_cast(ctrl_list[k], c) || !c)
+              throw nb::type_error(("controllers[" + std::to_string(k) + "]: not a native Controller").c_str());
+            ctrls.push_back(c);
+          }
+          std::vector<BatchJob> jobs;
+          jobs.reserve(job_list.size());
+          for (const auto& [c, mp, seed] : job_list) jobs.push_back({c, mp, seed});
+          std::vector<Trace> traces;
+          std::vector<EpisodeResult> res;
+          {
+            nb::gil_scoped_release release;
+            res = run_batch(maps, ctrls, jobs, o, threads, want_traces ? &traces : nullptr);
+          }
+          nb::list tl;
+          for (const Trace& t : traces) tl.append(trace_dict(t));
+          return std::make_pair(res, tl);
+        },
+        "maps"_a, "controllers"_a, "jobs"_a, "options"_a, "threads"_a = 0, "traces"_a = false,
+        "Explicit (controller index, map index, seed) jobs in parallel (GIL released).");
 }
 
 }  // namespace iaofc::bind

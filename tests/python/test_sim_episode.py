@@ -131,7 +131,7 @@ def test_determinism_same_seed_batch_and_threads(table1):
     from iaofc.sim import episode as episode_mod
 
     old = episode_mod._CHUNK
-    episode_mod._CHUNK = 2  # one seed per call
+    episode_mod._CHUNK = 3  # calls that cut across maps and controllers
     try:
         r3 = sim.run_batch(maps, ctrls, [11, 12], threads=2, **opts)
     finally:

@@ -166,19 +166,17 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
         raise ValueError(f"threads: expected a positive int, got {threads!r}")
     o = episode_options(0, **robot_options)
     native_maps = [m.native for m in ms]
-    # Native calls of at most ~_CHUNK episodes, so that Ctrl-C is seen between them.
-    per_call = max(1, _CHUNK // len(ms))
-    episodes = []
-    for nc in natives:
-        per_c = [[None] * len(seeds) for _ in ms]
-        for lo in range(0, len(seeds), per_call):
-            group = seeds[lo:lo + per_call]
-            res, traces = _sim.run_batch(native_maps, [nc], group, o, threads or 0, bool(trace))
-            for mi, m in enumerate(ms):
-                for gi, s in enumerate(group):
-                    k = mi * len(group) + gi
-                    per_c[mi][lo + gi] = Episode(res[k], traces[k] if trace else None, m.name, nc.name, s)
-        episodes.append(per_c)
+    # Every (controller, map, seed) job, controller-major, run in native calls of at most
+    # _CHUNK episodes so that Ctrl-C is seen between them.
+    jobs = [(c, mi, s) for c in range(len(natives)) for mi in range(len(ms)) for s in seeds]
+    flat: list = []
+    for lo in range(0, len(jobs), _CHUNK):
+        chunk = jobs[lo:lo + _CHUNK]
+        res, traces = _sim.run_jobs(native_maps, natives, chunk, o, threads or 0, bool(trace))
+        for k, (c, mi, s) in enumerate(chunk):
+            flat.append(Episode(res[k], traces[k] if trace else None, ms[mi].name, natives[c].name, s))
+    it = iter(flat)
+    episodes = [[[next(it) for _ in seeds] for _ in ms] for _ in natives]
     return BatchResult(episodes, (len(natives), len(ms), len(seeds)))
 
 
