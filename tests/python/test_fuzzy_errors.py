@@ -130,3 +130,20 @@ def test_other_bad_arguments():
         s.add_mf("z", "g", "gaussmf", [0.1, 0])
     with pytest.raises(ValueError, match="linear takes 2 parameters, got 3"):
         s.add_mf("z", "l", "linear", [1, 2, 3])
+
+
+def test_names_and_ranges():
+    with pytest.raises(ValueError, match="system 'a'b': name must not contain quotes"):
+        FuzzySystem("a'b")
+    f = paper_controller(1)
+    with pytest.raises(ValueError, match="must not be empty"):
+        f.name = ""
+    f.name = "renamed"
+    assert "Name='renamed'" in f.to_fis()
+    with pytest.raises(ValueError, match="output 'Steer': range must be finite with min < max"):
+        f.set_range("Steer", (1, -1))
+    x = [1, 1, 1, -0.25, 0, 0.05]
+    y0 = f.evaluate(x)
+    f.set_range("Steer", (-2, 2))
+    assert f.grid("Steer")[0] == -2 and f.grid("Steer")[-1] == 2
+    assert f.evaluate(x) != y0

@@ -50,7 +50,9 @@ AggMethod parse_agg_method(const std::string& s) {
 }
 
 FuzzySystem::FuzzySystem(std::string name, SystemType type, bool type2)
-    : name_(std::move(name)), type_(type), type2_(type2), ant_offset_(1, 0) {}
+    : type_(type), type2_(type2), ant_offset_(1, 0) {
+  set_name(name);
+}
 
 // ---------------------------------------------------------------- building
 
@@ -65,6 +67,11 @@ void check_name(const std::string& what, const std::string& name) {
     fail(what + " '" + name + "': name must not contain quotes or newlines");
 }
 }  // namespace
+
+void FuzzySystem::set_name(const std::string& name) {
+  check_name("system", name);
+  name_ = name;
+}
 
 int FuzzySystem::add_input(const std::string& name, double min, double max) {
   check_name("input", name);

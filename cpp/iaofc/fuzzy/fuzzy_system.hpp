@@ -87,7 +87,7 @@ class FuzzySystem {
   void add_rule(const Rule& rule);
   void set_rules(const std::vector<Rule>& rules);
   void clear_rules();
-  void set_name(const std::string& name) { name_ = name; }
+  void set_name(const std::string& name);  // no quotes or newlines (it goes into .fis files)
   void set_and_method(AndMethod m) { and_ = m; }
   void set_or_method(OrMethod m) { or_ = m; }
   void set_imp_method(ImpMethod m) { imp_ = m; }

@@ -269,6 +269,12 @@ class FuzzySystem:
             raise ValueError(f"variable '{name}': range must be (min, max), got {range!r}") from None
         return _real(lo, f"variable '{name}': range min"), _real(hi, f"variable '{name}': range max")
 
+    def set_range(self, variable: VarRef, range: Sequence[float]) -> None:
+        """Change a variable's range (outputs re-sample their MFs on the new grid)."""
+        kind, i = self._locate(variable)
+        lo, hi = self._range(self._sys.variable(kind, i)[0], range)
+        self._sys.set_range(kind, i, lo, hi)
+
     def _mf_args(self, where: str, shape: str, params: Any, scale: Any, lag: Any) -> tuple:
         if not isinstance(shape, str):
             raise TypeError(f"{where}: shape must be a string, got {shape!r}")
