@@ -31,44 +31,57 @@ Algorithm::Algorithm(std::string name, const Vector& lower, const Vector& upper,
   if (T_ < 0) throw std::invalid_argument("max_iter must be >= 0, got " + std::to_string(T_));
   if (max_evals_ == 0) throw std::invalid_argument("max_evals must be >= 1 (or None)");
   best_x_ = 0.5 * (lb_ + ub_);
+  select_buffers();
   pop_.X.resize(N_, D_);
   pop_.f.setConstant(N_, std::numeric_limits<double>::infinity());
+}
+
+void Algorithm::select_buffers() {
+  // One candidate matrix and value vector per step of an iteration, reused across
+  // iterations: every step keeps its size, so nothing is reallocated in steady state.
+  const std::size_t slot = t_ == 0 ? 0 : static_cast<std::size_t>(step_) + 1;
+  while (cands_.size() <= slot) {
+    cands_.emplace_back(0, D_);
+    fbufs_.emplace_back(0);
+  }
+  cand_ = &cands_[slot];
+  fbuf_ = &fbufs_[slot];
 }
 
 void Algorithm::prepare_step() {
   // Steps that propose nothing are accepted at once so ask() never hands out an
   // empty batch while the run goes on.
   while (!done_) {
+    select_buffers();
     if (t_ == 0) {
-      cand_.resize(N_, D_);
+      cand_->resize(N_, D_);
       for (int i = 0; i < N_; ++i) {
         Stream r(seed_, run_, 0, static_cast<std::uint64_t>(i), kPurposeInit);
-        for (int j = 0; j < D_; ++j) cand_(i, j) = lb_[j] + (ub_[j] - lb_[j]) * r.uniform();
+        for (int j = 0; j < D_; ++j) (*cand_)(i, j) = lb_[j] + (ub_[j] - lb_[j]) * r.uniform();
       }
     } else {
-      cand_.resize(0, D_);
-      propose(step_, cand_);
-      for (Eigen::Index i = 0; i < cand_.rows(); ++i)
-        for (int j = 0; j < D_; ++j) cand_(i, j) = clip(j, cand_(i, j));
+      propose(step_, *cand_);
+      for (Eigen::Index i = 0; i < cand_->rows(); ++i)
+        for (int j = 0; j < D_; ++j) (*cand_)(i, j) = clip(j, (*cand_)(i, j));
     }
-    if (cand_.rows() > 0) break;
-    fbuf_.resize(0);
-    if (accept(step_, cand_, fbuf_)) {
+    if (cand_->rows() > 0) break;
+    fbuf_->resize(0);
+    if (accept(step_, *cand_, *fbuf_)) {
       ++step_;
     } else {
       finish_iteration();
     }
   }
-  asked_rows_ = cand_.rows();
+  asked_rows_ = cand_->rows();
   if (max_evals_ > 0) asked_rows_ = std::min(asked_rows_, max_evals_ - nfev_);
   asked_ = true;
 }
 
 MatrixRef Algorithm::ask() {
-  if (done_) return MatrixRef(cand_.topRows(0));
+  if (done_) return MatrixRef(cand_->topRows(0));
   if (!asked_) prepare_step();
-  if (done_) return MatrixRef(cand_.topRows(0));
-  return MatrixRef(cand_.topRows(asked_rows_));
+  if (done_) return MatrixRef(cand_->topRows(0));
+  return MatrixRef(cand_->topRows(asked_rows_));
 }
 
 void Algorithm::tell(const Eigen::Ref<const Vector>& f) {
@@ -81,27 +94,27 @@ void Algorithm::tell(const Eigen::Ref<const Vector>& f) {
     if (std::isnan(f[i]))
       throw std::domain_error("objective returned NaN for candidate " + std::to_string(i));
   asked_ = false;
-  const Eigen::Index n = cand_.rows();
-  fbuf_.setConstant(n, std::numeric_limits<double>::infinity());
-  fbuf_.head(asked_rows_) = f;
+  const Eigen::Index n = cand_->rows();
+  fbuf_->setConstant(n, std::numeric_limits<double>::infinity());
+  fbuf_->head(asked_rows_) = f;
   nfev_ += asked_rows_;
   for (Eigen::Index i = 0; i < asked_rows_; ++i)
-    if (fbuf_[i] < best_f_) {
-      best_f_ = fbuf_[i];
-      best_x_ = cand_.row(i).transpose();
+    if ((*fbuf_)[i] < best_f_) {
+      best_f_ = (*fbuf_)[i];
+      best_x_ = cand_->row(i).transpose();
     }
   if (max_evals_ > 0 && nfev_ >= max_evals_) budget_hit_ = true;
 
   if (t_ == 0) {
-    pop_.X = cand_;
-    pop_.f = fbuf_;
+    pop_.X = *cand_;
+    pop_.f = *fbuf_;
     start();
     t_ = 1;
     step_ = 0;
     if (T_ == 0 || budget_hit_) done_ = true;
     return;
   }
-  if (accept(step_, cand_, fbuf_)) {
+  if (accept(step_, *cand_, *fbuf_)) {
     ++step_;
     if (budget_hit_) {  // the budget ended inside an iteration: record it, stop
       history_.push_back(best_f_);

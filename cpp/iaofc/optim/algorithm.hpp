@@ -12,6 +12,7 @@
 // it bit for bit.
 #pragma once
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -56,7 +57,9 @@ class Algorithm {
   const Vector& upper() const { return ub_; }
 
  protected:
-  // Fill cand with the candidates of `step` of iteration t_ (1-based). May be empty.
+  // Fill cand with the candidates of `step` of iteration t_ (1-based); always
+  // resize it (it still holds this step's previous batch, to avoid reallocating).
+  // Zero rows is allowed.
   virtual void propose(int step, RowMatrix& cand) = 0;
   // Take the values of the candidates of `step` (unevaluated rows, when the budget
   // runs out, hold +inf). Return true if the iteration has a further step.
@@ -86,13 +89,16 @@ class Algorithm {
   int step_ = 0;
   bool asked_ = false, done_ = false, budget_hit_ = false;
   long long asked_rows_ = 0;
-  RowMatrix cand_;
-  Vector fbuf_;
+  std::deque<RowMatrix> cands_;  // deque: growing keeps references valid
+  std::deque<Vector> fbufs_;
+  RowMatrix* cand_ = nullptr;
+  Vector* fbuf_ = nullptr;
   Vector best_x_;
   double best_f_;
   std::vector<double> history_;
 
   void prepare_step();
+  void select_buffers();
   void finish_iteration();
 };
 

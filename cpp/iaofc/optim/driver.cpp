@@ -21,9 +21,10 @@ int run_iterations(Algorithm& algo, const Problem& problem, int iterations) {
   while (!algo.done() && algo.iterations() - start < iterations) {
     MatrixRef X = algo.ask();
     if (algo.done()) break;
-    f.resize(X.rows());
-    evaluate(X, f);
-    algo.tell(f);
+    if (f.size() < X.rows()) f.resize(X.rows());  // grows once, then reused
+    auto fx = f.head(X.rows());
+    evaluate(X, fx);
+    algo.tell(fx);
   }
   return algo.iterations() - start;
 }

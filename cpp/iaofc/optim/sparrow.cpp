@@ -131,7 +131,8 @@ void SparrowSearch::followers(RowMatrix& cand) {
 
 void SparrowSearch::scouts(RowMatrix& cand) {
   const int n = sd_ > 0.0 ? std::max(1, static_cast<int>(std::lround(sd_ * N_))) : 0;
-  std::vector<int> idx(N_);
+  std::vector<int>& idx = scout_pick_;
+  idx.resize(N_);
   std::iota(idx.begin(), idx.end(), 0);
   Stream pick = iteration_stream(kPick);
   for (int k = 0; k < n; ++k) {

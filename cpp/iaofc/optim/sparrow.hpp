@@ -47,7 +47,7 @@ class SparrowSearch : public Algorithm {
   double pd_, sd_, st_;
   double beta0_ = 1.0, gamma_ = 1.0, alpha0_ = 0.2;
   int n_producers_ = 1;
-  std::vector<int> order_, rows_;  // agents sorted by fitness; agent of each candidate row
+  std::vector<int> order_, rows_, scout_pick_;  // agents sorted by fitness; agent of each candidate row
   int target_ = 0;
 };
 
