@@ -11,3 +11,12 @@ from .maps import Map, builtin_maps, load_map, random_map
 
 __all__ = ["Map", "load_map", "builtin_maps", "random_map", "FuzzyController", "DWA", "APF",
            "Episode", "BatchResult", "run_episode", "run_batch", "OPTION_NAMES"]
+
+
+def __getattr__(name: str):
+    # iaofc.sim.plotting / iaofc.sim.report on first use (keeps matplotlib out of `import iaofc.sim`).
+    if name in ("plotting", "report"):
+        import importlib
+
+        return importlib.import_module(f"{__name__}.{name}")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
