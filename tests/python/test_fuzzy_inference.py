@@ -189,7 +189,7 @@ def two_rule_system(lag, scale):
     return fis
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40, deadline=None, derandomize=True)
 @given(lag=st.floats(0, 0.8), extra=st.floats(0, 0.15), scale=st.floats(0.3, 1), shrink=st.floats(0, 0.25),
        x=st.floats(-1, 1))
 def test_more_lag_or_less_scale_never_narrows(lag, extra, scale, shrink, x):

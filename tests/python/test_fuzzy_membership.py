@@ -132,7 +132,7 @@ lags = st.tuples(st.floats(0, 0.95), st.floats(0, 0.95))
 scales = st.floats(0.05, 1.0)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, derandomize=True)
 @given(sigma=st.floats(0.05, 3), c=finite, scale=scales, lag=lags)
 def test_gauss_random(sigma, c, scale, lag):
     x = np.linspace(-5, 5, 301)
@@ -141,7 +141,7 @@ def test_gauss_random(sigma, c, scale, lag):
     np.testing.assert_allclose(lo, lower_ref("gaussmf", [sigma, c], scale, lag, x), rtol=1e-11, atol=1e-14)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, derandomize=True)
 @given(pts=st.lists(finite, min_size=4, max_size=4), scale=scales, lag=lags)
 def test_trap_and_pi_random(pts, scale, lag):
     p = sorted(pts)
@@ -152,7 +152,7 @@ def test_trap_and_pi_random(pts, scale, lag):
         np.testing.assert_allclose(lo, lower_ref(shape, p, scale, lag, x), rtol=1e-11, atol=1e-14)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, derandomize=True)
 @given(a=st.floats(-20, 20).filter(lambda v: abs(v) > 1e-3), c=finite, scale=scales, lag=lags)
 def test_sigmoid_random(a, c, scale, lag):
     x = np.linspace(-5, 5, 301)
