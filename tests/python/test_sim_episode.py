@@ -171,3 +171,13 @@ def test_options_and_controllers_are_checked(table1):
     ep = sim.run_episode("static-simple", table1, max_steps=7, clearance=False)
     assert ep.outcome == "timeout" and ep.steps == 7 and math.isnan(ep.min_clearance)
     assert ep.cost == pytest.approx(10 + 10 * ep.final_distance / math.hypot(440, 440))
+
+
+def test_random_maps_same_results_on_1_and_2_threads(table1):
+    maps = [sim.random_map(s, num_obstacles=20, num_dynamic=1) for s in range(4)]
+    ctrls = [table1, sim.APF(), sim.DWA()]
+    a = sim.run_batch(maps, ctrls, [0, 1], threads=1, noise_sigma=0.03, dropout=0.02, max_steps=600)
+    b = sim.run_batch(maps, ctrls, [0, 1], threads=2, noise_sigma=0.03, dropout=0.02, max_steps=600)
+    assert np.array_equal(a.cost, b.cost) and np.array_equal(a.steps, b.steps)
+    assert np.array_equal(a.min_clearance, b.min_clearance, equal_nan=True)
+    assert set(np.unique(a.outcome)) <= {"goal", "collision", "timeout"}
