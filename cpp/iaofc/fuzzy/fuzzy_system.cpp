@@ -336,13 +336,19 @@ void FuzzySystem::set_mf(const MfLocation& at, const Membership& m) {
 void FuzzySystem::set_mf(const MfLocation& at, Shape shape, const double* params,
                          std::size_t n_params, double scale, double lag_left, double lag_right) {
   (void)mf(at);  // range check
-  const std::string where = describe(at);
-  // Validate a candidate without touching the system; reuse the existing storage.
+  // Messages (which allocate) are only built on failure: a valid call allocates nothing.
+  auto check = [&](const Membership& m) {
+    try {
+      check_mf_allowed(std::string(), at.kind, m);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(describe(at) + e.what());
+    }
+  };
   auto& vs = at.kind == VariableKind::Input ? inputs_ : outputs_;
   Membership& target = vs[at.variable].terms[at.term].mf;
   const std::size_t want = shape_param_count(shape, inputs_.size());
   if (n_params != want)
-    fail(where + ": " + shape_name(shape) + " takes " + std::to_string(want) +
+    fail(describe(at) + ": " + shape_name(shape) + " takes " + std::to_string(want) +
          " parameters, got " + std::to_string(n_params));
   const Shape old_shape = target.shape;
   const double old_scale = target.scale, old_ll = target.lag_left, old_lr = target.lag_right;
@@ -357,7 +363,7 @@ void FuzzySystem::set_mf(const MfLocation& at, Shape shape, const double* params
     target.lag_left = lag_left;
     target.lag_right = lag_right;
     try {
-      check_mf_allowed(where, at.kind, target);
+      check(target);
     } catch (...) {
       std::copy(old_params, old_params + n_params, target.params.begin());
       target.shape = old_shape;
@@ -368,7 +374,7 @@ void FuzzySystem::set_mf(const MfLocation& at, Shape shape, const double* params
     }
   } else {
     Membership cand(shape, std::vector<double>(params, params + n_params), scale, lag_left, lag_right);
-    check_mf_allowed(where, at.kind, cand);
+    check(cand);
     target = std::move(cand);
   }
   if (at.kind == VariableKind::Output)
