@@ -54,9 +54,10 @@ TEST_CASE("every algorithm solves a shifted 5-D sphere") {
 }
 
 TEST_CASE("ask/tell reproduces the native driver and 1 thread gives the 2-thread result") {
-  BenchmarkFunction f("F10", 12);
+  BenchmarkFunction f("F10", 12, std::nullopt, 0, 60);  // costly enough to be split
+  REQUIRE(f.min_parallel_batch() < 16);
   Settings s;
-  s.pop_size = 64;  // large enough that evaluation may split over threads
+  s.pop_size = 64;
   s.max_iter = 40;
   s.seed = 11;
   for (const auto& m : methods()) {

@@ -95,7 +95,7 @@ def test_same_result_for_1_and_2_threads_in_process():
 SCRIPT = """
 import numpy as np
 from iaofc import benchmarks, optim
-f = benchmarks.get("F5", dim=12)
+f = benchmarks.get("F5", dim=12, cost=50)  # costly enough to be split over threads
 r = optim.minimize(f, method="IAO", pop_size=64, max_iter=40, seed=3)
 m = optim.run_many(benchmarks.get("F7", dim=6), "EOSMICOA", runs=3, pop_size=10, max_iter=15, seed=1)
 print(repr(r.fun), r.x.tobytes().hex(), m["fun"].tobytes().hex())
