@@ -4,6 +4,10 @@ MATLAB's semantics (mamfistype2 / mamfis / sugfistype2): every MF shape, lower M
 lag, Mamdani and Sugeno inference, KM / EKM / IASC / EIASC / exact / Nie-Tan type reduction,
 .fis files and a JSON form. Plots live in :mod:`iaofc.fuzzy.plotting`.
 """
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Sequence
+
 from .system import (
     SHAPES,
     TYPE_REDUCTIONS,
@@ -17,22 +21,30 @@ from .system import (
     read_fis,
 )
 
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
 
 def from_json(text: str) -> FuzzySystem:
     """Build a system from :meth:`FuzzySystem.to_json` text."""
     return FuzzySystem.from_json(text)
 
 
-def plot_membership(*args, **kwargs):  # noqa: ANN002, ANN003 - re-export without importing matplotlib eagerly
-    """See :func:`iaofc.fuzzy.plotting.plot_membership`."""
+def plot_membership(sys: FuzzySystem, variables: Sequence[str] | None = None, **kwargs: Any) -> "Figure":
+    """One panel per variable with the footprint of uncertainty shaded; see
+    :func:`iaofc.fuzzy.plotting.plot_membership` (imported lazily: matplotlib is not loaded
+    by ``import iaofc.fuzzy``)."""
     from .plotting import plot_membership as f
-    return f(*args, **kwargs)
+
+    return f(sys, variables, **kwargs)
 
 
-def plot_output(*args, **kwargs):  # noqa: ANN002, ANN003
-    """See :func:`iaofc.fuzzy.plotting.plot_output`."""
+def plot_output(sys: FuzzySystem, x: Any, **kwargs: Any) -> "Figure":
+    """The aggregated output set for one input with [y_l, y_r] marked; see
+    :func:`iaofc.fuzzy.plotting.plot_output`."""
     from .plotting import plot_output as f
-    return f(*args, **kwargs)
+
+    return f(sys, x, **kwargs)
 
 
 __all__ = [
