@@ -107,3 +107,11 @@ def test_bad_json():
     del d["inputs"][1]["range"]
     with pytest.raises(ValueError, match=r"inputs\[1\]: missing key 'range'"):
         FuzzySystem.from_dict(d)
+
+
+def test_native_handle_round_trip():
+    a = paper_controller(1)
+    b = FuzzySystem.from_native(a.native.copy())
+    assert b == a and b.native is not a.native
+    with pytest.raises(TypeError, match="expected iaofc._core.fuzzy.FuzzySystem"):
+        FuzzySystem.from_native(object())

@@ -154,6 +154,20 @@ class FuzzySystem:
         obj._changed()
         return obj
 
+    @property
+    def native(self) -> Any:
+        """The underlying ``iaofc._core.fuzzy.FuzzySystem`` (for other layers' bindings, which
+        take it by value or reference). Changing it directly bypasses this wrapper's cache:
+        call :meth:`from_native` on a copy instead."""
+        return self._sys
+
+    @classmethod
+    def from_native(cls, native: Any) -> "FuzzySystem":
+        """Wrap an ``iaofc._core.fuzzy.FuzzySystem`` (e.g. one returned by tuning)."""
+        if not isinstance(native, _native.FuzzySystem):
+            raise TypeError(f"expected iaofc._core.fuzzy.FuzzySystem, got {type(native).__name__}")
+        return cls._wrap(native)
+
     # ------------------------------------------------------------------ properties
     def _changed(self) -> None:
         self._ws = None
