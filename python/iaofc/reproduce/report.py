@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import math
 import os
 from pathlib import Path
@@ -145,13 +144,3 @@ def write_index(out_dir: str | os.PathLike, parts: Sequence[tuple[str, str, Path
         items += [f"- [{f.relative_to(out_dir).as_posix()}]({rep._rel(f)})" for f in files if f != sub]
         rep.text("\n".join(items) if items else "_(this part produced no files)_")
     return rep.write()
-
-
-def manifest(out_dir: str | os.PathLike) -> dict[str, Any]:
-    """A JSON-able list of every file produced (for tests and for users who script around it)."""
-    out_dir = Path(out_dir)
-    return {"files": [p.relative_to(out_dir).as_posix() for p in files_under(out_dir)]}
-
-
-def dump_json(path: str | os.PathLike, obj: Any) -> Path:
-    return atomic_write_text(path, json.dumps(obj, indent=2, default=float) + "\n")

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import multiprocessing
-from typing import Any, Callable, Iterable, Sequence
+from typing import Any, Callable, Sequence
 
 
 def process_pool(max_workers: int | None = None) -> cf.ProcessPoolExecutor:
@@ -73,8 +73,3 @@ def _renamed(exc: Exception, message: str) -> Exception:
         return type(exc)(message)
     except Exception:
         return RuntimeError(message)
-
-
-def chunks(seq: Iterable[Any], n: int) -> list[list[Any]]:
-    seq = list(seq)
-    return [seq[i:i + n] for i in range(0, len(seq), n)]
