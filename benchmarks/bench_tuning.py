@@ -44,11 +44,16 @@ def _timed(fn) -> float:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--iters", type=int, default=100, help="iterations of the timed run (default 100)")
+    ap.add_argument("--repeat", type=int, default=2, help="best of this many timed runs (default 2)")
     ap.add_argument("--paper", action="store_true", help="run the paper profile (takes a while)")
     a = ap.parse_args()
 
-    t2, r2 = one_run(2, a.iters)
-    t1, r1 = one_run(1, a.iters)
+    # Warm up first (imports, the OpenMP pool, first-touch of the worlds): the first run in a
+    # process is otherwise ~0.5 s slower and would bias whichever thread count goes first.
+    for th in (1, 2):
+        iaofc.tune("table1", "static-complex", pop_size=10, max_iter=2, progress=False, n_threads=th)
+    (t1, r1), (t2, r2) = [min((one_run(th, a.iters) for _ in range(a.repeat)), key=lambda v: v[0])
+                          for th in (1, 2)]
     assert np.array_equal(r1.x, r2.x) and r1.cost == r2.cost, "thread count changed the result"
     eps = r2.nfev
     print(f"IAO tuning, pop 50 x {a.iters} iterations on static-complex: {r2.nfev} controllers, "
