@@ -72,3 +72,15 @@ def test_report_dynamic_writes_pictures_and_metrics(tmp_path):
     rows = json.loads((tmp_path / "dynamic_metrics.json").read_text())
     direct = sim.run_episode("dynamic", fuzzy.paper_controller(1))
     assert rows[0]["label"] == "IT2 Table 1" and rows[0]["cost"] == direct.cost
+
+
+def test_report_progress_accepts_a_flag_or_a_callable(capsys):
+    # `iaofc reproduce` passes progress=True to every part; the sim report must print, not call it.
+    from iaofc.sim.report import progress_callback
+
+    progress_callback(True)("static-simple")
+    assert "sim: static-simple" in capsys.readouterr().out
+    seen = []
+    progress_callback(seen.append)("dynamic")
+    assert seen == ["dynamic"]
+    assert progress_callback(False) is None and progress_callback(None) is None

@@ -112,6 +112,19 @@ def run_dynamic(out_dir: str | Path, controllers: dict[str, Any] | None = None,
 
 
 def run(out_dir: str | Path = "results/sim", controllers: dict[str, Any] | None = None,
-        progress: Callable[[str], None] | None = None) -> list[Path]:
-    """Static and dynamic reports into ``out_dir``; returns the list of files written."""
+        progress: bool | Callable[[str], None] | None = None) -> list[Path]:
+    """Static and dynamic reports into ``out_dir``; returns the list of files written.
+
+    ``progress``: a callable told the name of each map as it starts, or True to print it."""
+    progress = progress_callback(progress)
     return run_static(out_dir, controllers, progress) + run_dynamic(out_dir, controllers, progress)
+
+
+def progress_callback(progress: bool | Callable[[str], None] | None) -> Callable[[str], None] | None:
+    """The per-map progress hook for ``progress``: itself if callable, a printer for True
+    (what ``iaofc reproduce`` passes), None otherwise."""
+    if callable(progress):
+        return progress
+    if progress:
+        return lambda name: print(f"sim: {name}", flush=True)
+    return None
