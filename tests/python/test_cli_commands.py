@@ -135,9 +135,10 @@ def test_reproduce_static_and_dynamic_reduced(tmp_path, monkeypatch, capsys):
 
 @pytest.mark.slow
 def test_reproduce_all_quick_profile(tmp_path):
-    """The real quick profile of `iaofc reproduce all` (about two minutes on 2 cores)."""
+    """The real quick profile of `iaofc reproduce all` (about two minutes on 2 cores), exactly as
+    the README runs it: progress bars on."""
     out = tmp_path / "all"
-    assert main(["reproduce", "all", "--profile", "quick", "--out", str(out), "--no-progress"]) == 0
+    assert main(["reproduce", "all", "--profile", "quick", "--out", str(out)]) == 0
     for part in ("benchmarks", "fuzzy", "sim", "static", "dynamic"):
         assert (out / part).is_dir() and any((out / part).iterdir()), part
     _check_part(out, "static", EXPECTED_STATIC)
