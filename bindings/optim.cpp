@@ -1,6 +1,7 @@
 // iaofc._core.optim: argument conversion and GIL release only; the logic lives in
 // cpp/iaofc/optim (algorithms, driver) and python/iaofc/optim.py (minimize).
 #include <nanobind/stl/map.h>
+#include <nanobind/stl/optional.h>
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/stl/variant.h>
 
@@ -20,8 +21,9 @@ using RowRef = nb::DRef<const RowMatrix>;
 using VecRef = nb::DRef<const Eigen::VectorXd>;
 
 Settings settings(int pop_size, int max_iter, long long max_evals, std::uint64_t seed,
-                  std::uint64_t run) {
+                  std::uint64_t run, const std::optional<RowMatrix>& x0 = std::nullopt) {
   Settings s;
+  if (x0) s.x0 = *x0;
   s.pop_size = pop_size;
   s.max_iter = max_iter;
   s.max_evals = max_evals;
@@ -88,21 +90,22 @@ void init_optim(nb::module_ m) {
       "make_algorithm",
       [](const std::string& method, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
          int pop_size, int max_iter, long long max_evals, std::uint64_t seed, std::uint64_t run,
-         const Options& options) {
-        return make_algorithm(method, lower, upper, settings(pop_size, max_iter, max_evals, seed, run),
-                              options);
+         const Options& options, const std::optional<RowMatrix>& x0) {
+        return make_algorithm(method, lower, upper,
+                              settings(pop_size, max_iter, max_evals, seed, run, x0), options);
       },
       "method"_a, "lower"_a, "upper"_a, "pop_size"_a, "max_iter"_a, "max_evals"_a, "seed"_a,
-      "run"_a, "options"_a);
+      "run"_a, "options"_a, "x0"_a = nb::none());
 
   m.def(
       "run_many",
       [](const Problem& p, const std::string& method, const Options& options, int pop_size,
-         int max_iter, long long max_evals, std::uint64_t seed, int runs, int first_run) {
+         int max_iter, long long max_evals, std::uint64_t seed, int runs, int first_run,
+         const std::optional<RowMatrix>& x0) {
         std::vector<RunResult> res;
         {
           nb::gil_scoped_release release;
-          res = run_many(p, method, options, settings(pop_size, max_iter, max_evals, seed, 0),
+          res = run_many(p, method, options, settings(pop_size, max_iter, max_evals, seed, 0, x0),
                          runs, first_run);
         }
         // Pack as arrays; histories shorter than the longest are padded with their last value.
@@ -125,7 +128,7 @@ void init_optim(nb::module_ m) {
         return nb::make_tuple(X, fun, nfev, nit, hist, wall);
       },
       "problem"_a, "method"_a, "options"_a, "pop_size"_a, "max_iter"_a, "max_evals"_a, "seed"_a,
-      "runs"_a, "first_run"_a = 0,
+      "runs"_a, "first_run"_a = 0, "x0"_a = nb::none(),
       "Independent runs in parallel (OpenMP over runs); returns (x, fun, nfev, nit, history, "
       "wall_time) arrays.");
 

@@ -136,6 +136,28 @@ def _bounds(bounds: Any, problem: Problem | None) -> tuple[np.ndarray, np.ndarra
     return lo, hi
 
 
+def _x0(x0: Any, dim: int, pop_size: int) -> np.ndarray | None:
+    """x0 as a C-ordered (M, D) float array (1-D = one individual), checked."""
+    if x0 is None:
+        return None
+    try:
+        a = np.array(x0, dtype=float)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"x0 must be an array of numbers: {e}") from None
+    if a.ndim == 1:
+        a = a[None, :]
+    if a.ndim != 2 or a.shape[1] != dim:
+        raise ValueError(f"x0 must have shape ({dim},) or (M, {dim}) for a {dim}-dimensional "
+                         f"problem, got {np.shape(x0)}")
+    if not 1 <= a.shape[0] <= pop_size:
+        raise ValueError(f"x0 has {a.shape[0]} rows; it needs 1..pop_size = {pop_size}")
+    bad = np.argwhere(~np.isfinite(a))
+    if bad.size:
+        i, j = (int(v) for v in bad[0])
+        raise ValueError(f"x0: row {i}, column {j} is not finite ({a[i, j]})")
+    return np.ascontiguousarray(a)
+
+
 def _options(method: str, options: Mapping[str, Any]) -> dict[str, float | str]:
     if not isinstance(method, str):
         raise TypeError(f"method must be a str, got {type(method).__name__}")
@@ -168,11 +190,14 @@ class Optimizer:
 
     One iteration may ask several batches (e.g. IAO: main update, danger warning,
     one perturbed best); ``nit`` counts iterations.
+
+    ``x0`` seeds the initial population as in :func:`minimize`: the first ``ask()``
+    returns its rows (clipped to the box) first, then random individuals.
     """
 
     def __init__(self, method: str = "IAO", bounds: Any = None, pop_size: int = 30,
                  max_iter: int = 500, max_evals: int | None = None, seed: int = 0, *,
-                 problem: Problem | None = None, run: int = 0, **options: Any):
+                 problem: Problem | None = None, run: int = 0, x0: Any = None, **options: Any):
         lo, hi = _bounds(bounds, problem)
         pop_size = _int("pop_size", pop_size, 1)
         max_iter = _int("max_iter", max_iter, 0)
@@ -182,7 +207,7 @@ class Optimizer:
         self.method = method
         self.seed = seed
         self._algo = _core.make_algorithm(method, lo, hi, pop_size, max_iter, evals, seed, run,
-                                          _options(method, options))
+                                          _options(method, options), _x0(x0, lo.size, pop_size))
         self._t0 = time.perf_counter()
 
     done = property(lambda self: self._algo.done)
@@ -254,7 +279,7 @@ def _python_evaluator(fun: Callable) -> Callable[[np.ndarray], np.ndarray]:
 def minimize(fun: Problem | Callable, bounds: Any = None, method: str = "IAO", pop_size: int = 30,
              max_iter: int = 500, max_evals: int | None = None, seed: int = 0,
              callback: Callable[[OptimizeResult], Any] | None = None, progress: bool = False,
-             **options: Any) -> OptimizeResult:
+             x0: Any = None, **options: Any) -> OptimizeResult:
     """Minimise ``fun`` over a box with a population-based algorithm.
 
     fun: a native :class:`Problem` (``bounds`` may then be omitted) or a Python
@@ -267,6 +292,12 @@ def minimize(fun: Problem | Callable, bounds: Any = None, method: str = "IAO", p
     callback: called after every iteration with an intermediate OptimizeResult;
         returning True stops the run.
     progress: show a tqdm progress bar.
+    x0: seeds of the initial population, like scipy's ``x0``: a 1-D array of length D
+        (one individual) or an (M, D) array with 1 <= M <= pop_size. Its rows, clipped
+        to the box, replace the first M random individuals; the other individuals and
+        every later random draw are those of the unseeded run. Since the seeds are
+        evaluated, ``fun`` is never worse than the best of them. Wrong shape or
+        non-finite values raise ValueError.
 
     Ctrl-C stops the run and returns the best so far (``status`` 3, message says so).
     Returns an :class:`OptimizeResult` (x, fun, nfev, nit, history, wall_time,
@@ -276,7 +307,7 @@ def minimize(fun: Problem | Callable, bounds: Any = None, method: str = "IAO", p
     if not native and not callable(fun):
         raise TypeError(f"fun must be a native iaofc Problem or a callable, got {type(fun).__name__}")
     opt = Optimizer(method, bounds, pop_size, max_iter, max_evals, seed,
-                    problem=fun if native else None, **options)
+                    problem=fun if native else None, x0=x0, **options)
     if not native and opt._algo.dim < 1:
         raise ValueError("bounds must have at least one dimension")
     evaluate = None if native else _python_evaluator(fun)
@@ -317,20 +348,23 @@ def minimize(fun: Problem | Callable, bounds: Any = None, method: str = "IAO", p
 
 def run_many(problem: Problem, method: str = "IAO", runs: int = 30, pop_size: int = 30,
              max_iter: int = 500, max_evals: int | None = None, seed: int = 0, first_run: int = 0,
-             **options: Any) -> dict[str, np.ndarray]:
+             x0: Any = None, **options: Any) -> dict[str, np.ndarray]:
     """``runs`` independent runs on a native problem, in parallel natively (OpenMP
     over runs). Run r uses the streams of (seed, first_run + r), so the result does
-    not depend on the number of threads or on how runs are batched.
+    not depend on the number of threads or on how runs are batched. ``x0`` seeds
+    every run's initial population (as in :func:`minimize`).
 
     Returns arrays: x (runs, D), fun, nfev, nit, history (runs, nit), wall_time.
     """
     if not isinstance(problem, Problem):
         raise TypeError(f"run_many needs a native Problem, got {type(problem).__name__}")
     runs = _int("runs", runs, 1)
+    pop_size = _int("pop_size", pop_size, 1)
     x, fun, nfev, nit, hist, wall = _core.run_many(
-        problem, method, _options(method, options), _int("pop_size", pop_size, 1),
+        problem, method, _options(method, options), pop_size,
         _int("max_iter", max_iter, 0), -1 if max_evals is None else _int("max_evals", max_evals, 1),
-        _int("seed", seed, 0), runs, _int("first_run", first_run, 0))
+        _int("seed", seed, 0), runs, _int("first_run", first_run, 0),
+        _x0(x0, problem.dim, pop_size))
     return {"x": np.asarray(x), "fun": np.asarray(fun), "nfev": np.asarray(nfev, dtype=np.int64),
             "nit": np.asarray(nit, dtype=np.int64), "history": np.asarray(hist),
             "wall_time": np.asarray(wall)}

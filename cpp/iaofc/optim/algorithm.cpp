@@ -30,6 +30,21 @@ Algorithm::Algorithm(std::string name, const Vector& lower, const Vector& upper,
   if (N_ < 1) throw std::invalid_argument("pop_size must be >= 1, got " + std::to_string(N_));
   if (T_ < 0) throw std::invalid_argument("max_iter must be >= 0, got " + std::to_string(T_));
   if (max_evals_ == 0) throw std::invalid_argument("max_evals must be >= 1 (or None)");
+  if (s.x0.rows() > 0) {
+    if (s.x0.cols() != D_)
+      throw std::invalid_argument("x0: rows have " + std::to_string(s.x0.cols()) +
+                                  " columns but the problem has dimension " + std::to_string(D_));
+    if (s.x0.rows() > N_)
+      throw std::invalid_argument("x0: " + std::to_string(s.x0.rows()) +
+                                  " rows but pop_size is " + std::to_string(N_));
+    for (Eigen::Index i = 0; i < s.x0.rows(); ++i)
+      for (int j = 0; j < D_; ++j)
+        if (!std::isfinite(s.x0(i, j)))
+          throw std::invalid_argument("x0: row " + std::to_string(i) + ", column " +
+                                      std::to_string(j) + " is not finite (" +
+                                      std::to_string(s.x0(i, j)) + ")");
+    x0_ = s.x0;
+  }
   best_x_ = 0.5 * (lb_ + ub_);
   select_buffers();
   pop_.X.resize(N_, D_);
@@ -55,7 +70,11 @@ void Algorithm::prepare_step() {
     select_buffers();
     if (t_ == 0) {
       cand_->resize(N_, D_);
-      for (int i = 0; i < N_; ++i) {
+      const int M = static_cast<int>(x0_.rows());
+      for (int i = 0; i < M; ++i)
+        for (int j = 0; j < D_; ++j) (*cand_)(i, j) = clip(j, x0_(i, j));
+      // Seeded rows skip their draws; every other individual keeps its own stream.
+      for (int i = M; i < N_; ++i) {
         Stream r(seed_, run_, 0, static_cast<std::uint64_t>(i), kPurposeInit);
         for (int j = 0; j < D_; ++j) (*cand_)(i, j) = lb_[j] + (ub_[j] - lb_[j]) * r.uniform();
       }

@@ -27,6 +27,10 @@ struct Settings {
   long long max_evals = -1;  // < 0: no budget
   std::uint64_t seed = 0;
   std::uint64_t run = 0;     // a second key, so many runs of one seed differ
+  // Optional seeds of the initial population (M x D, 1 <= M <= pop_size; 0 rows: none).
+  // Row i replaces random individual i (clipped to the box); individuals M.. keep their
+  // own random streams, so seeding changes nothing else about the run.
+  RowMatrix x0;
 };
 
 class Algorithm {
@@ -93,6 +97,7 @@ class Algorithm {
   std::deque<Vector> fbufs_;
   RowMatrix* cand_ = nullptr;
   Vector* fbuf_ = nullptr;
+  RowMatrix x0_;
   Vector best_x_;
   double best_f_;
   std::vector<double> history_;
