@@ -146,8 +146,10 @@ void init_tuning(nb::module_ m) {
       .def("__init__",
            [](TuningRun* self, std::shared_ptr<NavigationProblem> problem, const std::string& method,
               int pop_size, int max_iter, std::uint64_t seed, std::uint64_t run,
-              long long max_evals, const optim::Options& options) {
+              long long max_evals, const optim::Options& options,
+              const std::optional<optim::RowMatrix>& x0) {
              optim::Settings s;
+             if (x0) s.x0 = *x0;
              s.pop_size = pop_size;
              s.max_iter = max_iter;
              s.seed = seed;
@@ -157,7 +159,7 @@ void init_tuning(nb::module_ m) {
            },
            nb::arg("problem"), nb::arg("method"), nb::arg("pop_size"), nb::arg("max_iter"),
            nb::arg("seed"), nb::arg("run") = 0, nb::arg("max_evals") = -1,
-           nb::arg("options") = optim::Options{})
+           nb::arg("options") = optim::Options{}, nb::arg("x0") = nb::none())
       .def("step", &TuningRun::step, nb::arg("iterations"), nb::call_guard<nb::gil_scoped_release>())
       .def_prop_ro("done", &TuningRun::done)
       .def_prop_ro("iterations", &TuningRun::iterations)

@@ -143,3 +143,36 @@ TEST_CASE("NavigationProblem rejects bad input with named errors") {
   o.seeds.clear();
   CHECK_THROWS_AS(tuning::NavigationProblem(space, {two_boxes()}, o), std::invalid_argument);
 }
+
+TEST_CASE("TuningRun seeded with the start controller never ends worse and replays exactly") {
+  auto space = space1();
+  tuning::NavigationOptions o;
+  auto prob = std::make_shared<tuning::NavigationProblem>(space, std::vector<sim::Map>{two_boxes()}, o);
+  const optim::Vector start = space->encode(space->base());
+  optim::Vector f_start(1);
+  prob->evaluate_batch(optim::RowMatrix(start.transpose()), f_start);
+  optim::Settings s;
+  s.pop_size = 6;
+  s.max_iter = 3;
+  s.seed = 9;
+  s.x0 = start.transpose();
+  tuning::TuningRun full(prob, "IAO", s, {});
+  full.step(100);
+  CHECK(full.best_f() <= f_start[0]);
+  CHECK(full.log().values[0] == f_start[0]);  // the start is the first candidate evaluated
+
+  tuning::TuningRun first(prob, "IAO", s, {});
+  first.step(1);
+  tuning::TuningRun resumed(prob, "IAO", s, {});
+  resumed.set_replay(first.log());
+  resumed.step(100);
+  CHECK(resumed.history() == full.history());
+  CHECK(resumed.evaluated() == full.nfev() - first.nfev());
+
+  // An unseeded run asks for a different first batch: the seeded log is refused.
+  optim::Settings plain = s;
+  plain.x0 = optim::RowMatrix();
+  tuning::TuningRun wrong(prob, "IAO", plain, {});
+  wrong.set_replay(first.log());
+  CHECK_THROWS_AS(wrong.step(1), std::invalid_argument);
+}

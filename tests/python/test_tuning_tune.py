@@ -101,6 +101,28 @@ def test_checkpoint_resume_equals_uninterrupted(tmp_path):
              progress=False)
 
 
+def test_start_controller_seeds_the_population_so_the_result_is_never_worse(tmp_path):
+    # The full box (radius=0): random controllers rarely reach the goal, so without the seed
+    # a small budget ends worse than the start; with it the result can only be as good or better.
+    kw = dict(radius=0.0, pop_size=6, max_iter=2, seed=0, progress=False)
+    ck = tmp_path / "seeded.ckpt"
+    seeded = tune(paper_controller(1), "static-complex", checkpoint=ck, **kw)
+    start = evaluate_controller(paper_controller(1), "static-complex")["cost"]
+    assert seeded.initial_cost == pytest.approx(start)
+    assert seeded.cost <= start
+    # the start controller is the first candidate the optimizer evaluated
+    assert load_checkpoint(ck)["values"][0] == pytest.approx(start, rel=1e-12)
+    random_start = tune(paper_controller(1), "static-complex", seed_start=False, **kw)
+    assert random_start.cost > seeded.cost
+    # a checkpoint written with the seed is not resumed by an unseeded run
+    with pytest.raises(ValueError, match="seed_start"):
+        tune(paper_controller(1), "static-complex", checkpoint=ck, seed_start=False, **kw)
+    # the same holds for the default (radius 0.1) search and the ablation algorithms
+    for method in ("IAO", "PSOGWO"):
+        r = tune("table1", "static-simple", method=method, pop_size=4, max_iter=2, progress=False)
+        assert r.cost <= r.initial_cost
+
+
 def test_ctrl_c_keeps_best_so_far():
     calls = []
 

@@ -137,7 +137,7 @@ def evaluate_controller(controller: Any, maps: Any, episode_seeds: int | Sequenc
 def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_iter: int,
                seed: int, run_key: int, progress: bool, checkpoint: str | os.PathLike | None,
                params: str, freeze: Sequence[str], split_lag: bool, radius: float,
-               seeds: list[int],
+               seeds: list[int], seed_start: bool,
                noise: float, dropout: float, max_steps: int, type1: bool, n_threads: int | None,
                max_evals: int | None, checkpoint_every: int,
                callback: Callable[[dict[str, Any]], Any] | None,
@@ -153,15 +153,18 @@ def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_it
     threads = int(n_threads or 0)
     prob = _ct.NavigationProblem(space.native, maps_n, seeds, int(max_steps), 10.0, float(noise),
                                  float(dropout), False, bool(type1), threads)
+    # The start controller is individual 0 of the initial population, so the result can
+    # never be worse than it on these episodes.
+    x0 = np.ascontiguousarray(space.encode()[None, :], dtype=float) if seed_start else None
     run = _ct.TuningRun(prob, method, int(pop_size), int(max_iter), int(seed), int(run_key),
-                        -1 if max_evals is None else int(max_evals), options)
+                        -1 if max_evals is None else int(max_evals), options, x0)
     cfg = {"method": method, "pop_size": int(pop_size), "max_iter": int(max_iter), "seed": int(seed),
            "run": int(run_key), "options": options, "names": space.names, "radius": float(radius),
            "bounds": hashlib.sha256(space.bounds.tobytes()).hexdigest(),
            "controller": hashlib.sha256(_inputs.fis_text(controller).encode()).hexdigest(),
            "maps": [_inputs.map_fingerprint(m) for m in maps_n], "seeds": seeds,
            "noise": float(noise), "dropout": float(dropout), "max_steps": int(max_steps),
-           "type1": bool(type1), "max_evals": max_evals}
+           "type1": bool(type1), "max_evals": max_evals, "seed_start": bool(seed_start)}
     ck_path = Path(checkpoint) if checkpoint is not None else None
     if ck_path is not None and ck_path.exists():
         ck = load_checkpoint(ck_path)
@@ -223,13 +226,13 @@ def make_task(controller_fis: str, maps: Any, *, method: str = "IAO", pop_size: 
               episode_seeds: int | Sequence[int] = 1, noise: float = 0.0, dropout: float = 0.0,
               max_steps: int = 2000, type1: bool = False, n_threads: int | None = None,
               max_evals: int | None = None, checkpoint: str | None = None,
-              checkpoint_every: int = 5, **options: Any) -> dict[str, Any]:
+              checkpoint_every: int = 5, seed_start: bool = True, **options: Any) -> dict[str, Any]:
     """One tuning run as a picklable task for :func:`run_task` (executors, Dask)."""
     return dict(controller_fis=controller_fis, maps=maps, method=str(method),
                 pop_size=int(pop_size), max_iter=int(max_iter), seed=int(seed),
                 run_key=int(run_key), progress=False, checkpoint=checkpoint, params=str(params),
                 freeze=list(freeze), split_lag=bool(split_lag), radius=float(radius),
-                seeds=_seeds(episode_seeds),
+                seeds=_seeds(episode_seeds), seed_start=bool(seed_start),
                 noise=float(noise), dropout=float(dropout), max_steps=int(max_steps),
                 type1=bool(type1), n_threads=n_threads, max_evals=max_evals,
                 checkpoint_every=int(checkpoint_every), callback=None,
@@ -255,7 +258,7 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
          freeze: Iterable[str] | str | None = None, split_lag: bool = False, radius: float = 0.1,
          episode_seeds: int | Sequence[int] = 1, noise: float = 0.0, dropout: float = 0.0,
          max_steps: int = 2000, type1: bool = False, n_threads: int | None = None,
-         max_evals: int | None = None, checkpoint_every: int = 5,
+         max_evals: int | None = None, checkpoint_every: int = 5, seed_start: bool = True,
          callback: Callable[[dict[str, Any]], Any] | None = None, **options: Any) -> TuneResult:
     """Tune ``controller``'s membership functions so it drives well on ``maps``.
 
@@ -267,6 +270,9 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
     radius       the search box: the start controller's values +/- radius x each parameter's full
                  range (default 0.1: tuning refines the designed controller, as the paper does;
                  random controllers from the full box rarely reach the goal); 0 = the full box
+    seed_start   put the start controller into the initial population (default True): the
+                 result's cost is then never above ``initial_cost`` (same episodes); False =
+                 a purely random initial population
     episode_seeds an int n (seeds 0..n-1) or a list of sensor-noise seeds run on every map;
                  the cost is the mean over maps x seeds of the paper's episode cost
     noise, dropout  sensor noise while tuning; max_steps the episode timeout
@@ -294,7 +300,7 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
     freeze = [freeze] if isinstance(freeze, str) else list(freeze or [])
     common = dict(method=str(method), pop_size=int(pop_size), max_iter=int(max_iter),
                   seed=int(seed), params=str(params), freeze=freeze, split_lag=bool(split_lag),
-                  radius=float(radius),
+                  radius=float(radius), seed_start=bool(seed_start),
                   seeds=_seeds(episode_seeds), noise=float(noise), dropout=float(dropout),
                   max_steps=int(max_steps), type1=bool(type1), n_threads=n_threads,
                   max_evals=max_evals, checkpoint_every=int(checkpoint_every),
