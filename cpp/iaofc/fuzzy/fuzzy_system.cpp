@@ -1,5 +1,7 @@
 #include "iaofc/fuzzy/fuzzy_system.hpp"
 
+#include "iaofc/fuzzy/aggregate.hpp"
+
 #include <algorithm>
 
 #include <Eigen/Core>
@@ -227,6 +229,21 @@ void FuzzySystem::compile_rules() {
     }
     ant_offset_.push_back(static_cast<int>(ant_term_.size()));
   }
+  const int T = static_cast<int>(compiled_terms_.size());
+  slot_width_ = 1;  // at least one slot, so rules without antecedents read the 0
+  for (std::size_t r = 0; r < rules_.size(); ++r)
+    slot_width_ = std::max(slot_width_, ant_offset_[r + 1] - ant_offset_[r]);
+  ant_slot_.clear();
+  for (std::size_t r = 0; r < rules_.size(); ++r) {
+    const int b = ant_offset_[r], e = ant_offset_[r + 1];
+    // No antecedent: every slot reads 0 (never fires); else pad with 1 for AND, 0 for OR.
+    const int pad = b == e || rules_[r].connective != Connective::And ? 2 * T + 1 : 2 * T;
+    for (int q = 0; q < slot_width_; ++q) {
+      if (b + q >= e) { ant_slot_.push_back(pad); continue; }
+      const int k = ant_term_[b + q];
+      ant_slot_.push_back(k >= 0 ? k : T + ~k);
+    }
+  }
 }
 
 void FuzzySystem::set_num_points(int n) {
@@ -392,6 +409,9 @@ Workspace FuzzySystem::make_workspace() const {
   ws.num_points_ = static_cast<std::size_t>(num_points_);
   ws.mu_lo_.assign(terms, 0.0);
   ws.mu_up_.assign(terms, 0.0);
+  ws.ext_lo_.assign(2 * terms + 2, 0.0);
+  ws.ext_up_.assign(2 * terms + 2, 0.0);
+  ws.exp_arg_.assign(terms, 0.0);
   ws.fire_lo_.assign(rules_.size(), 0.0);
   ws.fire_up_.assign(rules_.size(), 0.0);
   std::size_t curves = 0;
@@ -401,6 +421,7 @@ Workspace FuzzySystem::make_workspace() const {
   ws.stride_ = stride();
   ws.agg_lo_.assign(outputs_.size() * ws.stride_, 0.0);
   ws.agg_up_.assign(outputs_.size() * ws.stride_, 0.0);
+  ws.block_sums_.assign(4 * (ws.stride_ / kBlock), 0.0);
   const std::size_t items = std::max(rules_.size(), curves);
   ws.item_curve_.assign(items, 0);
   ws.item_lo_.assign(items, 0.0);
@@ -455,13 +476,36 @@ void FuzzySystem::evaluate_interval(const double* x, Interval* y, Workspace& ws,
 void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) const {
   check_workspace(ws);
   // 1. Fuzzify: [LMF, UMF] of every input term.
+  // gaussmf and sigmf (nearly every term) take their exp in a separate tight loop, so the
+  // calls overlap instead of each waiting for its argument; same expressions as the shapes.
+  double* ea = ws.exp_arg_.data();
   for (std::size_t i = 0; i < inputs_.size(); ++i) {
     const double xi = x[i];
     const int begin = input_offset_[i];
     const int end = begin + static_cast<int>(inputs_[i].terms.size());
     for (int k = begin; k < end; ++k) {
       const CompiledTerm& c = compiled_terms_[k];
-      const double u = upper_membership(c.shape, c.p, xi);
+      if (c.shape == Shape::Gauss) {
+        const double d = (xi - c.p[1]) / c.p[0];
+        ea[k] = -0.5 * d * d;
+      } else if (c.shape == Shape::Sig) {
+        ea[k] = -c.p[0] * (xi - c.p[1]);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < compiled_terms_.size(); ++k) {
+    const Shape sh = compiled_terms_[k].shape;
+    if (sh == Shape::Gauss || sh == Shape::Sig) ea[k] = std::exp(ea[k]);
+  }
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    const double xi = x[i];
+    const int begin = input_offset_[i];
+    const int end = begin + static_cast<int>(inputs_[i].terms.size());
+    for (int k = begin; k < end; ++k) {
+      const CompiledTerm& c = compiled_terms_[k];
+      const double u = c.shape == Shape::Gauss ? ea[k]
+                       : c.shape == Shape::Sig ? 1.0 / (1.0 + ea[k])
+                                               : upper_membership(c.shape, c.p, xi);
       const bool right = xi > c.core_right && !(xi < c.core_left);
       const double v = right ? (u - c.lag_right) * c.inv_right : (u - c.lag_left) * c.inv_left;
       ws.mu_up_[k] = u;
@@ -472,6 +516,33 @@ void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) cons
   const bool and_min = and_ == AndMethod::Min, or_max = or_ == OrMethod::Max;
   const double* mlo = ws.mu_lo_.data();
   const double* mup = ws.mu_up_.data();
+  if (and_min && or_max) {
+    // Fixed-width rows over [terms, NOT terms, 1, 0]: no per-antecedent branches.
+    const std::size_t T = compiled_terms_.size();
+    double* el = ws.ext_lo_.data();
+    double* eu = ws.ext_up_.data();
+    for (std::size_t k = 0; k < T; ++k) {
+      el[k] = mlo[k];
+      eu[k] = mup[k];
+      el[T + k] = 1.0 - mup[k];
+      eu[T + k] = 1.0 - mlo[k];
+    }
+    el[2 * T] = eu[2 * T] = 1.0;
+    el[2 * T + 1] = eu[2 * T + 1] = 0.0;
+    const int W = slot_width_;
+    const int* slot = ant_slot_.data();
+    for (std::size_t r = 0; r < rules_.size(); ++r, slot += W) {
+      double fl = el[slot[0]], fu = eu[slot[0]];
+      if (rules_[r].connective == Connective::And) {
+        for (int q = 1; q < W; ++q) { fl = std::min(fl, el[slot[q]]); fu = std::min(fu, eu[slot[q]]); }
+      } else {
+        for (int q = 1; q < W; ++q) { fl = std::max(fl, el[slot[q]]); fu = std::max(fu, eu[slot[q]]); }
+      }
+      const double w = rules_[r].weight;
+      ws.fire_lo_[r] = fl * w;
+      ws.fire_up_[r] = fu * w;
+    }
+  } else
   for (std::size_t r = 0; r < rules_.size(); ++r) {
     const int b = ant_offset_[r], e = ant_offset_[r + 1];
     if (b == e) {  // a rule with no antecedent never fires
@@ -518,7 +589,7 @@ namespace {
 template <class Imp, class Agg>
 Sums aggregate_blocks(std::size_t stride, std::size_t items, const int* curve, const double* flo,
                       const double* fup, const double* SL, const double* SU, const double* Y,
-                      double* AL, double* AU, Imp imp, Agg agg) {
+                      double* AL, double* AU, double* bs, Imp imp, Agg agg) {
   constexpr int B = static_cast<int>(FuzzySystem::kBlock);
   using Block = Eigen::Array<double, B, 1>;  // fixed size: SIMD packets, no allocation
   using In = Eigen::Map<const Block>;
@@ -534,12 +605,69 @@ Sums aggregate_blocks(std::size_t stride, std::size_t items, const int* curve, c
     Out(AU + j0) = u;
     Out(AL + j0) = l;
     const In y(Y + j0);
-    syl += y * l;
+    const Block yl = y * l, yu = y * u;
+    double* b = bs + 4 * (j0 / B);  // per-block totals let KM find its switch point cheaply
+    b[0] = yl.sum();
+    b[1] = l.sum();
+    b[2] = yu.sum();
+    b[3] = u.sum();
+    syl += yl;
     sl += l;
-    syu += y * u;
+    syu += yu;
     su += u;
   }
   return Sums{syl.sum(), sl.sum(), syu.sum(), su.sum()};
+}
+
+// KM's switch point without iterating. For y_l let the first k points take U and the rest
+// L; the centroid f(k) = N(k) / D(k) moves towards x_k when point k switches, so the test
+// x_k D(k) < N(k) holds up to the optimum k* and fails from there on, and f(k*) is the
+// minimum KM converges to (x_{k*-1} <= f(k*) <= x_{k*}). It is tested first at block starts
+// from the block totals, then point by point inside one block. y_r is the mirror image,
+// searched from the right. As in the generic reducers, y_l uses prefix sums and totals
+// minus prefixes of L only (its D >= sum L, so nothing cancels); y_r suffix sums.
+// Needs sum L > 0 (then every D > 0).
+double switch_left(const double* x, const double* L, const double* U, std::size_t n,
+                   const double* bs, std::size_t nb, const Sums& t) {
+  constexpr std::size_t B = FuzzySystem::kBlock;
+  double pxu = 0.0, pu = 0.0, pxl = 0.0, pl = 0.0;  // sums over points < k
+  std::size_t b = 1;
+  for (; b < nb; ++b) {
+    const double* s = bs + 4 * (b - 1);
+    const double qxu = pxu + s[2], qu = pu + s[3], qxl = pxl + s[0], ql = pl + s[1];
+    if (!(x[b * B] * (qu + (t.l - ql)) < qxu + (t.xl - qxl))) break;
+    pxu = qxu; pu = qu; pxl = qxl; pl = ql;
+  }
+  const std::size_t k1 = std::min(b * B, n);
+  for (std::size_t k = (b - 1) * B; k < k1; ++k) {
+    pxu += x[k] * U[k]; pu += U[k]; pxl += x[k] * L[k]; pl += L[k];
+    const double num = pxu + (t.xl - pxl), den = pu + (t.l - pl);
+    if (k + 1 == k1 || !(x[k + 1] * den < num)) return num / den;
+  }
+  return x[0];  // not reached: the block has at least one point
+}
+
+// y_r: the last n - k points take U, the rest L; scanning k downwards from n, the test
+// x_{k-1} D(k) > N(k) holds down to the optimum.
+double switch_right(const double* x, const double* L, const double* U, std::size_t n,
+                    const double* bs, std::size_t nb, const Sums& t) {
+  constexpr std::size_t B = FuzzySystem::kBlock;
+  double sxu = 0.0, su = 0.0, sxl = 0.0, sl = 0.0;  // sums over points >= k
+  std::size_t b = nb - 1;  // candidate k = b * B (block starts), from the right
+  for (; b > 0; --b) {
+    const double* s = bs + 4 * b;
+    const double qxu = sxu + s[2], qu = su + s[3], qxl = sxl + s[0], ql = sl + s[1];
+    if (!(x[b * B - 1] * (qu + (t.l - ql)) > qxu + (t.xl - qxl))) break;
+    sxu = qxu; su = qu; sxl = qxl; sl = ql;
+  }
+  // Points [b B, (b + 1) B) are not in the suffix yet; add them one at a time from the right.
+  const std::size_t k0 = b * B;
+  for (std::size_t k = std::min(k0 + B, n); k-- > k0;) {
+    sxu += x[k] * U[k]; su += U[k]; sxl += x[k] * L[k]; sl += L[k];
+    const double num = sxu + (t.xl - sxl), den = su + (t.l - sl);
+    if (k == k0 || !(x[k - 1] * den > num)) return num / den;
+  }
+  return x[n - 1];  // not reached
 }
 }  // namespace
 
@@ -602,16 +730,26 @@ void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method)
   auto vsum = [](Block& a, const auto& b) { a += b; };
   auto vprobor = [](Block& a, const auto& b) { a = a + b - a * b; };
   const double* Y = grids_pad_[o].data();
+  double* BS = ws.block_sums_.data();
   Sums sums;
-  if (agg_ == AggMethod::Max) {
-    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmin, vmax);
-    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmul, vmax);
+  if (agg_ == AggMethod::Max && imp_min && detail::aggregate_max_min_available()) {
+    // The default operators: hand-vectorised kernel (AVX2 when the CPU has it).
+    detail::aggregate_max_min({stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS});
+    for (std::size_t b = 0; b < stride / kBlock; ++b) {
+      sums.xl += BS[4 * b];
+      sums.l += BS[4 * b + 1];
+      sums.xu += BS[4 * b + 2];
+      sums.u += BS[4 * b + 3];
+    }
+  } else if (agg_ == AggMethod::Max) {
+    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmin, vmax);
+    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmul, vmax);
   } else if (agg_ == AggMethod::Sum) {
-    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmin, vsum);
-    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmul, vsum);
+    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmin, vsum);
+    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmul, vsum);
   } else {
-    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmin, vprobor);
-    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, vmul, vprobor);
+    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmin, vprobor);
+    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmul, vprobor);
   }
 
   const double* grid = grids_[o].data();
@@ -622,6 +760,14 @@ void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method)
     ws.no_fire_[o] = none;
     const double y = none ? middle : sums.xu / sums.u;
     ws.intervals_[o] = {y, y};
+    return;
+  }
+  if (method == TypeReduction::KarnikMendel && sums.l > 0.0) {
+    // KM's fixed point found directly from the block totals (same switch point, no iteration;
+    // the generic reducer still serves every other method and the no-lower-weight case).
+    ws.no_fire_[o] = 0;
+    ws.intervals_[o] = {switch_left(grid, AL, AU, n, BS, stride / kBlock, sums),
+                        switch_right(grid, AL, AU, n, BS, stride / kBlock, sums)};
     return;
   }
   const Reduction red = type_reduce(method, grid, AL, AU, n, sums);

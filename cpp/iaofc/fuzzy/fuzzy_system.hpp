@@ -65,9 +65,12 @@ class Workspace {
   std::size_t num_points_ = 0;
   std::size_t stride_ = 0;                 // num_points_ rounded up to the block size
   std::vector<double> mu_lo_, mu_up_;      // fuzzified inputs, all terms of all inputs
+  std::vector<double> ext_lo_, ext_up_;    // min/max firing: terms, negated terms, 1, 0
+  std::vector<double> exp_arg_;            // per input term: exp argument, then its exp
   std::vector<double> fire_lo_, fire_up_;  // per rule
   std::vector<double> group_lo_, group_up_;  // per output curve (max/sum of firing)
   std::vector<double> agg_lo_, agg_up_;    // per output x grid point (stride_ apart)
+  std::vector<double> block_sums_;         // per block of the grid: sum y AL, AL, y AU, AU
   std::vector<int> item_curve_;            // clipped curves of this output: which, and
   std::vector<double> item_lo_, item_up_;  // the firing they are clipped at
   std::vector<double> pt_x_, pt_lo_, pt_up_;  // Sugeno: rule outputs and weights
@@ -196,6 +199,10 @@ class FuzzySystem {
   std::vector<CompiledTerm> compiled_terms_;  // all input terms, input by input
   std::vector<int> ant_term_;       // per antecedent (don't-cares dropped): term index, ~index if NOT
   std::vector<int> ant_offset_;     // rule r's antecedents: [ant_offset_[r], ant_offset_[r + 1])
+  // The same in fixed-width rows for min/max firing: slot_width_ indices per rule into the
+  // workspace's ext arrays (negated terms after the plain ones, padded with the identity).
+  std::vector<int> ant_slot_;
+  int slot_width_ = 1;
   std::size_t max_curves_ = 0;      // 2 x the most terms of any output (workspace size check)
   std::vector<std::vector<double>> grids_, grids_pad_;
   std::vector<std::vector<double>> samples_up_, samples_lo_;  // per output: curves x points
