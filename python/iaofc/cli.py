@@ -86,6 +86,10 @@ def _cmd_reproduce(a: argparse.Namespace) -> int:
     try:
         path = runner.reproduce(a.part, out, profile=a.profile, executor=executor,
                                 progress=not a.no_progress)
+    except KeyboardInterrupt:
+        print(f"iaofc: interrupted; the finished parts are indexed in {out / 'report.md'}",
+              file=sys.stderr)
+        return 130
     except runner.PartUnavailable as exc:
         print(f"iaofc: some parts were not produced: {exc}", file=sys.stderr)
         return 1

@@ -196,3 +196,26 @@ def test_reproduce_through_a_dask_scheduler(tmp_path, monkeypatch):
     # column is wall-clock and may differ).
     strip = lambda rows: [r.split(",")[:8] for r in rows]  # noqa: E731
     assert strip(a) == strip(b)
+
+
+def test_ctrl_c_during_reproduce_indexes_the_finished_parts(tmp_path, monkeypatch, capsys):
+    """Ctrl-C in the second part: exit 130, and report.md links the first part's files and
+    marks the interrupted one."""
+    from iaofc.reproduce import runner
+
+    def fake_part(name, sub, profile, executor, progress):
+        if name == "fuzzy":
+            sub.mkdir(parents=True, exist_ok=True)
+            (sub / "done.txt").write_text("ok")
+            return
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(runner, "run_part", fake_part)
+    out = tmp_path / "rep"
+    assert main(["reproduce", "all", "--out", str(out), "--no-progress"]) == 130
+    assert "report.md" in capsys.readouterr().err
+    top = (out / "report.md").read_text()
+    assert "fuzzy/done.txt" in top
+    assert "Interrupted: incomplete" in top and "Interrupted by the user" in top
+    for f in _linked_files(out / "report.md"):
+        assert f.exists(), f

@@ -79,6 +79,14 @@ def reproduce(part: str, out_dir: str | Path, profile: str = "quick", executor: 
         except PartUnavailable as exc:
             missing.append(str(exc))
             desc = DESCRIPTIONS[name] + f" **Not produced: {exc}.**"
+        except KeyboardInterrupt:
+            # Ctrl-C: index what is already on disk (every file was written atomically) before
+            # stopping, so a long paper-profile run does not lose its finished parts.
+            parts.append((name, DESCRIPTIONS[name] + " **Interrupted: incomplete.**", sub))
+            notes.append(f"Interrupted by the user during `{name}` after "
+                         f"{time.perf_counter() - t0:.0f} s; the parts before it are complete.")
+            write_index(out, parts, notes=notes)
+            raise
         parts.append((name, desc, sub))
     notes.append(f"Total wall time {time.perf_counter() - t0:.0f} s.")
     path = write_index(out, parts, notes=notes)
