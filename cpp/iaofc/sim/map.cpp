@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "iaofc/sim/free_space.hpp"
 #include "iaofc/sim/philox_stream.hpp"
 
 namespace iaofc::sim {
@@ -186,23 +187,14 @@ void validate_map(const Map& m) {
   }
 }
 
-Map random_map(std::uint64_t seed, const RandomMapOptions& o) {
-  if (!(o.min_size > 0) || !(o.max_size >= o.min_size) || !std::isfinite(o.max_size))
-    throw std::invalid_argument("min_size, max_size: need 0 < min_size <= max_size");
-  if (o.num_obstacles < 0 || o.num_obstacles > 10000) throw std::invalid_argument("num_obstacles: must be in [0, 10000]");
-  if (o.num_dynamic < 0 || o.num_dynamic > 100) throw std::invalid_argument("num_dynamic: must be in [0, 100]");
-  if (!(o.concave_fraction >= 0 && o.concave_fraction <= 1)) throw std::invalid_argument("concave_fraction: must be in [0, 1]");
-  if (!(o.free_radius >= kStartGoalClearance) || !std::isfinite(o.free_radius))
-    throw std::invalid_argument("free_radius: must be >= " + num(kStartGoalClearance));
-  if (!std::isfinite(o.dynamic_speed) || o.dynamic_speed < 0) throw std::invalid_argument("dynamic_speed: must be >= 0");
-  Map m;
-  m.name = "random-" + std::to_string(seed);
-  m.width = o.width;
-  m.height = o.height;
-  m.start = o.start;
-  m.goal = o.goal;
-  validate_map(m);  // size, start and goal
-  PhiloxStream rng(seed, 0x4d4150u /* "MAP" */);
+namespace {
+
+// Draw `draw` of the map for `seed` on the empty (validated) map, from sub-stream `draw` of
+// the seed's stream (the purpose word's top byte; draw 0 is the original stream, so the map
+// a seed gives without ensure_path, or with it when its first draw has a path, is unchanged).
+Map draw_random_map(const Map& empty, std::uint64_t seed, int draw, const RandomMapOptions& o) {
+  Map m = empty;
+  PhiloxStream rng(seed, 0x4d4150u /* "MAP" */ | (static_cast<std::uint32_t>(draw) << 24));
   auto clear_of_ends = [&](const Shape& s, double r) {
     return s.distance_to(m.start) >= r && s.distance_to(m.goal) >= r;
   };
@@ -253,6 +245,52 @@ Map random_map(std::uint64_t seed, const RandomMapOptions& o) {
   }
   validate_map(m);
   return m;
+}
+
+}  // namespace
+
+static_assert(RandomMapOptions{}.path_clearance == kDefaultPathClearance, "same default as free_space.hpp");
+static_assert(RandomMapOptions{}.path_resolution == kDefaultPathResolution, "same default as free_space.hpp");
+static_assert(kRandomMapPathAttempts < 256, "the draw index takes the purpose word's top byte");
+
+Map random_map(std::uint64_t seed, const RandomMapOptions& o) {
+  if (!(o.min_size > 0) || !(o.max_size >= o.min_size) || !std::isfinite(o.max_size))
+    throw std::invalid_argument("min_size, max_size: need 0 < min_size <= max_size");
+  if (o.num_obstacles < 0 || o.num_obstacles > 10000) throw std::invalid_argument("num_obstacles: must be in [0, 10000]");
+  if (o.num_dynamic < 0 || o.num_dynamic > 100) throw std::invalid_argument("num_dynamic: must be in [0, 100]");
+  if (!(o.concave_fraction >= 0 && o.concave_fraction <= 1)) throw std::invalid_argument("concave_fraction: must be in [0, 1]");
+  if (!(o.free_radius >= kStartGoalClearance) || !std::isfinite(o.free_radius))
+    throw std::invalid_argument("free_radius: must be >= " + num(kStartGoalClearance));
+  if (!std::isfinite(o.dynamic_speed) || o.dynamic_speed < 0) throw std::invalid_argument("dynamic_speed: must be >= 0");
+  if (!std::isfinite(o.path_clearance) || !(o.path_clearance > 0))
+    throw std::invalid_argument("path_clearance: must be a finite number > 0, got " + num(o.path_clearance));
+  if (!std::isfinite(o.path_resolution) || !(o.path_resolution > 0))
+    throw std::invalid_argument("path_resolution: must be a finite number > 0, got " + num(o.path_resolution));
+  Map empty;
+  empty.name = "random-" + std::to_string(seed);
+  empty.width = o.width;
+  empty.height = o.height;
+  empty.start = o.start;
+  empty.goal = o.goal;
+  validate_map(empty);  // size, start and goal
+  if (!o.ensure_path) return draw_random_map(empty, seed, 0, o);
+  for (const auto& [p, what] : {std::pair{o.start, "start"}, std::pair{o.goal, "goal"}}) {
+    const double edge = std::min(std::min(p.x, o.width - p.x), std::min(p.y, o.height - p.y));
+    if (edge < o.path_clearance)
+      throw std::invalid_argument(std::string("path_clearance: ") + what + " is " + num(edge) +
+                                  " from the map edge, less than path_clearance " + num(o.path_clearance) +
+                                  ", so no map can have a path (lower path_clearance or turn ensure_path off)");
+  }
+  for (int k = 0; k < kRandomMapPathAttempts; ++k) {
+    Map m = draw_random_map(empty, seed, k, o);
+    if (path_exists(m, o.path_clearance, o.path_resolution)) return m;
+  }
+  throw std::invalid_argument(
+      "ensure_path: none of " + std::to_string(kRandomMapPathAttempts) + " maps drawn for seed " +
+      std::to_string(seed) + " has a path from start to goal with path_clearance " + num(o.path_clearance) +
+      " (path_resolution " + num(o.path_resolution) + ", num_obstacles " + std::to_string(o.num_obstacles) +
+      ", max_size " + num(o.max_size) + ", num_dynamic " + std::to_string(o.num_dynamic) +
+      "); lower num_obstacles, max_size or path_clearance, or turn ensure_path off");
 }
 
 }  // namespace iaofc::sim

@@ -1,0 +1,177 @@
+#include "iaofc/sim/free_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace iaofc::sim {
+namespace {
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+void check_positive(double v, const char* name) {
+  if (!std::isfinite(v) || !(v > 0))
+    throw std::invalid_argument(std::string(name) + ": must be a finite number > 0, got " + num(v));
+}
+
+// Distance from p to the nearest map edge (the map is [0, w] x [0, h]).
+double edge_distance(Vec2 p, const Map& m) {
+  return std::min(std::min(p.x, m.width - p.x), std::min(p.y, m.height - p.y));
+}
+
+// The occupancy grid: nx x ny cells of hx x hy (<= resolution), row-major, 1 = blocked.
+class OccupancyGrid {
+ public:
+  OccupancyGrid(const Map& m, double clearance, double resolution) : map_(m), clearance_(clearance) {
+    const double cx = std::ceil(m.width / resolution), cy = std::ceil(m.height / resolution);
+    if (cx * cy > static_cast<double>(kMaxFreeSpaceCells))
+      throw std::invalid_argument("resolution: " + num(resolution) + " gives a grid of " + num(cx) + " x " +
+                                  num(cy) + " cells, more than " + num(static_cast<double>(kMaxFreeSpaceCells)) +
+                                  "; use a coarser resolution");
+    nx_ = std::max(1, static_cast<int>(cx));
+    ny_ = std::max(1, static_cast<int>(cy));
+    hx_ = m.width / nx_;
+    hy_ = m.height / ny_;
+    blocked_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
+    // The edges: a centre closer than clearance to one.
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i)
+        if (edge_distance(centre(i, j), m) < clearance) blocked_[index(i, j)] = 1;
+    // Each static obstacle, only over the cells of its bounding box grown by clearance.
+    for (const Shape& s : m.obstacles) {
+      const bool circle = s.kind == ShapeKind::Circle;
+      const Polygon outline = circle ? Polygon{} : s.outline();
+      double x0, x1, y0, y1;
+      if (circle) {
+        x0 = s.center.x - s.radius; x1 = s.center.x + s.radius;
+        y0 = s.center.y - s.radius; y1 = s.center.y + s.radius;
+      } else {
+        x0 = x1 = outline[0].x;
+        y0 = y1 = outline[0].y;
+        for (const Vec2& p : outline) {
+          x0 = std::min(x0, p.x); x1 = std::max(x1, p.x);
+          y0 = std::min(y0, p.y); y1 = std::max(y1, p.y);
+        }
+      }
+      const int i0 = std::max(0, static_cast<int>(std::floor((x0 - clearance) / hx_ - 0.5)));
+      const int i1 = std::min(nx_ - 1, static_cast<int>(std::ceil((x1 + clearance) / hx_ - 0.5)));
+      const int j0 = std::max(0, static_cast<int>(std::floor((y0 - clearance) / hy_ - 0.5)));
+      const int j1 = std::min(ny_ - 1, static_cast<int>(std::ceil((y1 + clearance) / hy_ - 0.5)));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          unsigned char& b = blocked_[index(i, j)];
+          if (b) continue;
+          const Vec2 c = centre(i, j);
+          const double d = circle ? s.distance_to(c) : point_polygon_distance(c, outline);
+          if (d < clearance) b = 1;
+        }
+    }
+  }
+
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * nx_ + i; }
+  Vec2 centre(int i, int j) const { return {(i + 0.5) * hx_, (j + 0.5) * hy_}; }
+  bool blocked(int i, int j) const { return blocked_[index(i, j)] != 0; }
+
+  // At least `clearance` from every static obstacle and edge.
+  bool point_free(Vec2 p) const {
+    if (edge_distance(p, map_) < clearance_) return false;
+    for (const Shape& s : map_.obstacles)
+      if (s.distance_to(p) < clearance_) return false;
+    return true;
+  }
+
+  // The free cells among the 2 x 2 cell centres around p (fewer at the map's edges).
+  std::vector<std::size_t> free_cells_around(Vec2 p) const {
+    std::vector<std::size_t> out;
+    const int i0 = std::clamp(static_cast<int>(std::floor(p.x / hx_ - 0.5)), 0, nx_ - 1);
+    const int j0 = std::clamp(static_cast<int>(std::floor(p.y / hy_ - 0.5)), 0, ny_ - 1);
+    for (int j = j0; j <= std::min(j0 + 1, ny_ - 1); ++j)
+      for (int i = i0; i <= std::min(i0 + 1, nx_ - 1); ++i)
+        if (!blocked(i, j)) out.push_back(index(i, j));
+    return out;
+  }
+
+ private:
+  const Map& map_;
+  double clearance_;
+  int nx_ = 1, ny_ = 1;
+  double hx_ = 1.0, hy_ = 1.0;
+  std::vector<unsigned char> blocked_;
+};
+
+FreeSpacePath search(const Map& m, double clearance, double resolution, bool want_path) {
+  validate_map(m);
+  check_positive(clearance, "clearance");
+  check_positive(resolution, "resolution");
+  FreeSpacePath out;
+  const OccupancyGrid g(m, clearance, resolution);
+  if (!g.point_free(m.start) || !g.point_free(m.goal)) return out;
+  const std::vector<std::size_t> sources = g.free_cells_around(m.start);
+  const std::vector<std::size_t> targets = g.free_cells_around(m.goal);
+  if (sources.empty() || targets.empty()) return out;
+
+  // Breadth-first from every source cell; parent -1 = unvisited, -2 = a source.
+  const int nx = g.nx(), ny = g.ny();
+  std::vector<std::int32_t> parent(static_cast<std::size_t>(nx) * ny, -1);
+  std::vector<unsigned char> target(parent.size(), 0);
+  for (std::size_t t : targets) target[t] = 1;
+  std::vector<std::int32_t> queue;
+  queue.reserve(parent.size());
+  for (std::size_t s : sources) {
+    parent[s] = -2;
+    queue.push_back(static_cast<std::int32_t>(s));
+  }
+  std::int32_t reached = -1;
+  for (std::size_t head = 0; head < queue.size() && reached < 0; ++head) {
+    const std::int32_t k = queue[head];
+    if (target[k]) {
+      reached = k;
+      break;
+    }
+    const int i = k % nx, j = k / nx;
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        if (di == 0 && dj == 0) continue;
+        const int a = i + di, b = j + dj;
+        if (a < 0 || b < 0 || a >= nx || b >= ny || g.blocked(a, b)) continue;
+        // A diagonal step needs both cells it passes between free (no corner cutting).
+        if (di != 0 && dj != 0 && (g.blocked(i + di, j) || g.blocked(i, j + dj))) continue;
+        const std::size_t n = g.index(a, b);
+        if (parent[n] != -1) continue;
+        parent[n] = k;
+        queue.push_back(static_cast<std::int32_t>(n));
+      }
+  }
+  if (reached < 0) return out;
+  out.exists = true;
+  if (!want_path) return out;
+  Polygon cells;
+  for (std::int32_t k = reached; k >= 0; k = parent[k]) cells.push_back(g.centre(k % nx, k / nx));
+  out.points.reserve(cells.size() + 2);
+  out.points.push_back(m.start);
+  out.points.insert(out.points.end(), cells.rbegin(), cells.rend());
+  out.points.push_back(m.goal);
+  return out;
+}
+
+}  // namespace
+
+FreeSpacePath free_space_path(const Map& map, double clearance, double resolution) {
+  return search(map, clearance, resolution, true);
+}
+
+bool path_exists(const Map& map, double clearance, double resolution) {
+  return search(map, clearance, resolution, false).exists;
+}
+
+}  // namespace iaofc::sim
