@@ -14,6 +14,7 @@
 #include "iaofc/sim/batch.hpp"
 #include "iaofc/sim/dwa.hpp"
 #include "iaofc/sim/episode.hpp"
+#include "iaofc/sim/free_space.hpp"
 #include "iaofc/sim/fuzzy_controller.hpp"
 #include "iaofc/sim/geometry.hpp"
 #include "iaofc/sim/map.hpp"
@@ -182,8 +183,27 @@ void init_sim(nb::module_ m) {
       .def_rw("concave_fraction", &RandomMapOptions::concave_fraction)
       .def_rw("num_dynamic", &RandomMapOptions::num_dynamic)
       .def_rw("dynamic_speed", &RandomMapOptions::dynamic_speed)
-      .def_rw("free_radius", &RandomMapOptions::free_radius);
-  m.def("random_map", &random_map, "seed"_a, "options"_a);
+      .def_rw("free_radius", &RandomMapOptions::free_radius)
+      .def_rw("ensure_path", &RandomMapOptions::ensure_path)
+      .def_rw("path_clearance", &RandomMapOptions::path_clearance)
+      .def_rw("path_resolution", &RandomMapOptions::path_resolution);
+  m.def("random_map", &random_map, "seed"_a, "options"_a, nb::call_guard<nb::gil_scoped_release>());
+
+  m.attr("DEFAULT_PATH_CLEARANCE") = kDefaultPathClearance;
+  m.attr("DEFAULT_PATH_RESOLUTION") = kDefaultPathResolution;
+  m.def("free_space_path",
+        [](const Map& mp, double clearance, double resolution, bool want_path) {
+          FreeSpacePath r;
+          {
+            nb::gil_scoped_release release;
+            if (want_path) r = free_space_path(mp, clearance, resolution);
+            else r.exists = path_exists(mp, clearance, resolution);
+          }
+          return std::make_pair(r.exists, from_polygon(r.points));
+        },
+        "map"_a, "clearance"_a, "resolution"_a, "path"_a = true,
+        "(exists, polyline) of the static free-space check (GIL released); the polyline is empty "
+        "without a path or with path=False.");
 
   m.def("polygon_problem", [](const Pts& p) { return polygon_problem(to_polygon(p)); }, "points"_a);
   m.def("convex_decomposition",

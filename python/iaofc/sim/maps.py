@@ -1,16 +1,25 @@
 """Maps: JSON loading with validation that names the JSON path of the first problem,
-the built-in maps, and the seeded random map generator (native)."""
+the built-in maps, the seeded random map generator, and the free-space check (native)."""
 from __future__ import annotations
 
 import json
 import math
+import numbers
 import os
 from pathlib import Path
 from typing import Any, Iterable
 
+import numpy as np
+
 from .._core import sim as _sim
 
-__all__ = ["Map", "load_map", "builtin_maps", "random_map"]
+__all__ = ["Map", "load_map", "builtin_maps", "random_map", "path_exists", "free_space_path",
+           "DEFAULT_PATH_CLEARANCE", "DEFAULT_PATH_RESOLUTION"]
+
+#: Default clearance of the free-space check: the default robot radius (5) plus a margin of 2.
+DEFAULT_PATH_CLEARANCE: float = _sim.DEFAULT_PATH_CLEARANCE
+#: Default cell size of the free-space check's occupancy grid, map units.
+DEFAULT_PATH_RESOLUTION: float = _sim.DEFAULT_PATH_RESOLUTION
 
 _MAPS_DIR = Path(__file__).resolve().parent.parent / "data" / "maps"
 _SHAPE_TYPES = ("polygon", "circle", "rect")
@@ -242,15 +251,35 @@ def load_map(source: "str | os.PathLike | dict | Map") -> Map:
     return Map.from_dict(data)
 
 
+def _positive(value: Any, name: str) -> float:
+    """A finite real number > 0, or ValueError naming the argument."""
+    if not isinstance(value, numbers.Real) or isinstance(value, bool):
+        raise ValueError(f"{name}: expected a number, got {type(value).__name__}")
+    v = float(value)
+    if not math.isfinite(v) or v <= 0:
+        raise ValueError(f"{name}: must be a finite number > 0, got {value!r}")
+    return v
+
+
 def random_map(seed: int, *, num_obstacles: int = 15, min_size: float = 20.0, max_size: float = 70.0,
                concave_fraction: float = 0.3, num_dynamic: int = 0, dynamic_speed: float = 20.0,
                free_radius: float = 25.0, size: tuple[float, float] = (500.0, 500.0),
-               start: tuple[float, float] = (10.0, 10.0), goal: tuple[float, float] = (450.0, 450.0)) -> Map:
+               start: tuple[float, float] = (10.0, 10.0), goal: tuple[float, float] = (450.0, 450.0),
+               ensure_path: bool = True, path_clearance: float = DEFAULT_PATH_CLEARANCE,
+               path_resolution: float = DEFAULT_PATH_RESOLUTION) -> Map:
     """A random valid map from a seeded Philox stream: the same seed gives the same map.
 
     Circles, rotated rectangles, convex polygons and (``concave_fraction`` of them) concave
     star-shaped polygons of diameters in [min_size, max_size]; nothing within
     ``free_radius`` of start or goal. ``num_dynamic`` 40 x 20 cars bounce along random segments.
+
+    With ``ensure_path`` (the default) the map has a path from start to goal around its static
+    obstacles: :func:`path_exists` with ``path_clearance`` (default 7: the default robot's
+    radius 5 plus a margin) and ``path_resolution``. Draws that fail are replaced by the next
+    deterministic sub-stream of the same seed (still the same map for the same seed; a seed
+    whose first draw passes gives the map it gives with ``ensure_path=False``); after 100
+    failed draws, ValueError names the options to change. Moving obstacles are not considered
+    (a car may still block the path at some moment).
     """
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0 or seed >= 2**64:
         raise ValueError(f"seed: expected an integer in [0, 2**64), got {seed!r}")
@@ -265,6 +294,40 @@ def random_map(seed: int, *, num_obstacles: int = 15, min_size: float = 20.0, ma
     o.num_dynamic = int(num_dynamic)
     o.dynamic_speed = float(dynamic_speed)
     o.free_radius = float(free_radius)
+    o.ensure_path = bool(ensure_path)
+    o.path_clearance = _positive(path_clearance, "path_clearance")
+    o.path_resolution = _positive(path_resolution, "path_resolution")
     if not all(math.isfinite(x) for x in (*o.size, *o.start, *o.goal)):
         raise ValueError("size, start, goal: must be finite")
     return Map._from_native(_sim.random_map(seed, o))
+
+
+def _free_space(world_map: Any, clearance: Any, resolution: Any, path: bool) -> tuple[bool, list]:
+    c = _positive(clearance, "clearance")
+    h = _positive(resolution, "resolution")
+    return _sim.free_space_path(load_map(world_map).native, c, h, path)
+
+
+def path_exists(world_map: "str | os.PathLike | dict | Map", clearance: float = DEFAULT_PATH_CLEARANCE,
+                resolution: float = DEFAULT_PATH_RESOLUTION) -> bool:
+    """Whether a path leads from the map's start to its goal keeping ``clearance`` from every
+    static obstacle and the map's edges (moving obstacles are ignored).
+
+    The check is native: an occupancy grid of cells at most ``resolution`` a side, a cell
+    blocked when its centre is closer than ``clearance`` to an obstacle or an edge, searched
+    breadth-first from the start to the goal; start and goal must themselves be ``clearance``
+    clear. Exact up to the grid: a reported path keeps at least clearance - resolution/sqrt(2),
+    and a disc of radius clearance + resolution/sqrt(2) that can get through is always found.
+    ``world_map`` is anything :func:`load_map` takes. ValueError for a clearance or resolution
+    that is not a finite number > 0, or a grid of more than 20 million cells.
+    """
+    return bool(_free_space(world_map, clearance, resolution, False)[0])
+
+
+def free_space_path(world_map: "str | os.PathLike | dict | Map", clearance: float = DEFAULT_PATH_CLEARANCE,
+                    resolution: float = DEFAULT_PATH_RESOLUTION) -> "np.ndarray | None":
+    """The path :func:`path_exists` found, as a (k, 2) array: the start, the centres of the
+    grid cells it crosses (8-connected, fewest steps, never cutting a blocked corner), the
+    goal; None when there is none. Handy for plots; not a smooth or shortest path."""
+    ok, pts = _free_space(world_map, clearance, resolution, True)
+    return np.asarray(pts, dtype=float).reshape(-1, 2) if ok else None
