@@ -167,10 +167,11 @@ def _evaluate(controller: Any, maps: Any, seeds: Any = 1, **kw: Any) -> dict[str
 def generalisation(controllers: dict[str, Any], n_maps: int, seed0: int = 1000,
                    max_steps: int = 2000) -> list[list[Any]]:
     """Each controller on ``n_maps`` unseen random maps: success rate, mean cost, mean length
-    of the successful episodes."""
+    of the successful episodes. Every map has a path for the robot around its static
+    obstacles (``ensure_path``), so a failure is the controller's."""
     from ..tuning import _inputs
 
-    maps = [_inputs.random_map(seed0 + k) for k in range(n_maps)]
+    maps = [_inputs.random_map(seed0 + k, ensure_path=True) for k in range(n_maps)]
     rows = []
     for name, c in controllers.items():
         ev = _evaluate(c, maps, 1, max_steps=max_steps)
@@ -294,7 +295,9 @@ def run(env: str, out_dir: str | Path, profile: str | Profile = "quick", executo
     ctrls = {"Table 1 (untuned)": start, **{f"{a}FC": best[a].controller for a in prof.algorithms}}
     rep.heading("Beyond the paper: generalisation to unseen random maps")
     rep.text(f"Each tuned controller (best run per algorithm) on {prof.unseen_maps} random maps it "
-             "never saw (seeds 1000, 1001, ...; `iaofc.sim` random map generator).")
+             "never saw (seeds 1000, 1001, ...; `iaofc.sim` random map generator with "
+             "`ensure_path=True`: each map has a path from start to goal for the robot around its "
+             "static obstacles, so a failure is the controller's).")
     rep.table(f"generalisation_{env}", ["Controller", "Maps", "Success rate", "Mean cost",
                                         "Mean length (successes)", "Mean time (successes, s)"],
               generalisation(ctrls, prof.unseen_maps, max_steps=prof.max_steps))

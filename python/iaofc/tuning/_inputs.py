@@ -134,10 +134,11 @@ def map_fingerprint(native_map: Any) -> str:
     return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:16]
 
 
-def random_map(seed: int) -> Any:
+def random_map(seed: int, **options: Any) -> Any:
+    """``iaofc.sim.random_map(seed, **options)``."""
     from ..sim import maps as _maps
 
-    return _maps.random_map(int(seed))
+    return _maps.random_map(int(seed), **options)
 
 
 # ------------------------------------------------------------------ single episodes
