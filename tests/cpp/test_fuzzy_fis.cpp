@@ -178,6 +178,12 @@ TEST_CASE("malformed .fis: line number and what was expected") {
   CHECK(parse_error(replace_line(kTipper, 18, "MF1='poor':'gaussmf',[1.5 0],[2],[0.2 0.2]")) ==
         "line 18: input 'service', MF 'poor': lower scale must be in (0, 1], got 2");
   CHECK(parse_error("Name='x'\n").rfind("line 1: expected the [System] section first", 0) == 0);
+  // Found by tests/python/test_fuzz_boundaries.py: NumPoints=1000000000 allocated gigabytes
+  // per output (the OOM killer ended the interpreter); huge ranges gave inf outputs.
+  CHECK(parse_error(replace_line(kTipper, 12, "DefuzzMethod='centroid'\nNumPoints=1000000000")) ==
+        "line 13: number of output sample points must be in [2, 1000000], got 1000000000");
+  CHECK(parse_error(replace_line(kTipper, 16, "Range=[0 1e308]")) ==
+        "line 16: input 'service': range must be within [-1e150, 1e150], got [0, 1e+308]");
   CHECK_THROWS_WITH_AS(read_fis("/nonexistent/x.fis"), "cannot open .fis file '/nonexistent/x.fis'",
                        std::invalid_argument);
   // ParseError is an invalid_argument (Python: ValueError).

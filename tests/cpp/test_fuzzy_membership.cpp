@@ -52,6 +52,26 @@ TEST_CASE("upper MFs match hand-computed MATLAB values") {
   CHECK(mf(Shape::LinZ, {4, 6}).upper(7) == 0.0);
 }
 
+TEST_CASE("parameters at the magnitude bound give finite memberships for any finite input") {
+  const double M = kMaxMagnitude, big = 1.7976931348623157e308;
+  const std::vector<Membership> mfs = {
+      mf(Shape::Sig, {0, M}), mf(Shape::Sig, {M, -M}), mf(Shape::Tri, {-M, M * 0.5, M}),
+      mf(Shape::Trap, {-M, -M, M, M}), mf(Shape::S, {-M, M}), mf(Shape::Z, {-M, M}),
+      mf(Shape::Pi, {-M, 0, 0, M}), mf(Shape::GBell, {1e-300, M, -M}), mf(Shape::Gauss, {1e-300, M}),
+      mf(Shape::LinS, {-M, M}), mf(Shape::LinZ, {-M, M}), mf(Shape::DSig, {M, -M, -M, M}),
+      mf(Shape::Gauss2, {1e-300, -M, M, M}), mf(Shape::PSig, {M, M, -M, -M})};
+  for (const Membership& m : mfs) {
+    REQUIRE(error_of(m).empty());
+    for (double x : {-big, -M, -1.0, 0.0, 1.0, M, big}) {
+      const double u = m.upper(x), l = m.lower(x);
+      CHECK(std::isfinite(u));
+      CHECK(std::isfinite(l));
+      CHECK(u >= 0.0);
+      CHECK(u <= 1.0);
+    }
+  }
+}
+
 TEST_CASE("lower trimf is the same triangle with feet moved inward and scaled") {
   // Spec example: trimf [5 7 9], lag 0.3, scale 0.8 -> LMF = 0.8 trimf [5.6 7 8.4].
   const Membership m = mf(Shape::Tri, {5, 7, 9}, 0.8, 0.3, 0.3);
@@ -90,6 +110,12 @@ TEST_CASE("invalid parameters are rejected with the MF and the value named") {
   CHECK(error_of(mf(Shape::Gauss, {1, 0}, 1, 0, -0.1)).find("lag") != std::string::npos);
   CHECK(error_of(mf(Shape::GBell, {0, 1, 0})).find("non-zero") != std::string::npos);
   CHECK(error_of(mf(Shape::Gauss, {1, 0}, 1, 0.2, 0.2)).empty());
+  // Finite but huge parameters would give NaN for huge finite inputs (sigmf: 0 * (x - c) with
+  // x - c = -inf; trimf: inf / inf): refused (found by tests/python/test_fuzz_boundaries.py).
+  CHECK(error_of(mf(Shape::Sig, {0, 1e308})) ==
+        "input 'X', MF 'A': parameter 2 must be within [-1e150, 1e150], got 1e+308");
+  CHECK(error_of(mf(Shape::Tri, {-1e151, 0, 1})).find("parameter 1 must be within") != std::string::npos);
+  CHECK(error_of(mf(Shape::Sig, {0, kMaxMagnitude})).empty());
   CHECK_THROWS_AS(parse_shape("blob"), std::invalid_argument);
   CHECK(parse_shape("psigmf") == Shape::PSig);
   CHECK(std::string(shape_name(Shape::LinZ)) == "linzmf");

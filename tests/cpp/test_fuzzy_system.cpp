@@ -317,6 +317,14 @@ TEST_CASE("building errors name the item") {
   CHECK_THROWS_WITH(t1.add_term(VK::Input, 0, "a", Membership(Shape::Gauss, {0.1, 0}, 1, 0.2, 0.2)),
                     doctest::Contains("type-1 system needs scale 1 and lag 0"));
   CHECK_THROWS_AS(f.set_num_points(1), std::invalid_argument);
+  // Found by tests/python/test_fuzz_boundaries.py: a range whose ends overflow the centroid
+  // sums gave inf / NaN outputs; a huge grid exhausted memory (the OOM killer ended Python).
+  CHECK_THROWS_WITH(f.add_output("huge", -1e308, 1e308),
+                    "output 'huge': range must be within [-1e150, 1e150], got [-1e+308, 1e+308]");
+  CHECK_THROWS_WITH(f.set_range(VK::Input, 0, 0, 1e151), doctest::Contains("range must be within"));
+  CHECK_THROWS_WITH(f.set_num_points(1000000000),
+                    "number of output sample points must be in [2, 1000000], got 1000000000");
+  CHECK(f.num_points() == 101);
   // A workspace from before a structural change is refused, not misused.
   auto ws = f.make_workspace();
   f.add_rule(rule({1}, {1}));
@@ -324,10 +332,41 @@ TEST_CASE("building errors name the item") {
   CHECK_THROWS_WITH(f.evaluate(&x, ws), doctest::Contains("workspace does not match"));
 }
 
+TEST_CASE("ranges and parameters at the magnitude bound evaluate to finite outputs") {
+  const double M = kMaxMagnitude;
+  for (bool type2 : {true, false}) {
+    FuzzySystem f("big", SystemType::Mamdani, type2);
+    f.add_input("x", -M, M);
+    f.add_output("y", -M, M);
+    const double lag = type2 ? 0.2 : 0.0;
+    f.add_term(VK::Input, 0, "a", Membership(Shape::Sig, {0, M}, 1, lag, lag));
+    f.add_term(VK::Input, 0, "b", Membership(Shape::Tri, {-M, 0, M}, 1, lag, lag));
+    f.add_term(VK::Output, 0, "lo", Membership(Shape::Gauss, {M, -M}, 1, lag, lag));
+    f.add_term(VK::Output, 0, "hi", Membership(Shape::Trap, {0, M / 2, M, M}, 1, lag, lag));
+    f.add_rule(rule({1}, {1}));
+    f.add_rule(rule({2}, {2}));
+    auto ws = f.make_workspace();
+    for (double x : {-1.7e308, -M, 0.0, 1.0, M, 1.7e308})
+      for (TypeReduction tr : {TypeReduction::KarnikMendel, TypeReduction::Exact, TypeReduction::NieTan}) {
+        f.set_type_reduction(tr);
+        const double y = f.evaluate(&x, ws);
+        CHECK(std::isfinite(y));
+        CHECK(y >= -M);
+        CHECK(y <= M);
+      }
+  }
+}
+
 TEST_CASE("Sugeno type-2: constant and linear consequents") {
   FuzzySystem f("sg", SystemType::Sugeno, true);
   f.add_input("x", 0, 1);
   f.add_output("z", -10, 10);
+  // Found by tests/python/test_fuzz_boundaries.py: a consequent's lower-MF scale was accepted,
+  // ignored, and lost by to_fis (the .fis round trip differed). Now refused.
+  CHECK_THROWS_WITH(f.add_term(VK::Output, 0, "c", Membership(Shape::Constant, {1}, 0.5)),
+                    doctest::Contains("output 'z', MF 'c': Sugeno consequents have no lower MF"));
+  CHECK_THROWS_AS(f.add_term(VK::Output, 0, "c", Membership(Shape::Constant, {1}, 1, 0.2, 0.2)),
+                  std::invalid_argument);
   f.add_term(VK::Input, 0, "lo", Membership(Shape::LinZ, {0, 1}, 0.8, 0.2, 0.2));
   f.add_term(VK::Input, 0, "hi", Membership(Shape::LinS, {0, 1}, 0.8, 0.2, 0.2));
   f.add_term(VK::Output, 0, "c", Membership(Shape::Constant, {2}));

@@ -113,7 +113,7 @@ def test_other_bad_arguments():
         FuzzySystem("x", type="tsk")
     with pytest.raises(ValueError, match="unknown AND method"):
         FuzzySystem("x", and_method="avg")
-    with pytest.raises(ValueError, match="sample points must be >= 2"):
+    with pytest.raises(ValueError, match=r"sample points must be in \[2, 1000000\], got 1$"):
         FuzzySystem("x", num_points=1)
     with pytest.raises(TypeError, match="num_points must be an integer"):
         FuzzySystem("x", num_points=10.5)

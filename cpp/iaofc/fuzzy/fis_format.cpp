@@ -94,6 +94,7 @@ struct VarSpec {
   int num_mfs = -1;
   int num_mfs_line = 0;
   int range_line = 0;
+  int name_line = 0;
   std::map<int, MfSpec> mfs;
 };
 
@@ -250,6 +251,7 @@ FuzzySystem parse_fis(const std::string& text) {
     if (key == "Name") {
       cur->name = unquote(ln, value, "Name");
       cur->has_name = true;
+      cur->name_line = ln.number;
     } else if (key == "Range") {
       std::size_t p = 0;
       const auto r = parse_vector(ln, value, p, "the range");
@@ -297,7 +299,6 @@ FuzzySystem parse_fis(const std::string& text) {
   };
 
   const auto [name_line, name] = get_str("Name", "fis");
-  (void)name_line;
   const auto [type_line, type_s] = get_str("Type", "mamdani", true);
   SystemType type;
   bool declared_type2 = false;
@@ -317,7 +318,6 @@ FuzzySystem parse_fis(const std::string& text) {
       for (auto& [j, mf] : v.mfs) any_lower |= mf.has_lower;
   const bool type2 = declared_type2 || any_lower;
 
-  FuzzySystem fis(name, type, type2);
   auto with_line = [](int line, auto&& f) {
     try {
       f();
@@ -327,6 +327,8 @@ FuzzySystem parse_fis(const std::string& text) {
       throw ParseError(line, e.what());
     }
   };
+  FuzzySystem fis;
+  with_line(name_line, [&] { fis = FuzzySystem(name, type, type2); });
   {
     auto m = get_str("AndMethod", "min");
     with_line(m.first, [&] { fis.set_and_method(parse_and_method(m.second)); });
@@ -361,10 +363,14 @@ FuzzySystem parse_fis(const std::string& text) {
       if (!v.has_name) throw ParseError(v.line, std::string("[") + what + std::to_string(k) + "] has no Name=");
       if (!v.has_range) throw ParseError(v.line, std::string("[") + what + std::to_string(k) + "] has no Range=");
       int idx = 0;
-      with_line(v.range_line, [&] {
+      try {
         idx = kind == VariableKind::Input ? fis.add_input(v.name, v.min, v.max)
                                           : fis.add_output(v.name, v.min, v.max);
-      });
+      } catch (const std::invalid_argument& e) {
+        // The range's line for range problems, the Name= line for the name's.
+        const bool range = std::string(e.what()).find(": range ") != std::string::npos;
+        throw ParseError(range ? v.range_line : v.name_line, e.what());
+      }
       if (v.num_mfs >= 0 && v.num_mfs != static_cast<int>(v.mfs.size()))
         throw ParseError(v.num_mfs_line, "NumMFs=" + std::to_string(v.num_mfs) + " but " +
                                              std::to_string(v.mfs.size()) + " MF lines follow");

@@ -62,6 +62,8 @@ namespace {
 void check_range(const std::string& what, double min, double max) {
   if (!std::isfinite(min) || !std::isfinite(max) || !(min < max))
     fail(what + ": range must be finite with min < max, got [" + fmt(min) + ", " + fmt(max) + "]");
+  if (std::abs(min) > kMaxMagnitude || std::abs(max) > kMaxMagnitude)
+    fail(what + ": range must be within [-1e150, 1e150], got [" + fmt(min) + ", " + fmt(max) + "]");
 }
 void check_name(const std::string& what, const std::string& name) {
   if (name.empty()) fail(what + ": name must not be empty");
@@ -121,6 +123,10 @@ void FuzzySystem::check_mf_allowed(const std::string& where, VariableKind kind,
          shape_name(mf.shape) + "'");
   if (sugeno_shape && !(kind == VariableKind::Output && type_ == SystemType::Sugeno))
     fail(where + ": '" + shape_name(mf.shape) + "' is only allowed for Sugeno outputs");
+  // A consequent is a point, not a set: a lower MF would be ignored (and not written to .fis).
+  if (sugeno_shape && !mf.is_type1())
+    fail(where + ": Sugeno consequents have no lower MF (scale 1, lag 0), got scale " + fmt(mf.scale) +
+         ", lag [" + fmt(mf.lag_left) + " " + fmt(mf.lag_right) + "]");
   if (!type2_ && !mf.is_type1())
     fail(where + ": a type-1 system needs scale 1 and lag 0, got scale " + fmt(mf.scale) +
          ", lag [" + fmt(mf.lag_left) + " " + fmt(mf.lag_right) + "]");
@@ -247,7 +253,9 @@ void FuzzySystem::compile_rules() {
 }
 
 void FuzzySystem::set_num_points(int n) {
-  if (n < 2) fail("number of output sample points must be >= 2, got " + std::to_string(n));
+  if (n < 2 || n > kMaxNumPoints)
+    fail("number of output sample points must be in [2, " + std::to_string(kMaxNumPoints) + "], got " +
+         std::to_string(n));
   num_points_ = n;
   for (std::size_t o = 0; o < outputs_.size(); ++o) resample(static_cast<int>(o));
 }

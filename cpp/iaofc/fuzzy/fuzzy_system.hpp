@@ -96,7 +96,9 @@ class FuzzySystem {
   void set_imp_method(ImpMethod m) { imp_ = m; }
   void set_agg_method(AggMethod m) { agg_ = m; }
   void set_type_reduction(TypeReduction m) { tr_ = m; }
-  void set_num_points(int n);  // output grid size, >= 2 (default 101)
+  // Output grid size, in [2, kMaxNumPoints] (default 101).
+  static constexpr int kMaxNumPoints = 1000000;
+  void set_num_points(int n);
   void set_range(VariableKind kind, int variable, double min, double max);
 
   // ---- inspection ----

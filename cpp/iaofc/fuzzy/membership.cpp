@@ -102,6 +102,8 @@ void Membership::validate(const std::string& where, std::size_t num_inputs) cons
   for (std::size_t i = 0; i < params.size(); ++i)
     if (!std::isfinite(params[i]))
       fail("parameter " + std::to_string(i + 1) + " must be finite, got " + fmt(params[i]));
+    else if (std::abs(params[i]) > kMaxMagnitude)
+      fail("parameter " + std::to_string(i + 1) + " must be within [-1e150, 1e150], got " + fmt(params[i]));
   if (!(scale > 0.0 && scale <= 1.0)) fail("lower scale must be in (0, 1], got " + fmt(scale));
   if (!(lag_left >= 0.0 && lag_left < 1.0)) fail("lower lag must be in [0, 1), got " + fmt(lag_left));
   if (!(lag_right >= 0.0 && lag_right < 1.0))

@@ -11,6 +11,12 @@
 
 namespace iaofc::fuzzy {
 
+// Largest magnitude accepted for MF parameters and variable ranges. With |parameters| and
+// |range ends| at most 1e150, no shape function, output grid, centroid or type-reduction sum
+// can overflow (or form inf - inf, 0 * inf) for any finite input: x - c stays finite for
+// every finite x, and the sums stay far below DBL_MAX.
+constexpr double kMaxMagnitude = 1e150;
+
 // Every MF shape. Constant and Linear are Sugeno output terms (z = c, z = a.x + c).
 enum class Shape {
   Gauss, Gauss2, GBell, Tri, Trap, Sig, DSig, PSig, S, Z, Pi, LinS, LinZ,

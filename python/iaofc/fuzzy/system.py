@@ -137,6 +137,8 @@ class FuzzySystem:
                  num_points: int = 101) -> None:
         if not isinstance(name, str):
             raise TypeError(f"name must be a string, got {name!r}")
+        if not isinstance(type, str):
+            raise TypeError(f"type must be 'mamdani' or 'sugeno', got {type!r}")
         self._sys = _native.FuzzySystem(name, type, bool(type2))
         sugeno = type == "sugeno"
         self.and_method = and_method
@@ -209,6 +211,8 @@ class FuzzySystem:
     def num_points(self, n: int) -> None:
         if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
             raise TypeError(f"num_points must be an integer, got {n!r}")
+        if not 2 <= n <= _native.MAX_NUM_POINTS:  # the native message, before the C int overflows
+            raise ValueError(f"number of output sample points must be in [2, {_native.MAX_NUM_POINTS}], got {n}")
         self._sys.num_points = int(n)
         self._changed()
 
@@ -351,6 +355,8 @@ class FuzzySystem:
     # ------------------------------------------------------------------ rules
     def _term_index(self, kind: str, i: int, term: Any, where: str) -> int:
         if isinstance(term, (int, np.integer)) and not isinstance(term, bool):
+            if abs(int(term)) > 2**31 - 1:  # the native check names the MF count; first fit an int
+                raise ValueError(f"{where}: MF index {term} is out of range")
             return int(term)
         if isinstance(term, str):
             neg = False
@@ -391,7 +397,9 @@ class FuzzySystem:
         where = f"rule {self.num_rules + 1}"
         a = self._side("input", antecedents, where)
         c = self._side("output", consequents, where)
-        conn = {"and": 1, "or": 2, 1: 1, 2: 2}.get(connective.lower() if isinstance(connective, str) else connective)
+        key = connective.lower() if isinstance(connective, str) else connective
+        ok = isinstance(key, (str, int, np.integer)) and not isinstance(key, bool)
+        conn = {"and": 1, "or": 2, 1: 1, 2: 2}.get(key) if ok else None
         if conn is None:
             raise ValueError(f"{where}: connective must be 'and' or 'or' (or 1/2), got {connective!r}")
         self._sys.add_rule(a, c, _real(weight, f"{where}: weight"), conn)
@@ -458,7 +466,10 @@ class FuzzySystem:
         if (x.ndim == 1 and x.dtype == np.float64 and x.flags.c_contiguous and self._ws is not None
                 and method is None and self._single_output):
             yl, yr = self._sys.evaluate_first(x, self._ws, "")
-            return (0.5 * (yl + yr), yl, yr) if interval else 0.5 * (yl + yr)
+            y = 0.5 * (yl + yr)
+            if y - y != 0.0:  # inf or NaN: a Sugeno consequent overflowed
+                self._not_finite(x, np.array([y]))
+            return (y, yl, yr) if interval else y
         arr = self._as_inputs(x)
         m = self._method(method)
         no = self.num_outputs
@@ -472,6 +483,8 @@ class FuzzySystem:
             yr = np.empty(no)
             self._sys.evaluate_row(arr, self._ws, m, yl, yr)
             y = 0.5 * (yl + yr)
+            if not np.isfinite(y).all():
+                self._not_finite(arr, y)
             if no == 1:
                 return (float(y[0]), float(yl[0]), float(yr[0])) if interval else float(y[0])
             return (y, yl, yr) if interval else y
@@ -485,11 +498,23 @@ class FuzzySystem:
             b = min(a + _CHUNK, arr.shape[0])
             self._sys.evaluate_batch(arr[a:b], yl[a:b], yr[a:b], m, threads)
         y = 0.5 * (yl + yr)
+        if not np.isfinite(y).all():
+            self._not_finite(arr, y)
         if no == 1:
             y, yl, yr = y[:, 0], yl[:, 0], yr[:, 0]
         return (y, yl, yr) if interval else y
 
     __call__ = evaluate
+
+    def _not_finite(self, x: np.ndarray, y: np.ndarray) -> None:
+        """Raise ValueError for the first non-finite output. Mamdani outputs always lie in their
+        range; a Sugeno ``linear`` consequent a.x + c can overflow for huge finite inputs."""
+        y = y.reshape(-1, self.num_outputs)
+        row, o = (int(v) for v in np.argwhere(~np.isfinite(y))[0])
+        xs = np.asarray(x, dtype=float).reshape(-1, self.num_inputs)[row]
+        where = f" in row {row}" if np.ndim(x) == 2 else ""
+        raise ValueError(f"output '{self.output_names[o]}' is not finite ({y[row, o]}){where} for inputs "
+                         f"{xs.tolist()}: a consequent overflowed (inputs too large)")
 
     def trace(self, x: Any, *, method: str | None = None) -> Trace:
         """Evaluate one input vector and return every intermediate result: each rule's firing
@@ -499,6 +524,9 @@ class FuzzySystem:
         if arr.ndim != 1:
             raise ValueError("trace takes one input vector (1-D)")
         fl, fu, outs = self._sys.trace(arr, self._method(method))
+        ys = np.array([0.5 * (o[0] + o[1]) for o in outs])
+        if not np.isfinite(ys).all():
+            self._not_finite(arr, ys)
         mamdani = self.type == "mamdani"
         return Trace(
             x=arr.copy(), firing_lower=np.array(fl), firing_upper=np.array(fu),
@@ -586,33 +614,53 @@ class FuzzySystem:
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> "FuzzySystem":
+        """Build from :meth:`to_dict`'s form. A missing key or a bad value raises ValueError, a
+        value of the wrong JSON type TypeError; both name the item (``rules[3]: ...``)."""
         if not isinstance(d, Mapping):
             raise TypeError(f"expected a dict describing a fuzzy system, got {type(d).__name__}")
         if d.get("format") != "iaofc.fuzzy":
             raise ValueError("not an iaofc.fuzzy description (missing \"format\": \"iaofc.fuzzy\")")
 
-        def need(m: Mapping, key: str, where: str) -> Any:
+        def need(m: Mapping, key: str, where: str, types: tuple = (), what: str = "") -> Any:
             if key not in m:
                 raise ValueError(f"{where}: missing key '{key}'")
-            return m[key]
+            v = m[key]
+            if types and (not isinstance(v, types) or (isinstance(v, bool) and bool not in types)):
+                raise TypeError(f"{where}: '{key}' must be {what}, got {type(v).__name__} {v!r:.80}")
+            return v
 
-        fis = cls(need(d, "name", "system"), need(d, "type", "system"), bool(need(d, "type2", "system")),
-                  and_method=need(d, "and_method", "system"), or_method=need(d, "or_method", "system"),
-                  imp_method=need(d, "imp_method", "system"), agg_method=need(d, "agg_method", "system"),
-                  type_reduction=need(d, "type_reduction", "system"),
-                  num_points=need(d, "num_points", "system"))
+        def obj(m: Any, where: str) -> Mapping:
+            if not isinstance(m, Mapping):
+                raise TypeError(f"{where}: expected an object, got {type(m).__name__} {m!r:.80}")
+            return m
+
+        seq, text = (list, tuple), "a string"
+        sysw = "system"
+        fis = cls(need(d, "name", sysw), need(d, "type", sysw, (str,), text),
+                  need(d, "type2", sysw, (bool,), "a bool"),
+                  and_method=need(d, "and_method", sysw, (str,), text),
+                  or_method=need(d, "or_method", sysw, (str,), text),
+                  imp_method=need(d, "imp_method", sysw, (str,), text),
+                  agg_method=need(d, "agg_method", sysw, (str,), text),
+                  type_reduction=need(d, "type_reduction", sysw, (str,), text),
+                  num_points=need(d, "num_points", sysw))
         for kind in ("inputs", "outputs"):
-            for k, v in enumerate(need(d, kind, "system")):
+            for k, v in enumerate(need(d, kind, sysw, seq, "a list")):
                 where = f"{kind}[{k}]"
-                name = need(v, "name", where)
+                v = obj(v, where)
+                name = need(v, "name", where, (str,), text)
                 (fis.add_input if kind == "inputs" else fis.add_output)(name, need(v, "range", where))
-                for j, m in enumerate(need(v, "mfs", where)):
+                for j, m in enumerate(need(v, "mfs", f"{where} '{name}'", seq, "a list")):
                     w = f"{where} '{name}', mfs[{j}]"
-                    fis.add_mf(name, need(m, "name", w), need(m, "shape", w), need(m, "params", w),
+                    m = obj(m, w)
+                    fis.add_mf(name, need(m, "name", w, (str,), text), need(m, "shape", w, (str,), text),
+                               need(m, "params", w, seq, "a list"),
                                scale=need(m, "scale", w), lag=need(m, "lag", w))
-        for k, r in enumerate(need(d, "rules", "system")):
+        for k, r in enumerate(need(d, "rules", sysw, seq, "a list")):
             w = f"rules[{k}]"
-            fis.add_rule(list(need(r, "antecedents", w)), list(need(r, "consequents", w)),
+            r = obj(r, w)
+            fis.add_rule(list(need(r, "antecedents", w, seq, "a list")),
+                         list(need(r, "consequents", w, seq, "a list")),
                          weight=need(r, "weight", w), connective=need(r, "connective", w))
         return fis
 
