@@ -101,11 +101,18 @@ def methods() -> dict[str, dict[str, Any]]:
 
 
 # ----------------------------------------------------------------- validation
-def _int(name: str, value: Any, minimum: int) -> int:
+_INT32 = 2**31 - 1
+
+
+def _int(name: str, value: Any, minimum: int, maximum: int = _INT32) -> int:
+    """An int in [minimum, maximum]; the maximum is the native type's (the native checks then
+    give the tighter bounds, e.g. pop_size <= 1e6), so that the conversion cannot fail."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name} must be an int, got {type(value).__name__}")
     if value < minimum:
         raise ValueError(f"{name} must be >= {minimum}, got {value}")
+    if value > maximum:
+        raise ValueError(f"{name} must be <= {maximum}, got {value}")
     return int(value)
 
 
@@ -201,9 +208,9 @@ class Optimizer:
         lo, hi = _bounds(bounds, problem)
         pop_size = _int("pop_size", pop_size, 1)
         max_iter = _int("max_iter", max_iter, 0)
-        evals = -1 if max_evals is None else _int("max_evals", max_evals, 1)
-        seed = _int("seed", seed, 0)
-        run = _int("run", run, 0)
+        evals = -1 if max_evals is None else _int("max_evals", max_evals, 1, 2**63 - 1)
+        seed = _int("seed", seed, 0, 2**64 - 1)
+        run = _int("run", run, 0, 2**64 - 1)
         self.method = method
         self.seed = seed
         self._algo = _core.make_algorithm(method, lo, hi, pop_size, max_iter, evals, seed, run,
@@ -362,8 +369,8 @@ def run_many(problem: Problem, method: str = "IAO", runs: int = 30, pop_size: in
     pop_size = _int("pop_size", pop_size, 1)
     x, fun, nfev, nit, hist, wall = _core.run_many(
         problem, method, _options(method, options), pop_size,
-        _int("max_iter", max_iter, 0), -1 if max_evals is None else _int("max_evals", max_evals, 1),
-        _int("seed", seed, 0), runs, _int("first_run", first_run, 0),
+        _int("max_iter", max_iter, 0), -1 if max_evals is None else _int("max_evals", max_evals, 1, 2**63 - 1),
+        _int("seed", seed, 0, 2**64 - 1), runs, _int("first_run", first_run, 0),
         _x0(x0, problem.dim, pop_size))
     return {"x": np.asarray(x), "fun": np.asarray(fun), "nfev": np.asarray(nfev, dtype=np.int64),
             "nit": np.asarray(nit, dtype=np.int64), "history": np.asarray(hist),

@@ -147,6 +147,35 @@ TEST_CASE("ask/tell hands out clipped candidates and counts evaluations exactly"
   CHECK_THROWS_AS(algo->tell(Vector(0)), std::invalid_argument);
 }
 
+TEST_CASE("settings beyond what fits in memory, time or an int are refused by name") {
+  // Found by tests/python/test_fuzz_boundaries.py: bounds (-1e308, 1e308) have an infinite
+  // width, so the initial candidates were NaN (the objective was blamed); max_iter = INT_MAX
+  // overflowed max_iter + 1 in run_many.
+  const Vector lb = Vector::Constant(2, -1e308), ub = Vector::Constant(2, 1e308);
+  CHECK_THROWS_WITH_AS(make_algorithm("AO", lb, ub, Settings{}, {}),
+                       doctest::Contains("dimension 0: upper - lower overflows"), std::invalid_argument);
+  const Vector l1 = Vector::Constant(2, -1e300), u1 = Vector::Constant(2, 1e300);
+  CHECK_NOTHROW(make_algorithm("AO", l1, u1, Settings{}, {}));
+  Settings s;
+  s.pop_size = kMaxPopSize + 1;
+  CHECK_THROWS_WITH_AS(make_algorithm("AO", l1, u1, s, {}), doctest::Contains("pop_size must be in [1, 1000000]"),
+                       std::invalid_argument);
+  s.pop_size = 100000;
+  const Vector l2 = Vector::Constant(2000, -1), u2 = Vector::Constant(2000, 1);
+  CHECK_THROWS_WITH_AS(make_algorithm("AO", l2, u2, s, {}), doctest::Contains("pop_size x dimension"),
+                       std::invalid_argument);
+  s.pop_size = 30;
+  s.max_iter = 2147483647;
+  CHECK_THROWS_WITH_AS(make_algorithm("AO", l1, u1, s, {}), doctest::Contains("max_iter must be in [0, 1000000000]"),
+                       std::invalid_argument);
+  BenchmarkFunction f("F1", 2);
+  s.max_iter = 1;
+  CHECK_THROWS_WITH_AS(run_many(f, "AO", {}, s, 2000000, 0), doctest::Contains("runs must be in"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(run_many(f, "AO", {}, s, 1, -1), doctest::Contains("first_run"), std::invalid_argument);
+  CHECK(run_many(f, "AO", {}, s, 2, 2147483646).size() == 2);  // first_run + r does not overflow
+}
+
 TEST_CASE("NaN from the objective is an error") {
   const Vector lb = Vector::Constant(2, -1), ub = Vector::Constant(2, 1);
   auto algo = make_algorithm("AO", lb, ub, Settings{}, {});

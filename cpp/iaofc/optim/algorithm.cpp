@@ -26,9 +26,20 @@ Algorithm::Algorithm(std::string name, const Vector& lower, const Vector& upper,
     if (lb_[j] > ub_[j])
       throw std::invalid_argument("bounds: dimension " + std::to_string(j) + " has lower " +
                                   std::to_string(lb_[j]) + " > upper " + std::to_string(ub_[j]));
+    // Candidates are lower + (upper - lower) * u: an infinite width would make them NaN.
+    if (!std::isfinite(ub_[j] - lb_[j]))
+      throw std::invalid_argument("bounds: dimension " + std::to_string(j) +
+                                  ": upper - lower overflows (the width must be finite)");
   }
-  if (N_ < 1) throw std::invalid_argument("pop_size must be >= 1, got " + std::to_string(N_));
-  if (T_ < 0) throw std::invalid_argument("max_iter must be >= 0, got " + std::to_string(T_));
+  if (N_ < 1 || N_ > kMaxPopSize)
+    throw std::invalid_argument("pop_size must be in [1, " + std::to_string(kMaxPopSize) + "], got " +
+                                std::to_string(N_));
+  if (static_cast<double>(N_) * D_ > kMaxPopulationValues)
+    throw std::invalid_argument("pop_size x dimension must be at most 1e8, got " + std::to_string(N_) +
+                                " x " + std::to_string(D_));
+  if (T_ < 0 || T_ > kMaxIter)
+    throw std::invalid_argument("max_iter must be in [0, " + std::to_string(kMaxIter) + "], got " +
+                                std::to_string(T_));
   if (max_evals_ == 0) throw std::invalid_argument("max_evals must be >= 1 (or None)");
   if (s.x0.rows() > 0) {
     if (s.x0.cols() != D_)

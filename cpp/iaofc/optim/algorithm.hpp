@@ -33,6 +33,12 @@ struct Settings {
   RowMatrix x0;
 };
 
+// Largest accepted settings: beyond them a run cannot fit in memory (or time), and
+// max_iter + 1 must not overflow an int.
+constexpr int kMaxPopSize = 1000000;
+constexpr double kMaxPopulationValues = 1e8;  // pop_size x dimension
+constexpr int kMaxIter = 1000000000;
+
 class Algorithm {
  public:
   Algorithm(std::string name, const Vector& lower, const Vector& upper, const Settings& s);

@@ -32,7 +32,9 @@ int run_iterations(Algorithm& algo, const Problem& problem, int iterations) {
 std::vector<RunResult> run_many(const Problem& problem, const std::string& method,
                                 const Options& options, Settings settings, int runs,
                                 int first_run) {
-  if (runs < 1) throw std::invalid_argument("runs must be >= 1, got " + std::to_string(runs));
+  if (runs < 1 || runs > 1000000)
+    throw std::invalid_argument("runs must be in [1, 1000000], got " + std::to_string(runs));
+  if (first_run < 0) throw std::invalid_argument("first_run must be >= 0, got " + std::to_string(first_run));
   // Validate method and options once, before any thread starts.
   make_algorithm(method, problem.lower(), problem.upper(), settings, options);
   std::vector<RunResult> out(runs);
@@ -42,7 +44,7 @@ std::vector<RunResult> run_many(const Problem& problem, const std::string& metho
     try {
       const auto t0 = std::chrono::steady_clock::now();
       Settings s = settings;
-      s.run = static_cast<std::uint64_t>(first_run + r);
+      s.run = static_cast<std::uint64_t>(first_run) + static_cast<std::uint64_t>(r);
       auto algo = make_algorithm(method, problem.lower(), problem.upper(), s, options);
       run_iterations(*algo, problem, algo->max_iter() + 1);
       RunResult& res = out[r];
