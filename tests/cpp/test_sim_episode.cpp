@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "iaofc/fuzzy/presets.hpp"
 #include "iaofc/sim/apf.hpp"
@@ -76,6 +77,58 @@ TEST_CASE("episode with a constant command follows the closed-form path") {
   CHECK(t.outcome == Outcome::Timeout);
   CHECK(t.steps == 50);
   CHECK(t.cost == doctest::Approx(10 + 10 * 400 / s_ref));
+}
+
+TEST_CASE("options that would make a step take millions of sub-steps are refused by name") {
+  // Found by tests/python/test_fuzz_boundaries.py: radius=1e-300 (3e6 sub-steps a step),
+  // v_max=1e300 (an int overflow in the sub-step count) and DWA with dt=1e-9 (1.5e9 rollout
+  // steps per candidate) hung the episode.
+  World w(simple_map());
+  Constant c(30, 0);
+  EpisodeOptions o;
+  o.max_steps = 3;
+  o.robot.radius = 1e-300;
+  CHECK_THROWS_WITH_AS(run_episode(w, c, o), doctest::Contains("radius, substep_fraction, v_max, dt"),
+                       std::invalid_argument);
+  o.robot.radius = 5;
+  o.robot.v_max = 1e300;
+  CHECK_THROWS_WITH_AS(run_episode(w, c, o), doctest::Contains("sub-steps per control step"),
+                       std::invalid_argument);
+  o.robot.v_max = 30;
+  o.substep_fraction = 1e-9;
+  CHECK_THROWS_AS(run_episode(w, c, o), std::invalid_argument);
+  o.substep_fraction = 0.25;
+  CHECK(substeps_per_step(o, simple_map()) == 3.0);  // 3 units a step in sub-steps of at most 1.25
+  CHECK(run_episode(w, c, o).steps == 3);
+  // The bound counts the map's fastest moving obstacle too.
+  Map fast = simple_map();
+  DynamicObstacle car;
+  car.shape = Shape::rect({250, 450}, 40, 20);
+  car.velocity = {1e4, 0};
+  fast.dynamic.push_back(car);
+  o.robot.radius = 0.01;
+  CHECK_THROWS_AS(validate_options(o, fast), std::invalid_argument);
+  CHECK_NOTHROW(validate_options(o, simple_map()));
+  // run_batch refuses them before any thread starts.
+  std::vector<const Controller*> cs{&c};
+  CHECK_THROWS_WITH_AS(run_batch({fast}, cs, batch_jobs(1, 1, {0}), o, 1), doctest::Contains("maps[0]"),
+                       std::invalid_argument);
+  // DWA: a tiny dt no longer means billions of rollout steps; the episode finishes.
+  World w2(simple_map());
+  DWA dwa;
+  EpisodeOptions od;
+  od.max_steps = 5;
+  od.robot.dt = 1e-9;
+  od.robot.radius = 5;
+  CHECK(run_episode(w2, dwa, od).steps == 5);
+  // memory_steps was used to size the obstacle memory before it was validated: 1e9 allocated
+  // gigabytes (std::bad_alloc, or the OOM killer) instead of the range error.
+  DWAParams dp;
+  dp.memory_steps = 1000000000;
+  CHECK_THROWS_WITH_AS(DWA{dp}, "memory_steps: must be in [1, 10000]", std::invalid_argument);
+  APFParams ap;
+  ap.memory_steps = 1000000000;
+  CHECK_THROWS_WITH_AS(APF{ap}, "memory_steps: must be in [1, 10000]", std::invalid_argument);
 }
 
 TEST_CASE("collision with a thin wall at full speed ends the episode before the wall") {

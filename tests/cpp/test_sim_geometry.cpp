@@ -82,6 +82,14 @@ TEST_CASE("polygon checks name the problem") {
   CHECK(polygon_problem({{0, 0}, {10, 0}, {10, 0}, {0, 10}}).find("closer") != std::string::npos);
   CHECK(polygon_problem({{0, 0}, {10, 0}, {5, 0}, {5, 5}}).find("self-intersecting") != std::string::npos);
   CHECK_THROWS_AS(convex_decomposition({{0, 0}, {10, 10}, {10, 0}, {0, 10}}), std::invalid_argument);
+  // Found by tests/python/test_fuzz_boundaries.py: a 200000-point polygon hung the loader (the
+  // simplicity check is quadratic, the decomposition worse). Refused before any of it.
+  Polygon ring;
+  for (int k = 0; k < 200000; ++k)
+    ring.push_back({250 + 200 * std::cos(k * 2 * 3.14159265358979 / 200000), 250 + 200 * std::sin(k * 2 * 3.14159265358979 / 200000)});
+  CHECK(polygon_problem(ring) == "has 200000 points, at most 1000 are allowed");
+  ring.resize(kMaxPolygonPoints + 1);
+  CHECK(polygon_problem(ring).find("at most 1000") != std::string::npos);
 }
 
 TEST_CASE("convex decomposition of concave polygons") {

@@ -51,6 +51,42 @@ TEST_CASE("rays against hand-computed geometry") {
   CHECK(b.distance == doctest::Approx(50).epsilon(1e-5));
 }
 
+TEST_CASE("rays of any finite length are clipped to the map before Box2D sees them") {
+  // Found by tests/python/test_fuzz_boundaries.py: ray_range=1e300 made the ray's far end
+  // overflow to a float infinity, and Box2D's polygon ray cast aborted the process on the NaN.
+  Map m = open_map();
+  m.obstacles.push_back(Shape::rect({205, 250}, 10, 200));
+  DynamicObstacle car;
+  car.shape = Shape::rect({100, 400}, 40, 20);
+  car.velocity = {20, 0};
+  m.dynamic.push_back(car);
+  World w(m);
+  for (double range : {1e3, 1e39, 1e300, 1.7e308}) {
+    const RayHit h = w.cast_ray({100, 250}, 0, range);  // the wall face at x = 200
+    CHECK(h.obstacle == 0);
+    CHECK(h.distance == doctest::Approx(100).epsilon(1e-5));
+    const RayHit c = w.cast_ray({100, 250}, kPi / 2, range);  // the car's bottom at y = 390
+    CHECK(c.obstacle == kDynamicIdBase);
+    CHECK(c.distance == doctest::Approx(140).epsilon(1e-5));
+    const RayHit b = w.cast_ray({100, 250}, kPi, range);  // the map edge at x = 0
+    CHECK(b.obstacle == kBoundaryId);
+    CHECK(b.distance == doctest::Approx(100).epsilon(1e-5));
+  }
+  // From far outside the map: nothing to see, nothing for Box2D.
+  const RayHit out = w.cast_ray({1e300, -1e300}, 1.0, 1e300);
+  CHECK(out.obstacle == kNoObstacle);
+  CHECK(out.distance == 1e300);
+  CHECK_THROWS_AS(w.cast_ray({NAN, 250}, 0, 10), std::invalid_argument);
+  CHECK_THROWS_AS(w.cast_ray({100, 250}, INFINITY, 10), std::invalid_argument);
+  CHECK_THROWS_AS(w.cast_ray({100, 250}, 0, INFINITY), std::invalid_argument);
+  CHECK_THROWS_AS(w.cast_ray({100, 250}, 0, 0), std::invalid_argument);
+  RobotConfig robot;
+  robot.ray_range = 1e300;
+  const RayReadings r = w.sense({100, 250, 0}, robot);
+  CHECK(r.obstacle[kRayFront] == 0);
+  CHECK(r.range[kRayFront] == doctest::Approx(95.0 / 1e300).epsilon(1e-5));
+}
+
 TEST_CASE("disc collision and clearance") {
   Map m = open_map();
   m.obstacles.push_back(Shape::rect({205, 250}, 10, 200));

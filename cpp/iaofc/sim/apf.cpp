@@ -11,13 +11,14 @@ void non_negative(double x, const char* name) {
 }
 }  // namespace
 
-APF::APF(APFParams p) : p_(p), memory_(p.memory_steps) {
+APF::APF(APFParams p) : p_(p) {
   if (!(std::isfinite(p.attractive_gain) && p.attractive_gain > 0)) throw std::invalid_argument("attractive_gain: must be > 0");
   non_negative(p.repulsive_gain, "repulsive_gain");
   if (!(std::isfinite(p.influence) && p.influence > 0)) throw std::invalid_argument("influence: must be > 0");
   if (!(std::isfinite(p.heading_gain) && p.heading_gain > 0)) throw std::invalid_argument("heading_gain: must be > 0");
   non_negative(p.tangential, "tangential");
   if (p.memory_steps < 1 || p.memory_steps > 10000) throw std::invalid_argument("memory_steps: must be in [1, 10000]");
+  memory_ = ObstacleMemory(p.memory_steps);  // sized only once validated
 }
 
 void APF::reset(const EpisodeContext& ctx) {

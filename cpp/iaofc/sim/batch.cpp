@@ -32,6 +32,7 @@ std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::ve
   for (std::size_t m = 0; m < maps.size(); ++m) {
     try {
       validate_map(maps[m]);
+      validate_options(options, maps[m]);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("maps[" + std::to_string(m) + "]: " + e.what());
     }

@@ -16,7 +16,7 @@ void non_negative(double x, const char* name) {
 }
 }  // namespace
 
-DWA::DWA(DWAParams p) : p_(p), memory_(p.memory_steps) {
+DWA::DWA(DWAParams p) : p_(p) {
   positive(p.v_accel, "v_accel");
   positive(p.omega_accel, "omega_accel");
   positive(p.horizon, "horizon");
@@ -28,6 +28,7 @@ DWA::DWA(DWAParams p) : p_(p), memory_(p.memory_steps) {
   positive(p.clearance_cap, "clearance_cap");
   non_negative(p.safety_margin, "safety_margin");
   if (p.memory_steps < 1 || p.memory_steps > 10000) throw std::invalid_argument("memory_steps: must be in [1, 10000]");
+  memory_ = ObstacleMemory(p.memory_steps);  // sized only once validated
 }
 
 void DWA::reset(const EpisodeContext& ctx) {
@@ -43,7 +44,12 @@ Command DWA::command(const Observation& obs) {
   const double v_lo = std::max(0.0, obs.v - p_.v_accel * dt), v_hi = std::min(robot_.v_max, obs.v + p_.v_accel * dt);
   const double w_lo = std::max(-robot_.omega_max, obs.omega - p_.omega_accel * dt);
   const double w_hi = std::min(robot_.omega_max, obs.omega + p_.omega_accel * dt);
-  const int n_roll = std::max(1, static_cast<int>(std::ceil(p_.horizon / dt)));
+  // Rollout steps of dt, but at most kMaxRollout of them (a tiny dt or a long horizon would
+  // otherwise make one command take hours): then horizon / kMaxRollout each.
+  constexpr double kMaxRollout = 1000;
+  const double n_want = std::ceil(p_.horizon / dt);
+  const int n_roll = static_cast<int>(std::clamp(n_want, 1.0, kMaxRollout));
+  const double roll_dt = n_want > kMaxRollout ? p_.horizon / kMaxRollout : dt;
   // Only remembered points a rollout can come near matter.
   const double reach = v_hi * p_.horizon + robot_.radius + p_.clearance_cap;
   near_.clear();
@@ -62,7 +68,7 @@ Command DWA::command(const Observation& obs) {
       double clear = p_.clearance_cap, free_run = std::numeric_limits<double>::infinity();
       Pose q = obs.pose;
       for (int k = 1; k <= n_roll; ++k) {
-        q = integrate_unicycle(obs.pose, v, w, k * dt);
+        q = integrate_unicycle(obs.pose, v, w, k * roll_dt);
         double d2 = std::numeric_limits<double>::infinity();
         for (const Vec2& pnt : near_) {
           const double dx = pnt.x - q.x, dy = pnt.y - q.y;
@@ -70,7 +76,7 @@ Command DWA::command(const Observation& obs) {
         }
         const double c = std::min(p_.clearance_cap, std::sqrt(d2) - robot_.radius);
         clear = std::min(clear, c);
-        if (c < p_.safety_margin && !std::isfinite(free_run)) free_run = v * (k - 1) * dt;
+        if (c < p_.safety_margin && !std::isfinite(free_run)) free_run = v * (k - 1) * roll_dt;
       }
       // Admissible: the robot can still brake before the unsafe point.
       if (std::isfinite(free_run) && v > std::sqrt(2.0 * p_.v_accel * free_run)) continue;

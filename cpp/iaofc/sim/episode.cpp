@@ -4,14 +4,21 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace iaofc::sim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
 void require(bool ok, const std::string& name, double value, const char* what) {
-  if (!ok) throw std::invalid_argument(name + ": must be " + what + ", got " + std::to_string(value));
+  if (!ok) throw std::invalid_argument(name + ": must be " + what + ", got " + num(value));
 }
 
 // The paper's Turn variable (docs/sim.md): 0 while the front is clear; when an obstacle is
@@ -53,6 +60,26 @@ void validate_options(const EpisodeOptions& o) {
           "substep_fraction", o.substep_fraction, "in (0, 1]");
 }
 
+double substeps_per_step(const EpisodeOptions& o, const Map& map) {
+  double fastest = 0.0;
+  for (const DynamicObstacle& d : map.dynamic)
+    fastest = std::max(fastest, d.mode == MotionMode::Velocity ? norm(d.velocity) : d.speed);
+  // As in World::sweep_collides.
+  const double step_len = std::max(1e-6, o.substep_fraction * o.robot.radius);
+  return std::ceil((o.robot.v_max + fastest) * o.robot.dt / step_len);
+}
+
+void validate_options(const EpisodeOptions& o, const Map& map) {
+  validate_options(o);
+  const double n = substeps_per_step(o, map);
+  if (!(n <= kMaxSubsteps))
+    throw std::invalid_argument(
+        "radius, substep_fraction, v_max, dt: the collision sweep would need " + num(n) +
+        " sub-steps per control step ((v_max + fastest moving obstacle speed) * dt / (substep_fraction * "
+        "radius)), at most " + num(kMaxSubsteps) + ": use a larger radius or substep_fraction, or a smaller "
+        "v_max or dt");
+}
+
 void Trace::clear() {
   for (auto* p : {&x, &y, &theta, &time, &v, &omega, &steer, &distance_front, &distance_front_left,
                   &distance_front_right, &angle_goal, &turn, &distance_goal, &clearance, &dynamic_x,
@@ -77,8 +104,8 @@ double episode_cost(const EpisodeResult& r, const Map& map, const RobotConfig& r
 }
 
 EpisodeResult run_episode(World& world, Controller& controller, const EpisodeOptions& o, Trace* trace) {
-  validate_options(o);
   const Map& map = world.map();
+  validate_options(o, map);
   const RobotConfig& robot = o.robot;
   world.reset();
   Pose q{map.start.x, map.start.y, map.start_heading()};

@@ -24,6 +24,14 @@ struct EpisodeOptions {
 };
 // Throws std::invalid_argument naming the first bad option.
 void validate_options(const EpisodeOptions& o);
+// Most collision sub-steps a control step may take: (v_max + the map's fastest moving
+// obstacle) * dt / (substep_fraction * radius). More would make one step take seconds.
+constexpr double kMaxSubsteps = 1e5;
+// validate_options(o), then the options against the map: throws std::invalid_argument naming
+// radius, substep_fraction, v_max and dt if a step would need more than kMaxSubsteps sub-steps.
+void validate_options(const EpisodeOptions& o, const Map& map);
+// Collision sub-steps of one control step at full speed (what the bound above limits).
+double substeps_per_step(const EpisodeOptions& o, const Map& map);
 
 struct EpisodeResult {
   Outcome outcome = Outcome::Timeout;

@@ -159,6 +159,8 @@ double point_polygon_distance(Vec2 p, const Polygon& poly) {
 std::string polygon_problem(const Polygon& p) {
   const std::size_t n = p.size();
   if (n < 3) return "needs at least 3 points, got " + std::to_string(n);
+  if (n > kMaxPolygonPoints)
+    return "has " + std::to_string(n) + " points, at most " + std::to_string(kMaxPolygonPoints) + " are allowed";
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(p[i].x) || !std::isfinite(p[i].y))
       return "point " + std::to_string(i) + " is not finite";

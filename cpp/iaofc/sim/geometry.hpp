@@ -26,6 +26,9 @@ using Polygon = std::vector<Vec2>;
 constexpr double kMinEdgeLength = 0.05;
 constexpr double kMinPieceArea = 1e-3;
 constexpr int kMaxPieceVertices = 8;  // b2_maxPolygonVertices
+// Most points a polygon may have: the simplicity check and the decomposition are
+// super-linear, so a bound keeps a malformed map from hanging the loader.
+constexpr std::size_t kMaxPolygonPoints = 1000;
 
 // Shoelace area, positive for counter-clockwise winding.
 double signed_area(const Polygon& p);
@@ -41,7 +44,7 @@ bool point_in_polygon(Vec2 p, const Polygon& poly);
 double point_polygon_distance(Vec2 p, const Polygon& poly);
 
 // Empty if `p` is a simple polygon Box2D can take (after decomposition), otherwise what is
-// wrong with it, e.g. "self-intersecting (edges 2 and 5)". Checks: >= 3 points, finite
+// wrong with it, e.g. "self-intersecting (edges 2 and 5)". Checks: 3..kMaxPolygonPoints points, finite
 // coordinates, no two consecutive points closer than kMinEdgeLength, no edge folding back
 // on its neighbour, no two non-adjacent edges touching, non-zero area.
 std::string polygon_problem(const Polygon& p);

@@ -13,6 +13,8 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr std::uintptr_t kBoundaryTag = ~std::uintptr_t{0};
 
+bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
 struct ClosestRay : b2RayCastCallback {
   float fraction = 1.0f;
   std::uintptr_t tag = 0;
@@ -247,9 +249,31 @@ Pose World::dynamic_pose(std::size_t j) const {
 
 RayHit World::cast_ray(Vec2 from, double angle, double range) const {
   const Impl& w = *impl_;
-  const Vec2 to{from.x + range * std::cos(angle), from.y + range * std::sin(angle)};
-  const b2Vec2 p1 = w.to_b2(from), p2 = w.to_b2(to);
+  if (!finite(from) || !std::isfinite(angle) || !std::isfinite(range) || !(range > 0))
+    throw std::invalid_argument("cast_ray: from, angle and range must be finite, range > 0");
   RayHit hit{range, kNoObstacle};
+  // Only the part of the ray inside the map can hit anything: clip [0, range] to the map
+  // grown by its own size on every side, so that Box2D never gets a segment whose float
+  // coordinates overflow (its ray casts assert on the NaNs that follow). A ray from inside the
+  // map no longer than the map's larger side is never clipped, so results do not change.
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double margin = std::max(w.map.width, w.map.height);
+  double s0 = 0.0, s1 = range;
+  auto clip = [&](double p, double d, double lo, double hi) {
+    if (d == 0.0) {
+      if (p < lo || p > hi) s1 = -1.0;
+      return;
+    }
+    double a = (lo - p) / d, b = (hi - p) / d;
+    if (a > b) std::swap(a, b);
+    s0 = std::max(s0, a);
+    s1 = std::min(s1, b);
+  };
+  clip(from.x, c, -margin, w.map.width + margin);
+  clip(from.y, s, -margin, w.map.height + margin);
+  if (!(s1 > s0)) return hit;  // the ray never enters the map
+  const Vec2 a{from.x + s0 * c, from.y + s0 * s}, to{from.x + s1 * c, from.y + s1 * s};
+  const b2Vec2 p1 = w.to_b2(a), p2 = w.to_b2(to);
   ClosestRay cb;
   if ((p2 - p1).LengthSquared() > 0.0f) w.world->RayCast(&cb, p1, p2);
   float best = 1.0f;
@@ -274,7 +298,7 @@ RayHit World::cast_ray(Vec2 from, double angle, double range) const {
     if (m.is_circle) try_shape(m.circle);
     else for (const b2PolygonShape& p : m.polygons) try_shape(p);
   }
-  if (hit.obstacle != kNoObstacle) hit.distance = static_cast<double>(best) * range;
+  if (hit.obstacle != kNoObstacle) hit.distance = s0 + static_cast<double>(best) * (s1 - s0);
   return hit;
 }
 
@@ -311,7 +335,9 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   double obstacle_travel = 0.0;
   for (const Impl::Moving& m : w.moving) obstacle_travel = std::max(obstacle_travel, m.max_speed * dt);
   const double step_len = std::max(1e-6, substep_fraction * r);
-  const int n = std::max(1, static_cast<int>(std::ceil((travel + obstacle_travel) / step_len)));
+  // Bounded by validate_options(options, map) to kMaxSubsteps; clamped here too so that a
+  // direct call with absurd values cannot overflow the int.
+  const int n = static_cast<int>(std::clamp(std::ceil((travel + obstacle_travel) / step_len), 1.0, 1e9));
   // Every static fixture the disc can touch during the period.
   w.candidates.clear();
   b2AABB box;

@@ -3,6 +3,7 @@ and the DWA / APF baselines. Each wraps a native controller; parameters are docu
 docs/sim.md."""
 from __future__ import annotations
 
+import numbers
 from typing import Any
 
 from .._core import fuzzy as _fuzzy
@@ -35,6 +36,8 @@ def _params(native_cls: Any, owner: str, kwargs: dict) -> Any:
             ok = isinstance(v, (int, float)) and not isinstance(v, bool)
         if not ok:
             raise TypeError(f"{owner}: parameter {k!r} expects {type(cur).__name__}, got {v!r}")
+        if isinstance(cur, int) and not -2**31 <= v < 2**31:  # the native range check names it
+            raise ValueError(f"{owner}: parameter {k!r} is out of range, got {v}")
         setattr(p, k, type(cur)(v))
     return p
 
@@ -65,6 +68,9 @@ class FuzzyController(_Wrapped):
     def __init__(self, system: Any, *, type1: bool = False, slow_distance: float = 0.5,
                  min_fraction: float = 0.2):
         native = _native_system(system)
+        for name, value in (("slow_distance", slow_distance), ("min_fraction", min_fraction)):
+            if not isinstance(value, numbers.Real) or isinstance(value, bool):
+                raise TypeError(f"FuzzyController: {name} must be a number, got {value!r}")
         if type1:
             native = native.to_type1()
         self.system = system
