@@ -25,6 +25,7 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 import numpy as np
 from scipy.optimize import OptimizeResult as _ScipyOptimizeResult
 
+from iaofc._checks import to_float
 from iaofc._core import optim as _core
 
 Problem = _core.Problem
@@ -128,6 +129,8 @@ def _bounds(bounds: Any, problem: Problem | None) -> tuple[np.ndarray, np.ndarra
     else:
         try:
             b = np.asarray(bounds, dtype=float)
+        except OverflowError:
+            raise ValueError("bounds: a value is too large for a float (not finite)") from None
         except (TypeError, ValueError) as e:
             raise TypeError(f"bounds must be a sequence of (low, high) pairs: {e}") from None
         if b.ndim != 2 or b.shape[1] != 2 or b.shape[0] == 0:
@@ -149,6 +152,8 @@ def _x0(x0: Any, dim: int, pop_size: int) -> np.ndarray | None:
         return None
     try:
         a = np.array(x0, dtype=float)
+    except OverflowError:
+        raise ValueError("x0: a value is too large for a float (not finite)") from None
     except (TypeError, ValueError) as e:
         raise ValueError(f"x0 must be an array of numbers: {e}") from None
     if a.ndim == 1:
@@ -179,7 +184,7 @@ def _options(method: str, options: Mapping[str, Any]) -> dict[str, float | str]:
         if isinstance(v, str):
             out[k] = v
         elif isinstance(v, numbers.Real) and not isinstance(v, bool):
-            out[k] = float(v)
+            out[k] = to_float(v)
         else:
             raise TypeError(f"method {method!r}: option {k!r} must be a number or a str, got {type(v).__name__}")
     return out
@@ -275,7 +280,7 @@ def _python_evaluator(fun: Callable) -> Callable[[np.ndarray], np.ndarray]:
                     y = np.asarray(y, dtype=float).reshape(())
                 except (TypeError, ValueError):
                     raise ValueError(f"objective must return a real scalar, got {y!r} at x={x.tolist()}") from None
-            y = float(y)
+            y = to_float(y)
             if y != y:
                 raise ValueError(f"objective returned NaN at x={x.tolist()}")
             out[i] = y

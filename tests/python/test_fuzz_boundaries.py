@@ -490,7 +490,8 @@ def test_mutated_fis_text_parses_or_raises_naming_the_line(worker, text, via_fil
 
 
 BAD_VALUES = [float("nan"), float("inf"), -float("inf"), 1e308, -1e308, 1e300, 1e151, -1e151, 0, -1,
-              0.5, 2, 10**6, 10**9, 2**31, 2**63, 10**30, -(2**31) - 1, True, False, None, "", "x",
+              0.5, 2, 10**6, 10**9, 2**31, 2**63, 10**30, -(2**31) - 1, 10**400, -(10**400), True, False,
+              None, "", "x",
               "min", "1", [], [1], [0.1, 0.2], [[1, 2]], {}, {"a": 1}]
 
 
@@ -533,7 +534,11 @@ def mutated_json(draw, bases, extra_values=()):
         elif op == "duplicate" and isinstance(parent, list):
             parent.insert(key, json.loads(json.dumps(parent[key])))
         elif op == "scale" and isinstance(parent[key], (int, float)) and not isinstance(parent[key], bool):
-            parent[key] = parent[key] * draw(st.sampled_from([-1, 0, 1e-9, 1e9, 1e300, 1.0000001]))
+            factor = draw(st.sampled_from([-1, 0, 1e-9, 1e9, 1e300, 1.0000001]))
+            try:
+                parent[key] = parent[key] * factor
+            except OverflowError:  # a huge int from an earlier mutation
+                pass
         elif op == "add_key" and isinstance(parent[key], dict):
             parent[key][draw(st.text(max_size=8))] = draw(st.sampled_from(values))
     return d
@@ -624,7 +629,11 @@ def mutated_map(draw):
             if nums:
                 path = draw(st.sampled_from(nums))
                 parent, key = _get(d, path[:-1]), path[-1]
-                parent[key] = parent[key] + draw(st.sampled_from([-1e-7, 1e-7, 0.01, -0.04, 0.5, -3, 20, -60, 200]))
+                step = draw(st.sampled_from([-1e-7, 1e-7, 0.01, -0.04, 0.5, -3, 20, -60, 200]))
+                try:
+                    parent[key] = parent[key] + step
+                except OverflowError:  # a huge int from an earlier mutation
+                    pass
         elif op == "leaf" and paths:
             path = draw(st.sampled_from(paths))
             parent, key = _get(d, path[:-1]), path[-1]
@@ -714,7 +723,8 @@ def test_mutated_maps_load_and_run_or_raise_naming_the_json_path(worker, d, kind
 
 
 _OPTION_VALUES = [float("nan"), float("inf"), -float("inf"), -1.0, 0.0, 1e-300, 1e-9, 1e-3, 0.5, 1.0,
-                  2.0, 179.9, 180.0, 1e3, 1e9, 1e39, 1e300, True, None, "1", -5, 0, 1, 3, 10**8, 10**9]
+                  2.0, 179.9, 180.0, 1e3, 1e9, 1e39, 1e300, True, None, "1", -5, 0, 1, 3, 10**8, 10**9,
+                  10**400]
 
 
 @fuzz_settings(100)
@@ -795,7 +805,8 @@ def test_evaluate_odd_arrays(x, method, threads, interval, which):
 @given(st.sampled_from(["F1", "py"]),
        st.sampled_from([None, [], [(0, 1)], [(-1, 1)] * 3, [(1, -1)], [(0, 0)] * 3, [(np.nan, 1)],
                         [(-np.inf, np.inf)], [(-1e308, 1e308)] * 3, [(-1e300, 1e300)] * 3, [(0, 1e-300)] * 2,
-                        [(1, 2, 3)], "ab", [[0, 1], [2]], [(5e-324, 1e-323)], [(-1, 1)] * 1000]),
+                        [(1, 2, 3)], "ab", [[0, 1], [2]], [(5e-324, 1e-323)], [(-1, 1)] * 1000,
+                        [(0, 10**400)]]),
        st.sampled_from([1, 2, 5, 30, 0, -1, 1.5, True, None, 10**12, "3"]),
        st.sampled_from([0, 1, 3, -1, 2.5, None, 10**12]),
        st.sampled_from(["IAO", "AO", "PSO", "GWO", "DE", "nope", 3]),
@@ -882,6 +893,27 @@ def test_regression_controller_parameters(worker):
         assert r["status"] == "rejected" and "parameter 'memory_steps' is out of range" in r["message"]
     with pytest.raises(TypeError, match="FuzzyController: slow_distance must be a number"):
         sim.FuzzyController(paper_controller(1), slow_distance="x")
+
+
+def test_regression_huge_python_ints_are_not_overflow_errors(worker):
+    # float(10**400) raises OverflowError (neither ValueError nor TypeError): JSON integer
+    # literals that long reached it in the map loader, the fuzzy JSON loader, the options.
+    d = json.loads(json.dumps(_MAP_DICTS[0]))
+    d["obstacles"][0]["radius"] = 10**400
+    r = worker.run("episode", d, {"max_steps": 5}, "fuzzy")
+    assert r["status"] == "rejected" and r["message"].startswith("obstacles[0].radius: must be a finite number")
+    r = worker.run("episode", "static-simple", {"max_steps": 5, "radius": 10**400}, "fuzzy")
+    assert r["status"] == "rejected" and r["message"] == "radius: must be > 0, got inf"
+    r = worker.run("episode", "static-simple", {"max_steps": 10**400}, "fuzzy")
+    assert r["status"] == "rejected" and r["message"].startswith("max_steps: must be in [1, 1e8]")
+    j = paper_controller(1).to_dict()
+    j["rules"][0]["weight"] = 10**400
+    r = worker.run("fis_json", json.dumps(j))
+    assert r["status"] == "rejected" and r["message"] == "rule 1: weight must be finite, got inf"
+    r = worker.run("minimize", {"fun": "py", "bounds": [(0, 10**400)], "max_iter": 1})
+    assert r["status"] == "rejected" and r["message"].startswith("bounds: a value is too large")
+    r = worker.run("episode", "static-simple", {"max_steps": 5}, ("apf", {"influence": 10**400}))
+    assert r["status"] == "rejected" and r["message"].startswith("influence: must be > 0")
 
 
 def test_regression_polygon_vertex_count_is_bounded(worker):

@@ -15,6 +15,7 @@ from typing import Any, Iterable, Mapping, Sequence, Union
 
 import numpy as np
 
+from .._checks import to_float
 from .._core import fuzzy as _native
 from .._io import atomic_write_text
 
@@ -104,8 +105,8 @@ class Trace:
 
 def _real(value: Any, what: str) -> float:
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{what} must be a real number, got {type(value).__name__} {value!r}")
-    v = float(value)
+        raise TypeError(f"{what} must be a real number, got {type(value).__name__} {value!r:.80}")
+    v = to_float(value)
     if not math.isfinite(v):
         raise ValueError(f"{what} must be finite, got {v}")
     return v

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numbers
 from typing import Any
 
+from .._checks import to_float
 from .._core import fuzzy as _fuzzy
 from .._core import sim as _sim
 
@@ -38,7 +39,7 @@ def _params(native_cls: Any, owner: str, kwargs: dict) -> Any:
             raise TypeError(f"{owner}: parameter {k!r} expects {type(cur).__name__}, got {v!r}")
         if isinstance(cur, int) and not -2**31 <= v < 2**31:  # the native range check names it
             raise ValueError(f"{owner}: parameter {k!r} is out of range, got {v}")
-        setattr(p, k, type(cur)(v))
+        setattr(p, k, int(v) if isinstance(cur, int) else to_float(v))
     return p
 
 
@@ -75,7 +76,7 @@ class FuzzyController(_Wrapped):
             native = native.to_type1()
         self.system = system
         self.type1 = bool(type1)
-        self._native = _sim.FuzzyController(native, float(slow_distance), float(min_fraction))
+        self._native = _sim.FuzzyController(native, to_float(slow_distance), to_float(min_fraction))
 
 
 class DWA(_Wrapped):

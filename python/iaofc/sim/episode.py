@@ -7,6 +7,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from .._checks import to_float
 from .._core import sim as _sim
 from .controllers import as_controller
 from .maps import Map, load_map
@@ -38,14 +39,16 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
             raise TypeError(f"option {k!r} expects a number, got {v!r}")
         if k in _ROBOT:
             r = o.robot
-            setattr(r, k, float(v))
+            setattr(r, k, to_float(v))
             o.robot = r
         elif k in _NOISE:
             n = o.noise
-            setattr(n, _NOISE[k], float(v))
+            setattr(n, _NOISE[k], to_float(v))
             o.noise = n
         else:
-            setattr(o, k, v if k == "clearance" else (int(v) if k == "max_steps" else float(v)))
+            if k == "max_steps" and not -2**31 <= v < 2**31:
+                raise ValueError(f"max_steps: must be in [1, 1e8], got {v}")
+            setattr(o, k, v if k == "clearance" else (int(v) if k == "max_steps" else to_float(v)))
     if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or not 0 <= int(seed) < 2**64:
         raise ValueError(f"seed: expected an integer in [0, 2**64), got {seed!r}")
     o.seed = int(seed)

@@ -11,6 +11,7 @@ from typing import Any, Iterable
 
 import numpy as np
 
+from .._checks import to_float
 from .._core import sim as _sim
 
 __all__ = ["Map", "load_map", "builtin_maps", "random_map", "path_exists", "free_space_path",
@@ -38,7 +39,7 @@ def _number(d: dict, key: str, path: str, default: Any = None) -> float:
     v = d[key]
     if not _is_number(v):
         raise ValueError(f"{path}.{key}: expected a number, got {type(v).__name__}")
-    return float(v)
+    return to_float(v)
 
 
 def _point(v: Any, path: str, lengths: Iterable[int] = (2,)) -> list[float]:
@@ -49,7 +50,7 @@ def _point(v: Any, path: str, lengths: Iterable[int] = (2,)) -> list[float]:
     for i, x in enumerate(v):
         if not _is_number(x):
             raise ValueError(f"{path}[{i}]: expected a number, got {type(x).__name__}")
-    return [float(x) for x in v]
+    return [to_float(x) for x in v]
 
 
 def _points(v: Any, path: str) -> list[list[float]]:
