@@ -208,6 +208,7 @@ void init_fuzzy(nb::module_ m) {
   m.def("read_fis", &read_fis, "path"_a, "Read a MATLAB .fis file (ValueError with the line number).");
   m.def("paper_controller", &paper_controller, "table"_a, "The paper's controller, Table 1 or 7.");
   m.attr("MAX_NUM_POINTS") = FuzzySystem::kMaxNumPoints;
+  m.attr("MAX_BATCH_THREADS") = kMaxBatchThreads;
   m.def("max_threads", &batch_max_threads, "Threads a native batch uses by default.");
 }
 

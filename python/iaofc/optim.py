@@ -77,6 +77,8 @@ def set_num_threads(n: int) -> None:
     """Number of OpenMP threads for native evaluation and :func:`run_many`."""
     if isinstance(n, bool) or not isinstance(n, numbers.Integral):
         raise TypeError(f"set_num_threads: n must be an int, got {type(n).__name__}")
+    if not 1 <= n <= 1024:  # the native bound, before the C int could overflow
+        raise ValueError(f"set_num_threads: n must be in [1, 1024], got {n}")
     _core.set_num_threads(int(n))
 
 

@@ -332,6 +332,17 @@ TEST_CASE("building errors name the item") {
   CHECK_THROWS_WITH(f.evaluate(&x, ws), doctest::Contains("workspace does not match"));
 }
 
+TEST_CASE("batch thread counts libgomp could not create are refused") {
+  const FuzzySystem f = paper_controller(1);
+  std::vector<double> X(6 * 100, 0.5), y(100);
+  CHECK_THROWS_WITH_AS(evaluate_batch(f, X.data(), 100, y.data(), TypeReduction::KarnikMendel, 100000),
+                       "num_threads must be at most 1024, got 100000", std::invalid_argument);
+  std::vector<double> ya(100);
+  evaluate_batch(f, X.data(), 100, ya.data(), TypeReduction::KarnikMendel, 1);
+  evaluate_batch(f, X.data(), 100, y.data(), TypeReduction::KarnikMendel, 16);
+  CHECK(y == ya);
+}
+
 TEST_CASE("ranges and parameters at the magnitude bound evaluate to finite outputs") {
   const double M = kMaxMagnitude;
   for (bool type2 : {true, false}) {

@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "iaofc/optim/ao.hpp"
 #include "iaofc/optim/driver.hpp"
+#include "iaofc/optim/evaluator.hpp"
 #include "iaofc/optim/functions.hpp"
 #include "iaofc/optim/registry.hpp"
 #include "iaofc/optim/stream.hpp"
@@ -174,6 +176,9 @@ TEST_CASE("settings beyond what fits in memory, time or an int are refused by na
                        std::invalid_argument);
   CHECK_THROWS_WITH_AS(run_many(f, "AO", {}, s, 1, -1), doctest::Contains("first_run"), std::invalid_argument);
   CHECK(run_many(f, "AO", {}, s, 2, 2147483646).size() == 2);  // first_run + r does not overflow
+  // libgomp ends the process when it cannot create a team's threads.
+  CHECK_THROWS_WITH_AS(set_num_threads(100000), "set_num_threads: n must be in [1, 1024], got 100000",
+                       std::invalid_argument);
 }
 
 TEST_CASE("NaN from the objective is an error") {

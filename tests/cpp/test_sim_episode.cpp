@@ -113,6 +113,12 @@ TEST_CASE("options that would make a step take millions of sub-steps are refused
   std::vector<const Controller*> cs{&c};
   CHECK_THROWS_WITH_AS(run_batch({fast}, cs, batch_jobs(1, 1, {0}), o, 1), doctest::Contains("maps[0]"),
                        std::invalid_argument);
+  // libgomp ends the process when it cannot create a team's threads: absurd counts are refused,
+  // and a batch never starts more threads than it has jobs.
+  o.robot.radius = 5;
+  CHECK_THROWS_WITH_AS(run_batch({simple_map()}, cs, batch_jobs(1, 1, {0}), o, 100000),
+                       "threads: must be at most 1024, got 100000", std::invalid_argument);
+  CHECK(run_batch({simple_map()}, cs, batch_jobs(1, 1, {0, 1}), o, 1024).size() == 2);
   // DWA: a tiny dt no longer means billions of rollout steps; the episode finishes.
   World w2(simple_map());
   DWA dwa;

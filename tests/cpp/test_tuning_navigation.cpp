@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "iaofc/fuzzy/presets.hpp"
 #include "iaofc/sim/episode.hpp"
@@ -142,6 +143,16 @@ TEST_CASE("NavigationProblem rejects bad input with named errors") {
   tuning::NavigationOptions o;
   o.seeds.clear();
   CHECK_THROWS_AS(tuning::NavigationProblem(space, {two_boxes()}, o), std::invalid_argument);
+  // Found by tests/python/test_fuzz_boundaries.py (same bounds as run_batch): options needing
+  // millions of collision sub-steps a step, and thread counts libgomp cannot create.
+  tuning::NavigationOptions tiny;
+  tiny.episode.robot.radius = 1e-300;
+  CHECK_THROWS_WITH_AS(tuning::NavigationProblem(space, {two_boxes()}, tiny),
+                       doctest::Contains("maps[0] ('two-boxes'): radius, substep_fraction"), std::invalid_argument);
+  tuning::NavigationOptions many;
+  many.threads = 100000;
+  CHECK_THROWS_WITH_AS(tuning::NavigationProblem(space, {two_boxes()}, many),
+                       "threads: must be at most 1024, got 100000", std::invalid_argument);
 }
 
 TEST_CASE("TuningRun seeded with the start controller never ends worse and replays exactly") {

@@ -235,7 +235,17 @@ _CHILD = textwrap.dedent(r'''
             time.sleep(3600)
         return {"status": "ok"}
 
+    def batch(seeds, threads):
+        try:
+            b = sim.run_batch(["static-simple"], [iaofc.fuzzy.paper_controller(1), sim.APF()], seeds=seeds,
+                              threads=threads, max_steps=5)
+        except (ValueError, TypeError) as e:
+            return rejected(e)
+        problems = [] if np.isfinite(b.cost).all() and b.cost.shape == (2, 1, len(seeds)) else [f"cost {b.cost}"]
+        return {"status": "ok", "problems": problems}
+
     HANDLERS = {"fis_text": fis_text, "fis_json": fis_json, "episode": episode, "minimize": minimize,
+                "batch": batch,
                 "selftest": selftest}
 
     def main():
@@ -782,7 +792,7 @@ _ODD_ARRAYS = st.sampled_from([
 
 @fuzz_settings(80)
 @given(_ODD_ARRAYS, st.sampled_from([None, "karnikmendel", "nietan", "exact", "bad", 3]),
-       st.sampled_from([None, 0, 1, 2, -1, 10**20, 1.5, "2"]), st.booleans(), st.integers(0, 3))
+       st.sampled_from([None, 0, 1, 2, -1, 2000, 10**6, 10**20, 1.5, "2"]), st.booleans(), st.integers(0, 3))
 def test_evaluate_odd_arrays(x, method, threads, interval, which):
     fis = [paper_controller(1), paper_controller(1).to_type1(), _sugeno_system(), _shapes_system()][which]
     try:
@@ -799,6 +809,38 @@ def test_evaluate_odd_arrays(x, method, threads, interval, which):
     ref = np.array([fis.evaluate(np.ascontiguousarray(r, dtype=float), method=method)
                     for r in np.atleast_2d(arr)])
     assert np.allclose(np.asarray(vals[0]).reshape(-1), ref.reshape(-1))
+
+
+_ODD_SCALARS = [float("nan"), float("inf"), -1, 0, 1.5, 2**64, 10**400, True, None, "a", "1", [], [1]]
+
+
+@fuzz_settings(40)
+@given(st.lists(st.sampled_from(_ODD_SCALARS + [0, 1, 7, 2**64 - 1]), max_size=3),
+       st.sampled_from([None, 1, 2, 0, -1, 1.5, "2", 2000, 10**6, 10**20]))
+def test_run_batch_seeds_and_threads(worker, seeds, threads):
+    r = worker.run("batch", seeds, threads)
+    if r["status"] == "rejected":
+        assert re.match(r"(seeds|threads|run_batch)", r["message"]), r["message"]
+
+
+@fuzz_settings(40)
+@given(st.sampled_from(_ODD_SCALARS + [np.array([0.1, np.nan]), np.array(["x"]), np.ones((2, 3)), 0.2]),
+       st.sampled_from(["Low", "Large", 0, 2, 7, -1, "nope", None]))
+def test_membership_and_motion_arguments(x, mf):
+    fis = paper_controller(1)
+    try:
+        up, lo = fis.membership("DistanceFront", mf, x)
+    except (ValueError, TypeError) as e:
+        assert str(e).strip()
+    else:
+        assert np.all(np.isfinite(up)) and np.all(np.isfinite(lo)) and np.all(lo <= up)
+    m = sim.load_map("dynamic")
+    try:
+        d = m.dynamic_displacement(0, x)
+    except (ValueError, TypeError) as e:
+        assert str(e).startswith("t: ")
+    else:
+        assert np.all(np.isfinite(d))
 
 
 @fuzz_settings(60)
@@ -914,6 +956,20 @@ def test_regression_huge_python_ints_are_not_overflow_errors(worker):
     assert r["status"] == "rejected" and r["message"].startswith("bounds: a value is too large")
     r = worker.run("episode", "static-simple", {"max_steps": 5}, ("apf", {"influence": 10**400}))
     assert r["status"] == "rejected" and r["message"].startswith("influence: must be > 0")
+
+
+def test_regression_thread_counts_libgomp_cannot_create(worker):
+    # libgomp ends the process ("Thread creation failed") when it cannot create a team: thread
+    # counts are bounded (1024) before they reach OpenMP; 10**20 was nanobind's TypeError.
+    from iaofc import optim
+    X = np.full((100, 6), 0.5)
+    for n in (10**6, 10**20):
+        with pytest.raises(ValueError, match=r"num_threads must be in \[0, 1024\]"):
+            paper_controller(1).evaluate(X, num_threads=n)
+        with pytest.raises(ValueError, match=r"set_num_threads: n must be in \[1, 1024\]"):
+            optim.set_num_threads(n)
+        r = worker.run("batch", [0, 1], n)
+        assert r["status"] == "rejected" and r["message"].startswith("threads: expected an int in [1, 1024]")
 
 
 def test_regression_polygon_vertex_count_is_bounded(worker):

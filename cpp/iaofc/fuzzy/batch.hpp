@@ -3,6 +3,8 @@
 // OpenMP (the Python extension), serial elsewhere (the embeddable engine has no OpenMP).
 #pragma once
 #include <cstddef>
+#include <stdexcept>
+#include <string>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -20,6 +22,19 @@ inline int batch_max_threads() {
 #endif
 }
 
+// Most threads a batch may be asked for: libgomp ends the process when it cannot create the
+// threads of a team, so an absurd count must not reach it.
+constexpr int kMaxBatchThreads = 1024;
+
+// The team size for num_threads (<= 0: OpenMP's default); throws std::invalid_argument above
+// kMaxBatchThreads.
+inline int batch_threads(int num_threads) {
+  if (num_threads > kMaxBatchThreads)
+    throw std::invalid_argument("num_threads must be at most " + std::to_string(kMaxBatchThreads) + ", got " +
+                                std::to_string(num_threads));
+  return num_threads > 0 ? num_threads : batch_max_threads();
+}
+
 // X: n_rows x num_inputs (row-major); y: n_rows x num_outputs (row-major).
 // num_threads <= 0 means OpenMP's default. Inputs are checked (finite) before any work.
 inline void evaluate_batch(const FuzzySystem& sys, const double* X, std::size_t n_rows, double* y,
@@ -27,7 +42,7 @@ inline void evaluate_batch(const FuzzySystem& sys, const double* X, std::size_t 
   const std::size_t ni = sys.num_inputs(), no = sys.num_outputs();
   for (std::size_t i = 0; i < n_rows; ++i) sys.check_inputs(X + i * ni);
   const long n = static_cast<long>(n_rows);
-  const int threads = num_threads > 0 ? num_threads : batch_max_threads();
+  const int threads = batch_threads(num_threads);
   (void)threads;
 #pragma omp parallel num_threads(threads) if (n > 64)
   {
@@ -48,7 +63,7 @@ inline void evaluate_batch_interval(const FuzzySystem& sys, const double* X, std
   const std::size_t ni = sys.num_inputs(), no = sys.num_outputs();
   for (std::size_t i = 0; i < n_rows; ++i) sys.check_inputs(X + i * ni);
   const long n = static_cast<long>(n_rows);
-  const int threads = num_threads > 0 ? num_threads : batch_max_threads();
+  const int threads = batch_threads(num_threads);
   (void)threads;
 #pragma omp parallel num_threads(threads) if (n > 64)
   {

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <exception>
 #include <memory>
 #include <stdexcept>
@@ -21,6 +22,8 @@ std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::ve
                                      const std::vector<BatchJob>& jobs, const EpisodeOptions& options, int threads,
                                      std::vector<Trace>* traces) {
   validate_options(options);
+  // libgomp ends the process when it cannot create a team's threads: refuse absurd counts.
+  if (threads > 1024) throw std::invalid_argument("threads: must be at most 1024, got " + std::to_string(threads));
   for (std::size_t k = 0; k < controllers.size(); ++k)
     if (!controllers[k]) throw std::invalid_argument("controllers[" + std::to_string(k) + "]: null");
   for (std::size_t k = 0; k < jobs.size(); ++k) {
@@ -39,7 +42,9 @@ std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::ve
   }
   std::vector<EpisodeResult> results(jobs.size());
   if (traces) traces->assign(jobs.size(), Trace{});
-  const int n_threads = threads > 0 ? threads : omp_get_max_threads();
+  // No more threads than jobs (results do not depend on the number of threads).
+  const int n_threads = static_cast<int>(
+      std::min<std::size_t>(threads > 0 ? threads : omp_get_max_threads(), std::max<std::size_t>(1, jobs.size())));
   std::exception_ptr error;
 #pragma omp parallel num_threads(n_threads)
   {

@@ -30,7 +30,17 @@ NavigationProblem::NavigationProblem(std::shared_ptr<const ParameterSpace> space
       throw std::invalid_argument("maps[" + std::to_string(i) + "] ('" + maps_[i].name + "'): " + e.what());
     }
   }
-  sim::validate_options(options_.episode);
+  for (std::size_t i = 0; i < maps_.size(); ++i) {
+    try {
+      sim::validate_options(options_.episode, maps_[i]);  // including the sub-step bound
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("maps[" + std::to_string(i) + "] ('" + maps_[i].name + "'): " + e.what());
+    }
+  }
+  // libgomp ends the process when it cannot create a team's threads; each thread also holds a
+  // World per map.
+  if (options_.threads > 1024)
+    throw std::invalid_argument("threads: must be at most 1024, got " + std::to_string(options_.threads));
   // The base controller must be drivable (six inputs, one output) before any thread starts.
   sim::FuzzyController probe(space_->base(), options_.speed);
   (void)probe;

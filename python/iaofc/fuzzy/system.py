@@ -490,8 +490,8 @@ class FuzzySystem:
                 return (float(y[0]), float(yl[0]), float(yr[0])) if interval else float(y[0])
             return (y, yl, yr) if interval else y
         threads = 0 if num_threads is None else int(num_threads)
-        if threads < 0:
-            raise ValueError(f"num_threads must be >= 0, got {num_threads}")
+        if not 0 <= threads <= _native.MAX_BATCH_THREADS:
+            raise ValueError(f"num_threads must be in [0, {_native.MAX_BATCH_THREADS}], got {num_threads}")
         yl = np.empty((arr.shape[0], no))
         yr = np.empty((arr.shape[0], no))
         # Chunks, so that Ctrl-C is seen between them on very large batches.
@@ -546,7 +546,12 @@ class FuzzySystem:
         kind, i = self._locate(variable)
         var = self._variables(kind)[i]
         t = var.index(mf) if isinstance(mf, str) else int(mf)
-        xs = np.ascontiguousarray(np.asarray(x, dtype=np.float64).ravel())
+        arr = np.asarray(x)
+        if arr.dtype.kind not in "iuf":
+            raise TypeError(f"x must hold real numbers (int or float), got dtype {arr.dtype}")
+        xs = np.ascontiguousarray(arr, dtype=np.float64).ravel()
+        if not np.isfinite(xs).all():
+            raise ValueError(f"x must be finite, got {xs[~np.isfinite(xs)][0]}")
         up, lo = np.empty_like(xs), np.empty_like(xs)
         self._sys.membership(kind, i, t, xs, up, lo)
         shape = np.shape(x)

@@ -159,14 +159,16 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
         controllers = [controllers]
     ms = [_map(m) for m in maps]
     natives = [as_controller(c) for c in controllers]
-    seeds = [int(s) for s in seeds]
+    seeds = list(seeds)
     if not ms or not natives or not seeds:
         raise ValueError("run_batch: need at least one map, one controller and one seed")
-    for s in seeds:
-        if not 0 <= s < 2**64:
-            raise ValueError(f"seeds: {s} is outside [0, 2**64)")
-    if threads is not None and (not isinstance(threads, int) or threads < 1):
-        raise ValueError(f"threads: expected a positive int, got {threads!r}")
+    for k, s in enumerate(seeds):
+        if not isinstance(s, (int, np.integer)) or isinstance(s, bool) or not 0 <= s < 2**64:
+            raise ValueError(f"seeds[{k}]: expected an integer in [0, 2**64), got {s!r}")
+    seeds = [int(s) for s in seeds]
+    if threads is not None and (not isinstance(threads, int) or isinstance(threads, bool)
+                                or not 1 <= threads <= 1024):
+        raise ValueError(f"threads: expected an int in [1, 1024], got {threads!r}")
     o = episode_options(0, **robot_options)
     native_maps = [m.native for m in ms]
     # Every (controller, map, seed) job, controller-major, run in native calls of at most

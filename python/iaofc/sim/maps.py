@@ -205,6 +205,10 @@ class Map:
 
     def dynamic_displacement(self, index: int, t: float) -> tuple[float, float]:
         """How far dynamic obstacle ``index`` has moved from its initial pose at time t (s)."""
+        if not isinstance(t, (int, float, np.integer, np.floating)) or isinstance(t, bool):
+            raise TypeError(f"t: expected a number of seconds, got {type(t).__name__}")
+        if not math.isfinite(to_float(t)):
+            raise ValueError(f"t: must be finite, got {t!r}")
         return tuple(self._native.dynamic[index].displacement(float(t)))
 
     def __eq__(self, other: object) -> bool:
