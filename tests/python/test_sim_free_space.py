@@ -256,3 +256,29 @@ def test_random_maps_with_ensure_path_have_a_path_and_are_seeded(seed, n, dynami
     p = sim.free_space_path(m)
     for q in p[:: max(1, len(p) // 20)]:
         assert _clearance_at(m, q) >= sim.maps.DEFAULT_PATH_CLEARANCE
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(num_obstacles=2**40), "^num_obstacles: expected a non-negative integer"),
+    (dict(num_obstacles="3"), "^num_obstacles: expected a non-negative integer"),
+    (dict(num_obstacles=-1), "^num_obstacles: "),
+    (dict(num_dynamic=1.5), "^num_dynamic: expected a non-negative integer"),
+    (dict(min_size=10**400), "^min_size: must be finite"),
+    (dict(max_size=float("nan")), "^max_size: must be finite"),
+    (dict(size=(500,)), r"^size: expected a list of 2 numbers"),
+    (dict(size="ab"), r"^size: expected a list of 2 numbers"),
+    (dict(start=(10, float("inf"))), r"^start\[1\]: must be finite"),
+    (dict(goal=(450, "x")), r"^goal\[1\]: expected a number"),
+    (dict(ensure_path="yes"), "^ensure_path: expected True or False"),
+    (dict(size=(1e5, 1e5), goal=(9e4, 9e4)), "^path_resolution: 2 gives more than"),
+])
+def test_random_map_arguments_are_checked_by_name(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        sim.random_map(1, **kwargs)
+
+
+def test_random_map_accepts_numpy_arguments():
+    import numpy as np
+
+    a = sim.random_map(2, size=np.array([500.0, 500.0]), num_obstacles=np.int64(10))
+    assert a.to_json() == sim.random_map(2, size=(500, 500), num_obstacles=10).to_json()

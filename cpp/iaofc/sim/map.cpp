@@ -274,6 +274,13 @@ Map random_map(std::uint64_t seed, const RandomMapOptions& o) {
   empty.goal = o.goal;
   validate_map(empty);  // size, start and goal
   if (!o.ensure_path) return draw_random_map(empty, seed, 0, o);
+  // The free-space grid's own size limit, named after this function's option.
+  if (std::ceil(o.width / o.path_resolution) * std::ceil(o.height / o.path_resolution) >
+      static_cast<double>(kMaxFreeSpaceCells))
+    throw std::invalid_argument("path_resolution: " + num(o.path_resolution) + " gives more than " +
+                                num(static_cast<double>(kMaxFreeSpaceCells)) + " grid cells on a " +
+                                num(o.width) + " x " + num(o.height) +
+                                " map; use a coarser path_resolution or turn ensure_path off");
   for (const auto& [p, what] : {std::pair{o.start, "start"}, std::pair{o.goal, "goal"}}) {
     const double edge = std::min(std::min(p.x, o.width - p.x), std::min(p.y, o.height - p.y));
     if (edge < o.path_clearance)

@@ -256,14 +256,36 @@ def load_map(source: "str | os.PathLike | dict | Map") -> Map:
     return Map.from_dict(data)
 
 
-def _positive(value: Any, name: str) -> float:
-    """A finite real number > 0, or ValueError naming the argument."""
+def _real(value: Any, name: str) -> float:
+    """A finite real number, or ValueError naming the argument."""
     if not isinstance(value, numbers.Real) or isinstance(value, bool):
         raise ValueError(f"{name}: expected a number, got {type(value).__name__}")
-    v = float(value)
-    if not math.isfinite(v) or v <= 0:
+    v = to_float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{name}: must be finite, got {value!r}")
+    return v
+
+
+def _positive(value: Any, name: str) -> float:
+    """A finite real number > 0, or ValueError naming the argument."""
+    v = _real(value, name)
+    if v <= 0:
         raise ValueError(f"{name}: must be a finite number > 0, got {value!r}")
     return v
+
+
+def _count(value: Any, name: str) -> int:
+    """A non-negative integer that fits the native int (the native layer checks its range)."""
+    if not isinstance(value, numbers.Integral) or isinstance(value, bool) or not 0 <= value < 2**31:
+        raise ValueError(f"{name}: expected a non-negative integer, got {value!r}")
+    return int(value)
+
+
+def _pair(value: Any, name: str) -> tuple[float, float]:
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    x, y = _point(value, name)
+    return _real(x, f"{name}[0]"), _real(y, f"{name}[1]")
 
 
 def random_map(seed: int, *, num_obstacles: int = 15, min_size: float = 20.0, max_size: float = 70.0,
@@ -289,21 +311,21 @@ def random_map(seed: int, *, num_obstacles: int = 15, min_size: float = 20.0, ma
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0 or seed >= 2**64:
         raise ValueError(f"seed: expected an integer in [0, 2**64), got {seed!r}")
     o = _sim.RandomMapOptions()
-    o.size = tuple(map(float, size))
-    o.start = tuple(map(float, start))
-    o.goal = tuple(map(float, goal))
-    o.num_obstacles = int(num_obstacles)
-    o.min_size = float(min_size)
-    o.max_size = float(max_size)
-    o.concave_fraction = float(concave_fraction)
-    o.num_dynamic = int(num_dynamic)
-    o.dynamic_speed = float(dynamic_speed)
-    o.free_radius = float(free_radius)
+    o.size = _pair(size, "size")
+    o.start = _pair(start, "start")
+    o.goal = _pair(goal, "goal")
+    o.num_obstacles = _count(num_obstacles, "num_obstacles")
+    o.min_size = _real(min_size, "min_size")
+    o.max_size = _real(max_size, "max_size")
+    o.concave_fraction = _real(concave_fraction, "concave_fraction")
+    o.num_dynamic = _count(num_dynamic, "num_dynamic")
+    o.dynamic_speed = _real(dynamic_speed, "dynamic_speed")
+    o.free_radius = _real(free_radius, "free_radius")
+    if not isinstance(ensure_path, (bool, np.bool_)):
+        raise ValueError(f"ensure_path: expected True or False, got {ensure_path!r}")
     o.ensure_path = bool(ensure_path)
     o.path_clearance = _positive(path_clearance, "path_clearance")
     o.path_resolution = _positive(path_resolution, "path_resolution")
-    if not all(math.isfinite(x) for x in (*o.size, *o.start, *o.goal)):
-        raise ValueError("size, start, goal: must be finite")
     return Map._from_native(_sim.random_map(seed, o))
 
 
