@@ -77,3 +77,22 @@ def test_bad_polygons_raise_value_error():
                      ([[0, 0], [10, 0], [20, 0]], "self-intersecting|zero area")]:
         with pytest.raises(ValueError, match=msg):
             _native.convex_decomposition(bad)
+
+
+def test_a_finely_sampled_circle_is_refused_with_advice():
+    """The pieces come from the polygon's own vertices, so a dense circle would need slivers;
+    the message says what to do instead."""
+    import json
+
+    from iaofc import sim
+
+    pts = [[250 + 50 * math.cos(2 * math.pi * k / 900), 250 + 50 * math.sin(2 * math.pi * k / 900)]
+           for k in range(900)]
+    m = sim.load_map("static-simple").to_json()
+    d = json.loads(m) if isinstance(m, str) else m
+    d["obstacles"] = [{"type": "polygon", "points": pts}]
+    with pytest.raises(ValueError, match=r"obstacles\[0\]\.points: too thin .*fewer vertices, or use a circle"):
+        sim.load_map(d)
+    coarse = {"type": "polygon", "points": pts[::30]}  # 30 vertices: fine
+    d["obstacles"] = [coarse]
+    assert len(sim.load_map(d).obstacles) == 1

@@ -245,7 +245,8 @@ std::vector<Polygon> convex_decomposition(const Polygon& p, int max_vertices) {
     if (ok && a / diameter < kMinEdgeLength) ok = false;
     if (!ok)
       throw std::invalid_argument("too thin to split into convex pieces (piece " + std::to_string(k) +
-                                  " would be degenerate)");
+                                  " would be degenerate; a finely sampled curve needs fewer vertices, "
+                                  "or use a circle)");
   }
   return pieces;
 }
