@@ -7,6 +7,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "iaofc/fuzzy/batch.hpp"
+
 namespace iaofc::sim {
 
 std::vector<BatchJob> batch_jobs(std::size_t nc, std::size_t nm, const std::vector<std::uint64_t>& seeds) {
@@ -23,7 +25,9 @@ std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::ve
                                      std::vector<Trace>* traces) {
   validate_options(options);
   // libgomp ends the process when it cannot create a team's threads: refuse absurd counts.
-  if (threads > 1024) throw std::invalid_argument("threads: must be at most 1024, got " + std::to_string(threads));
+  if (threads > fuzzy::kMaxBatchThreads)
+    throw std::invalid_argument("threads: must be at most " + std::to_string(fuzzy::kMaxBatchThreads) + ", got " +
+                                std::to_string(threads));
   for (std::size_t k = 0; k < controllers.size(); ++k)
     if (!controllers[k]) throw std::invalid_argument("controllers[" + std::to_string(k) + "]: null");
   for (std::size_t k = 0; k < jobs.size(); ++k) {

@@ -4,21 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
+
+#include "iaofc/sim/number_text.hpp"
 
 namespace iaofc::sim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
 void require(bool ok, const std::string& name, double value, const char* what) {
-  if (!ok) throw std::invalid_argument(name + ": must be " + what + ", got " + num(value));
+  if (!ok) throw std::invalid_argument(name + ": must be " + what + ", got " + number_text(value));
 }
 
 // The paper's Turn variable (docs/sim.md): 0 while the front is clear; when an obstacle is
@@ -74,9 +69,9 @@ void validate_options(const EpisodeOptions& o, const Map& map) {
   const double n = substeps_per_step(o, map);
   if (!(n <= kMaxSubsteps))
     throw std::invalid_argument(
-        "radius, substep_fraction, v_max, dt: the collision sweep would need " + num(n) +
+        "radius, substep_fraction, v_max, dt: the collision sweep would need " + number_text(n) +
         " sub-steps per control step ((v_max + fastest moving obstacle speed) * dt / (substep_fraction * "
-        "radius)), at most " + num(kMaxSubsteps) + ": use a larger radius or substep_fraction, or a smaller "
+        "radius)), at most " + number_text(kMaxSubsteps) + ": use a larger radius or substep_fraction, or a smaller "
         "v_max or dt");
 }
 

@@ -3,23 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "iaofc/sim/number_text.hpp"
+
 namespace iaofc::sim {
 namespace {
 
-std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
 void check_positive(double v, const char* name) {
   if (!std::isfinite(v) || !(v > 0))
-    throw std::invalid_argument(std::string(name) + ": must be a finite number > 0, got " + num(v));
+    throw std::invalid_argument(std::string(name) + ": must be a finite number > 0, got " + number_text(v));
 }
 
 // Distance from p to the nearest map edge (the map is [0, w] x [0, h]).
@@ -33,8 +28,8 @@ class OccupancyGrid {
   OccupancyGrid(const Map& m, double clearance, double resolution) : map_(m), clearance_(clearance) {
     const double cx = std::ceil(m.width / resolution), cy = std::ceil(m.height / resolution);
     if (cx * cy > static_cast<double>(kMaxFreeSpaceCells))
-      throw std::invalid_argument("resolution: " + num(resolution) + " gives a grid of " + num(cx) + " x " +
-                                  num(cy) + " cells, more than " + num(static_cast<double>(kMaxFreeSpaceCells)) +
+      throw std::invalid_argument("resolution: " + number_text(resolution) + " gives a grid of " + number_text(cx) + " x " +
+                                  number_text(cy) + " cells, more than " + number_text(static_cast<double>(kMaxFreeSpaceCells)) +
                                   "; use a coarser resolution");
     nx_ = std::max(1, static_cast<int>(cx));
     ny_ = std::max(1, static_cast<int>(cy));

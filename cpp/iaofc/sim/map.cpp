@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "iaofc/sim/free_space.hpp"
 #include "iaofc/sim/philox_stream.hpp"
+#include "iaofc/sim/number_text.hpp"
 
 namespace iaofc::sim {
 namespace {
@@ -15,12 +15,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
-
-std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 bool inside_map(Vec2 p, const Map& m) {
   return p.x >= 0 && p.x <= m.width && p.y >= 0 && p.y <= m.height;
@@ -108,7 +102,7 @@ std::string shape_problem(const Shape& s, const Map& map) {
     case ShapeKind::Circle: {
       if (!finite(s.center)) return "center: not finite";
       if (!std::isfinite(s.radius) || !(s.radius >= kMinEdgeLength))
-        return "radius: must be a finite number >= " + num(kMinEdgeLength) + ", got " + num(s.radius);
+        return "radius: must be a finite number >= " + number_text(kMinEdgeLength) + ", got " + number_text(s.radius);
       if (!inside_map(s.center, map)) return "center: outside the map";
       if (s.center.x - s.radius < 0 || s.center.x + s.radius > map.width || s.center.y - s.radius < 0 ||
           s.center.y + s.radius > map.height)
@@ -118,8 +112,8 @@ std::string shape_problem(const Shape& s, const Map& map) {
     case ShapeKind::Rect: {
       if (!finite(s.center)) return "center: not finite";
       if (!finite(s.size) || !(s.size.x >= kMinEdgeLength) || !(s.size.y >= kMinEdgeLength))
-        return "size: width and height must be finite numbers >= " + num(kMinEdgeLength) + ", got [" +
-               num(s.size.x) + ", " + num(s.size.y) + "]";
+        return "size: width and height must be finite numbers >= " + number_text(kMinEdgeLength) + ", got [" +
+               number_text(s.size.x) + ", " + number_text(s.size.y) + "]";
       if (!std::isfinite(s.angle_deg)) return "angle: not finite";
       const Polygon c = s.outline();
       for (const Vec2& p : c)
@@ -145,7 +139,7 @@ std::string shape_problem(const Shape& s, const Map& map) {
 void validate_map(const Map& m) {
   auto fail = [](const std::string& msg) { throw std::invalid_argument(msg); };
   if (!std::isfinite(m.width) || !std::isfinite(m.height) || !(m.width > 0) || !(m.height > 0))
-    fail("size: width and height must be finite and > 0, got [" + num(m.width) + ", " + num(m.height) + "]");
+    fail("size: width and height must be finite and > 0, got [" + number_text(m.width) + ", " + number_text(m.height) + "]");
   if (m.width > 1e5 || m.height > 1e5) fail("size: at most 100000 map units a side");
   if (!finite(m.start)) fail("start: not finite");
   if (m.start_heading_deg && !std::isfinite(*m.start_heading_deg)) fail("start[2]: heading not finite");
@@ -153,7 +147,7 @@ void validate_map(const Map& m) {
   const double c = kStartGoalClearance;
   auto check_point = [&](Vec2 p, const char* what) {
     if (p.x < c || p.y < c || p.x > m.width - c || p.y > m.height - c)
-      fail(std::string(what) + ": must be at least " + num(c) + " from the map edge");
+      fail(std::string(what) + ": must be at least " + number_text(c) + " from the map edge");
   };
   check_point(m.start, "start");
   check_point(m.goal, "goal");
@@ -161,8 +155,8 @@ void validate_map(const Map& m) {
     const std::string path = "obstacles[" + std::to_string(i) + "]";
     const std::string p = shape_problem(m.obstacles[i], m);
     if (!p.empty()) fail(path + "." + p);
-    if (m.obstacles[i].distance_to(m.start) < c) fail("start: within " + num(c) + " of " + path);
-    if (m.obstacles[i].distance_to(m.goal) < c) fail("goal: within " + num(c) + " of " + path);
+    if (m.obstacles[i].distance_to(m.start) < c) fail("start: within " + number_text(c) + " of " + path);
+    if (m.obstacles[i].distance_to(m.goal) < c) fail("goal: within " + number_text(c) + " of " + path);
   }
   for (std::size_t j = 0; j < m.dynamic.size(); ++j) {
     const DynamicObstacle& d = m.dynamic[j];
@@ -180,10 +174,10 @@ void validate_map(const Map& m) {
           fail(path + ".waypoints[" + std::to_string(k) + "]: outside the map");
       }
       if (!std::isfinite(d.speed) || d.speed < 0 || d.speed > 1e4)
-        fail(path + ".speed: must be a finite number in [0, 10000], got " + num(d.speed));
+        fail(path + ".speed: must be a finite number in [0, 10000], got " + number_text(d.speed));
     }
-    if (d.shape.distance_to(m.start) < c) fail("start: within " + num(c) + " of " + path + " at t = 0");
-    if (d.shape.distance_to(m.goal) < c) fail("goal: within " + num(c) + " of " + path + " at t = 0");
+    if (d.shape.distance_to(m.start) < c) fail("start: within " + number_text(c) + " of " + path + " at t = 0");
+    if (d.shape.distance_to(m.goal) < c) fail("goal: within " + number_text(c) + " of " + path + " at t = 0");
   }
 }
 
@@ -260,12 +254,12 @@ Map random_map(std::uint64_t seed, const RandomMapOptions& o) {
   if (o.num_dynamic < 0 || o.num_dynamic > 100) throw std::invalid_argument("num_dynamic: must be in [0, 100]");
   if (!(o.concave_fraction >= 0 && o.concave_fraction <= 1)) throw std::invalid_argument("concave_fraction: must be in [0, 1]");
   if (!(o.free_radius >= kStartGoalClearance) || !std::isfinite(o.free_radius))
-    throw std::invalid_argument("free_radius: must be >= " + num(kStartGoalClearance));
+    throw std::invalid_argument("free_radius: must be >= " + number_text(kStartGoalClearance));
   if (!std::isfinite(o.dynamic_speed) || o.dynamic_speed < 0) throw std::invalid_argument("dynamic_speed: must be >= 0");
   if (!std::isfinite(o.path_clearance) || !(o.path_clearance > 0))
-    throw std::invalid_argument("path_clearance: must be a finite number > 0, got " + num(o.path_clearance));
+    throw std::invalid_argument("path_clearance: must be a finite number > 0, got " + number_text(o.path_clearance));
   if (!std::isfinite(o.path_resolution) || !(o.path_resolution > 0))
-    throw std::invalid_argument("path_resolution: must be a finite number > 0, got " + num(o.path_resolution));
+    throw std::invalid_argument("path_resolution: must be a finite number > 0, got " + number_text(o.path_resolution));
   Map empty;
   empty.name = "random-" + std::to_string(seed);
   empty.width = o.width;
@@ -277,15 +271,15 @@ Map random_map(std::uint64_t seed, const RandomMapOptions& o) {
   // The free-space grid's own size limit, named after this function's option.
   if (std::ceil(o.width / o.path_resolution) * std::ceil(o.height / o.path_resolution) >
       static_cast<double>(kMaxFreeSpaceCells))
-    throw std::invalid_argument("path_resolution: " + num(o.path_resolution) + " gives more than " +
-                                num(static_cast<double>(kMaxFreeSpaceCells)) + " grid cells on a " +
-                                num(o.width) + " x " + num(o.height) +
+    throw std::invalid_argument("path_resolution: " + number_text(o.path_resolution) + " gives more than " +
+                                number_text(static_cast<double>(kMaxFreeSpaceCells)) + " grid cells on a " +
+                                number_text(o.width) + " x " + number_text(o.height) +
                                 " map; use a coarser path_resolution or turn ensure_path off");
   for (const auto& [p, what] : {std::pair{o.start, "start"}, std::pair{o.goal, "goal"}}) {
     const double edge = std::min(std::min(p.x, o.width - p.x), std::min(p.y, o.height - p.y));
     if (edge < o.path_clearance)
-      throw std::invalid_argument(std::string("path_clearance: ") + what + " is " + num(edge) +
-                                  " from the map edge, less than path_clearance " + num(o.path_clearance) +
+      throw std::invalid_argument(std::string("path_clearance: ") + what + " is " + number_text(edge) +
+                                  " from the map edge, less than path_clearance " + number_text(o.path_clearance) +
                                   ", so no map can have a path (lower path_clearance or turn ensure_path off)");
   }
   for (int k = 0; k < kRandomMapPathAttempts; ++k) {
@@ -294,9 +288,9 @@ Map random_map(std::uint64_t seed, const RandomMapOptions& o) {
   }
   throw std::invalid_argument(
       "ensure_path: none of " + std::to_string(kRandomMapPathAttempts) + " maps drawn for seed " +
-      std::to_string(seed) + " has a path from start to goal with path_clearance " + num(o.path_clearance) +
-      " (path_resolution " + num(o.path_resolution) + ", num_obstacles " + std::to_string(o.num_obstacles) +
-      ", max_size " + num(o.max_size) + ", num_dynamic " + std::to_string(o.num_dynamic) +
+      std::to_string(seed) + " has a path from start to goal with path_clearance " + number_text(o.path_clearance) +
+      " (path_resolution " + number_text(o.path_resolution) + ", num_obstacles " + std::to_string(o.num_obstacles) +
+      ", max_size " + number_text(o.max_size) + ", num_dynamic " + std::to_string(o.num_dynamic) +
       "); lower num_obstacles, max_size or path_clearance, or turn ensure_path off");
 }
 

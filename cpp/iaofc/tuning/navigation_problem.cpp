@@ -6,6 +6,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "iaofc/fuzzy/batch.hpp"
 #include "iaofc/sim/world.hpp"
 
 namespace iaofc::tuning {
@@ -39,8 +40,9 @@ NavigationProblem::NavigationProblem(std::shared_ptr<const ParameterSpace> space
   }
   // libgomp ends the process when it cannot create a team's threads; each thread also holds a
   // World per map.
-  if (options_.threads > 1024)
-    throw std::invalid_argument("threads: must be at most 1024, got " + std::to_string(options_.threads));
+  if (options_.threads > fuzzy::kMaxBatchThreads)
+    throw std::invalid_argument("threads: must be at most " + std::to_string(fuzzy::kMaxBatchThreads) +
+                                ", got " + std::to_string(options_.threads));
   // The base controller must be drivable (six inputs, one output) before any thread starts.
   sim::FuzzyController probe(space_->base(), options_.speed);
   (void)probe;

@@ -9,6 +9,7 @@ import numpy as np
 
 from .._checks import to_float
 from .._core import sim as _sim
+from .._core.fuzzy import MAX_BATCH_THREADS as _MAX_THREADS
 from .controllers import as_controller
 from .maps import Map, load_map
 
@@ -167,8 +168,8 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
             raise ValueError(f"seeds[{k}]: expected an integer in [0, 2**64), got {s!r}")
     seeds = [int(s) for s in seeds]
     if threads is not None and (not isinstance(threads, int) or isinstance(threads, bool)
-                                or not 1 <= threads <= 1024):
-        raise ValueError(f"threads: expected an int in [1, 1024], got {threads!r}")
+                                or not 1 <= threads <= _MAX_THREADS):
+        raise ValueError(f"threads: expected an int in [1, {_MAX_THREADS}], got {threads!r}")
     o = episode_options(0, **robot_options)
     native_maps = [m.native for m in ms]
     # Every (controller, map, seed) job, controller-major, run in native calls of at most

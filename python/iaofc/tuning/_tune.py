@@ -22,6 +22,7 @@ from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
 
+from .._core.fuzzy import MAX_BATCH_THREADS as _MAX_THREADS
 from .._io import atomic_write_bytes
 from . import _inputs
 from ._executor import map_tasks
@@ -294,8 +295,8 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
         raise ValueError(f"checkpoint_every must be >= 1, got {checkpoint_every}")
     if int(max_steps) < 1:
         raise ValueError(f"max_steps must be >= 1, got {max_steps}")
-    if n_threads is not None and not 0 <= int(n_threads) <= 1024:
-        raise ValueError(f"n_threads must be in [0, 1024] (0: OpenMP's default), got {n_threads}")
+    if n_threads is not None and not 0 <= int(n_threads) <= _MAX_THREADS:
+        raise ValueError(f"n_threads must be in [0, {_MAX_THREADS}] (0: OpenMP's default), got {n_threads}")
     controller = _inputs.as_controller(controller)
     if isinstance(params, (list, tuple)):
         params = ",".join(params)
