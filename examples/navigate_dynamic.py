@@ -9,7 +9,7 @@ dynamic_metrics.csv/json into --out.
 """
 import argparse
 
-from iaofc.sim.report import run_dynamic
+from iaofc.reproduce.navigation import run_dynamic
 
 
 def main() -> None:

@@ -8,7 +8,7 @@ static_metrics.csv/json into --out.
 """
 import argparse
 
-from iaofc.sim.report import run_static
+from iaofc.reproduce.navigation import run_static
 
 
 def main() -> None:

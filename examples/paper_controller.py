@@ -7,7 +7,7 @@ the MF figures (like the paper's Figures 6 and 15) and an output-aggregation fig
 """
 import argparse
 
-from iaofc.fuzzy.report import run
+from iaofc.reproduce.controller import run
 
 
 def main() -> None:

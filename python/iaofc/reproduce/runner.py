@@ -3,7 +3,7 @@
 Each part writes into its own sub-folder of the output folder (benchmarks/, fuzzy/, sim/,
 static/, dynamic/); ``report.md`` at the top links every file produced. The parts are the
 optimizer benchmarks (Section V.A, ``iaofc.reproduce.benchmarks``), the fuzzy controller's
-figures (``iaofc.fuzzy.report``), the simulator's maps and baselines (``iaofc.sim.report``), and
+figures (``iaofc.reproduce.controller``), the simulator's maps and baselines (``iaofc.reproduce.navigation``), and
 the path-planning experiments (Section V.B, :mod:`iaofc.reproduce.paths`).
 """
 from __future__ import annotations
@@ -52,8 +52,8 @@ def run_part(name: str, out: Path, profile: str, executor: Any, progress: bool) 
         from . import paths
 
         return paths.run(name, out, profile=profile, executor=executor, progress=progress)
-    module = {"benchmarks": "iaofc.reproduce.benchmarks", "fuzzy": "iaofc.fuzzy.report",
-              "sim": "iaofc.sim.report", "barn": "iaofc.reproduce.barn"}[name]
+    module = {"benchmarks": "iaofc.reproduce.benchmarks", "fuzzy": "iaofc.reproduce.controller",
+              "sim": "iaofc.reproduce.navigation", "barn": "iaofc.reproduce.barn"}[name]
     try:
         mod = importlib.import_module(module)
     except ModuleNotFoundError as exc:

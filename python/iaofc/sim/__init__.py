@@ -5,8 +5,8 @@ Maps (:func:`load_map`, :func:`builtin_maps`, :func:`random_map`; :func:`path_ex
 :class:`FuzzyController`, the :class:`DWA` and :class:`APF` baselines, a Python policy as
 :class:`PolicyController`), episodes
 (:func:`run_episode`, :func:`run_batch`), Gazebo worlds (:func:`load_gazebo_world`) and the
-BARN benchmark (:mod:`iaofc.sim.barn`, docs/barn.md). Plots are in :mod:`iaofc.sim.plotting`, the example
-report in :mod:`iaofc.sim.report`.
+BARN benchmark (:mod:`iaofc.sim.barn`, docs/barn.md). Plots are in :mod:`iaofc.sim.plotting`; the example
+report is :mod:`iaofc.reproduce.navigation` (``iaofc.sim.report``: its deprecated alias).
 """
 from .controllers import APF, DWA, FuzzyController
 from .episode import OPTION_NAMES, BatchResult, Episode, run_batch, run_episode
