@@ -31,7 +31,7 @@ TARGET_SPEEDUP = 1.7
 def one_run(threads: int, iters: int, maps="static-complex", method="IAO"):
     t = time.perf_counter()
     r = iaofc.tune("table1", maps, method=method, pop_size=50, max_iter=iters, seed=0,
-                   progress=False, n_threads=threads)
+                   progress=False, threads=threads)
     return time.perf_counter() - t, r
 
 
@@ -51,7 +51,7 @@ def main() -> None:
     # Warm up first (imports, the OpenMP pool, first-touch of the worlds): the first run in a
     # process is otherwise ~0.5 s slower and would bias whichever thread count goes first.
     for th in (1, 2):
-        iaofc.tune("table1", "static-complex", pop_size=10, max_iter=2, progress=False, n_threads=th)
+        iaofc.tune("table1", "static-complex", pop_size=10, max_iter=2, progress=False, threads=th)
     (t1, r1), (t2, r2) = [min((one_run(th, a.iters) for _ in range(a.repeat)), key=lambda v: v[0])
                           for th in (1, 2)]
     assert np.array_equal(r1.x, r2.x) and r1.cost == r2.cost, "thread count changed the result"
@@ -67,14 +67,14 @@ def main() -> None:
 
     # The parallel loop alone: one batch of 200 candidates (random in the tuning box).
     from iaofc._core import tuning as ct
-    from iaofc.tuning import ParameterSpace, _inputs
+    from iaofc.tuning import ParameterSpace, TuneConfig, _inputs
 
     space = ParameterSpace(iaofc.fuzzy.paper_controller(1), radius=0.1)
     maps, _ = _inputs.resolve_maps(["static-complex"])
     X = space.lower + np.random.default_rng(0).random((200, space.dim)) * (space.upper - space.lower)
     tb = {}
     for th in (1, 2):
-        prob = ct.NavigationProblem(space.native, maps, threads=th)
+        prob = ct.NavigationProblem(space.native, maps, TuneConfig(threads=th).navigation_options(clearance=False))
         tb[th] = min(_timed(lambda p=prob: p.evaluate(X)) for _ in range(3))
     print(f"  one batch of 200 candidates: 1 thread {1e3 * tb[1]:.0f} ms, 2 threads {1e3 * tb[2]:.0f} ms, "
           f"speed-up {tb[1] / tb[2]:.2f}x")

@@ -366,6 +366,11 @@ void init_sim(nb::module_ m) {
 
   nb::class_<Controller>(m, "Controller", "Native controller interface.")
       .def_prop_ro("name", &Controller::name);
+  nb::class_<SpeedLaw>(m, "SpeedLaw", "The fuzzy controller's speed: v_max * clamp(min reading / "
+                                       "slow_distance, min_fraction, 1).")
+      .def(nb::init<>())
+      .def_rw("slow_distance", &SpeedLaw::slow_distance)
+      .def_rw("min_fraction", &SpeedLaw::min_fraction);
   nb::class_<FuzzyController, Controller>(m, "FuzzyController")
       .def("__init__",
            [](FuzzyController* self, const fuzzy::FuzzySystem& sys, double slow, double min_fraction) {

@@ -61,18 +61,6 @@ T& idle(T& r) {
 }  // namespace
 
 void init_tuning(nb::module_ m) {
-  nb::class_<tuning::MfRow>(m, "MfRow")
-      .def_ro("variable", &tuning::MfRow::variable)
-      .def_ro("term", &tuning::MfRow::term)
-      .def_ro("shape", &tuning::MfRow::shape)
-      .def_ro("is_input", &tuning::MfRow::is_input)
-      .def_ro("params", &tuning::MfRow::params)
-      .def_ro("scale", &tuning::MfRow::scale)
-      .def_ro("lag_left", &tuning::MfRow::lag_left)
-      .def_ro("lag_right", &tuning::MfRow::lag_right);
-  m.def("mf_table", &tuning::mf_table, nb::arg("system"),
-        "Every MF of the system in the paper's Table 7 layout (inputs first).");
-
   nb::class_<ParameterSpace>(m, "ParameterSpace")
       .def("__init__",
            [](ParameterSpace* self, const fuzzy::FuzzySystem& sys, const std::string& tune,
@@ -106,12 +94,34 @@ void init_tuning(nb::module_ m) {
            },
            nb::arg("x"));
 
+  nb::class_<tuning::NavigationOptions>(m, "NavigationOptions",
+                                        "Everything a NavigationProblem runs besides its space and maps.")
+      .def(nb::init<>())
+      .def_rw("episode", &tuning::NavigationOptions::episode,
+              "The episodes' options (robot, noise, tolerance, timeout; the seed is replaced per episode).")
+      .def_rw("seeds", &tuning::NavigationOptions::seeds, "Episode (sensor-noise) seeds run on every map.")
+      .def_rw("speed", &tuning::NavigationOptions::speed, "The fuzzy controller's speed law.")
+      .def_rw("type1", &tuning::NavigationOptions::type1,
+              "Drive with the decoded system made type-1 (lag 0, scale 1).")
+      .def_rw("threads", &tuning::NavigationOptions::threads, "OpenMP threads; <= 0: OpenMP's default.");
+
   nb::class_<NavigationProblem>(m, "NavigationProblem")
+      .def("__init__",
+           [](NavigationProblem* self, std::shared_ptr<ParameterSpace> space, std::vector<sim::Map> maps,
+              tuning::NavigationOptions options) {
+             new (self) NavigationProblem(std::move(space), std::move(maps), std::move(options));
+           },
+           nb::arg("space"), nb::arg("maps"), nb::arg("options") = tuning::NavigationOptions{},
+           "The mean episode cost of a candidate over every (map, seed) episode of `options`.")
       .def("__init__",
            [](NavigationProblem* self, std::shared_ptr<ParameterSpace> space,
               std::vector<sim::Map> maps, std::vector<std::uint64_t> seeds, int max_steps,
               double goal_tolerance, double noise_sigma, double noise_dropout, bool clearance,
               bool type1, int threads) {
+             if (PyErr_WarnEx(PyExc_DeprecationWarning,
+                              "NavigationProblem(space, maps, seeds, max_steps, ...) is deprecated; "
+                              "pass options=NavigationOptions()", 1) != 0)
+               throw nb::python_error();
              tuning::NavigationOptions o;
              o.seeds = std::move(seeds);
              o.episode.max_steps = max_steps;
@@ -123,23 +133,12 @@ void init_tuning(nb::module_ m) {
              o.threads = threads;
              new (self) NavigationProblem(std::move(space), std::move(maps), std::move(o));
            },
-           nb::arg("space"), nb::arg("maps"), nb::arg("seeds") = std::vector<std::uint64_t>{0},
-           nb::arg("max_steps") = 2000, nb::arg("goal_tolerance") = 10.0,
-           nb::arg("noise_sigma") = 0.0, nb::arg("noise_dropout") = 0.0,
-           nb::arg("clearance") = false, nb::arg("type1") = false, nb::arg("threads") = 0)
-      .def("__init__",
-           [](NavigationProblem* self, std::shared_ptr<ParameterSpace> space, std::vector<sim::Map> maps,
-              std::vector<std::uint64_t> seeds, const sim::EpisodeOptions& episode, bool type1, int threads) {
-             tuning::NavigationOptions o;
-             o.seeds = std::move(seeds);
-             o.episode = episode;
-             o.type1 = type1;
-             o.threads = threads;
-             new (self) NavigationProblem(std::move(space), std::move(maps), std::move(o));
-           },
-           nb::arg("space"), nb::arg("maps"), nb::arg("seeds"), nb::arg("episode"), nb::arg("type1") = false,
-           nb::arg("threads") = 0,
-           "The episodes of `episode` (any robot, sensor, guidance, cost; its seed is replaced per episode).")
+           nb::arg("space"), nb::arg("maps"), nb::arg("seeds"), nb::arg("max_steps"),
+           nb::arg("goal_tolerance"), nb::arg("noise_sigma"), nb::arg("noise_dropout"),
+           nb::arg("clearance"), nb::arg("type1"), nb::arg("threads"),
+           "Deprecated (DeprecationWarning): the positional form; use options=NavigationOptions().")
+      .def_prop_ro("options", [](const NavigationProblem& p) { return p.options(); },
+                   "A copy of the problem's options.")
       .def_prop_ro("dim", &NavigationProblem::dim)
       .def_prop_ro("threads", &NavigationProblem::threads)
       .def_prop_ro("episodes_per_candidate", &NavigationProblem::episodes_per_candidate)

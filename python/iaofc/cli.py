@@ -195,10 +195,13 @@ def _cmd_tune(a: argparse.Namespace) -> int:
     _check_writable(a.out, "--out")
     if a.result:
         _check_writable(a.result, "--result")
+    # --noise is the paper robot's sensor noise; passed as noise_sigma only when set, so a run
+    # without it keeps the checkpoint configuration it always had.
+    noise = {"noise_sigma": a.noise} if a.noise else {}
     res = tuning.tune(controller, maps, method=a.method, pop_size=a.pop_size, max_iter=a.max_iter,
                       seed=a.seed, progress=not a.no_progress, checkpoint=a.checkpoint,
                       params=a.tune, freeze=a.freeze, radius=a.radius, episode_seeds=a.episode_seeds,
-                      noise=a.noise, n_threads=a.threads)
+                      threads=a.threads, **noise)
     print(res.summary())
     written = [_save_or_keep(res.save_controller, a.out, "--out")]
     if a.result:
@@ -240,6 +243,7 @@ def _save_or_keep(save, path: str, option: str) -> str:
 
 
 def _cmd_run(a: argparse.Namespace) -> int:
+    from . import sim
     from .tuning import _inputs
 
     controller = _inputs.load_controller(a.controller)
@@ -248,8 +252,9 @@ def _cmd_run(a: argparse.Namespace) -> int:
     results = []
     for m in a.map:
         world_map = _inputs.load_map(m)
-        metrics, ep = _inputs.run_episode(controller, world_map, seed=a.seed, noise=a.noise,
-                                          trace=bool(a.gif or a.plot))
+        ep = sim.run_episode(world_map, controller, seed=a.seed, noise_sigma=float(a.noise),
+                             trace=bool(a.gif or a.plot))
+        metrics = ep.metrics()
         results.append(metrics)
         print(_inputs.format_metrics(m, metrics))
         if a.plot:

@@ -120,17 +120,6 @@ Selection Selection::parse(const std::string& spec, const std::vector<std::strin
   return sel;
 }
 
-std::vector<MfRow> mf_table(const fuzzy::FuzzySystem& sys) {
-  std::vector<MfRow> rows;
-  for (const auto& at : sys.mf_locations()) {
-    const fuzzy::Variable& var = sys.variable(at.kind, at.variable);
-    const Membership& mf = sys.mf(at);
-    rows.push_back({var.name, var.terms[at.term].name, fuzzy::shape_name(mf.shape),
-                    at.kind == VariableKind::Input, mf.params, mf.scale, mf.lag_left, mf.lag_right});
-  }
-  return rows;
-}
-
 ParameterSpace::ParameterSpace(const fuzzy::FuzzySystem& base, const Selection& sel) : base_(base) {
   for (const auto& at : base_.mf_locations()) {
     const fuzzy::Variable& var = base_.variable(at.kind, at.variable);

@@ -47,16 +47,6 @@ struct Selection {
 // '*' matches any run of characters, '?' one character; the whole name must match.
 bool glob_match(const std::string& pattern, const std::string& name);
 
-// One MF in the paper's Table 7 layout: variable, term, shape, [upper],[scale],[lag lag].
-struct MfRow {
-  std::string variable, term, shape;
-  bool is_input = true;
-  std::vector<double> params;
-  double scale = 1.0, lag_left = 0.0, lag_right = 0.0;
-};
-// Every MF of sys, inputs first (Table 1 / Table 7 order).
-std::vector<MfRow> mf_table(const fuzzy::FuzzySystem& sys);
-
 class ParameterSpace {
  public:
   using Vector = Eigen::VectorXd;

@@ -24,8 +24,8 @@ def _figure(figsize=(6, 6)):
 def plot_paths(world_map: Any, episodes: Mapping[str, Any], title: str | None = None) -> Any:
     """One map with one or several episodes' paths (the paper's Figures 16(a, b), 17(a, b), 18,
     19), drawn by :func:`iaofc.sim.plotting.plot_map`."""
+    from ..sim import load_map
     from ..sim.plotting import plot_map
-    from ..tuning._inputs import load_map
 
     return plot_map(load_map(world_map), list(episodes.values()), labels=list(episodes),
                     title=title)
@@ -59,8 +59,9 @@ def plot_convergence_runs(histories: Mapping[str, Sequence[Sequence[float]]],
 def add_environment_figures(rep: Any, env: str, spec: Mapping[str, Any], best: Mapping[str, Any],
                             results: Mapping[str, Sequence[Any]], out: Path) -> None:
     """Figures 15-19 and the convergence curves for one environment, added to ``rep``."""
+    from ..fuzzy import paper_controller
     from ..fuzzy.plotting import plot_membership
-    from ..tuning._inputs import load_controller, run_episode
+    from ..sim import run_episode
 
     rep.heading("Figures")
     if "IAO" in best:
@@ -70,7 +71,7 @@ def add_environment_figures(rep: Any, env: str, spec: Mapping[str, Any], best: M
                    "(upper solid, lower dashed, footprint of uncertainty shaded)")
         fig_no = 16 if env == "static" else 17
         for k, name in enumerate(spec["tune_maps"]):
-            _, tr = run_episode(iao, name)
+            tr = run_episode(name, iao, trace=True)
             sub = "ab"[k] if k < 2 else str(k)
             rep.figure(plot_paths(name, {"IAOFC": tr}, title=f"IAOFC on {name}"),
                        f"fig{fig_no}{sub}_path_{name}", f"Figure {fig_no}({sub}): IAOFC's path on {name}")
@@ -78,11 +79,11 @@ def add_environment_figures(rep: Any, env: str, spec: Mapping[str, Any], best: M
             rep.figure(plot_traces(tr, title=f"IAOFC on {name}: controller variables per step"),
                        f"fig{fig_no}{tsub}_traces_{name}",
                        f"Figure {fig_no}({tsub}): the controller's inputs and output per step on {name}")
-    from ..sim.report import failure_note
+    from .navigation import failure_note
 
     table_map = spec["table_map"]
-    traces = {f"{a}FC": run_episode(r.controller, table_map)[1] for a, r in best.items()}
-    traces["Table 1 (untuned)"] = run_episode(load_controller("table1"), table_map)[1]
+    traces = {f"{a}FC": run_episode(table_map, r.controller, trace=True) for a, r in best.items()}
+    traces["Table 1 (untuned)"] = run_episode(table_map, paper_controller(1), trace=True)
     note = failure_note(traces)
     rep.figure(plot_paths(table_map, traces, title=f"All tuned controllers on {table_map}"),
                f"fig{spec['figure_all']}_all_{env}",

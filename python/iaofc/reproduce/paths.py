@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import time
+import warnings
 from dataclasses import asdict, dataclass
 from importlib import resources
 from pathlib import Path
@@ -18,6 +19,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from ..tuning._config import DEFAULT_MAX_STEPS
 from .report import Report
 
 ALGORITHMS = ("IAO", "AO", "PSOGWO", "LSSA", "FASSA", "EOSMICOA")
@@ -40,7 +42,7 @@ class Profile:
     noise_levels: tuple[float, ...]
     noise_seeds: int          # seeds per noise level in the robustness table
     algorithms: tuple[str, ...] = ALGORITHMS
-    max_steps: int = 2000
+    max_steps: int = DEFAULT_MAX_STEPS
 
     def scaled(self, **kw: Any) -> "Profile":
         d = asdict(self)
@@ -97,18 +99,25 @@ def _paper_rows(table: int) -> dict[str, dict[str, Any]]:
 # ------------------------------------------------------------------ running
 
 
-def tuning_tasks(env: str, profile: Profile, controller_fis: str, maps: Any,
-                 seed: int = 0, n_threads: int | None = None) -> list[tuple[str, int, dict[str, Any]]]:
-    """(algorithm, repeat, task) for every tuning run of ``env``: algorithms x repeats."""
-    from ..tuning._tune import make_task
+def tuning_tasks(env: str, profile: Profile, controller: Any, maps: Any,
+                 seed: int = 0, threads: int | None = None, **deprecated: Any) -> list[tuple[str, int, dict[str, Any]]]:
+    """(algorithm, repeat, task) for every tuning run of ``env``: algorithms x repeats
+    (``iaofc.tuning.make_task``; ``controller``: ``.fis`` text or anything ``tune`` takes).
+    ``n_threads`` is the deprecated spelling of ``threads``."""
+    from ..tuning import make_task
 
+    if deprecated:
+        if set(deprecated) != {"n_threads"}:
+            raise TypeError(f"tuning_tasks: unknown keyword(s) {sorted(deprecated)}")
+        warnings.warn("the keyword n_threads is deprecated; use threads", DeprecationWarning, stacklevel=2)
+        threads = deprecated["n_threads"]
     out = []
     for algo in profile.algorithms:
         for r in range(profile.repeats):
-            out.append((algo, r, make_task(controller_fis, maps, method=algo,
+            out.append((algo, r, make_task(controller, maps, method=algo,
                                            pop_size=profile.pop_size, max_iter=profile.max_iter,
                                            seed=seed, run_key=r, max_steps=profile.max_steps,
-                                           n_threads=n_threads)))
+                                           threads=threads)))
     return out
 
 
@@ -116,19 +125,15 @@ def run_tuning(env: str, profile: Profile, executor: Any = None, progress: bool 
                seed: int = 0) -> dict[str, list[Any]]:
     """Every algorithm's repeats on ``env``'s maps: {algorithm: [TuneResult, ...]}."""
     from .._optional import progress_bar
-    from ..tuning import _inputs
-    from ..tuning._executor import map_tasks
-    from ..tuning._tune import _run_task
+    from ..tuning import map_tasks, run_task
 
-    controller = _inputs.load_controller("table1")
-    maps = _inputs.portable_maps(list(ENVIRONMENTS[env]["tune_maps"]))
     # Spread over an executor, each run takes one thread (the runs are the parallelism);
     # serially, each run's episodes use every core.
-    tasks = tuning_tasks(env, profile, _inputs.fis_text(controller), maps, seed,
-                         n_threads=1 if executor is not None else None)
+    tasks = tuning_tasks(env, profile, "table1", list(ENVIRONMENTS[env]["tune_maps"]), seed,
+                         threads=1 if executor is not None else None)
     with progress_bar(total=len(tasks), disable=not progress, desc=f"{env}: tuning runs",
                       unit="run") as bar:
-        results = map_tasks(_run_task, [t for _, _, t in tasks], executor,
+        results = map_tasks(run_task, [t for _, _, t in tasks], executor,
                             progress=lambda i: bar.update(1))
     out: dict[str, list[Any]] = {a: [] for a in profile.algorithms}
     for (algo, _, _), res in zip(tasks, results):
@@ -140,18 +145,19 @@ ROBUST_TUNING_NOISE = 0.05  # sensor-noise sigma of the "noisy tuning" rows
 
 
 def _iao_tuning(env: str, profile: Profile, seed: int = 0, type1: bool = False,
-                noise: float = 0.0) -> Any:
+                noise_sigma: float = 0.0) -> Any:
     """IAO tuning the Table 1 controller (or its type-1 version: same rules, no FOU) with the
     profile's budget, optionally under sensor noise (then over ``noise_seeds`` noise seeds)."""
-    from ..tuning import _inputs, tune
+    from ..fuzzy import paper_controller
+    from ..tuning import tune
 
-    c = _inputs.load_controller("table1")
+    c = paper_controller(1)
     if type1:
-        c = _inputs.wrap_system(_inputs.native_system(c).to_type1())
+        c = c.to_type1()
+    noisy: dict[str, Any] = {"noise_sigma": noise_sigma, "episode_seeds": profile.noise_seeds} if noise_sigma > 0 else {}
     return tune(c, list(ENVIRONMENTS[env]["tune_maps"]), method="IAO",
                 pop_size=profile.pop_size, max_iter=profile.max_iter, seed=seed, progress=False,
-                max_steps=profile.max_steps, noise=noise,
-                episode_seeds=profile.noise_seeds if noise > 0 else 1)
+                max_steps=profile.max_steps, **noisy)
 
 
 def _best(results: Sequence[Any]) -> Any:
@@ -165,13 +171,13 @@ def _evaluate(controller: Any, maps: Any, seeds: Any = 1, **kw: Any) -> dict[str
 
 
 def generalisation(controllers: dict[str, Any], n_maps: int, seed0: int = 1000,
-                   max_steps: int = 2000, tick: Any = None) -> list[list[Any]]:
+                   max_steps: int = DEFAULT_MAX_STEPS, tick: Any = None) -> list[list[Any]]:
     """Each controller on ``n_maps`` unseen random maps: success rate, mean cost, mean length
     of the successful episodes. Every map has a path for the robot around its static
     obstacles (``ensure_path``), so a failure is the controller's."""
-    from ..tuning import _inputs
+    from ..sim import random_map
 
-    maps = [_inputs.random_map(seed0 + k, ensure_path=True) for k in range(n_maps)]
+    maps = [random_map(seed0 + k, ensure_path=True) for k in range(n_maps)]
     rows = []
     for name, c in controllers.items():
         ev = _evaluate(c, maps, 1, max_steps=max_steps)
@@ -186,14 +192,14 @@ def generalisation(controllers: dict[str, Any], n_maps: int, seed0: int = 1000,
 
 
 def robustness(controllers: dict[str, Any], maps: Any, levels: Sequence[float], n_seeds: int,
-               max_steps: int = 2000, tick: Any = None) -> list[list[Any]]:
+               max_steps: int = DEFAULT_MAX_STEPS, tick: Any = None) -> list[list[Any]]:
     """Each controller under Gaussian sensor noise of every level: success rate and mean cost
     over maps x noise seeds."""
     rows = []
     for name, c in controllers.items():
         row: list[Any] = [name]
         for s in levels:
-            ev = _evaluate(c, maps, list(range(n_seeds)), noise=s, max_steps=max_steps)
+            ev = _evaluate(c, maps, list(range(n_seeds)), noise_sigma=float(s), max_steps=max_steps)
             rate = float(np.mean([m["success_rate"] for m in ev["metrics"].values()]))
             row += [rate, ev["cost"]]
         rows.append(row)
@@ -206,7 +212,7 @@ def run(env: str, out_dir: str | Path, profile: str | Profile = "quick", executo
         progress: bool = True, seed: int = 0) -> Path:
     """Reproduce Section V.B for ``env`` ("static" or "dynamic") into ``out_dir``; returns the
     path of ``out_dir/report.md``."""
-    from ..tuning import _inputs
+    from ..fuzzy import paper_controller
     from . import figures
 
     if env not in ENVIRONMENTS:
@@ -289,7 +295,7 @@ def run(env: str, out_dir: str | Path, profile: str | Profile = "quick", executo
 
     # ---- Table 7: IAO's tuned MFs beside the paper's
     if "IAO" in best:
-        from ..tuning._space import table_rows
+        from ..tuning import table_rows
 
         ours = table_rows(best["IAO"].controller)
         paper7 = paper_tables()["table7"]
@@ -314,7 +320,7 @@ def run(env: str, out_dir: str | Path, profile: str | Profile = "quick", executo
     # ---- beyond the paper
     from .._optional import progress_bar
 
-    start = _inputs.load_controller("table1")
+    start = paper_controller(1)
     ctrls = {"Table 1 (untuned)": start, **{f"{a}FC": best[a].controller for a in prof.algorithms}}
     # one step per generalisation row, per extra IAO tuning (3) and per robustness row (7 at most)
     bar = progress_bar(total=len(ctrls) + 3 + 7, disable=not progress,
@@ -332,17 +338,16 @@ def run(env: str, out_dir: str | Path, profile: str | Profile = "quick", executo
     t1 = _iao_tuning(env, prof, seed, type1=True)
     tick()
     rob = {"Table 1 IT2": start,
-           "Table 1 type-1": _inputs.wrap_system(_inputs.native_system(start).to_type1())}
+           "Table 1 type-1": start.to_type1()}
     if "IAO" in best:
         rob["IAO-tuned IT2"] = best["IAO"].controller
-        rob["IAO-tuned IT2 as type-1"] = _inputs.wrap_system(
-            _inputs.native_system(best["IAO"].controller).to_type1())
+        rob["IAO-tuned IT2 as type-1"] = best["IAO"].controller.to_type1()
     rob["IAO-tuned type-1"] = t1.controller
     sn = ROBUST_TUNING_NOISE
-    rob[f"IAO-tuned IT2, noisy tuning (σ={sn:g})"] = _iao_tuning(env, prof, seed, noise=sn).controller
+    rob[f"IAO-tuned IT2, noisy tuning (σ={sn:g})"] = _iao_tuning(env, prof, seed, noise_sigma=sn).controller
     tick()
     rob[f"IAO-tuned type-1, noisy tuning (σ={sn:g})"] = _iao_tuning(env, prof, seed, type1=True,
-                                                                   noise=sn).controller
+                                                                   noise_sigma=sn).controller
     tick()
     bar.total = len(ctrls) + 3 + len(rob)
     heads = ["Controller"]

@@ -7,21 +7,10 @@ import numbers
 from typing import Any
 
 from .._checks import to_float
-from .._core import fuzzy as _fuzzy
+from .._controllers import native_controller, native_system
 from .._core import sim as _sim
 
 __all__ = ["FuzzyController", "DWA", "APF", "as_controller"]
-
-
-def _native_system(system: Any) -> Any:
-    """The native FuzzySystem behind an iaofc.fuzzy.FuzzySystem (or a native one)."""
-    if isinstance(system, _fuzzy.FuzzySystem):
-        return system
-    for attr in ("native", "_sys"):
-        n = getattr(system, attr, None)
-        if isinstance(n, _fuzzy.FuzzySystem):
-            return n
-    raise TypeError(f"expected a FuzzySystem, got {type(system).__name__}")
 
 
 def _params(native_cls: Any, owner: str, kwargs: dict) -> Any:
@@ -68,7 +57,7 @@ class FuzzyController(_Wrapped):
 
     def __init__(self, system: Any, *, type1: bool = False, slow_distance: float = 0.5,
                  min_fraction: float = 0.2):
-        native = _native_system(system)
+        native = native_system(system)
         for name, value in (("slow_distance", slow_distance), ("min_fraction", min_fraction)):
             if not isinstance(value, numbers.Real) or isinstance(value, bool):
                 raise TypeError(f"FuzzyController: {name} must be a number, got {value!r}")
@@ -109,18 +98,12 @@ class APF(_Wrapped):
 
 
 def as_controller(controller: Any) -> Any:
-    """The native controller for a FuzzySystem, a FuzzyController / DWA / APF, or a native one
-    (a PolicyController is returned as it is: run_batch drives it through the vector stepper)."""
+    """The native controller for a simulator controller (FuzzyController, DWA, APF or a native
+    one), a FuzzySystem, a preset name (``table1``, ``table7``) or a ``.fis`` path (see
+    ``iaofc._controllers``); a PolicyController is returned as it is (run_batch drives it through
+    the vector stepper)."""
     from .policy import PolicyController
 
     if isinstance(controller, PolicyController):  # a Python policy: run_batch steps it in lockstep
         return controller
-    if isinstance(controller, _Wrapped):
-        return controller._native
-    if isinstance(controller, _sim.Controller):
-        return controller
-    try:
-        return FuzzyController(controller)._native
-    except TypeError:
-        raise TypeError("controller: expected a FuzzySystem, iaofc.sim.FuzzyController, DWA or APF, "
-                        f"got {type(controller).__name__}") from None
+    return native_controller(controller)

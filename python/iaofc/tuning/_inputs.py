@@ -8,59 +8,27 @@ from __future__ import annotations
 
 import hashlib
 import os
+import warnings
 from pathlib import Path
 from typing import Any, Sequence
 
-PRESETS = {"table1": 1, "table7": 7}
+from .._controllers import PRESETS, as_system, load_system, native_system
+
+__all__ = ["PRESETS", "as_system", "load_controller", "native_system", "wrap_system", "fis_text",
+           "parse_fis_text", "load_map", "resolve_maps", "portable_maps", "map_fingerprint", "random_map",
+           "format_metrics", "save_path_plot", "save_gif"]
+
+# Controllers: one converter for the whole package (iaofc._controllers).
+load_controller = load_system
 
 
 # ------------------------------------------------------------------ controllers
-
-def native_system(obj: Any) -> Any:
-    """The native ``_core.fuzzy.FuzzySystem`` behind ``obj``."""
-    from .._core import fuzzy as _cf
-
-    if isinstance(obj, _cf.FuzzySystem):
-        return obj
-    for attr in ("_sys", "_native", "native"):
-        inner = getattr(obj, attr, None)
-        if isinstance(inner, _cf.FuzzySystem):
-            return inner
-    if isinstance(obj, (str, os.PathLike)):
-        return native_system(load_controller(obj))
-    raise TypeError(f"expected a FuzzySystem (or a .fis path), got {type(obj).__name__}")
-
 
 def wrap_system(native: Any) -> Any:
     """The user-facing :class:`iaofc.fuzzy.FuzzySystem` for a native one."""
     from ..fuzzy import FuzzySystem
 
-    return FuzzySystem._wrap(native)
-
-
-def as_controller(obj: Any) -> Any:
-    if isinstance(obj, (str, os.PathLike)):
-        return load_controller(obj)
-    native_system(obj)  # type check
-    return obj
-
-
-def load_controller(spec: str | os.PathLike) -> Any:
-    """``table1`` / ``table7`` (the paper's presets) or a MATLAB ``.fis`` file."""
-    from .._core import fuzzy as _cf
-
-    s = str(spec)
-    if s.lower() in PRESETS:
-        return wrap_system(_cf.paper_controller(PRESETS[s.lower()]))
-    p = Path(s)
-    if not p.exists():
-        raise FileNotFoundError(f"controller {s!r}: no such file (or use 'table1' / 'table7')")
-    if p.is_dir():
-        raise IsADirectoryError(f"controller {s!r} is a folder, expected a .fis file")
-    try:
-        return wrap_system(_cf.parse_fis(p.read_text()))
-    except ValueError as exc:
-        raise ValueError(f"controller {s}: {exc}") from None
+    return FuzzySystem.from_native(native)
 
 
 def fis_text(controller: Any) -> str:
@@ -144,15 +112,17 @@ def random_map(seed: int, **options: Any) -> Any:
 # ------------------------------------------------------------------ single episodes
 
 def run_episode(controller: Any, world_map: Any, *, seed: int = 0, noise: float = 0.0,
-                dropout: float = 0.0, max_steps: int = 2000, trace: bool = True
+                dropout: float = 0.0, max_steps: int | None = None, trace: bool = True
                 ) -> tuple[dict[str, Any], Any]:
-    """One episode of ``controller`` on ``world_map`` with the simulator's own runner:
-    (metrics dict, :class:`iaofc.sim.Episode`)."""
+    """Deprecated: ``iaofc.sim.run_episode(world_map, controller, noise_sigma=...)`` (map first,
+    as everywhere) and its ``metrics()``. Returns (metrics dict, :class:`iaofc.sim.Episode`)."""
     from .. import sim
 
-    ep = sim.run_episode(load_map(world_map), as_controller(controller), seed=int(seed),
-                         trace=trace, noise_sigma=float(noise), dropout=float(dropout),
-                         max_steps=int(max_steps))
+    warnings.warn("iaofc.tuning._inputs.run_episode(controller, map, noise=...) is deprecated; use "
+                  "iaofc.sim.run_episode(map, controller, noise_sigma=...)", DeprecationWarning, stacklevel=2)
+    kw: dict[str, Any] = {} if max_steps is None else {"max_steps": int(max_steps)}
+    ep = sim.run_episode(load_map(world_map), controller, seed=int(seed), trace=trace,
+                         noise_sigma=float(noise), dropout=float(dropout), **kw)
     return ep.metrics(), ep
 
 

@@ -6,6 +6,7 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 
 from .._checks import text
+from .._tables import markdown_table
 from . import _inputs
 
 
@@ -13,44 +14,49 @@ def _fmt_num(v: float) -> str:
     return f"{v:.6g}"
 
 
+def _shape_name(shape: str) -> str:
+    return shape[:1].upper() + shape[1:]
+
+
+def format_params(params: Sequence[float], scale: float, lag_left: float, lag_right: float,
+                  type2: bool = True) -> str:
+    """The paper's parameter notation, e.g. ``[0.03635 6.94e-18],[1],[0.2 0.2]`` (type-1: the
+    upper parameters only)."""
+    up = "[" + " ".join(_fmt_num(p) for p in params) + "]"
+    if not type2:
+        return up
+    return f"{up},[{_fmt_num(scale)}],[{_fmt_num(lag_left)} {_fmt_num(lag_right)}]"
+
+
 def format_mf(shape: str, params: Sequence[float], scale: float, lag_left: float,
               lag_right: float, type2: bool = True) -> str:
     """The paper's notation, e.g. ``Gaussmf [0.03635 6.94e-18],[1],[0.2 0.2]``."""
-    up = "[" + " ".join(_fmt_num(p) for p in params) + "]"
-    name = shape[:1].upper() + shape[1:]
-    if not type2:
-        return f"{name} {up}"
-    return f"{name} {up},[{_fmt_num(scale)}],[{_fmt_num(lag_left)} {_fmt_num(lag_right)}]"
+    return f"{_shape_name(shape)} {format_params(params, scale, lag_left, lag_right, type2)}"
 
 
 def mf_rows(system: Any) -> list[dict[str, Any]]:
-    """Every MF of ``system`` in Table 7 order: variable, term, shape, params, scale, lags."""
-    from .._core import tuning as _ct
-
-    native = _inputs.native_system(system)
-    type2 = bool(native.is_type2) if not callable(getattr(native, "is_type2", None)) else bool(native.is_type2())
+    """Every MF of ``system`` in Table 7 order (inputs first, then outputs; variables and terms in
+    index order): variable, term, shape, params, scale, lags, and the paper's notation."""
+    fs = _inputs.wrap_system(_inputs.native_system(system))
+    type2 = bool(fs.is_type2)
     rows = []
-    for r in _ct.mf_table(native):
-        rows.append({"variable": r.variable, "term": r.term, "shape": r.shape,
-                     "input": r.is_input, "params": list(r.params), "scale": r.scale,
-                     "lag": [r.lag_left, r.lag_right],
-                     "text": format_mf(r.shape, r.params, r.scale, r.lag_left, r.lag_right, type2)})
+    for kind, variable, mf in fs.mfs():
+        rows.append({"variable": variable, "term": mf.name, "shape": mf.shape,
+                     "input": kind == "input", "params": list(mf.params), "scale": mf.scale,
+                     "lag": list(mf.lag),
+                     "text": format_mf(mf.shape, mf.params, mf.scale, mf.lag[0], mf.lag[1], type2)})
     return rows
 
 
 def table_rows(system: Any) -> list[list[str]]:
     """Rows ``[variable, term, membership function, parameters]`` as in the paper's Table 7."""
-    out = []
-    for r in mf_rows(system):
-        shape = r["shape"][:1].upper() + r["shape"][1:]
-        params = r["text"].split(" ", 1)[1]
-        out.append([r["variable"], r["term"], shape, params])
-    return out
+    fs = _inputs.wrap_system(_inputs.native_system(system))
+    type2 = bool(fs.is_type2)
+    return [[variable, mf.name, _shape_name(mf.shape), format_params(mf.params, mf.scale, mf.lag[0], mf.lag[1], type2)]
+            for _, variable, mf in fs.mfs()]
 
 
 def table_markdown(system: Any, title: str | None = None) -> str:
-    from ..reproduce.report import markdown_table
-
     rows, last = [], None
     for var, term, shape, params in table_rows(system):
         rows.append([var if var != last else "", term, shape, params])

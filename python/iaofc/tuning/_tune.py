@@ -18,14 +18,14 @@ import math
 import os
 import time
 from pathlib import Path
-from typing import Any, Callable, Iterable, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from .._checks import path_text, text
-from .._core.fuzzy import MAX_BATCH_THREADS as _MAX_THREADS
+from .._checks import path_text
 from .._io import atomic_write_bytes
 from . import _inputs
+from ._config import DEPRECATED_NAMES, TuneConfig
 from ._executor import map_tasks
 from ._result import TuneResult
 from ._space import ParameterSpace
@@ -33,33 +33,6 @@ from ._space import ParameterSpace
 CHECKPOINT_FORMAT = "iaofc-tune-checkpoint/2"  # /2: the log carries a SHA-256
 _CHECKPOINT_FORMAT_1 = "iaofc-tune-checkpoint/1"
 OUTCOMES = ("goal", "collision", "timeout")
-
-
-def _seeds(episode_seeds: int | Sequence[int]) -> list[int]:
-    if isinstance(episode_seeds, (int, np.integer)):
-        if episode_seeds < 1:
-            raise ValueError(f"episode_seeds must be >= 1, got {episode_seeds}")
-        return list(range(int(episode_seeds)))
-    s = [int(v) for v in episode_seeds]
-    if not s:
-        raise ValueError("episode_seeds: give at least one seed")
-    if any(v < 0 for v in s):
-        raise ValueError(f"episode_seeds must be non-negative, got {s}")
-    return s
-
-
-def _algo_options(options: dict[str, Any]) -> dict[str, float | str]:
-    out: dict[str, float | str] = {}
-    for k, v in options.items():
-        if isinstance(v, bool):
-            out[k] = float(v)
-        elif isinstance(v, (int, float, np.integer, np.floating)):
-            out[k] = float(v)
-        elif isinstance(v, str):
-            out[k] = text(v, f"option {k!r}")
-        else:
-            raise TypeError(f"option {k!r} must be a number or a string, got {type(v).__name__}")
-    return out
 
 
 def _fingerprint(cfg: dict[str, Any]) -> str:
@@ -137,9 +110,24 @@ def load_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
     return out
 
 
+def _noise_spellings(cfg: dict[str, Any]) -> list[dict[str, Any]]:
+    """``cfg`` and, for the paper's robot with sensor noise, the same configuration under the
+    other spelling: ``noise=x`` (deprecated; the top-level ``noise``) and ``noise_sigma=x`` (an
+    episode keyword) run the same episodes, so a checkpoint of either resumes with either."""
+    out = [cfg]
+    episode = cfg.get("episode")
+    if cfg.get("noise") == 0.0 and episode is not None and list(episode) == ["noise_sigma"]:
+        alt = {k: v for k, v in cfg.items() if k != "episode"}
+        alt["noise"] = float(episode["noise_sigma"])
+        out.append(alt)
+    elif cfg.get("noise") and episode is None:
+        out.append({**cfg, "noise": 0.0, "episode": {"noise_sigma": cfg["noise"]}})
+    return out
+
+
 def _check_resume(path: Path, ck: dict[str, Any], cfg: dict[str, Any]) -> None:
     old = ck["meta"]["config"]
-    if ck["meta"]["fingerprint"] == _fingerprint(cfg):
+    if ck["meta"]["fingerprint"] in {_fingerprint(c) for c in _noise_spellings(cfg)}:
         return
     diff = sorted(k for k in set(old) | set(cfg) if old.get(k) != cfg.get(k))
     why = ""
@@ -176,86 +164,56 @@ def _metrics(arrays: dict[str, np.ndarray], map_names: Sequence[str]) -> dict[st
     return out
 
 
-def _episode_keywords(options: dict[str, Any]) -> dict[str, Any]:
-    """Pop the simulator's episode keywords (robot, sensor, guidance, cost, laser, ...; the
-    names of iaofc.sim.episode.OPTION_NAMES) out of ``options``; the rest are the optimizer's."""
-    from ..sim.episode import OPTION_NAMES
-
-    return {k: options.pop(k) for k in list(options) if k in OPTION_NAMES}
-
-
-def _problem(space: Any, maps_n: list, seeds: list[int], max_steps: int, noise: float, dropout: float,
-             clearance: bool, type1: bool, threads: int, episode: dict[str, Any] | None) -> Any:
-    """The native NavigationProblem: the paper's robot from the plain arguments, or, with
-    ``episode`` keywords, exactly the episodes run_episode(**episode) runs."""
+def _problem(space: Any, maps_n: list, config: TuneConfig, clearance: bool) -> Any:
+    """The native NavigationProblem of ``config``'s episodes (clearance on for the metrics)."""
     from .._core import tuning as _ct
 
-    if not episode:
-        return _ct.NavigationProblem(space.native, maps_n, seeds, int(max_steps), 10.0, float(noise),
-                                     float(dropout), bool(clearance), bool(type1), threads)
-    from ..sim.episode import episode_options
-
-    kw = dict(episode)
-    kw.setdefault("max_steps", int(max_steps))
-    if noise:
-        kw.setdefault("noise_sigma", float(noise))
-    if dropout:
-        kw.setdefault("dropout", float(dropout))
-    kw["clearance"] = bool(clearance)
-    return _ct.NavigationProblem(space.native, maps_n, seeds, episode_options(0, **kw), bool(type1), threads)
+    return _ct.NavigationProblem(space.native, maps_n, config.navigation_options(clearance))
 
 
-def evaluate_controller(controller: Any, maps: Any, episode_seeds: int | Sequence[int] = 1, *,
-                        noise: float = 0.0, dropout: float = 0.0, max_steps: int = 2000,
-                        type1: bool = False, n_threads: int | None = None,
-                        **episode: Any) -> dict[str, Any]:
-    """A controller's mean cost and per-map metrics on ``maps`` (the same episodes ``tune`` runs;
-    ``episode``: the simulator's episode keywords, as for ``tune``)."""
-    unknown = set(episode) - set(_episode_keywords(dict(episode)))
+def evaluate_controller(controller: Any, maps: Any, episode_seeds: int | Sequence[int] = 1,
+                        **options: Any) -> dict[str, Any]:
+    """A controller's mean cost and per-map metrics on ``maps``: the same episodes ``tune`` runs.
+
+    ``options``: ``dropout``, ``max_steps``, ``type1``, ``threads`` and the simulator's episode
+    keywords (``noise_sigma``, ``robot``, ...; ``iaofc.sim.episode.OPTION_NAMES``), as for
+    ``tune``. ``noise`` and ``n_threads`` are deprecated spellings of ``noise_sigma`` and
+    ``threads``."""
+    from ..sim.episode import OPTION_NAMES
+
+    allowed = {*TuneConfig.EPISODE_FIELDS, *DEPRECATED_NAMES, *OPTION_NAMES}
+    unknown = set(options) - allowed
     if unknown:
         raise TypeError(f"unknown option(s) {sorted(unknown)} (episode options: iaofc.sim.episode.OPTION_NAMES)")
+    config = TuneConfig.from_keywords(episode_seeds=episode_seeds, **options)
     maps_n, names = _inputs.resolve_maps(maps)
     space = ParameterSpace(controller)
-    prob = _problem(space, maps_n, _seeds(episode_seeds), max_steps, noise, dropout, True, type1,
-                    int(n_threads or 0), episode)
+    prob = _problem(space, maps_n, config, True)
     x = space.encode()[None, :]
     arr = prob.episodes(x)
     return {"cost": float(np.mean(arr["cost"])), "metrics": _metrics(arr, names)}
 
 
-def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_iter: int,
-               seed: int, run_key: int, progress: bool, checkpoint: str | os.PathLike | None,
-               params: str, freeze: Sequence[str], split_lag: bool, radius: float,
-               seeds: list[int], seed_start: bool,
-               noise: float, dropout: float, max_steps: int, type1: bool, n_threads: int | None,
-               max_evals: int | None, checkpoint_every: int,
-               callback: Callable[[dict[str, Any]], Any] | None,
-               options: dict[str, float | str], desc: str | None = None,
-               episode: dict[str, Any] | None = None) -> TuneResult:
+def _tune_once(controller: Any, maps: Any, config: TuneConfig, *, run_key: int, progress: bool,
+               checkpoint: str | os.PathLike | None,
+               callback: Callable[[dict[str, Any]], Any] | None, desc: str | None = None) -> TuneResult:
     from .._core import tuning as _ct
     from .._optional import progress_bar
 
     t0 = time.perf_counter()
-    method = text(method, "method")
-    space = ParameterSpace(controller, tune=params, freeze=freeze, split_lag=split_lag,
-                           radius=radius)
+    c = config
+    space = ParameterSpace(controller, tune=c.params, freeze=c.freeze, split_lag=c.split_lag,
+                           radius=c.radius)
     maps_n, names = _inputs.resolve_maps(maps)
-    threads = int(n_threads or 0)
-    prob = _problem(space, maps_n, seeds, max_steps, noise, dropout, False, type1, threads, episode)
+    prob = _problem(space, maps_n, c, False)
     # The start controller is individual 0 of the initial population, so the result can
     # never be worse than it on these episodes.
-    x0 = np.ascontiguousarray(space.encode()[None, :], dtype=float) if seed_start else None
-    run = _ct.TuningRun(prob, method, int(pop_size), int(max_iter), int(seed), int(run_key),
-                        -1 if max_evals is None else int(max_evals), options, x0)
-    cfg = {"method": method, "pop_size": int(pop_size), "max_iter": int(max_iter), "seed": int(seed),
-           "run": int(run_key), "options": options, "names": space.names, "radius": float(radius),
-           "bounds": hashlib.sha256(space.bounds.tobytes()).hexdigest(),
-           "controller": hashlib.sha256(_inputs.fis_text(controller).encode()).hexdigest(),
-           "maps": [_inputs.map_fingerprint(m) for m in maps_n], "seeds": seeds,
-           "noise": float(noise), "dropout": float(dropout), "max_steps": int(max_steps),
-           "type1": bool(type1), "max_evals": max_evals, "seed_start": bool(seed_start)}
-    if episode:  # (absent for the paper's robot: old checkpoints stay valid)
-        cfg["episode"] = {k: episode[k] for k in sorted(episode)}
+    x0 = np.ascontiguousarray(space.encode()[None, :], dtype=float) if c.seed_start else None
+    run = _ct.TuningRun(prob, c.method, c.pop_size, c.max_iter, c.seed, int(run_key),
+                        -1 if c.max_evals is None else int(c.max_evals), c.options, x0)
+    cfg = c.checkpoint_config(run_key=run_key, names=space.names, bounds=space.bounds,
+                              controller_fis=_inputs.fis_text(controller),
+                              map_fingerprints=[_inputs.map_fingerprint(m) for m in maps_n])
     ck_path = Path(checkpoint) if checkpoint is not None else None
     if ck_path is not None and ck_path.exists():
         ck = load_checkpoint(ck_path)
@@ -263,8 +221,8 @@ def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_it
         run.set_replay(ck["sizes"].tolist(), ck["hashes"].tolist(), ck["values"].tolist())
 
     interrupted = False
-    bar = progress_bar(total=int(max_iter), disable=not progress, desc=desc or f"tune {method}",
-               unit="it", leave=False)
+    bar = progress_bar(total=c.max_iter, disable=not progress, desc=desc or f"tune {c.method}",
+                       unit="it", leave=False)
     last_ck = 0
     try:
         while not run.done:
@@ -278,7 +236,7 @@ def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_it
                 callback({"iteration": run.iterations, "nfev": run.nfev, "cost": run.best_f,
                           "x": np.asarray(run.best_x), "replaying": run.replaying})
             if (ck_path is not None and not run.replaying
-                    and run.iterations - last_ck >= checkpoint_every):
+                    and run.iterations - last_ck >= c.checkpoint_every):
                 save_checkpoint(ck_path, cfg, run)
                 last_ck = run.iterations
     except KeyboardInterrupt:
@@ -293,7 +251,7 @@ def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_it
     x = np.asarray(run.best_x, dtype=float)
     tuned = space.decode(x)
     # Metrics of the tuned and of the start controller on the tuning episodes (clearance on).
-    mprob = _problem(space, maps_n, seeds, max_steps, noise, dropout, True, type1, threads, episode)
+    mprob = _problem(space, maps_n, c, True)
     arr = mprob.episodes(np.vstack([x, space.encode()]))
     first = {k: v[:1] for k, v in arr.items()}
     initial_cost = float(np.mean(arr["cost"][1]))
@@ -301,62 +259,62 @@ def _tune_once(controller: Any, maps: Any, *, method: str, pop_size: int, max_it
     return TuneResult(
         x=x, names=space.names, fun=float(run.best_f), cost=float(run.best_f), controller=tuned,
         metrics=_metrics(first, names), history=history, nit=int(run.iterations),
-        nfev=int(run.nfev), evaluated=int(run.evaluated), method=method, seed=int(seed),
-        run=int(run_key), pop_size=int(pop_size), max_iter=int(max_iter), maps=list(names),
-        episode_seeds=list(seeds), initial_cost=initial_cost,
+        nfev=int(run.nfev), evaluated=int(run.evaluated), method=c.method, seed=c.seed,
+        run=int(run_key), pop_size=c.pop_size, max_iter=c.max_iter, maps=list(names),
+        episode_seeds=list(c.episode_seeds), initial_cost=initial_cost,
         wall_time=time.perf_counter() - t0, interrupted=interrupted,
         success=not interrupted, status=1 if interrupted else 0,
         message="interrupted: best result so far" if interrupted else
         f"finished {run.iterations} iterations")
 
 
-def make_task(controller_fis: str, maps: Any, *, method: str = "IAO", pop_size: int = 50,
-              max_iter: int = 100, seed: int = 0, run_key: int = 0, params: str = "all",
-              freeze: Sequence[str] = (), split_lag: bool = False, radius: float = 0.1,
-              episode_seeds: int | Sequence[int] = 1, noise: float = 0.0, dropout: float = 0.0,
-              max_steps: int = 2000, type1: bool = False, n_threads: int | None = None,
-              max_evals: int | None = None, checkpoint: str | None = None,
-              checkpoint_every: int = 5, seed_start: bool = True, **options: Any) -> dict[str, Any]:
-    """One tuning run as a picklable task for :func:`run_task` (executors, Dask)."""
-    episode = _episode_keywords(options)
-    return dict(controller_fis=controller_fis, maps=maps, method=str(method),
-                pop_size=int(pop_size), max_iter=int(max_iter), seed=int(seed),
-                run_key=int(run_key), progress=False, checkpoint=checkpoint, params=str(params),
-                freeze=list(freeze), split_lag=bool(split_lag), radius=float(radius),
-                seeds=_seeds(episode_seeds), seed_start=bool(seed_start),
-                noise=float(noise), dropout=float(dropout), max_steps=int(max_steps),
-                type1=bool(type1), n_threads=n_threads, max_evals=max_evals,
-                checkpoint_every=int(checkpoint_every), callback=None,
-                episode=episode, options=_algo_options(options))
+def _task(controller_fis: str, maps: Any, config: TuneConfig, run_key: int,
+          checkpoint: str | None) -> dict[str, Any]:
+    return dict(controller_fis=controller_fis, maps=maps, config=config, run_key=int(run_key),
+                checkpoint=checkpoint)
+
+
+def make_task(controller: Any, maps: Any, *, run_key: int = 0, checkpoint: str | None = None,
+              **options: Any) -> dict[str, Any]:
+    """One tuning run as a picklable task for :func:`run_task` (executors, Dask).
+
+    ``controller``: ``.fis`` text, or anything ``tune`` takes (a FuzzySystem, a preset name, a
+    ``.fis`` path); ``maps``: anything ``tune`` takes (sent as built-in names or JSON dicts);
+    ``options``: ``tune``'s keywords (:class:`TuneConfig`). The run is run ``run_key`` of the seed."""
+    fis = controller if isinstance(controller, str) and "[System]" in controller else _inputs.fis_text(controller)
+    return _task(fis, _inputs.portable_maps(maps), TuneConfig.from_keywords(**options), run_key, checkpoint)
 
 
 def run_task(task: dict[str, Any]) -> TuneResult:
-    """Run a task made by :func:`make_task` (what executor workers call)."""
-    return _run_task(task)
-
-
-def _run_task(task: dict[str, Any]) -> TuneResult:
-    """One repeat, as sent to an executor (module-level, so spawned workers can unpickle it)."""
-    task = dict(task)
-    controller = _inputs.parse_fis_text(task.pop("controller_fis"))
-    return _tune_once(controller, task.pop("maps"), **task)
+    """Run a task made by :func:`make_task` (what executor workers call; module-level, so spawned
+    workers can unpickle it)."""
+    controller = _inputs.parse_fis_text(task["controller_fis"])
+    return _tune_once(controller, task["maps"], task["config"], run_key=task["run_key"], progress=False,
+                      checkpoint=task["checkpoint"], callback=None)
 
 
 def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
          max_iter: int = 100, seed: int = 0, progress: bool = True,
          checkpoint: str | os.PathLike | None = None, executor: Any = None, *,
-         repeats: int = 1, params: str | Sequence[str] = "all",
-         freeze: Iterable[str] | str | None = None, split_lag: bool = False, radius: float = 0.1,
-         episode_seeds: int | Sequence[int] = 1, noise: float = 0.0, dropout: float = 0.0,
-         max_steps: int = 2000, type1: bool = False, n_threads: int | None = None,
-         max_evals: int | None = None, checkpoint_every: int = 5, seed_start: bool = True,
-         callback: Callable[[dict[str, Any]], Any] | None = None, **options: Any) -> TuneResult:
+         repeats: int = 1, callback: Callable[[dict[str, Any]], Any] | None = None,
+         **options: Any) -> TuneResult:
     """Tune ``controller``'s membership functions so it drives well on ``maps``.
 
-    controller   a FuzzySystem (e.g. ``iaofc.fuzzy.paper_controller(1)``) or a ``.fis`` path
+    controller   a FuzzySystem (e.g. ``iaofc.fuzzy.paper_controller(1)``), a ``.fis`` path or a
+                 preset name (``table1``, ``table7``)
     maps         a map, a built-in map name (``"static-complex"``), a JSON path, or a list of them
     method       optimizer name (IAO, AO, PSOGWO, LSSA, FASSA, EOSMICOA, ...); ``**options`` are
                  that optimizer's options
+    checkpoint   a file written every ``checkpoint_every`` iterations and at the end; if it exists,
+                 the run resumes from it (bit-identical to an uninterrupted run)
+    repeats      independent runs (run keys 0..repeats-1 of ``seed``); the best is returned and all
+                 are summarised in ``result.runs``. With ``executor`` (any concurrent.futures
+                 executor, e.g. :func:`process_pool`, or a dask ``distributed.Client``) they run there.
+    callback     called after every iteration with a dict (iteration, nfev, cost, x); raising
+                 KeyboardInterrupt (or Ctrl-C) stops the run and returns the best so far
+
+    The other keywords are the settings of :class:`TuneConfig` (defaults there):
+
     params, freeze, split_lag   which parameters are tuned (see :class:`ParameterSpace`)
     radius       the search box: the start controller's values +/- radius x each parameter's full
                  range (default 0.1: tuning refines the designed controller, as the paper does;
@@ -366,47 +324,26 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
                  a purely random initial population
     episode_seeds an int n (seeds 0..n-1) or a list of sensor-noise seeds run on every map;
                  the cost is the mean over maps x seeds of the paper's episode cost
-    noise, dropout  sensor noise while tuning; max_steps the episode timeout
-    checkpoint   a file written every ``checkpoint_every`` iterations and at the end; if it exists,
-                 the run resumes from it (bit-identical to an uninterrupted run)
-    repeats      independent runs (run keys 0..repeats-1 of ``seed``); the best is returned and all
-                 are summarised in ``result.runs``. With ``executor`` (any concurrent.futures
-                 executor, e.g. :func:`process_pool`, or a dask ``distributed.Client``) they run there.
-    **options    the optimizer's options, and the simulator's episode keywords (the names of
-                 ``iaofc.sim.episode.OPTION_NAMES``: robot, sensor, guidance, cost, laser,
-                 guidance and robot options, ...), which make the tuning episodes exactly those of
-                 ``run_episode(**keywords)``; e.g. BARN: ``iaofc.tune(c, barn.worlds("train")[:10],
-                 cost="barn", **barn.protocol_options())``. Without them: the paper's robot
-                 (``noise``, ``dropout``, ``max_steps`` as given)
-    callback     called after every iteration with a dict (iteration, nfev, cost, x); raising
-                 KeyboardInterrupt (or Ctrl-C) stops the run and returns the best so far
+    dropout, max_steps, type1   sensor dropout, the episode timeout, drive type-1
+    threads      OpenMP threads for the episodes (default: all; results do not depend on it)
+    max_evals, checkpoint_every the evaluation budget, iterations between checkpoint writes
+    **options    the simulator's episode keywords (the names of ``iaofc.sim.episode.OPTION_NAMES``:
+                 noise_sigma, robot, sensor, guidance, cost, laser, guidance and robot options, ...),
+                 which make the tuning episodes exactly those of ``run_episode(**keywords)``; e.g.
+                 BARN: ``iaofc.tune(c, barn.worlds("train")[:10], cost="barn",
+                 **barn.protocol_options())``; without them: the paper's robot. Every other
+                 keyword is the optimizer's option.
+
+    ``n_threads`` and ``noise`` are the deprecated spellings of ``threads`` and ``noise_sigma``
+    (DeprecationWarning; ``noise`` keeps its old checkpoint configuration).
     """
-    if int(pop_size) < 2:
-        raise ValueError(f"pop_size must be >= 2, got {pop_size}")
-    if int(max_iter) < 1:
-        raise ValueError(f"max_iter must be >= 1, got {max_iter}")
+    config = TuneConfig.from_keywords(method=method, pop_size=pop_size, max_iter=max_iter, seed=seed,
+                                      **options).validate()
     if int(repeats) < 1:
         raise ValueError(f"repeats must be >= 1, got {repeats}")
-    if int(checkpoint_every) < 1:
-        raise ValueError(f"checkpoint_every must be >= 1, got {checkpoint_every}")
-    if int(max_steps) < 1:
-        raise ValueError(f"max_steps must be >= 1, got {max_steps}")
-    if n_threads is not None and not 0 <= int(n_threads) <= _MAX_THREADS:
-        raise ValueError(f"n_threads must be in [0, {_MAX_THREADS}] (0: OpenMP's default), got {n_threads}")
-    controller = _inputs.as_controller(controller)
-    if isinstance(params, (list, tuple)):
-        params = ",".join(params)
-    freeze = [freeze] if isinstance(freeze, str) else list(freeze or [])
+    controller = _inputs.as_system(controller)
     if checkpoint is not None:
         checkpoint = path_text(checkpoint, "checkpoint")
-    episode = _episode_keywords(options)  # the simulator's keywords; the rest are the optimizer's
-    common: dict[str, Any] = dict(method=text(method, "method"), pop_size=int(pop_size), max_iter=int(max_iter),
-                  seed=int(seed), params=str(params), freeze=freeze, split_lag=bool(split_lag),
-                  radius=float(radius), seed_start=bool(seed_start),
-                  seeds=_seeds(episode_seeds), noise=float(noise), dropout=float(dropout),
-                  max_steps=int(max_steps), type1=bool(type1), n_threads=n_threads,
-                  max_evals=max_evals, checkpoint_every=int(checkpoint_every),
-                  episode=episode, options=_algo_options(options))
 
     def ck(r: int) -> str | None:
         if checkpoint is None:
@@ -417,15 +354,15 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
         return str(p.with_name(f"{p.stem}.run{r}{p.suffix}"))
 
     if repeats == 1 and executor is None:
-        return _tune_once(controller, maps, run_key=0, progress=progress, checkpoint=ck(0),
-                          callback=callback, **common)
+        return _tune_once(controller, maps, config, run_key=0, progress=progress, checkpoint=ck(0),
+                          callback=callback)
 
     if executor is None:
         results = []
         for r in range(repeats):
-            results.append(_tune_once(controller, maps, run_key=r, progress=progress,
+            results.append(_tune_once(controller, maps, config, run_key=r, progress=progress,
                                       checkpoint=ck(r), callback=callback,
-                                      desc=f"{method} run {r + 1}/{repeats}", **common))
+                                      desc=f"{config.method} run {r + 1}/{repeats}"))
             if results[-1].interrupted:
                 break
     else:
@@ -433,13 +370,12 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
             raise ValueError("callback cannot be used with an executor (it would run in the workers)")
         maps_portable = _inputs.portable_maps(maps)
         fis = _inputs.fis_text(controller)
-        tasks = [dict(controller_fis=fis, maps=maps_portable, run_key=r, progress=False,
-                      checkpoint=ck(r), callback=None, **common) for r in range(repeats)]
+        tasks = [_task(fis, maps_portable, config, r, ck(r)) for r in range(repeats)]
         from .._optional import progress_bar
 
-        with progress_bar(total=repeats, disable=not progress, desc=f"tune {method} x{repeats}",
-                  unit="run") as bar:
-            results = map_tasks(_run_task, tasks, executor, progress=lambda i: bar.update(1))
+        with progress_bar(total=repeats, disable=not progress, desc=f"tune {config.method} x{repeats}",
+                          unit="run") as bar:
+            results = map_tasks(run_task, tasks, executor, progress=lambda i: bar.update(1))
     return combine_repeats(results)
 
 

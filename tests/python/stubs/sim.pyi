@@ -484,6 +484,25 @@ class Controller:
     @property
     def name(self) -> str: ...
 
+class SpeedLaw:
+    """
+    The fuzzy controller's speed: v_max * clamp(min reading / slow_distance, min_fraction, 1).
+    """
+
+    def __init__(self) -> None: ...
+
+    @property
+    def slow_distance(self) -> float: ...
+
+    @slow_distance.setter
+    def slow_distance(self, arg: float, /) -> None: ...
+
+    @property
+    def min_fraction(self) -> float: ...
+
+    @min_fraction.setter
+    def min_fraction(self, arg: float, /) -> None: ...
+
 class FuzzyController(Controller):
     def __init__(self, system: iaofc._core.fuzzy.FuzzySystem, slow_distance: float = 0.5, min_fraction: float = 0.2) -> None: ...
 

@@ -10,34 +10,6 @@ import iaofc._core.fuzzy
 import iaofc._core.sim
 
 
-class MfRow:
-    @property
-    def variable(self) -> str: ...
-
-    @property
-    def term(self) -> str: ...
-
-    @property
-    def shape(self) -> str: ...
-
-    @property
-    def is_input(self) -> bool: ...
-
-    @property
-    def params(self) -> list[float]: ...
-
-    @property
-    def scale(self) -> float: ...
-
-    @property
-    def lag_left(self) -> float: ...
-
-    @property
-    def lag_right(self) -> float: ...
-
-def mf_table(system: iaofc._core.fuzzy.FuzzySystem) -> list[MfRow]:
-    """Every MF of the system in the paper's Table 7 layout (inputs first)."""
-
 class ParameterSpace:
     def __init__(self, system: iaofc._core.fuzzy.FuzzySystem, tune: str = 'all', freeze: Sequence[str] = [], split_lag: bool = False, radius: float = 0.0) -> None: ...
 
@@ -68,15 +40,64 @@ class ParameterSpace:
 
     def repair(self, x: Annotated[NDArray[numpy.float64], dict(shape=(None,), writable=False)]) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C')]: ...
 
+class NavigationOptions:
+    """Everything a NavigationProblem runs besides its space and maps."""
+
+    def __init__(self) -> None: ...
+
+    @property
+    def episode(self) -> iaofc._core.sim.EpisodeOptions:
+        """
+        The episodes' options (robot, noise, tolerance, timeout; the seed is replaced per episode).
+        """
+
+    @episode.setter
+    def episode(self, arg: iaofc._core.sim.EpisodeOptions, /) -> None: ...
+
+    @property
+    def seeds(self) -> list[int]:
+        """Episode (sensor-noise) seeds run on every map."""
+
+    @seeds.setter
+    def seeds(self, arg: Sequence[int], /) -> None: ...
+
+    @property
+    def speed(self) -> iaofc._core.sim.SpeedLaw:
+        """The fuzzy controller's speed law."""
+
+    @speed.setter
+    def speed(self, arg: iaofc._core.sim.SpeedLaw, /) -> None: ...
+
+    @property
+    def type1(self) -> bool:
+        """Drive with the decoded system made type-1 (lag 0, scale 1)."""
+
+    @type1.setter
+    def type1(self, arg: bool, /) -> None: ...
+
+    @property
+    def threads(self) -> int:
+        """OpenMP threads; <= 0: OpenMP's default."""
+
+    @threads.setter
+    def threads(self, arg: int, /) -> None: ...
+
 class NavigationProblem:
     @overload
-    def __init__(self, space: ParameterSpace, maps: Sequence[iaofc._core.sim.Map], seeds: Sequence[int] = [0], max_steps: int = 2000, goal_tolerance: float = 10.0, noise_sigma: float = 0.0, noise_dropout: float = 0.0, clearance: bool = False, type1: bool = False, threads: int = 0) -> None: ...
+    def __init__(self, space: ParameterSpace, maps: Sequence[iaofc._core.sim.Map], options: NavigationOptions = ...) -> None:
+        """
+        The mean episode cost of a candidate over every (map, seed) episode of `options`.
+        """
 
     @overload
-    def __init__(self, space: ParameterSpace, maps: Sequence[iaofc._core.sim.Map], seeds: Sequence[int], episode: iaofc._core.sim.EpisodeOptions, type1: bool = False, threads: int = 0) -> None:
+    def __init__(self, space: ParameterSpace, maps: Sequence[iaofc._core.sim.Map], seeds: Sequence[int], max_steps: int, goal_tolerance: float, noise_sigma: float, noise_dropout: float, clearance: bool, type1: bool, threads: int) -> None:
         """
-        The episodes of `episode` (any robot, sensor, guidance, cost; its seed is replaced per episode).
+        Deprecated (DeprecationWarning): the positional form; use options=NavigationOptions().
         """
+
+    @property
+    def options(self) -> NavigationOptions:
+        """A copy of the problem's options."""
 
     @property
     def dim(self) -> int: ...
