@@ -79,7 +79,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="search box: start value +/- RADIUS x full range (0 = full bounds; default 0.1)")
     t.add_argument("--episode-seeds", type=int, default=1, metavar="N",
                    help="noise seeds per map (default: %(default)s)")
-    t.add_argument("--noise", type=float, default=0.0, metavar="SIGMA",
+    t.add_argument("--noise-sigma", "--noise", dest="noise", type=float, default=0.0, metavar="SIGMA",
                    help="sensor noise sigma during tuning (default: %(default)g)")
     t.add_argument("--checkpoint", default=None, metavar="FILE",
                    help="checkpoint file: written every few iterations, resumed from if it exists")
@@ -99,7 +99,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="the controller to drive with (default: table1, the paper's Table 1)")
     u.add_argument("--seed", type=int, default=0,
                    help="seed of the sensor noise (default: %(default)s)")
-    u.add_argument("--noise", type=float, default=0.0, metavar="SIGMA",
+    u.add_argument("--noise-sigma", "--noise", dest="noise", type=float, default=0.0, metavar="SIGMA",
                    help="sensor noise sigma (default: %(default)g)")
     u.add_argument("--gif", default=None, metavar="FILE.gif", help="write an animation of the episode")
     u.add_argument("--plot", default=None, metavar="FILE.png", help="write the map with the path")

@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence, Union
@@ -484,13 +485,20 @@ class FuzzySystem:
         return arr
 
     def evaluate(self, x: Any, *, interval: bool = False, method: str | None = None,
-                 num_threads: int | None = None) -> Any:
+                 threads: int | None = None, num_threads: int | None = None) -> Any:
         """Evaluate for one input vector (1-D -> float) or a batch (N x num_inputs -> N values).
 
         With several outputs the values carry a last axis of length num_outputs. With
         ``interval=True`` returns ``(y, y_l, y_r)``. ``method`` overrides :attr:`type_reduction`
-        for this call. Batches run natively, in parallel (``num_threads``: default all).
+        for this call. Batches run natively, in parallel (``threads``: default all;
+        ``num_threads`` is its deprecated spelling).
         """
+        threads_name = "threads"
+        if num_threads is not None:
+            warnings.warn("the keyword num_threads is deprecated; use threads", DeprecationWarning, stacklevel=2)
+            if threads is not None:
+                raise TypeError("give threads or num_threads (deprecated), not both")
+            threads, threads_name = num_threads, "num_threads"
         # Fast path for the common single call: one vector, one output. Finiteness is
         # checked natively (ValueError naming the input).
         if type(x) is not np.ndarray or x.dtype != np.float64 or x.ndim != 1:
@@ -523,9 +531,10 @@ class FuzzySystem:
             if no == 1:
                 return (float(y[0]), float(yl[0]), float(yr[0])) if interval else float(y[0])
             return (y, yl, yr) if interval else y
-        threads = 0 if num_threads is None else int(num_threads)
+        n_given = threads
+        threads = 0 if n_given is None else int(n_given)
         if not 0 <= threads <= _native.MAX_BATCH_THREADS:
-            raise ValueError(f"num_threads must be in [0, {_native.MAX_BATCH_THREADS}], got {num_threads}")
+            raise ValueError(f"{threads_name} must be in [0, {_native.MAX_BATCH_THREADS}], got {n_given}")
         yl = np.empty((arr.shape[0], no))
         yr = np.empty((arr.shape[0], no))
         # Chunks, so that Ctrl-C is seen between them on very large batches.

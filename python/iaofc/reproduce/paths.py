@@ -19,7 +19,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ..tuning._config import DEFAULT_MAX_STEPS
+from ..tuning import DEFAULT_MAX_STEPS
 from .report import Report
 
 ALGORITHMS = ("IAO", "AO", "PSOGWO", "LSSA", "FASSA", "EOSMICOA")
