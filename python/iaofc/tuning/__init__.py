@@ -18,7 +18,7 @@ from ._space import ParameterSpace, format_mf, mf_rows, table_markdown, table_ro
 from ._tune import (CHECKPOINT_FORMAT, combine_repeats, evaluate_controller, load_checkpoint, make_task,
                     run_task, save_checkpoint, tune)
 
-__all__ = ["ParameterSpace", "TuneConfig", "DEFAULT_MAX_STEPS", "TuneResult", "tune", "make_task", "run_task", "evaluate_controller",
-           "process_pool",
+__all__ = ["ParameterSpace", "TuneConfig", "DEFAULT_MAX_STEPS", "TuneResult", "tune", "make_task", "run_task",
+           "evaluate_controller", "process_pool",
            "as_executor", "map_tasks", "load_checkpoint", "save_checkpoint", "combine_repeats",
            "CHECKPOINT_FORMAT", "format_mf", "mf_rows", "table_markdown", "table_rows"]

@@ -123,7 +123,8 @@ class TuneConfig:
         mine["freeze"] = (freeze,) if isinstance(freeze, str) else tuple(freeze or ())
         if "episode_seeds" in mine:
             mine["episode_seeds"] = _seeds(mine["episode_seeds"])
-        conv: dict[str, Callable[[Any], Any]] = {"method": lambda v: text(v, "method"), "pop_size": int, "max_iter": int, "seed": int,
+        conv: dict[str, Callable[[Any], Any]] = {
+                "method": lambda v: text(v, "method"), "pop_size": int, "max_iter": int, "seed": int,
                 "params": str, "split_lag": bool, "radius": float, "seed_start": bool,
                 "dropout": float, "max_steps": int, "type1": bool, "checkpoint_every": int,
                 "legacy_noise": float}
