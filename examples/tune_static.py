@@ -17,7 +17,6 @@ import iaofc
 from iaofc.fuzzy import paper_controller
 from iaofc.reproduce.figures import plot_paths
 from iaofc.reproduce.paths import PROFILES
-from iaofc.tuning import _inputs
 from iaofc._io import atomic_savefig
 
 
@@ -38,8 +37,8 @@ def main() -> None:
     print(result.table_markdown())
     result.save_controller(out / "tuned_static.fis")
     result.save(out / "tuned_static.json")
-    traces = {"Table 1": _inputs.run_episode(paper_controller(1), "static-complex")[1],
-              "tuned": _inputs.run_episode(result.controller, "static-complex")[1]}
+    traces = {"Table 1": iaofc.sim.run_episode("static-complex", paper_controller(1), trace=True),
+              "tuned": iaofc.sim.run_episode("static-complex", result.controller, trace=True)}
     atomic_savefig(plot_paths("static-complex", traces, title="Table 1 vs tuned"), out / "tuned_static.png")
     print(f"wrote {out}/tuned_static.fis, tuned_static.json, tuned_static.png")
 
