@@ -9,19 +9,6 @@ namespace iaofc::fuzzy {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct ShapeInfo {
-  Shape shape;
-  const char* name;
-  std::size_t count;  // 0 for Linear (depends on inputs)
-};
-constexpr ShapeInfo kShapes[] = {
-    {Shape::Gauss, "gaussmf", 2},   {Shape::Gauss2, "gauss2mf", 4}, {Shape::GBell, "gbellmf", 3},
-    {Shape::Tri, "trimf", 3},       {Shape::Trap, "trapmf", 4},     {Shape::Sig, "sigmf", 2},
-    {Shape::DSig, "dsigmf", 4},     {Shape::PSig, "psigmf", 4},     {Shape::S, "smf", 2},
-    {Shape::Z, "zmf", 2},           {Shape::Pi, "pimf", 4},         {Shape::LinS, "linsmf", 2},
-    {Shape::LinZ, "linzmf", 2},     {Shape::Constant, "constant", 1}, {Shape::Linear, "linear", 0},
-};
-
 std::string fmt(double v) {
   std::ostringstream s;
   s.precision(17);
@@ -29,29 +16,6 @@ std::string fmt(double v) {
   return s.str();
 }
 }  // namespace
-
-const char* shape_name(Shape shape) {
-  for (const auto& s : kShapes)
-    if (s.shape == shape) return s.name;
-  return "?";
-}
-
-Shape parse_shape(const std::string& name) {
-  for (const auto& s : kShapes)
-    if (name == s.name) return s.shape;
-  throw std::invalid_argument("unknown MF shape '" + name +
-                              "' (expected gaussmf, gauss2mf, gbellmf, trimf, trapmf, sigmf, "
-                              "dsigmf, psigmf, smf, zmf, pimf, linsmf, linzmf, constant, linear)");
-}
-
-std::size_t shape_param_count(Shape shape, std::size_t num_inputs) {
-  if (shape == Shape::Linear) return num_inputs + 1;
-  for (const auto& s : kShapes)
-    if (s.shape == shape) return s.count;
-  return 0;
-}
-
-bool is_sugeno_shape(Shape shape) { return shape == Shape::Constant || shape == Shape::Linear; }
 
 // The core splits the two lag sides. Shapes that need not reach 1 between two centres
 // (gauss2mf with c1 > c2, dsigmf, psigmf) split at the midpoint of their centres.
@@ -112,12 +76,16 @@ void Membership::validate(const std::string& where, std::size_t num_inputs) cons
   auto positive = [&](int i, const char* what) {
     if (!(p[i] > 0.0)) fail(std::string(what) + " must be > 0, got " + fmt(p[i]));
   };
-  auto sorted = [&](std::size_t n, const char* names) {
-    for (std::size_t i = 1; i < n; ++i)
-      if (p[i - 1] > p[i])
-        fail(std::string(shape_name(shape)) + " parameters must satisfy " + names + ", got " +
-             fmt(p[i - 1]) + " > " + fmt(p[i]));
-  };
+  // Ordered feet (trimf, trapmf, pimf, smf, zmf, linsmf, linzmf): "a <= b <= c" from the table.
+  const ShapeInfo& info = shape_info(shape);
+  for (std::size_t i = 1; i < info.ordered_feet; ++i)
+    if (p[i - 1] > p[i]) {
+      std::string order = info.param_names[0];
+      for (std::size_t k = 1; k < info.ordered_feet; ++k) order += std::string(" <= ") + info.param_names[k];
+      fail(std::string(info.name) + " parameters must satisfy " + order + ", got " + fmt(p[i - 1]) + " > " +
+           fmt(p[i]));
+    }
+  // The shapes' own domains (MATLAB's formulas divide by these).
   switch (shape) {
     case Shape::Gauss: positive(0, "sigma"); break;
     case Shape::Gauss2: positive(0, "sigma1"); positive(2, "sigma2"); break;
@@ -125,13 +93,7 @@ void Membership::validate(const std::string& where, std::size_t num_inputs) cons
       if (p[0] == 0.0) fail("gbellmf width a must be non-zero, got 0");
       positive(1, "gbellmf slope b");
       break;
-    case Shape::Tri: sorted(3, "a <= b <= c"); if (p[0] == p[2]) fail("trimf has zero width (a == c)"); break;
-    case Shape::Trap: sorted(4, "a <= b <= c <= d"); break;
-    case Shape::Pi: sorted(4, "a <= b <= c <= d"); break;
-    case Shape::S:
-    case Shape::Z:
-    case Shape::LinS:
-    case Shape::LinZ: sorted(2, "a <= b"); break;
+    case Shape::Tri: if (p[0] == p[2]) fail("trimf has zero width (a == c)"); break;
     default: break;
   }
 }

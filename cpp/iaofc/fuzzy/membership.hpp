@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "iaofc/fuzzy/shape_info.hpp"
+
 namespace iaofc::fuzzy {
 
 // Largest magnitude accepted for MF parameters and variable ranges. With |parameters| and
@@ -16,21 +18,6 @@ namespace iaofc::fuzzy {
 // can overflow (or form inf - inf, 0 * inf) for any finite input: x - c stays finite for
 // every finite x, and the sums stay far below DBL_MAX.
 constexpr double kMaxMagnitude = 1e150;
-
-// Every MF shape. Constant and Linear are Sugeno output terms (z = c, z = a.x + c).
-enum class Shape {
-  Gauss, Gauss2, GBell, Tri, Trap, Sig, DSig, PSig, S, Z, Pi, LinS, LinZ,
-  Constant, Linear
-};
-
-// MATLAB name ("gaussmf", "trimf", ..., "constant", "linear").
-const char* shape_name(Shape shape);
-// Inverse of shape_name; throws std::invalid_argument for an unknown name.
-Shape parse_shape(const std::string& name);
-// Number of parameters a shape takes; Linear takes num_inputs + 1 (coefficients, then constant).
-std::size_t shape_param_count(Shape shape, std::size_t num_inputs = 0);
-// True for Constant and Linear (Sugeno consequents, not functions of the output value).
-bool is_sugeno_shape(Shape shape);
 
 // The shape functions on raw parameters (used by Membership and by FuzzySystem's compiled
 // input terms). upper_membership assumes validated parameters.

@@ -9,55 +9,24 @@ namespace iaofc::tuning {
 namespace {
 
 using fuzzy::Membership;
+using fuzzy::ParamRole;
 using fuzzy::Shape;
+using fuzzy::ShapeInfo;
 using fuzzy::VariableKind;
 
-// What an upper parameter means decides its bounds.
-enum class Role { Position, Width, Exponent, Slope };
-
-struct ShapeInfo {
-  std::vector<const char*> names;
-  std::vector<Role> roles;
-  int sorted_count;  // the first sorted_count parameters must be non-decreasing (feet)
-};
-
-// Tunable shapes; Sugeno Linear terms (coefficients, no natural bounds) are not tuned.
-bool shape_info(Shape s, ShapeInfo& out) {
-  using R = Role;
-  switch (s) {
-    case Shape::Gauss: out = {{"sigma", "c"}, {R::Width, R::Position}, 0}; return true;
-    case Shape::Gauss2:
-      out = {{"sigma1", "c1", "sigma2", "c2"}, {R::Width, R::Position, R::Width, R::Position}, 0};
-      return true;
-    case Shape::GBell: out = {{"a", "b", "c"}, {R::Width, R::Exponent, R::Position}, 0}; return true;
-    case Shape::Tri: out = {{"a", "b", "c"}, {R::Position, R::Position, R::Position}, 3}; return true;
-    case Shape::Trap:
-    case Shape::Pi:
-      out = {{"a", "b", "c", "d"}, {R::Position, R::Position, R::Position, R::Position}, 4};
-      return true;
-    case Shape::Sig: out = {{"a", "c"}, {R::Slope, R::Position}, 0}; return true;
-    case Shape::DSig:
-    case Shape::PSig:
-      out = {{"a1", "c1", "a2", "c2"}, {R::Slope, R::Position, R::Slope, R::Position}, 0};
-      return true;
-    case Shape::S:
-    case Shape::Z:
-    case Shape::LinS:
-    case Shape::LinZ: out = {{"a", "b"}, {R::Position, R::Position}, 2}; return true;
-    case Shape::Constant: out = {{"c"}, {R::Position}, 0}; return true;
-    default: return false;
-  }
-}
+// A shape is tuned when its parameter count is its own (fuzzy::kShapeTable); Sugeno Linear
+// terms (num_inputs + 1 coefficients, no natural bounds) are not.
+bool is_tunable(const ShapeInfo& info) { return info.num_params > 0; }
 
 // Bounds relative to the variable's range [lo, hi] of width w. Wide enough for the paper's
 // Tables 1 and 7 (e.g. Turn.Left.a = -1.8 on [-1, 1]); a sigmoid keeps its direction.
-void role_bounds(Role r, double lo, double hi, double base_value, double& lb, double& ub) {
+void role_bounds(ParamRole r, double lo, double hi, double base_value, double& lb, double& ub) {
   const double w = hi - lo;
   switch (r) {
-    case Role::Position: lb = lo - 0.5 * w; ub = hi + 0.5 * w; break;
-    case Role::Width: lb = 0.005 * w; ub = 0.5 * w; break;
-    case Role::Exponent: lb = 0.5; ub = 10.0; break;
-    case Role::Slope:
+    case ParamRole::Position: lb = lo - 0.5 * w; ub = hi + 0.5 * w; break;
+    case ParamRole::Width: lb = 0.005 * w; ub = 0.5 * w; break;
+    case ParamRole::Exponent: lb = 0.5; ub = 10.0; break;
+    case ParamRole::Slope:
       if (base_value < 0) { lb = -100.0 / w; ub = -2.0 / w; }
       else { lb = 2.0 / w; ub = 100.0 / w; }
       break;
@@ -135,12 +104,12 @@ ParameterSpace::ParameterSpace(const fuzzy::FuzzySystem& base, const Selection& 
   for (const auto& at : base_.mf_locations()) {
     const fuzzy::Variable& var = base_.variable(at.kind, at.variable);
     const Membership& mf = base_.mf(at);
-    ShapeInfo info;
-    if (!shape_info(mf.shape, info)) continue;
+    const ShapeInfo& info = fuzzy::shape_info(mf.shape);
+    if (!is_tunable(info)) continue;
     const std::string prefix = var.name + "." + var.terms[at.term].name + ".";
     MfSlot slot{at, static_cast<int>(all_.size()), 0};
-    for (std::size_t k = 0; k < info.names.size(); ++k) {
-      Parameter p{prefix + info.names[k], at, ParamKind::Upper, static_cast<int>(k), 0, 0};
+    for (std::size_t k = 0; k < info.num_params; ++k) {
+      Parameter p{prefix + info.param_names[k], at, ParamKind::Upper, static_cast<int>(k), 0, 0};
       role_bounds(info.roles[k], var.min, var.max, mf.params[k], p.lower, p.upper);
       all_.push_back(p);
       base_value_.push_back(mf.params[k]);
@@ -270,9 +239,8 @@ void ParameterSpace::build_mf(const MfSlot& s, const double* x, double* params, 
     }
   }
   // Repair by construction: feet in order, a triangle never of zero width.
-  ShapeInfo info;
-  shape_info(b.shape, info);
-  if (info.sorted_count > 1) std::sort(params, params + info.sorted_count);
+  const std::size_t feet = fuzzy::shape_info(b.shape).ordered_feet;
+  if (feet > 1) std::sort(params, params + feet);
   if (b.shape == Shape::Tri) {
     const fuzzy::Variable& var = base_.variable(s.at.kind, s.at.variable);
     const double min_width = 1e-3 * (var.max - var.min);
