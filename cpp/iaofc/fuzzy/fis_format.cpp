@@ -6,6 +6,7 @@
 #include <fstream>
 #include <cctype>
 #include <map>
+#include <tuple>
 #include <sstream>
 
 namespace iaofc::fuzzy {
@@ -382,25 +383,69 @@ std::vector<std::string> split_lines(const std::string& raw) {
   return lines;
 }
 
-}  // namespace
+// ---- parse_fis in four steps: sections, [System], variables, rules ----
 
-FuzzySystem parse_fis(const std::string& text) {
+// The lines that say something (not blank, not a % or # comment), trimmed, with their numbers.
+std::vector<Line> significant_lines(const std::string& text) {
   std::vector<Line> lines;
-  {
-    int n = 0;
-    for (const std::string& s : split_lines(text)) {
-      ++n;
-      const std::string t = trim(s);
-      if (t.empty() || t[0] == '%' || t[0] == '#') continue;
-      lines.push_back({n, t});
-    }
+  int n = 0;
+  for (const std::string& s : split_lines(text)) {
+    ++n;
+    const std::string t = trim(s);
+    if (t.empty() || t[0] == '%' || t[0] == '#') continue;
+    lines.push_back({n, t});
   }
-  std::map<std::string, std::pair<int, std::string>> sys;  // key -> (line, value)
-  std::map<int, VarSpec> ins, outs;
-  std::vector<std::pair<Line, bool>> rule_lines;
-  int system_line = 0;
-  enum { None, System, Input, Output, Rules } section = None;
+  return lines;
+}
+
+// The text sorted by section: [System]'s keys as written, each [InputN] / [OutputN] read into a
+// VarSpec (its MF lines parsed), the rule lines kept for the rule step.
+struct Sections {
+  std::map<std::string, std::pair<int, std::string>> system;  // key -> (line, value); the last wins
+  int system_line = 0;                                         // 0: no [System] section
+  std::map<int, VarSpec> inputs, outputs;
+  std::vector<Line> rules;
+};
+
+// One Key=value line of an [InputN] / [OutputN] section.
+void read_variable_key(const Line& ln, const std::string& key, const std::string& value, VarSpec& v) {
+  if (key == "Name") {
+    v.name = unquote(ln, value, "Name");
+    v.has_name = true;
+    v.name_line = ln.number;
+  } else if (key == "Range") {
+    std::size_t p = 0;
+    const auto r = parse_vector(ln, value, p, "the range");
+    if (r.size() != 2 || trim(value.substr(p)).size()) throw ParseError(ln.number, "expected Range=[min max]");
+    v.min = r[0];
+    v.max = r[1];
+    v.has_range = true;
+    v.range_line = ln.number;
+  } else if (key == "NumMFs") {
+    if (!parse_int(value, v.num_mfs) || v.num_mfs < 0)
+      throw ParseError(ln.number, "expected a non-negative integer for NumMFs, got '" + value + "'");
+    v.num_mfs_line = ln.number;
+  } else if (key.rfind("MF", 0) == 0) {
+    int k = 0;
+    if (!parse_int(key.substr(2), k) || k < 1)
+      throw ParseError(ln.number, "expected MF<number>=..., got key '" + key + "'");
+    v.mfs[k] = parse_mf(ln, k, value);  // a repeated key: the last one wins (as MATLAB)
+  } else {
+    throw ParseError(ln.number, "unknown key '" + key + "' (expected Name, Range, NumMFs or MF<n>)");
+  }
+}
+
+Sections read_sections(const std::vector<Line>& lines) {
+  Sections out;
+  enum { None, System, Variable, Rules } section = None;
   VarSpec* cur = nullptr;
+  // [InputN] / [OutputN] with N >= 1, each once.
+  auto open_variable = [&](std::map<int, VarSpec>& vs, int k, const Line& ln, const std::string& name) {
+    if (vs.count(k)) throw ParseError(ln.number, "section [" + name + "] appears twice");
+    cur = &vs[k];
+    cur->line = ln.number;
+    section = Variable;
+  };
   for (const Line& ln : lines) {
     const std::string& t = ln.text;
     if (t.front() == '[') {
@@ -409,19 +454,13 @@ FuzzySystem parse_fis(const std::string& text) {
       int k = 0;
       if (name == "System") {
         section = System;
-        system_line = ln.number;
+        out.system_line = ln.number;
       } else if (name == "Rules") {
         section = Rules;
       } else if (name.rfind("Input", 0) == 0 && parse_int(name.substr(5), k) && k >= 1) {
-        section = Input;
-        if (ins.count(k)) throw ParseError(ln.number, "section [" + name + "] appears twice");
-        cur = &ins[k];
-        cur->line = ln.number;
+        open_variable(out.inputs, k, ln, name);
       } else if (name.rfind("Output", 0) == 0 && parse_int(name.substr(6), k) && k >= 1) {
-        section = Output;
-        if (outs.count(k)) throw ParseError(ln.number, "section [" + name + "] appears twice");
-        cur = &outs[k];
-        cur->line = ln.number;
+        open_variable(out.outputs, k, ln, name);
       } else {
         throw ParseError(ln.number, "unknown section [" + name +
                                         "] (expected [System], [InputN], [OutputN] or [Rules])");
@@ -429,182 +468,218 @@ FuzzySystem parse_fis(const std::string& text) {
       continue;
     }
     if (section == Rules) {
-      rule_lines.push_back({ln, true});
+      out.rules.push_back(ln);
       continue;
     }
     const auto eq = t.find('=');
-    if (eq == std::string::npos)
-      throw ParseError(ln.number, "expected 'Key=value', got '" + t + "'");
+    if (eq == std::string::npos) throw ParseError(ln.number, "expected 'Key=value', got '" + t + "'");
     const std::string key = trim(t.substr(0, eq)), value = trim(t.substr(eq + 1));
     if (section == None) throw ParseError(ln.number, "expected the [System] section first");
-    if (section == System) {
-      sys[key] = {ln.number, value};
-      continue;
-    }
-    if (key == "Name") {
-      cur->name = unquote(ln, value, "Name");
-      cur->has_name = true;
-      cur->name_line = ln.number;
-    } else if (key == "Range") {
-      std::size_t p = 0;
-      const auto r = parse_vector(ln, value, p, "the range");
-      if (r.size() != 2 || trim(value.substr(p)).size())
-        throw ParseError(ln.number, "expected Range=[min max]");
-      cur->min = r[0];
-      cur->max = r[1];
-      cur->has_range = true;
-      cur->range_line = ln.number;
-    } else if (key == "NumMFs") {
-      if (!parse_int(value, cur->num_mfs) || cur->num_mfs < 0)
-        throw ParseError(ln.number, "expected a non-negative integer for NumMFs, got '" + value + "'");
-      cur->num_mfs_line = ln.number;
-    } else if (key.rfind("MF", 0) == 0) {
-      int k = 0;
-      if (!parse_int(key.substr(2), k) || k < 1)
-        throw ParseError(ln.number, "expected MF<number>=..., got key '" + key + "'");
-      cur->mfs[k] = parse_mf(ln, k, value);  // a repeated key: the last one wins (as MATLAB)
-    } else {
-      throw ParseError(ln.number, "unknown key '" + key + "' (expected Name, Range, NumMFs or MF<n>)");
-    }
+    if (section == System)
+      out.system[key] = {ln.number, value};
+    else
+      read_variable_key(ln, key, value, *cur);
   }
-  if (!system_line) throw ParseError(lines.empty() ? 1 : lines.front().number, "missing [System] section");
+  if (!out.system_line) throw ParseError(lines.empty() ? 1 : lines.front().number, "missing [System] section");
+  return out;
+}
 
-  auto get = [&](const std::string& key, const std::string& fallback = std::string(),
-                 bool required = false) -> std::pair<int, std::string> {
-    auto it = sys.find(key);
-    if (it == sys.end()) {
-      if (required) throw ParseError(system_line, "[System] is missing " + key + "=");
-      return {system_line, fallback};
+// Runs f; an std::invalid_argument from the engine becomes a ParseError at line.
+template <class F>
+void with_line(int line, F&& f) {
+  try {
+    f();
+  } catch (const ParseError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw ParseError(line, e.what());
+  }
+}
+
+// [System]'s values with the line each came from (the section's own line for a default).
+class SystemKeys {
+ public:
+  explicit SystemKeys(const Sections& s) : keys_(s.system), line_(s.system_line) {}
+
+  bool has(const std::string& key) const { return keys_.count(key) != 0; }
+  std::pair<int, std::string> raw(const std::string& key, const std::string& fallback = std::string(),
+                                  bool required = false) const {
+    auto it = keys_.find(key);
+    if (it == keys_.end()) {
+      if (required) throw ParseError(line_, "[System] is missing " + key + "=");
+      return {line_, fallback};
     }
     return it->second;
-  };
-  auto get_str = [&](const std::string& key, const std::string& fallback, bool required = false) {
-    auto [line, v] = get(key, "'" + fallback + "'", required);
+  }
+  std::pair<int, std::string> text(const std::string& key, const std::string& fallback,
+                                   bool required = false) const {
+    auto [line, v] = raw(key, "'" + fallback + "'", required);
     return std::make_pair(line, unquote(Line{line, v}, v, key.c_str()));
-  };
-  auto get_int = [&](const std::string& key) {
-    auto [line, v] = get(key, "", true);
+  }
+  std::pair<int, int> count(const std::string& key) const {
+    auto [line, v] = raw(key, "", true);
     int k;
     if (!parse_int(v, k) || k < 0)
       throw ParseError(line, "expected a non-negative integer for " + key + ", got '" + v + "'");
     return std::make_pair(line, k);
-  };
+  }
 
-  const auto [name_line, name] = get_str("Name", "fis");
-  const auto [type_line, type_s] = get_str("Type", "mamdani", true);
-  SystemType type;
+ private:
+  const std::map<std::string, std::pair<int, std::string>>& keys_;
+  int line_;
+};
+
+// What [System] declares before anything is built: name, type, the three counts (with lines).
+struct SystemHeader {
+  int name_line = 0;
+  std::string name;
+  SystemType type = SystemType::Mamdani;
   bool declared_type2 = false;
-  if (type_s == "mamdani") type = SystemType::Mamdani;
-  else if (type_s == "mamdanitype2") { type = SystemType::Mamdani; declared_type2 = true; }
-  else if (type_s == "sugeno") type = SystemType::Sugeno;
-  else if (type_s == "sugenotype2") { type = SystemType::Sugeno; declared_type2 = true; }
+  std::pair<int, int> inputs, outputs, rules;  // (line, count)
+};
+
+SystemHeader read_system_header(const SystemKeys& keys) {
+  SystemHeader h;
+  std::tie(h.name_line, h.name) = keys.text("Name", "fis");
+  const auto [type_line, type_s] = keys.text("Type", "mamdani", true);
+  if (type_s == "mamdani") h.type = SystemType::Mamdani;
+  else if (type_s == "mamdanitype2") { h.type = SystemType::Mamdani; h.declared_type2 = true; }
+  else if (type_s == "sugeno") h.type = SystemType::Sugeno;
+  else if (type_s == "sugenotype2") { h.type = SystemType::Sugeno; h.declared_type2 = true; }
   else
     throw ParseError(type_line, "expected Type 'mamdani', 'mamdanitype2', 'sugeno' or 'sugenotype2', got '" +
                                     type_s + "'");
-  const auto [ni_line, ni] = get_int("NumInputs");
-  const auto [no_line, no] = get_int("NumOutputs");
-  const auto [nr_line, nr] = get_int("NumRules");
-  bool any_lower = false;
-  for (auto* vs : {&ins, &outs})
-    for (auto& [k, v] : *vs)
-      for (auto& [j, mf] : v.mfs) any_lower |= mf.has_lower;
-  const bool type2 = declared_type2 || any_lower;
+  h.inputs = keys.count("NumInputs");
+  h.outputs = keys.count("NumOutputs");
+  h.rules = keys.count("NumRules");
+  return h;
+}
 
-  auto with_line = [](int line, auto&& f) {
-    try {
-      f();
-    } catch (const ParseError&) {
-      throw;
-    } catch (const std::invalid_argument& e) {
-      throw ParseError(line, e.what());
-    }
-  };
+// A file whose MF lines carry lower-MF groups is type-2 whatever its Type says.
+bool any_lower_mf(const Sections& s) {
+  bool any = false;
+  for (const auto* vs : {&s.inputs, &s.outputs})
+    for (const auto& [k, v] : *vs)
+      for (const auto& [j, mf] : v.mfs) any |= mf.has_lower;
+  return any;
+}
+
+// The empty system [System] describes: its operators, defuzzification, type reduction, grid.
+FuzzySystem make_system(const SystemHeader& h, bool type2, const SystemKeys& keys) {
   FuzzySystem fis;
-  with_line(name_line, [&] { fis = FuzzySystem(name, type, type2); });
-  {
-    auto m = get_str("AndMethod", "min");
-    with_line(m.first, [&] { fis.set_and_method(parse_and_method(m.second)); });
-    m = get_str("OrMethod", "max");
-    with_line(m.first, [&] { fis.set_or_method(parse_or_method(m.second)); });
-    m = get_str("ImpMethod", type == SystemType::Mamdani ? "min" : "prod");
-    with_line(m.first, [&] { fis.set_imp_method(parse_imp_method(m.second)); });
-    m = get_str("AggMethod", type == SystemType::Mamdani ? "max" : "sum");
-    with_line(m.first, [&] { fis.set_agg_method(parse_agg_method(m.second)); });
-    m = get_str("DefuzzMethod", type == SystemType::Mamdani ? "centroid" : "wtaver");
-    with_line(m.first, [&] { fis.set_defuzz_method(parse_defuzz_method(m.second)); });
-    auto tr = sys.count("TypeRedMethod") ? get_str("TypeRedMethod", "karnikmendel")
-                                         : get_str("TypeReductionMethod", "karnikmendel");
-    with_line(tr.first, [&] { fis.set_type_reduction(parse_type_reduction(tr.second)); });
-    if (sys.count("NumPoints")) {
-      auto [line, v] = sys["NumPoints"];
-      int n;
-      if (!parse_int(v, n)) throw ParseError(line, "expected an integer for NumPoints, got '" + v + "'");
-      with_line(line, [&] { fis.set_num_points(n); });
+  with_line(h.name_line, [&] { fis = FuzzySystem(h.name, h.type, type2); });
+  const bool mamdani = h.type == SystemType::Mamdani;
+  auto m = keys.text("AndMethod", "min");
+  with_line(m.first, [&] { fis.set_and_method(parse_and_method(m.second)); });
+  m = keys.text("OrMethod", "max");
+  with_line(m.first, [&] { fis.set_or_method(parse_or_method(m.second)); });
+  m = keys.text("ImpMethod", mamdani ? "min" : "prod");
+  with_line(m.first, [&] { fis.set_imp_method(parse_imp_method(m.second)); });
+  m = keys.text("AggMethod", mamdani ? "max" : "sum");
+  with_line(m.first, [&] { fis.set_agg_method(parse_agg_method(m.second)); });
+  m = keys.text("DefuzzMethod", mamdani ? "centroid" : "wtaver");
+  with_line(m.first, [&] { fis.set_defuzz_method(parse_defuzz_method(m.second)); });
+  const auto tr = keys.has("TypeRedMethod") ? keys.text("TypeRedMethod", "karnikmendel")
+                                            : keys.text("TypeReductionMethod", "karnikmendel");
+  with_line(tr.first, [&] { fis.set_type_reduction(parse_type_reduction(tr.second)); });
+  if (keys.has("NumPoints")) {
+    const auto [line, v] = keys.raw("NumPoints");
+    int n;
+    if (!parse_int(v, n)) throw ParseError(line, "expected an integer for NumPoints, got '" + v + "'");
+    with_line(line, [&] { fis.set_num_points(n); });
+  }
+  return fis;
+}
+
+// One MF line's term: parameters without MATLAB's zero padding, the lower MF as written or
+// the shape's default (kShapeTable) in a type-2 system.
+Membership make_membership(MfSpec& mf, const std::string& where, std::size_t num_inputs, bool type2) {
+  const Shape shape = parse_shape(mf.shape);
+  // Older MATLAB versions pad every parameter list with zeros to the longest one in
+  // the file: trailing zeros beyond the shape's count are dropped, nothing else.
+  const std::size_t want = shape_param_count(shape, num_inputs);
+  if (mf.params.size() > want) {
+    for (std::size_t q = want; q < mf.params.size(); ++q)
+      if (mf.params[q] != 0.0)
+        throw std::invalid_argument(where + ": " + mf.shape + " takes " + std::to_string(want) +
+                                    " parameters, got " + std::to_string(mf.params.size()) +
+                                    " (values after the first " + std::to_string(want) +
+                                    " may only be MATLAB's zero padding, found " + num(mf.params[q]) + ")");
+    mf.params.resize(want);
+  }
+  Membership m(shape, mf.params);
+  if (mf.has_lower) {
+    m.scale = mf.scale;
+    m.lag_left = mf.lag_l;
+    m.lag_right = mf.lag_r;
+  } else if (type2) {
+    // MATLAB's default lower MF; Sugeno consequents have none (a wrong shape for the
+    // variable is refused by add_term whatever its lag).
+    m.lag_left = m.lag_right = shape_info(shape).default_lag;
+  }
+  return m;
+}
+
+// The [InputN] or [OutputN] sections, checked against Num<kind>s= and added in order.
+void add_variables(FuzzySystem& fis, std::map<int, VarSpec>& vs, std::pair<int, int> declared,
+                   VariableKind kind, std::size_t num_inputs, bool type2) {
+  const char* what = kind == VariableKind::Input ? "Input" : "Output";
+  const auto [count_line, count] = declared;
+  if (static_cast<int>(vs.size()) != count || (count > 0 && vs.rbegin()->first != count))
+    throw ParseError(count_line, std::string("Num") + what + "s=" + std::to_string(count) + " but found " +
+                                     std::to_string(vs.size()) + " [" + what + "N] sections numbered 1..N");
+  for (auto& [k, v] : vs) {
+    if (!v.has_name) throw ParseError(v.line, std::string("[") + what + std::to_string(k) + "] has no Name=");
+    if (!v.has_range) throw ParseError(v.line, std::string("[") + what + std::to_string(k) + "] has no Range=");
+    int idx = 0;
+    try {
+      idx = kind == VariableKind::Input ? fis.add_input(v.name, v.min, v.max) : fis.add_output(v.name, v.min, v.max);
+    } catch (const std::invalid_argument& e) {
+      // The range's line for range problems, the Name= line for the name's.
+      const bool range = std::string(e.what()).find(": range ") != std::string::npos;
+      throw ParseError(range ? v.range_line : v.name_line, e.what());
+    }
+    if (v.num_mfs >= 0 && v.num_mfs != static_cast<int>(v.mfs.size()))
+      throw ParseError(v.num_mfs_line, "NumMFs=" + std::to_string(v.num_mfs) + " but " +
+                                           std::to_string(v.mfs.size()) + " MF lines follow");
+    int expect = 1;
+    for (auto& [j, mf] : v.mfs) {
+      if (j != expect++)
+        throw ParseError(mf.line, "MFs must be numbered 1..N in order, found MF" + std::to_string(j));
+      with_line(mf.line, [&] {
+        const std::string where =
+            std::string(kind == VariableKind::Input ? "input '" : "output '") + v.name + "', MF '" + mf.name + "'";
+        fis.add_term(kind, idx, mf.name, make_membership(mf, where, num_inputs, type2),
+                     /*allow_duplicate_name=*/true);
+      });
     }
   }
+}
 
-  auto build_vars = [&](std::map<int, VarSpec>& vs, int count, int count_line, VariableKind kind) {
-    const char* what = kind == VariableKind::Input ? "Input" : "Output";
-    if (static_cast<int>(vs.size()) != count || (count > 0 && vs.rbegin()->first != count))
-      throw ParseError(count_line, std::string("Num") + what + "s=" + std::to_string(count) + " but found " +
-                                       std::to_string(vs.size()) + " [" + what + "N] sections numbered 1..N");
-    for (auto& [k, v] : vs) {
-      if (!v.has_name) throw ParseError(v.line, std::string("[") + what + std::to_string(k) + "] has no Name=");
-      if (!v.has_range) throw ParseError(v.line, std::string("[") + what + std::to_string(k) + "] has no Range=");
-      int idx = 0;
-      try {
-        idx = kind == VariableKind::Input ? fis.add_input(v.name, v.min, v.max)
-                                          : fis.add_output(v.name, v.min, v.max);
-      } catch (const std::invalid_argument& e) {
-        // The range's line for range problems, the Name= line for the name's.
-        const bool range = std::string(e.what()).find(": range ") != std::string::npos;
-        throw ParseError(range ? v.range_line : v.name_line, e.what());
-      }
-      if (v.num_mfs >= 0 && v.num_mfs != static_cast<int>(v.mfs.size()))
-        throw ParseError(v.num_mfs_line, "NumMFs=" + std::to_string(v.num_mfs) + " but " +
-                                             std::to_string(v.mfs.size()) + " MF lines follow");
-      int expect = 1;
-      for (auto& [j, mf] : v.mfs) {
-        if (j != expect++)
-          throw ParseError(mf.line, "MFs must be numbered 1..N in order, found MF" + std::to_string(j));
-        with_line(mf.line, [&] {
-          const Shape shape = parse_shape(mf.shape);
-          // Older MATLAB versions pad every parameter list with zeros to the longest one in
-          // the file: trailing zeros beyond the shape's count are dropped, nothing else.
-          const std::size_t want = shape_param_count(shape, static_cast<std::size_t>(ni));
-          if (mf.params.size() > want) {
-            for (std::size_t q = want; q < mf.params.size(); ++q)
-              if (mf.params[q] != 0.0)
-                throw std::invalid_argument(
-                    std::string(what == std::string("Input") ? "input '" : "output '") + v.name + "', MF '" +
-                    mf.name + "': " + mf.shape + " takes " + std::to_string(want) + " parameters, got " +
-                    std::to_string(mf.params.size()) + " (values after the first " + std::to_string(want) +
-                    " may only be MATLAB's zero padding, found " + num(mf.params[q]) + ")");
-            mf.params.resize(want);
-          }
-          Membership m(shape, mf.params);
-          const bool sugeno_out = kind == VariableKind::Output && type == SystemType::Sugeno;
-          if (mf.has_lower) {
-            m.scale = mf.scale;
-            m.lag_left = mf.lag_l;
-            m.lag_right = mf.lag_r;
-          } else if (type2 && !sugeno_out) {
-            m.lag_left = m.lag_right = 0.2;  // MATLAB's default lower MF
-          }
-          fis.add_term(kind, idx, mf.name, m, /*allow_duplicate_name=*/true);
-        });
-      }
-    }
-  };
-  build_vars(ins, ni, ni_line, VariableKind::Input);
-  build_vars(outs, no, no_line, VariableKind::Output);
-  if (static_cast<int>(rule_lines.size()) != nr)
-    throw ParseError(nr_line, "NumRules=" + std::to_string(nr) + " but found " +
-                                  std::to_string(rule_lines.size()) + " rule lines");
-  for (auto& [ln, _] : rule_lines) {
+// The [Rules] lines, checked against NumRules=.
+void add_rules(FuzzySystem& fis, const std::vector<Line>& rules, std::pair<int, int> declared) {
+  const auto [count_line, count] = declared;
+  if (static_cast<int>(rules.size()) != count)
+    throw ParseError(count_line, "NumRules=" + std::to_string(count) + " but found " +
+                                     std::to_string(rules.size()) + " rule lines");
+  for (const Line& ln : rules) {
     Rule r = parse_rule(ln, fis.num_inputs(), fis.num_outputs());
     with_line(ln.number, [&] { fis.add_rule(r); });
   }
+}
+
+}  // namespace
+
+FuzzySystem parse_fis(const std::string& text) {
+  Sections sections = read_sections(significant_lines(text));
+  const SystemKeys keys(sections);
+  const SystemHeader header = read_system_header(keys);
+  const bool type2 = header.declared_type2 || any_lower_mf(sections);
+  FuzzySystem fis = make_system(header, type2, keys);
+  const auto num_inputs = static_cast<std::size_t>(header.inputs.second);
+  add_variables(fis, sections.inputs, header.inputs, VariableKind::Input, num_inputs, type2);
+  add_variables(fis, sections.outputs, header.outputs, VariableKind::Output, num_inputs, type2);
+  add_rules(fis, sections.rules, header.rules);
   return fis;
 }
 
