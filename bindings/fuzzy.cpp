@@ -2,6 +2,8 @@
 // numpy arrays as buffers) and releases the GIL around batch work; logic is in cpp/.
 #include "common.hpp"
 
+#include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -20,8 +22,6 @@ using RowsIn = nb::ndarray<const double, nb::ndim<2>, nb::c_contig, nb::device::
 using RowsOut = nb::ndarray<double, nb::ndim<2>, nb::c_contig, nb::device::cpu>;
 using VecIn = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
 using VecOut = nb::ndarray<double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
-using TermTuple = std::tuple<std::string, std::string, std::vector<double>, double, double, double>;
-using RuleTuple = std::tuple<std::vector<int>, std::vector<int>, double, int>;
 
 VariableKind kind_of(const std::string& s) {
   if (s == "input") return VariableKind::Input;
@@ -41,6 +41,54 @@ void check_columns(std::size_t cols, std::size_t want) {
 }  // namespace
 
 void init_fuzzy(nb::module_ m) {
+  nb::class_<ShapeInfo>(m, "ShapeInfo",
+                        "One MF shape as the engine knows it (kShapeTable in iaofc/fuzzy/shape_info.hpp).")
+      .def_prop_ro("name", [](const ShapeInfo& s) { return std::string(s.name); }, "MATLAB's name.")
+      .def_prop_ro("num_params",
+                   [](const ShapeInfo& s) {
+                     return s.num_params ? std::optional<std::size_t>(s.num_params) : std::nullopt;
+                   },
+                   "Parameter count; None for linear (num_inputs + 1).")
+      .def_prop_ro("param_names",
+                   [](const ShapeInfo& s) { return std::vector<std::string>(s.param_names, s.param_names + s.num_params); },
+                   "Parameter names in MATLAB's order (linear: none).")
+      .def_prop_ro("roles",
+                   [](const ShapeInfo& s) {
+                     std::vector<std::string> r;
+                     for (std::size_t k = 0; k < s.num_params; ++k) r.emplace_back(param_role_name(s.roles[k]));
+                     return r;
+                   },
+                   "Per parameter: 'position', 'width', 'exponent' or 'slope'.")
+      .def_ro("ordered_feet", &ShapeInfo::ordered_feet,
+              "The first ordered_feet parameters must be non-decreasing (0: none).")
+      .def_ro("sugeno", &ShapeInfo::sugeno, "A Sugeno consequent (constant, linear): no lower MF.")
+      .def_ro("default_lag", &ShapeInfo::default_lag,
+              "The lower-MF lag a type-2 system gives it when none is given (MATLAB's default).")
+      .def("__repr__", [](const ShapeInfo& s) { return std::string("<ShapeInfo '") + s.name + "'>"; });
+  m.def("shapes", []() { return std::vector<ShapeInfo>(std::begin(kShapeTable), std::end(kShapeTable)); },
+        "Every MF shape, in the order of MATLAB's documentation.");
+
+  nb::class_<Membership>(m, "Membership", "An MF (read-only copy): shape, upper parameters, lower scale and lag.")
+      .def_prop_ro("shape", [](const Membership& mf) { return std::string(shape_name(mf.shape)); })
+      .def_ro("params", &Membership::params, "Upper MF parameters, MATLAB's order.")
+      .def_ro("scale", &Membership::scale, "Peak of the lower MF.")
+      .def_ro("lag_left", &Membership::lag_left)
+      .def_ro("lag_right", &Membership::lag_right);
+  nb::class_<Term>(m, "Term", "A named MF of a variable (read-only copy).")
+      .def_ro("name", &Term::name)
+      .def_ro("mf", &Term::mf);
+  nb::class_<Variable>(m, "Variable", "An input or output (read-only copy): name, range and terms.")
+      .def_ro("name", &Variable::name)
+      .def_ro("min", &Variable::min)
+      .def_ro("max", &Variable::max)
+      .def_ro("terms", &Variable::terms, "The terms in index order (1-based in rules).");
+  nb::class_<Rule>(m, "Rule", "MATLAB's rule row (read-only copy).")
+      .def_ro("antecedents", &Rule::antecedents, "1-based term index per input, 0 = don't care, < 0 = NOT.")
+      .def_ro("consequents", &Rule::consequents, "1-based term index per output, 0 = none.")
+      .def_ro("weight", &Rule::weight)
+      .def_prop_ro("connective", [](const Rule& r) { return static_cast<int>(r.connective); },
+                   "1 = AND, 2 = OR.");
+
   nb::class_<Workspace>(m, "Workspace", "Per-thread scratch memory for FuzzySystem evaluation.");
 
   nb::class_<FuzzySystem>(m, "FuzzySystem", "Native Mamdani/Sugeno IT2 or type-1 fuzzy system.")
@@ -95,7 +143,8 @@ void init_fuzzy(nb::module_ m) {
       .def("set_range",
            [](FuzzySystem& f, const std::string& kind, int var, double lo, double hi) {
              f.set_range(kind_of(kind), var, lo, hi);
-           })
+           },
+           "kind"_a, "variable"_a, "min"_a, "max"_a)
       .def("add_rule",
            [](FuzzySystem& f, std::vector<int> ants, std::vector<int> cons, double weight, int conn) {
              if (conn != 1 && conn != 2)
@@ -107,34 +156,25 @@ void init_fuzzy(nb::module_ m) {
       .def("clear_rules", &FuzzySystem::clear_rules)
       .def("find", [](const FuzzySystem& f, const std::string& kind, const std::string& name) {
         return kind_of(kind) == VariableKind::Input ? f.find_input(name) : f.find_output(name);
-      })
+      }, "kind"_a, "name"_a, "Index of the variable called name, -1 if none.")
       .def("find_term",
            [](const FuzzySystem& f, const std::string& kind, int i, const std::string& name) {
              return f.variable(kind_of(kind), i).find_term(name);
            },
            "kind"_a, "index"_a, "name"_a, "Index of the variable's MF called name, -1 if none.")
       .def("variable",
-           [](const FuzzySystem& f, const std::string& kind, int i) {
-             const Variable& v = f.variable(kind_of(kind), i);
-             std::vector<TermTuple> terms;
-             for (const auto& t : v.terms)
-               terms.emplace_back(t.name, shape_name(t.mf.shape), t.mf.params, t.mf.scale, t.mf.lag_left,
-                                  t.mf.lag_right);
-             return std::make_tuple(v.name, v.min, v.max, terms);
-           },
-           "kind"_a, "index"_a, "(name, min, max, [(term, shape, params, scale, lag_left, lag_right)])")
-      .def("rules",
-           [](const FuzzySystem& f) {
-             std::vector<RuleTuple> out;
-             for (const auto& r : f.rules())
-               out.emplace_back(r.antecedents, r.consequents, r.weight, static_cast<int>(r.connective));
-             return out;
-           })
+           [](const FuzzySystem& f, const std::string& kind, int i) { return f.variable(kind_of(kind), i); },
+           "kind"_a, "index"_a, "A copy of one input or output.")
+      .def("variable_name",
+           [](const FuzzySystem& f, const std::string& kind, int i) { return f.variable(kind_of(kind), i).name; },
+           "kind"_a, "index"_a, "The name of one input or output (without copying its terms).")
+      .def("rules", [](const FuzzySystem& f) { return f.rules(); }, "A copy of the rules.")
       .def("grid",
            [](const FuzzySystem& f, int o) {
              const auto& g = f.grid(o);
              return std::vector<double>(g.begin(), g.end());
-           })
+           },
+           "output"_a)
       .def("membership",
            [](const FuzzySystem& f, const std::string& kind, int var, int term, VecIn x, VecOut upper,
               VecOut lower) {
@@ -162,7 +202,8 @@ void init_fuzzy(nb::module_ m) {
                yl(o) = ws.interval(int(o)).lower;
                yr(o) = ws.interval(int(o)).upper;
              }
-           })
+           },
+           "x"_a, "workspace"_a, "method"_a, "y_lower"_a, "y_upper"_a)
       .def("evaluate_first",
            [](const FuzzySystem& f, VecIn x, Workspace& ws, const std::string& method) {
              if (x.shape(0) != f.num_inputs() || f.num_outputs() == 0)

@@ -69,7 +69,7 @@ void init_optim(nb::module_ m) {
                    [](const BenchmarkFunction& f) { return Eigen::VectorXd(f.shift_vector()); })
       .def_prop_ro("shifted", &BenchmarkFunction::shifted)
       .def_static("names", &BenchmarkFunction::names)
-      .def_static("default_dim", &BenchmarkFunction::default_dim);
+      .def_static("default_dim", &BenchmarkFunction::default_dim, "name"_a);
 
   nb::class_<Algorithm>(m, "Algorithm", "An optimizer driven by ask()/tell().")
       .def("ask", [](Algorithm& a) { return RowMatrix(idle(a).ask()); })

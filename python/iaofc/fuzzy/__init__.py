@@ -9,6 +9,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any, Sequence
 
 from .system import (
+    SHAPE_INFO,
     SHAPES,
     TYPE_REDUCTIONS,
     DEFUZZ_METHODS,
@@ -49,6 +50,6 @@ def plot_output(sys: FuzzySystem, x: Any, **kwargs: Any) -> "Figure":
 
 
 __all__ = [
-    "FuzzySystem", "MembershipFunction", "Variable", "Rule", "Trace", "SHAPES", "TYPE_REDUCTIONS", "DEFUZZ_METHODS",
-    "read_fis", "parse_fis", "from_json", "paper_controller", "plot_membership", "plot_output",
+    "FuzzySystem", "MembershipFunction", "Variable", "Rule", "Trace", "SHAPES", "SHAPE_INFO", "TYPE_REDUCTIONS",
+    "DEFUZZ_METHODS", "read_fis", "parse_fis", "from_json", "paper_controller", "plot_membership", "plot_output",
 ]

@@ -13,7 +13,7 @@ require_matplotlib("iaofc.fuzzy.plotting")  # a clear ImportError naming the ext
 
 from matplotlib.figure import Figure  # noqa: E402
 
-from .system import FuzzySystem  # noqa: E402
+from .system import SHAPE_INFO, FuzzySystem  # noqa: E402
 
 __all__ = ["plot_membership", "plot_output"]
 
@@ -38,7 +38,7 @@ def plot_membership(sys: FuzzySystem, variables: Sequence[str] | None = None, *,
     for k, (ax, var) in enumerate(zip(axes.flat, vars_)):
         x = np.linspace(var.range[0], var.range[1], points)
         for j, mf in enumerate(var.mfs):
-            if mf.shape in ("constant", "linear"):
+            if SHAPE_INFO[mf.shape].sugeno:  # a consequent point, not a set over the range
                 continue
             up, lo = sys.membership(var.name, j, x)
             color = f"C{j % 10}"

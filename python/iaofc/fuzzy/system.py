@@ -29,22 +29,21 @@ __all__ = [
     "parse_fis",
     "paper_controller",
     "SHAPES",
+    "SHAPE_INFO",
     "TYPE_REDUCTIONS",
     "DEFUZZ_METHODS",
 ]
 
+#: Every MF shape (MATLAB's name) as the native engine describes it: parameter names and roles,
+#: ordered feet, whether it is a Sugeno consequent, MATLAB's default lag (``_core.fuzzy.ShapeInfo``).
+SHAPE_INFO: dict[str, Any] = {s.name: s for s in _native.shapes()}
 #: Every MF shape name (MATLAB's), with its parameter count (``linear``: num_inputs + 1).
-SHAPES: dict[str, int | None] = {
-    "gaussmf": 2, "gauss2mf": 4, "gbellmf": 3, "trimf": 3, "trapmf": 4, "sigmf": 2,
-    "dsigmf": 4, "psigmf": 4, "smf": 2, "zmf": 2, "pimf": 4, "linsmf": 2, "linzmf": 2,
-    "constant": 1, "linear": None,
-}
+SHAPES: dict[str, int | None] = {name: s.num_params for name, s in SHAPE_INFO.items()}
 #: Type-reduction methods: MATLAB's four, plus ``exact`` and the closed-form ``nietan``.
 TYPE_REDUCTIONS = ("karnikmendel", "ekm", "iasc", "eiasc", "exact", "nietan")
 #: MATLAB's defuzzification methods: Mamdani (type-2: centroid only), then Sugeno (type-2: wtaver).
 DEFUZZ_METHODS = ("centroid", "bisector", "mom", "som", "lom", "wtaver", "wtsum")
 
-_DEFAULT_LAG = 0.2  # MATLAB's default lower MF: scale 1, lag 0.2
 _CHUNK = 1 << 18    # rows per native batch call (about 0.3 s of work on one core)
 
 VarRef = Union[str, int]
@@ -251,9 +250,10 @@ class FuzzySystem:
 
     def _variable(self, kind: str, i: int) -> Variable:
         # one variable only: building a rule or an MF must not copy the whole system
-        name, lo, hi, terms = self._sys.variable(kind, i)
-        mfs = tuple(MembershipFunction(t, s, tuple(p), sc, (ll, lr)) for t, s, p, sc, ll, lr in terms)
-        return Variable(name, (lo, hi), mfs)
+        v = self._sys.variable(kind, i)
+        mfs = tuple(MembershipFunction(t.name, t.mf.shape, tuple(t.mf.params), t.mf.scale,
+                                       (t.mf.lag_left, t.mf.lag_right)) for t in v.terms)
+        return Variable(v.name, (v.min, v.max), mfs)
 
     @property
     def inputs(self) -> list[Variable]:
@@ -319,7 +319,7 @@ class FuzzySystem:
     def set_range(self, variable: VarRef, range: Sequence[float]) -> None:
         """Change a variable's range (outputs re-sample their MFs on the new grid)."""
         kind, i = self._locate(variable)
-        lo, hi = self._range(self._sys.variable(kind, i)[0], range)
+        lo, hi = self._range(self._sys.variable_name(kind, i), range)
         self._sys.set_range(kind, i, lo, hi)
 
     def _mf_args(self, where: str, shape: str, params: Any, scale: Any, lag: Any) -> tuple:
@@ -348,13 +348,12 @@ class FuzzySystem:
         files may have them); by name, the first such MF is meant; use indices for the others.
         """
         kind, i = self._locate(variable)
-        # by name, the name is known: variable() copies every term (quadratic when building)
-        vname = variable if isinstance(variable, str) else self._sys.variable(kind, i)[0]
+        vname = variable if isinstance(variable, str) else self._sys.variable_name(kind, i)
         where = f"{kind} '{vname}', MF {name!r:.80}"
         _text(name, f"{kind} '{vname}': MF name")
-        if lag is None:
-            lag = _DEFAULT_LAG if self.is_type2 and shape in SHAPES and SHAPES[shape] is not None \
-                and shape != "constant" else 0.0
+        if lag is None:  # MATLAB's default lower MF (Sugeno terms have none); 0 in a type-1 system
+            info = SHAPE_INFO.get(shape)
+            lag = info.default_lag if self.is_type2 and info is not None else 0.0
         shape, p, s, ll, lr = self._mf_args(where, shape, params, scale, lag)
         if not isinstance(name, str):
             raise TypeError(f"{where}: MF name must be a string")
@@ -445,7 +444,8 @@ class FuzzySystem:
 
     @property
     def rules(self) -> list[Rule]:
-        return [Rule(tuple(a), tuple(c), w, "and" if k == 1 else "or") for a, c, w, k in self._sys.rules()]
+        return [Rule(tuple(r.antecedents), tuple(r.consequents), r.weight, "and" if r.connective == 1 else "or")
+                for r in self._sys.rules()]
 
     # ------------------------------------------------------------------ evaluation
     def _method(self, method: str | None) -> str:

@@ -7,6 +7,109 @@ import numpy
 from numpy.typing import NDArray
 
 
+class ShapeInfo:
+    """
+    One MF shape as the engine knows it (kShapeTable in iaofc/fuzzy/shape_info.hpp).
+    """
+
+    @property
+    def name(self) -> str:
+        """MATLAB's name."""
+
+    @property
+    def num_params(self) -> int | None:
+        """Parameter count; None for linear (num_inputs + 1)."""
+
+    @property
+    def param_names(self) -> list[str]:
+        """Parameter names in MATLAB's order (linear: none)."""
+
+    @property
+    def roles(self) -> list[str]:
+        """Per parameter: 'position', 'width', 'exponent' or 'slope'."""
+
+    @property
+    def ordered_feet(self) -> int:
+        """The first ordered_feet parameters must be non-decreasing (0: none)."""
+
+    @property
+    def sugeno(self) -> bool:
+        """A Sugeno consequent (constant, linear): no lower MF."""
+
+    @property
+    def default_lag(self) -> float:
+        """
+        The lower-MF lag a type-2 system gives it when none is given (MATLAB's default).
+        """
+
+    def __repr__(self) -> str: ...
+
+def shapes() -> list[ShapeInfo]:
+    """Every MF shape, in the order of MATLAB's documentation."""
+
+class Membership:
+    """An MF (read-only copy): shape, upper parameters, lower scale and lag."""
+
+    @property
+    def shape(self) -> str: ...
+
+    @property
+    def params(self) -> list[float]:
+        """Upper MF parameters, MATLAB's order."""
+
+    @property
+    def scale(self) -> float:
+        """Peak of the lower MF."""
+
+    @property
+    def lag_left(self) -> float: ...
+
+    @property
+    def lag_right(self) -> float: ...
+
+class Term:
+    """A named MF of a variable (read-only copy)."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def mf(self) -> Membership: ...
+
+class Variable:
+    """An input or output (read-only copy): name, range and terms."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def min(self) -> float: ...
+
+    @property
+    def max(self) -> float: ...
+
+    @property
+    def terms(self) -> list[Term]:
+        """The terms in index order (1-based in rules)."""
+
+class Rule:
+    """MATLAB's rule row (read-only copy)."""
+
+    @property
+    def antecedents(self) -> list[int]:
+        """1-based term index per input, 0 = don't care, < 0 = NOT."""
+
+    @property
+    def consequents(self) -> list[int]:
+        """1-based term index per output, 0 = none."""
+
+    @property
+    def weight(self) -> float: ...
+
+    @property
+    def connective(self) -> int:
+        """1 = AND, 2 = OR."""
+
 class Workspace:
     """Per-thread scratch memory for FuzzySystem evaluation."""
 
@@ -88,29 +191,34 @@ class FuzzySystem:
 
     def set_mf(self, kind: str, variable: int, term: int, shape: str, params: Sequence[float], scale: float, lag_left: float, lag_right: float) -> None: ...
 
-    def set_range(self, arg0: str, arg1: int, arg2: float, arg3: float, /) -> None: ...
+    def set_range(self, kind: str, variable: int, min: float, max: float) -> None: ...
 
     def add_rule(self, antecedents: Sequence[int], consequents: Sequence[int], weight: float = 1.0, connective: int = 1) -> None: ...
 
     def clear_rules(self) -> None: ...
 
-    def find(self, arg0: str, arg1: str, /) -> int: ...
+    def find(self, kind: str, name: str) -> int:
+        """Index of the variable called name, -1 if none."""
 
     def find_term(self, kind: str, index: int, name: str) -> int:
         """Index of the variable's MF called name, -1 if none."""
 
-    def variable(self, kind: str, index: int) -> tuple[str, float, float, list[tuple[str, str, list[float], float, float, float]]]:
-        """(name, min, max, [(term, shape, params, scale, lag_left, lag_right)])"""
+    def variable(self, kind: str, index: int) -> Variable:
+        """A copy of one input or output."""
 
-    def rules(self) -> list[tuple[list[int], list[int], float, int]]: ...
+    def variable_name(self, kind: str, index: int) -> str:
+        """The name of one input or output (without copying its terms)."""
 
-    def grid(self, arg: int, /) -> list[float]: ...
+    def rules(self) -> list[Rule]:
+        """A copy of the rules."""
+
+    def grid(self, output: int) -> list[float]: ...
 
     def membership(self, kind: str, variable: int, term: int, x: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu', writable=False)], upper: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu')], lower: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu')]) -> None: ...
 
     def make_workspace(self) -> Workspace: ...
 
-    def evaluate_row(self, arg0: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu', writable=False)], arg1: Workspace, arg2: str, arg3: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu')], arg4: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu')], /) -> None: ...
+    def evaluate_row(self, x: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu', writable=False)], workspace: Workspace, method: str, y_lower: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu')], y_upper: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu')]) -> None: ...
 
     def evaluate_first(self, x: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu', writable=False)], workspace: Workspace, method: str) -> tuple[float, float]:
         """(y_l, y_r) of the first output; method '' = the system's"""
