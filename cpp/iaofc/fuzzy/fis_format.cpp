@@ -722,7 +722,8 @@ std::string to_fis(const FuzzySystem& sys) {
   if (t2 || sys.type_reduction() != TypeReduction::KarnikMendel)
     out << "TypeRedMethod='" << type_reduction_name(sys.type_reduction()) << "'\n";
   if (sys.num_points() != 101) out << "NumPoints=" << sys.num_points() << "\n";
-  auto write_var = [&](const Variable& v, const char* section, std::size_t k, bool lower) {
+  // A type-2 MF line carries its lower MF, except a Sugeno consequent's (it has none).
+  auto write_var = [&](const Variable& v, const char* section, std::size_t k) {
     out << "\n[" << section << k << "]\n";
     out << "Name='" << v.name << "'\n";
     out << "Range=[" << num(v.min) << " " << num(v.max) << "]\n";
@@ -732,14 +733,13 @@ std::string to_fis(const FuzzySystem& sys) {
       out << "MF" << t + 1 << "='" << v.terms[t].name << "':'" << shape_name(m.shape) << "',[";
       for (std::size_t i = 0; i < m.params.size(); ++i) out << (i ? " " : "") << num(m.params[i]);
       out << "]";
-      if (lower)
+      if (t2 && !shape_info(m.shape).sugeno)
         out << ",[" << num(m.scale) << "],[" << num(m.lag_left) << " " << num(m.lag_right) << "]";
       out << "\n";
     }
   };
-  for (std::size_t i = 0; i < sys.num_inputs(); ++i) write_var(sys.input(i), "Input", i + 1, t2);
-  for (std::size_t o = 0; o < sys.num_outputs(); ++o)
-    write_var(sys.output(o), "Output", o + 1, t2 && !sugeno);
+  for (std::size_t i = 0; i < sys.num_inputs(); ++i) write_var(sys.input(i), "Input", i + 1);
+  for (std::size_t o = 0; o < sys.num_outputs(); ++o) write_var(sys.output(o), "Output", o + 1);
   out << "\n[Rules]\n";
   for (const Rule& r : sys.rules()) {
     for (std::size_t i = 0; i < r.antecedents.size(); ++i) out << (i ? " " : "") << r.antecedents[i];
