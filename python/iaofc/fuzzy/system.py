@@ -36,7 +36,7 @@ __all__ = [
 
 #: Every MF shape (MATLAB's name) as the native engine describes it: parameter names and roles,
 #: ordered feet, whether it is a Sugeno consequent, MATLAB's default lag (``_core.fuzzy.ShapeInfo``).
-SHAPE_INFO: dict[str, Any] = {s.name: s for s in _native.shapes()}
+SHAPE_INFO: dict[str, _native.ShapeInfo] = {s.name: s for s in _native.shapes()}
 #: Every MF shape name (MATLAB's), with its parameter count (``linear``: num_inputs + 1).
 SHAPES: dict[str, int | None] = {name: s.num_params for name, s in SHAPE_INFO.items()}
 #: Type-reduction methods: MATLAB's four, plus ``exact`` and the closed-form ``nietan``.
@@ -352,8 +352,8 @@ class FuzzySystem:
         where = f"{kind} '{vname}', MF {name!r:.80}"
         _text(name, f"{kind} '{vname}': MF name")
         if lag is None:  # MATLAB's default lower MF (Sugeno terms have none); 0 in a type-1 system
-            info = SHAPE_INFO.get(shape)
-            lag = info.default_lag if self.is_type2 and info is not None else 0.0
+            info = SHAPE_INFO.get(shape) if self.is_type2 else None
+            lag = info.default_lag if info is not None else 0.0
         shape, p, s, ll, lr = self._mf_args(where, shape, params, scale, lag)
         if not isinstance(name, str):
             raise TypeError(f"{where}: MF name must be a string")
