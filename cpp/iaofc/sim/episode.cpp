@@ -157,6 +157,7 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
   trace_ = trace;
   world.reset();
   q_ = Pose{map.start.x, map.start.y, map.start_heading()};
+  goal_distance_ = norm(map.goal - Vec2{q_.x, q_.y});
   ctx_ = EpisodeContext{};
   ctx_.map = &map;
   ctx_.robot = o.robot;
@@ -248,7 +249,8 @@ const Observation& EpisodeStepper::observe() {
   const Vec2 to_goal = obs.goal - Vec2{q_.x, q_.y};
   obs.angle_goal = -wrap_angle(std::atan2(to_goal.y, to_goal.x) - q_.theta) / kPi;
   // With a path: the share of the path still ahead of the robot's progress.
-  obs.distance_goal = path_ ? follower_.remaining_fraction() : d0_ > 0 ? std::min(1.0, norm(to_goal) / d0_) : 0.0;
+  // Without a path obs.goal is the goal, so norm(to_goal) is goal_distance_.
+  obs.distance_goal = path_ ? follower_.remaining_fraction() : d0_ > 0 ? std::min(1.0, goal_distance_ / d0_) : 0.0;
   obs.v = prev_v_;
   obs.omega = prev_omega_;
   obs.turn = next_turn(obs, prev_turn_, prev_front_);
@@ -276,9 +278,11 @@ bool EpisodeStepper::step(const Command& cmd) {
     const double dw = robot.omega_accel * robot.dt;
     w = std::clamp(w, std::max(-robot.omega_max, prev_omega_ - dw), std::min(robot.omega_max, prev_omega_ + dw));
   }
-  const double hit = world.sweep_collides(q_, v, w, robot, o_.substep_fraction);
+  // The sweep's pose at the fraction it stopped at is integrate_unicycle(q_, v, w, frac * dt).
+  Pose end;
+  const double hit = world.sweep_collides(q_, v, w, robot, o_.substep_fraction, &end);
   const double frac = hit < 0 ? 1.0 : hit;
-  q_ = integrate_unicycle(q_, v, w, frac * robot.dt);
+  q_ = end;
   res_.path_length += v * frac * robot.dt;
   sum_heading_ += std::abs(w) * frac * robot.dt;
   if (step_ > 0) sum_domega_ += std::abs(w - prev_omega_);
@@ -313,10 +317,11 @@ bool EpisodeStepper::step(const Command& cmd) {
   prev_omega_ = w;
   ++step_;
   observed_ = false;
+  goal_distance_ = norm(map.goal - Vec2{q_.x, q_.y});
   if (hit >= 0) {
     res_.outcome = Outcome::Collision;
     done_ = true;
-  } else if (norm(map.goal - Vec2{q_.x, q_.y}) <= o_.goal_tolerance) {
+  } else if (goal_distance_ <= o_.goal_tolerance) {
     res_.outcome = Outcome::Goal;
     done_ = true;
   }
@@ -338,7 +343,7 @@ void EpisodeStepper::finish() {
   done_ = true;
   res_.time = step * robot.dt;
   res_.final_pose = q_;
-  res_.final_distance = norm(map.goal - Vec2{q_.x, q_.y});
+  res_.final_distance = goal_distance_;
   res_.heading_smoothness = res_.path_length > 0 ? sum_heading_ / res_.path_length : 0.0;
   res_.omega_smoothness = step > 1 ? sum_domega_ / (step - 1) / robot.dt : 0.0;
   if (o_.clearance) {

@@ -113,6 +113,8 @@ class EpisodeStepper {
   bool done() const { return done_; }
   int steps() const { return step_; }
   const Pose& pose() const { return q_; }
+  // Distance from the robot's centre to the map's goal (not the look-ahead point) now.
+  double goal_distance() const { return goal_distance_; }
   // The episode's metrics; complete once done() (before that: the metrics so far).
   const EpisodeResult& result() const { return res_; }
 
@@ -134,6 +136,7 @@ class EpisodeStepper {
   EpisodeResult res_;
   Pose q_;
   double d0_ = 0.0;
+  double goal_distance_ = 0.0;
   double prev_turn_ = 0.0, prev_v_ = 0.0, prev_omega_ = 0.0;
   int prev_front_ = kNoObstacle;
   double min_clear_ = 0.0, sum_clear_ = 0.0, sum_heading_ = 0.0, sum_domega_ = 0.0;

@@ -36,7 +36,10 @@ inline double wrap_angle(double a) {
 
 // Exact solution of x' = v cos(theta), y' = v sin(theta), theta' = omega after time t.
 // theta is not wrapped (the trace keeps the continuous heading).
-inline Pose integrate_unicycle(const Pose& q, double v, double omega, double t) {
+// sin_q, cos_q: sin(q.theta) and cos(q.theta), for callers that integrate several arcs from
+// the same pose (the collision sweep's sub-steps): the same operations as the overload
+// below, so the same bits.
+inline Pose integrate_unicycle(const Pose& q, double sin_q, double cos_q, double v, double omega, double t) {
   const double dth = omega * t;
   Pose out;
   out.theta = q.theta + dth;
@@ -47,10 +50,16 @@ inline Pose integrate_unicycle(const Pose& q, double v, double omega, double t) 
     out.y = q.y + v * t * std::sin(mid);
   } else {
     const double r = v / omega;
-    out.x = q.x + r * (std::sin(out.theta) - std::sin(q.theta));
-    out.y = q.y - r * (std::cos(out.theta) - std::cos(q.theta));
+    out.x = q.x + r * (std::sin(out.theta) - sin_q);
+    out.y = q.y - r * (std::cos(out.theta) - cos_q);
   }
   return out;
+}
+
+inline Pose integrate_unicycle(const Pose& q, double v, double omega, double t) {
+  const double dth = omega * t;
+  if (std::abs(dth) < 1e-9) return integrate_unicycle(q, 0.0, 0.0, v, omega, t);
+  return integrate_unicycle(q, std::sin(q.theta), std::cos(q.theta), v, omega, t);
 }
 
 }  // namespace iaofc::sim

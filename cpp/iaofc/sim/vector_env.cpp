@@ -80,7 +80,8 @@ int draw_map(std::uint64_t episode_seed, std::size_t num_maps) {
   return static_cast<int>(p >> 64);
 }
 
-struct VectorEnv::Env {
+// Cache-line aligned: environments of neighbouring blocks (threads) never share a line.
+struct alignas(64) VectorEnv::Env {
   EpisodeStepper stepper;
   Trace trace;
   std::uint64_t base_seed = 0;   // the seed of the last seeded reset
@@ -133,6 +134,12 @@ int VectorEnv::block_of(int i) const {
   return static_cast<int>(static_cast<long long>(i) * threads_ / static_cast<long long>(envs_.size()));
 }
 
+int VectorEnv::block_begin(int b) const {
+  // The first i with block_of(i) >= b: ceil(b * N / threads).
+  const long long N = static_cast<long long>(envs_.size());
+  return static_cast<int>((static_cast<long long>(b) * N + threads_ - 1) / threads_);
+}
+
 World& VectorEnv::world_for(int block, int map) {
   auto& slot = worlds_[static_cast<std::size_t>(block)][static_cast<std::size_t>(map)];
   if (!slot) slot = std::make_unique<World>(maps_[static_cast<std::size_t>(map)]);
@@ -149,9 +156,8 @@ void VectorEnv::reset_one(int i, std::uint64_t seed, int map, float* obs_row) {
   e.stepper.reset(world, o, tracing_ ? &e.trace : nullptr);
   e.time = world.time();
   const Map& mp = maps_[static_cast<std::size_t>(e.map)];
-  const Pose q = e.stepper.pose();
   e.d_start = norm(mp.goal - mp.start);
-  e.distance = norm(mp.goal - Vec2{q.x, q.y});
+  e.distance = e.stepper.goal_distance();
   e.started = true;
   e.pending_reset = e.reported = false;
   const Observation& obs = e.stepper.observe();
@@ -205,13 +211,15 @@ void VectorEnv::reset(const std::int64_t* ids, std::size_t n, const std::uint64_
 }
 
 void VectorEnv::step(const float* actions, const StepOutput& out) {
-  const int N = num_envs();
   const RobotConfig& robot = options_.robot;
 #pragma omp parallel num_threads(threads_)
   {
     const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
-    for (int i = 0; i < N; ++i) {
-      if (block_of(i) % nt != tid) continue;
+    // This thread's blocks, each a contiguous range of environments (one block per thread
+    // unless OpenMP gave fewer threads than asked for).
+    for (int b = tid; b < threads_; b += nt) {
+    const int block = b;
+    for (int i = block_begin(b), end = block_begin(b + 1); i < end; ++i) {
       Env& e = *envs_[static_cast<std::size_t>(i)];
       float* obs_row = out.obs + static_cast<std::size_t>(i) * static_cast<std::size_t>(obs_dim_);
       out.reward[i] = 0.0;
@@ -233,7 +241,7 @@ void VectorEnv::step(const float* actions, const StepOutput& out) {
         continue;
       }
       if (e.stepper.done() && e.reported) continue;
-      World& world = *worlds_[static_cast<std::size_t>(block_of(i))][static_cast<std::size_t>(e.map)];
+      World& world = *worlds_[static_cast<std::size_t>(block)][static_cast<std::size_t>(e.map)];
       world.set_time(e.time);
       const float* a = actions + static_cast<std::size_t>(i) * 2;
       Command cmd;
@@ -244,9 +252,7 @@ void VectorEnv::step(const float* actions, const StepOutput& out) {
       // reported as a collision by its first step, which does not move.
       e.stepper.step(cmd);
       e.time = world.time();
-      const Map& mp = maps_[static_cast<std::size_t>(e.map)];
-      const Pose q = e.stepper.pose();
-      e.distance = norm(mp.goal - Vec2{q.x, q.y});
+      e.distance = e.stepper.goal_distance();
       const Observation& obs = e.stepper.observe();
       double r = -reward_.time;
       if (options_.guidance.mode == GuidanceMode::Path)  // progress along the planned path
@@ -268,6 +274,7 @@ void VectorEnv::step(const float* actions, const StepOutput& out) {
       out.reward[i] = r;
       out.prev_distance[i] = before;
       out.distance[i] = e.distance;
+    }
     }
   }
 }

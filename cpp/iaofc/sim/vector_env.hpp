@@ -130,6 +130,7 @@ class VectorEnv {
   std::vector<std::vector<std::unique_ptr<World>>> worlds_;
   bool tracing_ = false;
   int block_of(int i) const;
+  int block_begin(int b) const;  // first environment of block b (b = threads_: N)
 };
 
 }  // namespace iaofc::sim

@@ -279,6 +279,12 @@ Pose World::dynamic_pose(std::size_t j) const {
 }
 
 RayHit World::cast_ray(Vec2 from, double angle, double range) const {
+  if (!std::isfinite(angle))
+    throw std::invalid_argument("cast_ray: from, angle and range must be finite, range > 0");
+  return cast_ray(from, angle, std::cos(angle), std::sin(angle), range);
+}
+
+RayHit World::cast_ray(Vec2 from, double angle, double c, double s, double range) const {
   const Impl& w = *impl_;
   if (!finite(from) || !std::isfinite(angle) || !std::isfinite(range) || !(range > 0))
     throw std::invalid_argument("cast_ray: from, angle and range must be finite, range > 0");
@@ -287,7 +293,6 @@ RayHit World::cast_ray(Vec2 from, double angle, double range) const {
   // grown by its own size on every side, so that Box2D never gets a segment whose float
   // coordinates overflow (its ray casts assert on the NaNs that follow). A ray from inside the
   // map no longer than the map's larger side is never clipped, so results do not change.
-  const double c = std::cos(angle), s = std::sin(angle);
   const double margin = std::max(w.map.width, w.map.height);
   double s0 = 0.0, s1 = range;
   auto clip = [&](double p, double d, double lo, double hi) {
@@ -339,8 +344,9 @@ RayReadings World::sense(const Pose& q, const RobotConfig& robot) const {
   const double offsets[kNumRays] = {side, 0.0, -side};
   for (int i = 0; i < kNumRays; ++i) {
     const double a = q.theta + offsets[i];
-    const Vec2 rim{q.x + robot.radius * std::cos(a), q.y + robot.radius * std::sin(a)};
-    const RayHit h = cast_ray(rim, a, robot.ray_range);
+    const double c = std::cos(a), s = std::sin(a);
+    const Vec2 rim{q.x + robot.radius * c, q.y + robot.radius * s};
+    const RayHit h = cast_ray(rim, a, c, s, robot.ray_range);
     r.obstacle[i] = h.obstacle;
     r.range[i] = h.obstacle == kNoObstacle ? 1.0 : std::clamp(h.distance / robot.ray_range, 0.0, 1.0);
   }
@@ -359,7 +365,7 @@ bool World::disc_collides(Vec2 c, double r) const {
 }
 
 double World::sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
-                             double substep_fraction) const {
+                             double substep_fraction, Pose* end) const {
   Impl& w = *impl_;
   const double r = robot.radius, dt = robot.dt;
   const double travel = std::abs(v) * dt;
@@ -376,10 +382,13 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   box.upperBound = w.to_b2({q.x + r + travel, q.y + r + travel});
   w.world->QueryAABB(&w.collector, box);
   const double t0 = w.time;
+  // sin and cos of the start heading once for all the sub-steps' arcs.
+  const double sin_q = std::sin(q.theta), cos_q = std::cos(q.theta);
   double hit = -1.0;
+  Pose p = q;
   for (int k = 1; k <= n && hit < 0; ++k) {
     const double s = static_cast<double>(k) / n;
-    const Pose p = integrate_unicycle(q, v, omega, s * dt);
+    p = integrate_unicycle(q, sin_q, cos_q, v, omega, s * dt);
     if (p.x - r < 0 || p.y - r < 0 || p.x + r > w.map.width || p.y + r > w.map.height) {
       hit = s;
       break;
@@ -388,6 +397,8 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
     if (w.overlaps({p.x, p.y}, r, true)) hit = s;
   }
   if (!w.moving.empty()) w.place_moving(t0);
+  // The loop ends at its last sub-step (s = n / n = 1 exactly) when nothing is hit.
+  if (end) *end = p;
   return hit;
 }
 

@@ -54,6 +54,8 @@ class World {
 
   // Closest hit of the ray from `from` in direction `angle` (radians) up to `range`.
   RayHit cast_ray(Vec2 from, double angle, double range) const;
+  // The same with cos(angle) and sin(angle) given (the caller has them already).
+  RayHit cast_ray(Vec2 from, double angle, double cos_angle, double sin_angle, double range) const;
   // The robot's three rays from its rim (see sensors.hpp for order and normalisation).
   RayReadings sense(const Pose& q, const RobotConfig& robot) const;
 
@@ -62,9 +64,11 @@ class World {
   // Swept test over one control period starting at the current time: the disc moving
   // along the arc (v, omega) for robot.dt while the dynamic obstacles move too, checked at
   // sub-steps no longer than substep_fraction * radius of relative motion. Returns the
-  // fraction of dt of the first colliding sub-step, or a negative number if none.
+  // fraction of dt of the first colliding sub-step, or a negative number if none. end, if
+  // given, receives integrate_unicycle(q, v, omega, f * dt) for that fraction f (1 if none),
+  // the pose the sweep computed there (the same bits), so the caller need not integrate again.
   double sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
-                        double substep_fraction = 0.25) const;
+                        double substep_fraction = 0.25, Pose* end = nullptr) const;
   // Distance from the disc's rim to the nearest obstacle or map edge (current time);
   // negative if overlapping the map edge, 0 if touching or overlapping an obstacle.
   double clearance(Vec2 c, double r) const;
