@@ -4,10 +4,11 @@ over single environments, the usual way to vectorise an env), side by side.
 
 Both run the default environment (the paper's robot, three rays, the built-in maps, NEXT_STEP
 autoreset) with the same pre-drawn random actions, so every step includes the episode ends
-and autoresets of a random policy. The native env is timed on 1 and 2 threads; the
-1081-beam laser is timed when this build has it (sensor="laser"). Prints the figures (best of
-3 runs: env-steps per wall-clock second and per CPU-second of the process, the per-core figure
-less sensitive to other load) and the ratio.
+and autoresets of a random policy. The native env is timed on 1 and 2 threads, and so is its
+bare native stepper (iaofc.sim.vector_env.VectorStepper.step: the one native call, without the
+Python wrapper's copies and info arrays); the 1081-beam laser is timed when this build has it
+(sensor="laser"). Prints the figures (best of 3 runs: env-steps per wall-clock second and per
+CPU-second of the process, the per-core figure less sensitive to other load) and the ratio.
 
     python benchmarks/bench_gym.py [--envs 1024] [--steps 200] [--laser-steps 20] [--sync-envs 1024]
                                    [--sync-steps 10]
@@ -32,17 +33,19 @@ def actions(num_envs: int, k: int, seed: int = 0) -> np.ndarray:
     return a
 
 
-def rate(env, acts: np.ndarray, repeats: int = 3) -> tuple[float, float]:
-    """Best of `repeats`: (env-steps per wall second, per CPU second)."""
+def rate(env, acts: np.ndarray, repeats: int = 3, step=None) -> tuple[float, float]:
+    """Best of `repeats`: (env-steps per wall second, per CPU second). step: what to time
+    (default env.step)."""
     env.reset(seed=0)
+    step = step or env.step
     for a in acts[:5]:  # warm up (Worlds are built on first use)
-        env.step(a)
+        step(a)
     n = acts.shape[0] * acts.shape[1]
     best_wall = best_cpu = 0.0
     for _ in range(repeats):
         t0, c0 = time.perf_counter(), time.process_time()
         for a in acts:
-            env.step(a)
+            step(a)
         dt, dc = time.perf_counter() - t0, time.process_time() - c0
         best_wall, best_cpu = max(best_wall, n / dt), max(best_cpu, n / dc)
     return best_wall, best_cpu
@@ -66,6 +69,10 @@ def main() -> None:
         env = igym.NavigationVectorEnv(args.envs, maps, threads=threads)
         wall, cpu = rate(env, acts)
         rows.append((f"NavigationVectorEnv, {threads} thread{'s' * (threads > 1)}", wall, cpu))
+    for threads in (1, 2):
+        env = igym.NavigationVectorEnv(args.envs, maps, threads=threads)
+        wall, cpu = rate(env, acts, step=env._s.step)
+        rows.append((f"  its bare native stepper, {threads} thread{'s' * (threads > 1)}", wall, cpu))
     try:  # the paper's robot with a 1081-beam laser over 270 degrees (range = ray_range)
         env = igym.NavigationVectorEnv(args.envs, maps, sensor="laser", laser={"beams": 1081}, threads=2)
     except ValueError as e:

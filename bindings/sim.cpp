@@ -509,12 +509,11 @@ void init_sim(nb::module_ m) {
              env.reset(ids.data(), n, seeds ? seeds->data() : nullptr, maps ? maps->data() : nullptr, obs.data());
            },
            "indices"_a, "seeds"_a.none(), "maps"_a.none(), "obs"_a)
-      .def("step",
-           [](VectorEnv& env, Arr2<const float> actions, Arr2<float> obs, Arr1<double> reward, Arr1<bool> terminated,
-              Arr1<bool> truncated, Arr1<bool> ended, Arr1<bool> reset, Arr2<double> metrics, Arr1<double> distance,
+      .def("bind_outputs",
+           [](VectorEnv& env, Arr2<float> obs, Arr1<double> reward, Arr1<bool> terminated, Arr1<bool> truncated,
+              Arr1<bool> ended, Arr1<bool> reset, Arr2<double> metrics, Arr1<double> distance,
               Arr1<double> prev_distance) {
              const std::size_t N = static_cast<std::size_t>(env.num_envs());
-             need_shape(actions, "actions", N, 2);
              need_shape(obs, "obs", N, static_cast<std::size_t>(env.obs_dim()));
              need_shape(reward, "reward", N);
              need_shape(terminated, "terminated", N);
@@ -524,13 +523,24 @@ void init_sim(nb::module_ m) {
              need_shape(metrics, "metrics", N, kNumMetrics);
              need_shape(distance, "distance", N);
              need_shape(prev_distance, "prev_distance", N);
-             StepOutput out{obs.data(), reward.data(), terminated.data(), truncated.data(), ended.data(),
-                            reset.data(), metrics.data(), distance.data(), prev_distance.data()};
-             nb::gil_scoped_release release;
-             env.step(actions.data(), out);
+             env.bind_outputs(StepOutput{obs.data(), reward.data(), terminated.data(), truncated.data(), ended.data(),
+                                         reset.data(), metrics.data(), distance.data(), prev_distance.data()});
            },
-           "actions"_a, "obs"_a, "reward"_a, "terminated"_a, "truncated"_a, "ended"_a, "reset"_a, "metrics"_a,
-           "distance"_a, "prev_distance"_a)
+           // The arrays live as long as the VectorEnv (step() writes into them).
+           nb::keep_alive<1, 2>(), nb::keep_alive<1, 3>(), nb::keep_alive<1, 4>(), nb::keep_alive<1, 5>(),
+           nb::keep_alive<1, 6>(), nb::keep_alive<1, 7>(), nb::keep_alive<1, 8>(), nb::keep_alive<1, 9>(),
+           nb::keep_alive<1, 10>(),
+           "obs"_a, "reward"_a, "terminated"_a, "truncated"_a, "ended"_a, "reset"_a, "metrics"_a, "distance"_a,
+           "prev_distance"_a,
+           "The arrays every step() writes into (checked once here, so a step converts one array).")
+      .def("step",
+           [](VectorEnv& env, Arr2<const float> actions) {
+             if (!env.outputs_bound()) throw nb::value_error("step: call bind_outputs(...) first");
+             need_shape(actions, "actions", static_cast<std::size_t>(env.num_envs()), 2);
+             nb::gil_scoped_release release;
+             env.step(actions.data());
+           },
+           "actions"_a, "One step of every environment into the bound arrays (GIL released).")
       .def("done", [](const VectorEnv& e, int i) { return e.done(i); }, "index"_a)
       .def("map_index", [](const VectorEnv& e, int i) { return e.map_index(i); }, "index"_a)
       .def("episode_seed", [](const VectorEnv& e, int i) { return e.episode_seed(i); }, "index"_a)

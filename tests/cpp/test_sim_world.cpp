@@ -213,3 +213,60 @@ TEST_CASE("disc overlap agrees with the distance to the original (concave) shape
   }
   CHECK(hits > 100);
 }
+
+TEST_CASE("the sweep's end pose is the arc integrated to the fraction it reports") {
+  Map m = open_map();
+  m.obstacles.push_back(Shape::rect({300, 250}, 0.2, 100));
+  World w(m);
+  RobotConfig robot;
+  robot.dt = 1.0;
+  for (const double omega : {0.0, 0.3, -1.5}) {
+    const Pose q{280, 250, 0.2};
+    Pose end;
+    const double hit = w.sweep_collides(q, 30, omega, robot, 0.25, &end);
+    const Pose ref = integrate_unicycle(q, 30, omega, (hit < 0 ? 1.0 : hit) * robot.dt);
+    CHECK(end.x == ref.x);  // the same bits: the step uses this pose as the robot's next one
+    CHECK(end.y == ref.y);
+    CHECK(end.theta == ref.theta);
+    // And the same with sin / cos of the heading given.
+    const Pose p = integrate_unicycle(q, std::sin(q.theta), std::cos(q.theta), 30, omega, 0.37);
+    const Pose r = integrate_unicycle(q, 30, omega, 0.37);
+    CHECK(p.x == r.x);
+    CHECK(p.y == r.y);
+  }
+}
+
+TEST_CASE("World places path-following obstacles exactly where DynamicObstacle::displacement says") {
+  // World keeps each obstacle's Motion (segment lengths measured once); a Motion built per
+  // call (displacement) must give the same bits, and both the hand-computed positions.
+  for (const MotionMode mode : {MotionMode::Once, MotionMode::Bounce, MotionMode::Loop}) {
+    Map m = open_map();
+    DynamicObstacle d;
+    d.shape = Shape::circle({100, 100}, 5);
+    d.mode = mode;
+    d.waypoints = {{200, 100}, {200, 250}};  // 100 then 150 units; closing 180.28
+    d.speed = 50;
+    m.dynamic.push_back(d);
+    World w(m);
+    for (const double t : {0.0, 1.0, 2.5, 4.0, 5.5, 7.3, 11.0}) {
+      w.set_time(t);
+      const Vec2 expect = Vec2{100, 100} + d.displacement(t);
+      CHECK(w.dynamic_pose(0).x == expect.x);
+      CHECK(w.dynamic_pose(0).y == expect.y);
+    }
+    w.set_time(1.0);  // 50 units along the first segment
+    CHECK(w.dynamic_pose(0).x == doctest::Approx(150));
+    CHECK(w.dynamic_pose(0).y == doctest::Approx(100));
+    w.set_time(4.0);  // 200 units: 100 along the second segment
+    CHECK(w.dynamic_pose(0).x == doctest::Approx(200));
+    CHECK(w.dynamic_pose(0).y == doctest::Approx(200));
+    w.set_time(7.3);  // 365 units
+    if (mode == MotionMode::Once) CHECK(w.dynamic_pose(0).y == doctest::Approx(250));  // stopped at the end
+    if (mode == MotionMode::Bounce) CHECK(w.dynamic_pose(0).y == doctest::Approx(250 - 115));  // 500 - 365 = 135 along the path: (200, 135)
+    if (mode == MotionMode::Loop) {  // 365 - 250 = 115 along the closing segment (200, 250) -> (100, 100)
+      const double L = std::hypot(100.0, 150.0);
+      CHECK(w.dynamic_pose(0).x == doctest::Approx(200 - 100 * 115 / L));
+      CHECK(w.dynamic_pose(0).y == doctest::Approx(250 - 150 * 115 / L));
+    }
+  }
+}

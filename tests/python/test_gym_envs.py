@@ -407,3 +407,31 @@ def test_path_guidance_and_its_progress_reward():
     for i in range(2):
         single = run_single(3 + i, acts[:, i], map_or_maps="static-complex", guidance="path", max_steps=30)
         assert all(np.array_equal(vo[t][i], row[0]) for t, row in enumerate(single))
+
+
+def test_native_step_writes_into_the_bound_arrays_only():
+    """The binding checks the output arrays once (bind_outputs) and a step passes the actions
+    alone: unbound or mis-shaped arrays are refused by name, and the arrays stay alive with
+    the native env."""
+    from iaofc.sim.vector_env import VectorStepper
+
+    s = VectorStepper([sim.load_map(empty_map())], 2)
+    nat = _native.VectorEnv([m.native for m in s.maps], s.options, s.weights, 2, True)
+    with pytest.raises(ValueError, match="bind_outputs"):
+        nat.step(np.zeros((2, 2), np.float32))
+    outs = [np.zeros((2, 6), np.float32), np.zeros(2), *(np.zeros(2, bool) for _ in range(4)),
+            np.zeros((2, _native.VECTOR_NUM_METRICS)), np.zeros(2), np.zeros(2)]
+    bad = list(outs)
+    bad[1] = np.zeros(3)
+    with pytest.raises(ValueError, match="reward: expected shape"):
+        nat.bind_outputs(*bad)
+    nat.bind_outputs(*outs)
+    nat.reset(np.arange(2, dtype=np.int64), np.array([0, 1], np.uint64), None, outs[0])
+    obs, reward, distance = outs[0], outs[1], outs[7]
+    del outs, bad
+    with pytest.raises(ValueError, match="actions: expected shape"):
+        nat.step(np.zeros((3, 2), np.float32))
+    nat.step(np.ones((2, 2), np.float32))  # full speed, turning left
+    # The first step of the empty map: progress of 30 * 0.1 along the arc, minus the time cost.
+    assert np.all(reward != 0) and np.all(distance > 0)
+    assert obs[0, 1] == 1.0  # nothing ahead: DF reads 1

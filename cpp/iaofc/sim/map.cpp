@@ -60,36 +60,50 @@ double Shape::distance_to(Vec2 p) const {
   return point_polygon_distance(p, outline());
 }
 
-Vec2 DynamicObstacle::displacement(double t) const {
-  if (mode == MotionMode::Velocity) return t * velocity;
-  const std::size_t n = waypoints.size();
-  if (n == 0) return {};
+Vec2 DynamicObstacle::displacement(double t) const { return Motion(*this).displacement(t); }
+
+Motion::Motion(const DynamicObstacle& d) : mode_(d.mode), velocity_(d.velocity), speed_(d.speed) {
+  if (mode_ == MotionMode::Velocity || d.waypoints.empty()) return;
   // Path: the reference point, then the waypoints (and back to the start for Loop).
-  const Vec2 ref = shape.reference_point();
-  double open_len = norm(waypoints[0] - ref);
-  for (std::size_t k = 0; k + 1 < n; ++k) open_len += norm(waypoints[k + 1] - waypoints[k]);
-  const double closing = norm(ref - waypoints[n - 1]);
-  double s = speed * t;
+  ref_ = d.shape.reference_point();
+  points_ = d.waypoints;
+  const std::size_t n = points_.size();
+  Vec2 a = ref_;
+  for (std::size_t k = 0; k <= n; ++k) {
+    const Vec2 b = k < n ? points_[k] : ref_;
+    length_.push_back(norm(b - a));
+    a = b;
+  }
+  open_len_ = length_[0];
+  for (std::size_t k = 0; k + 1 < n; ++k) open_len_ += length_[k + 1];
+}
+
+Vec2 Motion::displacement(double t) const {
+  if (mode_ == MotionMode::Velocity) return t * velocity_;
+  const std::size_t n = points_.size();
+  if (n == 0) return {};
+  const double closing = length_[n];
+  double s = speed_ * t;
   auto at = [&](double d) -> Vec2 {
     // Walk ref -> w0 -> ... -> w_{n-1} (-> ref) without building the list.
-    Vec2 a = ref;
+    Vec2 a = ref_;
     for (std::size_t k = 0; k <= n; ++k) {
-      const Vec2 b = k < n ? waypoints[k] : ref;
-      const double l = norm(b - a);
+      const Vec2 b = k < n ? points_[k] : ref_;
+      const double l = length_[k];
       if (d <= l || k == n) return l > 0 ? a + std::min(d / l, 1.0) * (b - a) : b;
       d -= l;
       a = b;
     }
     return a;
   };
-  if (open_len <= 0) return {};
-  switch (mode) {
-    case MotionMode::Once: s = std::min(s, open_len); break;
-    case MotionMode::Bounce: s = std::fmod(s, 2 * open_len); if (s > open_len) s = 2 * open_len - s; break;
-    case MotionMode::Loop: s = std::fmod(s, open_len + closing); break;
+  if (open_len_ <= 0) return {};
+  switch (mode_) {
+    case MotionMode::Once: s = std::min(s, open_len_); break;
+    case MotionMode::Bounce: s = std::fmod(s, 2 * open_len_); if (s > open_len_) s = 2 * open_len_ - s; break;
+    case MotionMode::Loop: s = std::fmod(s, open_len_ + closing); break;
     default: break;
   }
-  return at(s) - ref;
+  return at(s) - ref_;
 }
 
 double Map::start_heading() const {

@@ -53,6 +53,25 @@ struct DynamicObstacle {
   Vec2 displacement(double t) const;
 };
 
+// A DynamicObstacle's motion with its path's segment lengths computed once: displacement(t)
+// gives the same bits as DynamicObstacle::displacement(t) (which is this, built per call).
+// World keeps one per moving obstacle, so placing the obstacles allocates and measures nothing.
+class Motion {
+ public:
+  Motion() = default;
+  explicit Motion(const DynamicObstacle& d);
+  Vec2 displacement(double t) const;
+
+ private:
+  MotionMode mode_ = MotionMode::Velocity;
+  Vec2 velocity_;
+  double speed_ = 0.0;
+  Vec2 ref_;                     // the shape's reference point
+  Polygon points_;               // the waypoints
+  std::vector<double> length_;   // length_[k]: previous point (ref for k = 0) -> points_[k]; last: back to ref
+  double open_len_ = 0.0;        // ref -> the last waypoint
+};
+
 // How far (map units) the start and goal must be from every obstacle and edge by default, so
 // that the default robot (radius 5) starts free and the goal is reachable. A map may set its
 // own (Map::start_goal_clearance; e.g. 0.3 for BARN's metre-scale worlds).

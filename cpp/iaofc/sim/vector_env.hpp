@@ -99,6 +99,11 @@ class VectorEnv {
   // (a0 + 1) / 2 * v_max, omega = a1 * omega_max, each clipped to [-1, 1]; NaN reads 0 of the
   // clipped range's midpoint, i.e. a = 0). Does not throw; allocates nothing.
   void step(const float* actions, const StepOutput& out);
+  // The same into the arrays given once to bind_outputs (every pointer non-null; they must
+  // outlive the steps): what the Python binding calls, so that a step converts one array.
+  void bind_outputs(const StepOutput& out) { bound_ = out; }
+  bool outputs_bound() const { return bound_.obs != nullptr; }
+  void step(const float* actions) { step(actions, bound_); }
 
   // State of environment i.
   bool done(int i) const;
@@ -129,6 +134,7 @@ class VectorEnv {
   // block are stepped by one thread at a time, and each restores its own time before a step.
   std::vector<std::vector<std::unique_ptr<World>>> worlds_;
   bool tracing_ = false;
+  StepOutput bound_;
   int block_of(int i) const;
   int block_begin(int b) const;  // first environment of block b (b = threads_: N)
 };

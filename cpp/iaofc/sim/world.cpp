@@ -121,6 +121,7 @@ struct World::Impl {
     double angle = 0.0;
     double max_speed = 0.0;  // units/s, bound for the sweep's sub-steps
     std::vector<Piece> pieces;  // relative to the reference point
+    Motion motion;
     b2Transform xf;
     Vec2 pos;
   };
@@ -181,7 +182,7 @@ struct World::Impl {
   void place_moving(double t) {
     for (std::size_t j = 0; j < moving.size(); ++j) {
       Moving& m = moving[j];
-      m.pos = m.ref + map.dynamic[j].displacement(t);
+      m.pos = m.ref + m.motion.displacement(t);
       m.xf.Set(to_b2(m.pos), 0.0f);
     }
   }
@@ -227,6 +228,7 @@ World::World(const Map& map, double scale) : impl_(std::make_unique<Impl>()) {
     Impl::Moving m;
     m.ref = d.shape.reference_point();
     m.max_speed = d.mode == MotionMode::Velocity ? norm(d.velocity) : d.speed;
+    m.motion = Motion(d);
     if (d.shape.kind == ShapeKind::Circle) {
       m.is_circle = true;
       m.circle.m_p.SetZero();

@@ -120,6 +120,29 @@ def _map_option(options: dict | None, stepper: VectorStepper, per_env: bool = Fa
     return int(m)
 
 
+_OUTCOME_OBJECTS = np.array(OUTCOMES, dtype=object)
+
+
+def _end_infos(s: VectorStepper) -> dict:
+    """The infos of a vector step where some episodes ended: every metric as an array of N with
+    its ``_`` mask (0, or None for ``outcome``, where the mask is False), plus map and
+    episode_seed. Built from the ended rows only: new arrays every call."""
+    n = s.num_envs
+    ended = s.ended.copy()
+    idx = np.flatnonzero(ended)
+    vals = np.zeros((len(METRIC_NAMES), n))  # one row per metric, 0 where no episode ended
+    vals[:, idx] = s.metrics[idx].T
+    outcome = np.empty(n, dtype=object)  # None
+    outcome[idx] = _OUTCOME_OBJECTS[vals[0, idx].astype(np.int64)]
+    infos: dict = {"outcome": outcome, "_outcome": ended}
+    for k, name in enumerate(METRIC_NAMES[1:], start=1):
+        infos[name] = vals[k].astype(np.int64) if name == "steps" else vals[k]
+        infos["_" + name] = ended
+    infos["map"], infos["episode_seed"] = s.episodes()
+    infos["_map"] = infos["_episode_seed"] = ended
+    return infos
+
+
 def _apply_reward_fn(fn: Callable, s: VectorStepper, actions: np.ndarray) -> np.ndarray:
     batch = {"observation": s.obs, "action": actions, "reward": s.reward, "terminated": s.terminated,
              "truncated": s.truncated, "distance": s.distance, "previous_distance": s.prev_distance,
@@ -319,18 +342,7 @@ class NavigationVectorEnv(VectorEnv):
         a = np.asarray(actions, dtype=np.float32)
         s.step(a)
         rew = _apply_reward_fn(self._cfg.reward_fn, s, a) if self._cfg.reward_fn else s.reward.copy()
-        infos: dict = {}
-        if s.ended.any():
-            ended = s.ended.copy()
-            m = s.metrics
-            infos["outcome"] = np.where(ended, np.array(OUTCOMES, dtype=object)[m[:, 0].astype(np.int64)], None)  # type: ignore[call-overload]
-            infos["_outcome"] = ended
-            for k, name in enumerate(METRIC_NAMES[1:], start=1):
-                col = m[:, k].astype(np.int64) if name == "steps" else m[:, k].copy()
-                infos[name] = np.where(ended, col, 0)
-                infos["_" + name] = ended
-            infos["map"], infos["episode_seed"] = s.episodes()
-            infos["_map"] = infos["_episode_seed"] = ended
+        infos = _end_infos(s) if s.ended.any() else {}
         obs = s.obs.copy() if self._copy else s.obs
         return obs, rew, s.terminated.copy(), s.truncated.copy(), infos
 

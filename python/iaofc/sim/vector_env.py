@@ -140,6 +140,9 @@ class VectorStepper:
         self.prev_distance = np.zeros(n)
         self.map_names = [m.name for m in self.maps]
         self._actions = np.zeros((n, 2), np.float32)
+        # Checked once and kept by the native env: a step passes only the actions.
+        self.native.bind_outputs(self.obs, self.reward, self.terminated, self.truncated, self.ended, self.autoreset,
+                                 self.metrics, self.distance, self.prev_distance)
 
     def reset(self, indices: Any = None, seeds: Any = None, maps: Any = None) -> np.ndarray:
         """Resets ``indices`` (default: all) with episode ``seeds`` (one each; None: each
@@ -168,8 +171,7 @@ class VectorStepper:
             raise ValueError(f"actions: expected shape ({self.num_envs}, 2), got {a.shape}")
         if not a.flags.c_contiguous:
             a = np.ascontiguousarray(a)
-        self.native.step(a, self.obs, self.reward, self.terminated, self.truncated, self.ended, self.autoreset,
-                         self.metrics, self.distance, self.prev_distance)
+        self.native.step(a)
 
     def episodes(self) -> tuple[np.ndarray, np.ndarray]:
         """(map index, episode seed) of every environment's current episode, as new arrays."""
