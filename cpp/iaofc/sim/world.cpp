@@ -426,14 +426,32 @@ double World::clearance(Vec2 c, double r) const {
   // Expanding box search: an obstacle within d of the rim lies in the box of half-size
   // r + d, so the search stops once the best distance found fits in the box.
   // (The first box's size only sets where the search starts: 16 units on the paper's 500 map.)
+  // Two shortcuts that leave the minimum unchanged: a fixture found by the previous, smaller
+  // box was measured then (its AABB overlaps that box), and a fixture whose AABB is farther
+  // than the best distance so far (by a margin far above float rounding: b2Distance measures
+  // between points on the two shapes, so it never reads much less than the true distance,
+  // and the AABB holds the shape) cannot be the nearest.
+  const double margin = 1e-3 / w.scale;  // 0.001 Box2D units; rounding is ~1e-5 at 50 units
+  const b2Vec2 cb = w.to_b2(c);
+  b2AABB prev;
+  bool have_prev = false;
   for (double half = r + 16.0 * std::min(1.0, std::max(w.map.width, w.map.height) / 500.0);; half *= 2.0) {
     w.candidates.clear();
     b2AABB box;
     box.lowerBound = w.to_b2({c.x - half, c.y - half});
     box.upperBound = w.to_b2({c.x + half, c.y + half});
     w.world->QueryAABB(&w.collector, box);
-    for (b2Fixture* f : w.candidates) best = std::min(best, distance_to(f->GetShape(), f->GetBody()->GetTransform()));
+    for (b2Fixture* f : w.candidates) {
+      const b2AABB& fa = f->GetAABB(0);  // polygons and circles have one child
+      if (have_prev && b2TestOverlap(prev, fa)) continue;
+      const double dx = std::max({0.0, static_cast<double>(fa.lowerBound.x) - cb.x, cb.x - static_cast<double>(fa.upperBound.x)});
+      const double dy = std::max({0.0, static_cast<double>(fa.lowerBound.y) - cb.y, cb.y - static_cast<double>(fa.upperBound.y)});
+      if (std::sqrt(dx * dx + dy * dy) / w.scale - r > best + margin) continue;
+      best = std::min(best, distance_to(f->GetShape(), f->GetBody()->GetTransform()));
+    }
     if (best <= half - r || half - r >= edge) break;
+    prev = box;
+    have_prev = true;
   }
   for (const Impl::Moving& m : w.moving) {
     if (m.is_circle) best = std::min(best, distance_to(&m.circle, m.xf));
