@@ -270,3 +270,23 @@ TEST_CASE("World places path-following obstacles exactly where DynamicObstacle::
     }
   }
 }
+
+TEST_CASE("clearance is the distance to the nearest obstacle or edge (against every shape in double)") {
+  // The search skips fixtures that cannot be the nearest; the reference measures all of them.
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const Map m = random_map(seed);
+    World w(m);
+    std::uint64_t z = seed * 0x9E3779B97F4A7C15ull;
+    auto uniform = [&](double hi) {
+      z ^= z << 13, z ^= z >> 7, z ^= z << 17;
+      return static_cast<double>(z >> 11) / 9007199254740992.0 * hi;
+    };
+    for (int k = 0; k < 400; ++k) {
+      const Vec2 c{uniform(m.width), uniform(m.height)};
+      const double r = k % 2 ? 5.0 : 0.5;
+      double ref = std::min(std::min(c.x, m.width - c.x), std::min(c.y, m.height - c.y)) - r;
+      for (const Shape& s : m.obstacles) ref = std::min(ref, std::max(0.0, s.distance_to(c) - r));
+      CHECK(w.clearance(c, r) == doctest::Approx(ref).epsilon(1e-3).scale(1));
+    }
+  }
+}
