@@ -217,9 +217,8 @@ void VectorEnv::step(const float* actions, const StepOutput& out) {
     const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
     // This thread's blocks, each a contiguous range of environments (one block per thread
     // unless OpenMP gave fewer threads than asked for).
-    for (int b = tid; b < threads_; b += nt) {
-    const int block = b;
-    for (int i = block_begin(b), end = block_begin(b + 1); i < end; ++i) {
+    for (int block = tid; block < threads_; block += nt)
+    for (int i = block_begin(block), end = block_begin(block + 1); i < end; ++i) {
       Env& e = *envs_[static_cast<std::size_t>(i)];
       float* obs_row = out.obs + static_cast<std::size_t>(i) * static_cast<std::size_t>(obs_dim_);
       out.reward[i] = 0.0;
@@ -274,7 +273,6 @@ void VectorEnv::step(const float* actions, const StepOutput& out) {
       out.reward[i] = r;
       out.prev_distance[i] = before;
       out.distance[i] = e.distance;
-    }
     }
   }
 }
