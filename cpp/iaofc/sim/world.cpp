@@ -121,6 +121,7 @@ struct World::Impl {
     double angle = 0.0;
     double max_speed = 0.0;  // units/s, bound for the sweep's sub-steps
     std::vector<Piece> pieces;  // relative to the reference point
+    Motion motion;
     b2Transform xf;
     Vec2 pos;
   };
@@ -181,7 +182,7 @@ struct World::Impl {
   void place_moving(double t) {
     for (std::size_t j = 0; j < moving.size(); ++j) {
       Moving& m = moving[j];
-      m.pos = m.ref + map.dynamic[j].displacement(t);
+      m.pos = m.ref + m.motion.displacement(t);
       m.xf.Set(to_b2(m.pos), 0.0f);
     }
   }
@@ -227,6 +228,7 @@ World::World(const Map& map, double scale) : impl_(std::make_unique<Impl>()) {
     Impl::Moving m;
     m.ref = d.shape.reference_point();
     m.max_speed = d.mode == MotionMode::Velocity ? norm(d.velocity) : d.speed;
+    m.motion = Motion(d);
     if (d.shape.kind == ShapeKind::Circle) {
       m.is_circle = true;
       m.circle.m_p.SetZero();
@@ -279,6 +281,12 @@ Pose World::dynamic_pose(std::size_t j) const {
 }
 
 RayHit World::cast_ray(Vec2 from, double angle, double range) const {
+  if (!std::isfinite(angle))
+    throw std::invalid_argument("cast_ray: from, angle and range must be finite, range > 0");
+  return cast_ray(from, angle, std::cos(angle), std::sin(angle), range);
+}
+
+RayHit World::cast_ray(Vec2 from, double angle, double c, double s, double range) const {
   const Impl& w = *impl_;
   if (!finite(from) || !std::isfinite(angle) || !std::isfinite(range) || !(range > 0))
     throw std::invalid_argument("cast_ray: from, angle and range must be finite, range > 0");
@@ -287,7 +295,6 @@ RayHit World::cast_ray(Vec2 from, double angle, double range) const {
   // grown by its own size on every side, so that Box2D never gets a segment whose float
   // coordinates overflow (its ray casts assert on the NaNs that follow). A ray from inside the
   // map no longer than the map's larger side is never clipped, so results do not change.
-  const double c = std::cos(angle), s = std::sin(angle);
   const double margin = std::max(w.map.width, w.map.height);
   double s0 = 0.0, s1 = range;
   auto clip = [&](double p, double d, double lo, double hi) {
@@ -339,8 +346,9 @@ RayReadings World::sense(const Pose& q, const RobotConfig& robot) const {
   const double offsets[kNumRays] = {side, 0.0, -side};
   for (int i = 0; i < kNumRays; ++i) {
     const double a = q.theta + offsets[i];
-    const Vec2 rim{q.x + robot.radius * std::cos(a), q.y + robot.radius * std::sin(a)};
-    const RayHit h = cast_ray(rim, a, robot.ray_range);
+    const double c = std::cos(a), s = std::sin(a);
+    const Vec2 rim{q.x + robot.radius * c, q.y + robot.radius * s};
+    const RayHit h = cast_ray(rim, a, c, s, robot.ray_range);
     r.obstacle[i] = h.obstacle;
     r.range[i] = h.obstacle == kNoObstacle ? 1.0 : std::clamp(h.distance / robot.ray_range, 0.0, 1.0);
   }
@@ -359,7 +367,7 @@ bool World::disc_collides(Vec2 c, double r) const {
 }
 
 double World::sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
-                             double substep_fraction) const {
+                             double substep_fraction, Pose* end) const {
   Impl& w = *impl_;
   const double r = robot.radius, dt = robot.dt;
   const double travel = std::abs(v) * dt;
@@ -376,10 +384,13 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   box.upperBound = w.to_b2({q.x + r + travel, q.y + r + travel});
   w.world->QueryAABB(&w.collector, box);
   const double t0 = w.time;
+  // sin and cos of the start heading once for all the sub-steps' arcs.
+  const double sin_q = std::sin(q.theta), cos_q = std::cos(q.theta);
   double hit = -1.0;
+  Pose p = q;
   for (int k = 1; k <= n && hit < 0; ++k) {
     const double s = static_cast<double>(k) / n;
-    const Pose p = integrate_unicycle(q, v, omega, s * dt);
+    p = integrate_unicycle(q, sin_q, cos_q, v, omega, s * dt);
     if (p.x - r < 0 || p.y - r < 0 || p.x + r > w.map.width || p.y + r > w.map.height) {
       hit = s;
       break;
@@ -388,6 +399,8 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
     if (w.overlaps({p.x, p.y}, r, true)) hit = s;
   }
   if (!w.moving.empty()) w.place_moving(t0);
+  // The loop ends at its last sub-step (s = n / n = 1 exactly) when nothing is hit.
+  if (end) *end = p;
   return hit;
 }
 
@@ -413,14 +426,32 @@ double World::clearance(Vec2 c, double r) const {
   // Expanding box search: an obstacle within d of the rim lies in the box of half-size
   // r + d, so the search stops once the best distance found fits in the box.
   // (The first box's size only sets where the search starts: 16 units on the paper's 500 map.)
+  // Two shortcuts that leave the minimum unchanged: a fixture found by the previous, smaller
+  // box was measured then (its AABB overlaps that box), and a fixture whose AABB is farther
+  // than the best distance so far (by a margin far above float rounding: b2Distance measures
+  // between points on the two shapes, so it never reads much less than the true distance,
+  // and the AABB holds the shape) cannot be the nearest.
+  const double margin = 1e-3 / w.scale;  // 0.001 Box2D units; rounding is ~1e-5 at 50 units
+  const b2Vec2 cb = w.to_b2(c);
+  b2AABB prev;
+  bool have_prev = false;
   for (double half = r + 16.0 * std::min(1.0, std::max(w.map.width, w.map.height) / 500.0);; half *= 2.0) {
     w.candidates.clear();
     b2AABB box;
     box.lowerBound = w.to_b2({c.x - half, c.y - half});
     box.upperBound = w.to_b2({c.x + half, c.y + half});
     w.world->QueryAABB(&w.collector, box);
-    for (b2Fixture* f : w.candidates) best = std::min(best, distance_to(f->GetShape(), f->GetBody()->GetTransform()));
+    for (b2Fixture* f : w.candidates) {
+      const b2AABB& fa = f->GetAABB(0);  // polygons and circles have one child
+      if (have_prev && b2TestOverlap(prev, fa)) continue;
+      const double dx = std::max({0.0, static_cast<double>(fa.lowerBound.x) - cb.x, cb.x - static_cast<double>(fa.upperBound.x)});
+      const double dy = std::max({0.0, static_cast<double>(fa.lowerBound.y) - cb.y, cb.y - static_cast<double>(fa.upperBound.y)});
+      if (std::sqrt(dx * dx + dy * dy) / w.scale - r > best + margin) continue;
+      best = std::min(best, distance_to(f->GetShape(), f->GetBody()->GetTransform()));
+    }
     if (best <= half - r || half - r >= edge) break;
+    prev = box;
+    have_prev = true;
   }
   for (const Impl::Moving& m : w.moving) {
     if (m.is_circle) best = std::min(best, distance_to(&m.circle, m.xf));
