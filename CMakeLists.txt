@@ -70,11 +70,15 @@ set(_internal_patterns)
 foreach(h IN LISTS IAOFC_INTERNAL_HEADERS)
   list(APPEND _internal_patterns PATTERN ${h} EXCLUDE)
 endforeach()
-foreach(layer IN LISTS _layers)
+# core/: the header-only floor every layer shares (standard library only), installed with
+# the public headers that include it.
+foreach(layer IN LISTS _layers ITEMS core)
   install(DIRECTORY cpp/iaofc/${layer} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/iaofc
           COMPONENT dev FILES_MATCHING PATTERN "*.hpp" ${_internal_patterns})
-  install(TARGETS iaofc_${layer} EXPORT iaofcTargets COMPONENT dev
-          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  if(TARGET iaofc_${layer})
+    install(TARGETS iaofc_${layer} EXPORT iaofcTargets COMPONENT dev
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endif()
 endforeach()
 include(CMakePackageConfigHelpers)
 set(IAOFC_CONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/iaofc)

@@ -10,6 +10,7 @@
 #include <omp.h>
 #endif
 
+#include "iaofc/core/threads.hpp"
 #include "iaofc/fuzzy/fuzzy_system.hpp"
 
 namespace iaofc::fuzzy {
@@ -23,9 +24,8 @@ inline int batch_max_threads() {
 #endif
 }
 
-// Most threads a batch may be asked for: libgomp ends the process when it cannot create the
-// threads of a team, so an absurd count must not reach it.
-constexpr int kMaxBatchThreads = 1024;
+// Most threads a batch may be asked for: the library's limit (core/threads.hpp).
+constexpr int kMaxBatchThreads = core::kMaxThreads;
 
 // The team size for num_threads (<= 0: OpenMP's default); throws std::invalid_argument above
 // kMaxBatchThreads.

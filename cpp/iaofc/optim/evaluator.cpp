@@ -6,12 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "iaofc/core/threads.hpp"
+
 namespace iaofc::optim {
 
 void set_num_threads(int n) {
-  // At most 1024: libgomp ends the process when it cannot create a team's threads.
-  if (n < 1 || n > 1024)
-    throw std::invalid_argument("set_num_threads: n must be in [1, 1024], got " + std::to_string(n));
+  if (n < 1 || n > core::kMaxThreads)
+    throw std::invalid_argument("set_num_threads: n must be in [1, " + std::to_string(core::kMaxThreads) +
+                                "], got " + std::to_string(n));
   omp_set_num_threads(n);
 }
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "iaofc/fuzzy/batch.hpp"
+#include "iaofc/core/threads.hpp"
 
 namespace iaofc::sim {
 
@@ -25,8 +25,8 @@ std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::ve
                                      std::vector<Trace>* traces) {
   validate_options(options);
   // libgomp ends the process when it cannot create a team's threads: refuse absurd counts.
-  if (threads > fuzzy::kMaxBatchThreads)
-    throw std::invalid_argument("threads: must be at most " + std::to_string(fuzzy::kMaxBatchThreads) + ", got " +
+  if (threads > core::kMaxThreads)
+    throw std::invalid_argument("threads: must be at most " + std::to_string(core::kMaxThreads) + ", got " +
                                 std::to_string(threads));
   for (std::size_t k = 0; k < controllers.size(); ++k)
     if (!controllers[k]) throw std::invalid_argument("controllers[" + std::to_string(k) + "]: null");

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "iaofc/fuzzy/batch.hpp"
+#include "iaofc/core/threads.hpp"
 #include "iaofc/sim/number_text.hpp"
 #include "iaofc/sim/world.hpp"
 
@@ -102,8 +102,8 @@ VectorEnv::VectorEnv(std::vector<Map> maps, const EpisodeOptions& options, const
   if (maps_.empty()) throw std::invalid_argument("maps: need at least one map");
   if (num_envs < 1 || num_envs > (1 << 24))
     throw std::invalid_argument("num_envs: must be in [1, 16777216], got " + std::to_string(num_envs));
-  if (threads > fuzzy::kMaxBatchThreads)
-    throw std::invalid_argument("threads: must be at most " + std::to_string(fuzzy::kMaxBatchThreads) + ", got " +
+  if (threads > core::kMaxThreads)
+    throw std::invalid_argument("threads: must be at most " + std::to_string(core::kMaxThreads) + ", got " +
                                 std::to_string(threads));
   validate_options(options_);
   validate_reward(reward_);

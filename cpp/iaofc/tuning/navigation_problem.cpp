@@ -6,7 +6,7 @@
 #include <exception>
 #include <stdexcept>
 
-#include "iaofc/fuzzy/batch.hpp"
+#include "iaofc/core/threads.hpp"
 #include "iaofc/sim/world.hpp"
 
 namespace iaofc::tuning {
@@ -41,8 +41,8 @@ NavigationProblem::NavigationProblem(std::shared_ptr<const ParameterSpace> space
   }
   // libgomp ends the process when it cannot create a team's threads; each thread also holds a
   // World per map.
-  if (options_.threads > fuzzy::kMaxBatchThreads)
-    throw std::invalid_argument("threads: must be at most " + std::to_string(fuzzy::kMaxBatchThreads) +
+  if (options_.threads > core::kMaxThreads)
+    throw std::invalid_argument("threads: must be at most " + std::to_string(core::kMaxThreads) +
                                 ", got " + std::to_string(options_.threads));
   // The base controller must be drivable (six inputs, one output) before any thread starts.
   const sim::FuzzyController probe(space_->base(), options_.speed);
