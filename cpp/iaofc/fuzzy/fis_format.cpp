@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include "iaofc/core/pi.hpp"
+
 namespace iaofc::fuzzy {
 
 namespace {
@@ -169,7 +171,7 @@ class VectorReader {
       while (p_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[p_])) || s_[p_] == '_')) ++p_;
       const std::string name = s_.substr(b, p_ - b);
       if (name != "pi") fail("expected a finite number in " + what_ + ", got '" + name + "'");
-      v = M_PI;
+      v = core::kPi;
     } else {
       std::size_t e = p_;
       while (e < s_.size() && !blank(s_[e]) && s_[e] != ',') ++e;

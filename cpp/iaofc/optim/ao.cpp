@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "iaofc/core/pi.hpp"
+
 namespace iaofc::optim {
 
 namespace {
@@ -32,7 +34,7 @@ double cbrt_positive(double x) {
 }
 
 double levy_sigma(double beta) {
-  return std::pow(std::tgamma(1.0 + beta) * std::sin(M_PI * beta / 2.0) /
+  return std::pow(std::tgamma(1.0 + beta) * std::sin(core::kPi * beta / 2.0) /
                       (std::tgamma((1.0 + beta) / 2.0) * beta * std::pow(2.0, (beta - 1.0) / 2.0)),
                   1.0 / beta);
 }
@@ -124,7 +126,7 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
   const double G1 = 2.0 * it.uniform() - 1.0;
   const double G2 = 2.0 * (1.0 - t / T);
   auto make_spiral = [&](double r1, double U) {
-    constexpr double omega = 0.005, theta1 = 3.0 * M_PI / 2.0;
+    constexpr double omega = 0.005, theta1 = 3.0 * core::kPi / 2.0;
     for (int j = 0; j < D_; ++j) {
       const double r = r1 + U * (j + 1);
       const double th = -omega * (j + 1) + theta1;
@@ -170,7 +172,7 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
           x[j] = (xb[j] - mean_[j]) * alpha_ - r1 + ((ub_[j] - lb_[j]) * r2 + lb_[j]) * delta_;
       } else if (parts_.spiral) {  // Eq. 25, WOA spiral around the best (b = 1)
         const double l = r.uniform(-1.0, 1.0);
-        const double k = std::exp(l) * std::cos(2.0 * M_PI * l);
+        const double k = std::exp(l) * std::cos(2.0 * core::kPi * l);
         for (int j = 0; j < D_; ++j) x[j] = std::abs(xb[j] - xi[j]) * k + xb[j];
       } else {  // Eq. 20, narrowed exploitation
         levy();

@@ -4,13 +4,14 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "iaofc/core/pi.hpp"
 #include "iaofc/optim/stream.hpp"
 
 namespace iaofc::optim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 // Constant data, verbatim from the reference code.
 const double kF15a[11] = {.1957, .1947, .1735, .16, .0844, .0627, .0456, .0342, .0323, .0235, .0246};

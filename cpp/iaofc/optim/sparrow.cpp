@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "iaofc/core/pi.hpp"
+
 namespace iaofc::optim {
 
 namespace {
@@ -113,7 +115,7 @@ void SparrowSearch::followers(RowMatrix& cand) {
       for (int j = 0; j < D_; ++j) cand(q, j) = Q * std::exp((pop_.X(W, j) - pop_.X(i, j)) / sq);
     } else if (kind_ == Kind::LSSA) {  // sine-cosine guidance toward the best producer
       for (int j = 0; j < D_; ++j) {
-        const double r2 = r.uniform(0.0, 2.0 * M_PI), r3 = r.uniform(0.0, 2.0), r4 = r.uniform();
+        const double r2 = r.uniform(0.0, 2.0 * core::kPi), r3 = r.uniform(0.0, 2.0), r4 = r.uniform();
         const double g = r4 < 0.5 ? std::sin(r2) : std::cos(r2);
         cand(q, j) = pop_.X(i, j) + a * g * std::abs(r3 * pop_.X(P, j) - pop_.X(i, j));
       }

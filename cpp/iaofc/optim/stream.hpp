@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "iaofc/core/pi.hpp"
+
 namespace iaofc::optim {
 
 class Stream {
@@ -46,7 +48,7 @@ class Stream {
     return u * m;
   }
   // Standard Cauchy by inversion.
-  double cauchy() { return std::tan(M_PI * (uniform() - 0.5)); }
+  double cauchy() { return std::tan(core::kPi * (uniform() - 0.5)); }
   // Integer in [0, n) (n > 0); the modulo bias of 64-bit draws is negligible here.
   std::uint64_t below(std::uint64_t n) { return bits() % n; }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "iaofc/core/pi.hpp"
+
 namespace iaofc::optim {
 
 namespace {
@@ -43,7 +45,7 @@ void WOA::propose(int, RowMatrix& cand) {
                                : xb[j];
           cand(i, j) = L - A * std::abs(C * L - x);
         } else {
-          cand(i, j) = std::abs(xb[j] - x) * std::exp(l) * std::cos(2.0 * M_PI * l) + xb[j];
+          cand(i, j) = std::abs(xb[j] - x) * std::exp(l) * std::cos(2.0 * core::kPi * l) + xb[j];
         }
       }
     }
@@ -64,7 +66,7 @@ void WOA::propose(int, RowMatrix& cand) {
         const double L = std::abs(A) >= 1.0 ? pop_.X(R, j) : xb[j];
         cand(i, j) = L - A * std::abs(C * L - x);
       } else {
-        cand(i, j) = std::abs(xb[j] - x) * std::exp(l) * std::cos(2.0 * M_PI * l) + xb[j];
+        cand(i, j) = std::abs(xb[j] - x) * std::exp(l) * std::cos(2.0 * core::kPi * l) + xb[j];
       }
     }
   }

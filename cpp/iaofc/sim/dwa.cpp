@@ -5,9 +5,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "iaofc/core/pi.hpp"
+
 namespace iaofc::sim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 void positive(double x, const char* name) {
   if (!(std::isfinite(x) && x > 0)) throw std::invalid_argument(std::string(name) + ": must be > 0, got " + std::to_string(x));
 }

@@ -6,11 +6,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "iaofc/core/pi.hpp"
 #include "iaofc/sim/number_text.hpp"
 
 namespace iaofc::sim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 void require(bool ok, const std::string& name, double value, const char* what) {
   if (!ok) throw std::invalid_argument(name + ": must be " + what + ", got " + number_text(value));

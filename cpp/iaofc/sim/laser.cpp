@@ -9,13 +9,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "iaofc/core/pi.hpp"
 #include "iaofc/sim/number_text.hpp"
 #include "iaofc/sim/world.hpp"
 
 namespace iaofc::sim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+using core::kDeg;
+using core::kPi;
 // Bearings come from a polynomial atan2 (error below 1e-5 rad, measured 1.0e-5 in the test),
 // so every angular interval is widened by this much: it only decides which beams are tested.
 constexpr double kAngleSlack = 1e-4;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "iaofc/core/pi.hpp"
 #include "iaofc/sim/free_space.hpp"
 #include "iaofc/sim/philox_stream.hpp"
 #include "iaofc/sim/number_text.hpp"
@@ -11,8 +12,8 @@
 namespace iaofc::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+using core::kDeg;
+using core::kPi;
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 

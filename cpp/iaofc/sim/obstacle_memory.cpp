@@ -2,10 +2,12 @@
 
 #include <cmath>
 
+#include "iaofc/core/pi.hpp"
+
 namespace iaofc::sim {
 
 void ObstacleMemory::add(const Observation& obs, const RobotConfig& robot) {
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  using core::kDeg;
   const double offsets[kNumRays] = {robot.ray_angle_deg * kDeg, 0.0, -robot.ray_angle_deg * kDeg};
   for (int i = 0; i < kNumRays; ++i) {
     if (obs.rays.obstacle[i] == kNoObstacle || obs.rays.range[i] >= 1.0) continue;

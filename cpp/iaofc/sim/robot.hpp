@@ -3,6 +3,7 @@
 #pragma once
 #include <cmath>
 
+#include "iaofc/core/pi.hpp"
 #include "iaofc/sim/sensors.hpp"
 
 namespace iaofc::sim {
@@ -28,7 +29,7 @@ struct RobotConfig {
 
 // Wraps an angle to [-pi, pi).
 inline double wrap_angle(double a) {
-  constexpr double kPi = 3.14159265358979323846;
+  using core::kPi;
   a = std::fmod(a + kPi, 2.0 * kPi);
   if (a < 0) a += 2.0 * kPi;
   return a - kPi;

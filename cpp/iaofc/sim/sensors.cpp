@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "iaofc/core/pi.hpp"
+
 namespace iaofc::sim {
 
 void apply_sensor_noise(RayReadings& r, const SensorNoise& noise, std::uint64_t seed,
@@ -13,7 +15,7 @@ void apply_sensor_noise(RayReadings& r, const SensorNoise& noise, std::uint64_t 
   using G = r123::Philox4x32;
   const G::key_type key = {{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)}};
   constexpr double kInv = 1.0 / 4294967296.0;
-  constexpr double kTwoPi = 6.28318530717958647692;
+  constexpr double kTwoPi = 2.0 * core::kPi;
   for (int i = 0; i < kNumRays; ++i) {
     const G::ctr_type ctr = {{static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32),
                               static_cast<std::uint32_t>(i), 0x53454e53u /* "SENS" */}};

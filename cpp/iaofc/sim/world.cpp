@@ -1,5 +1,6 @@
 #include "iaofc/sim/world.hpp"
 
+#include "iaofc/core/pi.hpp"
 #include "iaofc/sim/free_space.hpp"
 #include "iaofc/sim/number_text.hpp"
 
@@ -13,7 +14,7 @@
 namespace iaofc::sim {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using core::kDeg;
 constexpr std::uintptr_t kBoundaryTag = ~std::uintptr_t{0};
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
