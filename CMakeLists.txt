@@ -65,7 +65,7 @@ if(NOT IAOFC_FUZZY_ONLY)
   list(APPEND _layers optim sim tuning)
 endif()
 # Headers that only the library's own sources include (no installed header needs them).
-set(IAOFC_INTERNAL_HEADERS fuzzy/aggregate.hpp sim/number_text.hpp sim/philox_stream.hpp)
+set(IAOFC_INTERNAL_HEADERS fuzzy/aggregate.hpp core/number_text.hpp sim/philox_stream.hpp)
 set(_internal_patterns)
 foreach(h IN LISTS IAOFC_INTERNAL_HEADERS)
   list(APPEND _internal_patterns PATTERN ${h} EXCLUDE)

@@ -1,5 +1,6 @@
 #include "iaofc/fuzzy/fuzzy_system.hpp"
 
+#include "iaofc/core/number_text.hpp"
 #include "iaofc/fuzzy/aggregate.hpp"
 
 #include <algorithm>
@@ -12,12 +13,7 @@
 namespace iaofc::fuzzy {
 
 namespace {
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return core::number_text(v, core::kRoundTripDigits); }
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
 
 inline double probor(double a, double b) { return a + b - a * b; }

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "iaofc/core/number_text.hpp"
+
 namespace iaofc::fuzzy {
 
 namespace {
@@ -22,12 +24,7 @@ constexpr ShapeInfo kShapes[] = {
     {Shape::LinZ, "linzmf", 2},     {Shape::Constant, "constant", 1}, {Shape::Linear, "linear", 0},
 };
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return core::number_text(v, core::kRoundTripDigits); }
 }  // namespace
 
 const char* shape_name(Shape shape) {

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "iaofc/core/number_text.hpp"
+
 namespace iaofc::sim {
+using core::number_text;
 namespace {
 void non_negative(double x, const char* name) {
-  if (!(std::isfinite(x) && x >= 0)) throw std::invalid_argument(std::string(name) + ": must be >= 0, got " + std::to_string(x));
+  if (!(std::isfinite(x) && x >= 0)) throw std::invalid_argument(std::string(name) + ": must be >= 0, got " + number_text(x));
 }
 }  // namespace
 

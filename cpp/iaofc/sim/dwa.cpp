@@ -5,16 +5,18 @@
 #include <limits>
 #include <stdexcept>
 
+#include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
 
 namespace iaofc::sim {
+using core::number_text;
 namespace {
 using core::kPi;
 void positive(double x, const char* name) {
-  if (!(std::isfinite(x) && x > 0)) throw std::invalid_argument(std::string(name) + ": must be > 0, got " + std::to_string(x));
+  if (!(std::isfinite(x) && x > 0)) throw std::invalid_argument(std::string(name) + ": must be > 0, got " + number_text(x));
 }
 void non_negative(double x, const char* name) {
-  if (!(std::isfinite(x) && x >= 0)) throw std::invalid_argument(std::string(name) + ": must be >= 0, got " + std::to_string(x));
+  if (!(std::isfinite(x) && x >= 0)) throw std::invalid_argument(std::string(name) + ": must be >= 0, got " + number_text(x));
 }
 }  // namespace
 

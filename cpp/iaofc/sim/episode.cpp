@@ -6,10 +6,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
-#include "iaofc/sim/number_text.hpp"
 
 namespace iaofc::sim {
+using core::number_text;
 namespace {
 using core::kPi;
 

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "iaofc/sim/number_text.hpp"
+#include "iaofc/core/number_text.hpp"
 
 namespace iaofc::sim {
+using core::number_text;
 namespace {
 
 void check_positive(double v, const char* name) {

@@ -9,11 +9,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
-#include "iaofc/sim/number_text.hpp"
 #include "iaofc/sim/world.hpp"
 
 namespace iaofc::sim {
+using core::number_text;
 namespace {
 using core::kDeg;
 using core::kPi;

@@ -4,12 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
 #include "iaofc/sim/free_space.hpp"
 #include "iaofc/sim/philox_stream.hpp"
-#include "iaofc/sim/number_text.hpp"
 
 namespace iaofc::sim {
+using core::number_text;
 namespace {
 
 using core::kDeg;

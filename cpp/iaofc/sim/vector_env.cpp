@@ -9,11 +9,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "iaofc/core/number_text.hpp"
 #include "iaofc/core/threads.hpp"
-#include "iaofc/sim/number_text.hpp"
 #include "iaofc/sim/world.hpp"
 
 namespace iaofc::sim {
+using core::number_text;
 namespace {
 constexpr std::uint32_t kPurposeEpisode = 0x45505344;  // "EPSD"
 constexpr std::uint32_t kPurposeMap = 0x4d415044;      // "MAPD"

@@ -1,8 +1,8 @@
 #include "iaofc/sim/world.hpp"
 
+#include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
 #include "iaofc/sim/free_space.hpp"
-#include "iaofc/sim/number_text.hpp"
 
 #include <box2d/box2d.h>
 #include <box2d/b2_distance.h>
@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 namespace iaofc::sim {
+using core::number_text;
 namespace {
 
 using core::kDeg;
