@@ -3,13 +3,13 @@
 // OpenMP (the Python extension), serial elsewhere (the embeddable engine has no OpenMP).
 #pragma once
 #include <cstddef>
-#include <exception>
 #include <stdexcept>
 #include <string>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
+#include "iaofc/core/first_error.hpp"
 #include "iaofc/core/threads.hpp"
 #include "iaofc/fuzzy/fuzzy_system.hpp"
 
@@ -46,32 +46,19 @@ inline void evaluate_batch(const FuzzySystem& sys, const double* X, std::size_t 
   const int threads = batch_threads(num_threads);
   (void)threads;
   // No exception may leave the parallel region (std::terminate): the first one is kept and
-  // rethrown after it, the other threads skip their remaining rows.
-  std::exception_ptr error;
+  // rethrown after it; a thread that failed skips its remaining rows.
+  core::FirstError errors;
 #pragma omp parallel num_threads(threads) if (n > 64)
   {
     Workspace ws;
-    bool ok = true;
-    try {
-      ws = sys.make_workspace();  // one per thread, reused for every row
-    } catch (...) {
-      ok = false;
-#pragma omp critical(iaofc_fuzzy_batch_error)
-      if (!error) error = std::current_exception();
-    }
+    bool ok = errors.run([&] { ws = sys.make_workspace(); });  // one per thread, reused for every row
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
       if (!ok) continue;
-      try {
-        sys.evaluate(X + i * ni, y + i * no, ws, method);
-      } catch (...) {
-        ok = false;
-#pragma omp critical(iaofc_fuzzy_batch_error)
-        if (!error) error = std::current_exception();
-      }
+      ok = errors.run([&] { sys.evaluate(X + i * ni, y + i * no, ws, method); });
     }
   }
-  if (error) std::rethrow_exception(error);
+  errors.rethrow();
 }
 
 inline void evaluate_batch(const FuzzySystem& sys, const double* X, std::size_t n_rows, double* y) {
@@ -87,37 +74,28 @@ inline void evaluate_batch_interval(const FuzzySystem& sys, const double* X, std
   const long n = static_cast<long>(n_rows);
   const int threads = batch_threads(num_threads);
   (void)threads;
-  std::exception_ptr error;  // as in evaluate_batch: nothing leaves the parallel region
+  core::FirstError errors;  // as in evaluate_batch: nothing leaves the parallel region
 #pragma omp parallel num_threads(threads) if (n > 64)
   {
     Workspace ws;
     std::vector<Interval> buf;  // per thread, once
-    bool ok = true;
-    try {
+    bool ok = errors.run([&] {
       ws = sys.make_workspace();
       buf.resize(no);
-    } catch (...) {
-      ok = false;
-#pragma omp critical(iaofc_fuzzy_batch_error)
-      if (!error) error = std::current_exception();
-    }
+    });
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
       if (!ok) continue;
-      try {
+      ok = errors.run([&] {
         sys.evaluate_interval(X + i * ni, buf.data(), ws, method);
         for (std::size_t o = 0; o < no; ++o) {
           y_lower[i * no + o] = buf[o].lower;
           y_upper[i * no + o] = buf[o].upper;
         }
-      } catch (...) {
-        ok = false;
-#pragma omp critical(iaofc_fuzzy_batch_error)
-        if (!error) error = std::current_exception();
-      }
+      });
     }
   }
-  if (error) std::rethrow_exception(error);
+  errors.rethrow();
 }
 
 }  // namespace iaofc::fuzzy

@@ -4,10 +4,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <exception>
 #include <stdexcept>
 #include <thread>
 
+#include "iaofc/core/first_error.hpp"
 #include "iaofc/optim/evaluator.hpp"
 #include "iaofc/optim/registry.hpp"
 
@@ -42,39 +42,33 @@ std::vector<RunResult> run_many(const Problem& problem, const std::string& metho
   // Validate method and options once, before any thread starts.
   make_algorithm(method, problem.lower(), problem.upper(), settings, options);
   std::vector<RunResult> out(runs);
-  std::exception_ptr error;
-  std::atomic<bool> failed{false};  // stop every run at its next iteration
+  core::FirstError errors;  // the first one stops every run at its next iteration
   std::atomic<int> next{0}, finished{0};
-  auto fail = [&] {
-    failed.store(true);
-#pragma omp critical(iaofc_optim_run_many)
-    if (!error) error = std::current_exception();
-  };
   auto check = [&] {  // only on the calling thread (OpenMP's thread 0), which owns the GIL
     if (!interrupt_check || omp_get_thread_num() != 0) return;
     try {
       interrupt_check();
     } catch (...) {
-      fail();
+      errors.capture();
     }
   };
   auto stop = [&]() -> bool {
     check();
-    return failed.load(std::memory_order_relaxed);
+    return errors.failed();
   };
   // A work queue instead of "omp for", so that the calling thread, out of runs, keeps
   // checking for interrupts while the others finish theirs.
 #pragma omp parallel
   {
     for (int r; (r = next.fetch_add(1)) < runs; finished.fetch_add(1)) {
-      if (failed.load(std::memory_order_relaxed)) continue;
+      if (errors.failed()) continue;
       try {
         const auto t0 = std::chrono::steady_clock::now();
         Settings s = settings;
         s.run = static_cast<std::uint64_t>(first_run) + static_cast<std::uint64_t>(r);
         auto algo = make_algorithm(method, problem.lower(), problem.upper(), s, options);
         run_iterations(*algo, problem, algo->max_iter() + 1, stop);
-        if (failed.load(std::memory_order_relaxed)) continue;
+        if (errors.failed()) continue;
         RunResult& res = out[r];
         res.x = algo->best_x();
         res.fun = algo->best_f();
@@ -83,16 +77,16 @@ std::vector<RunResult> run_many(const Problem& problem, const std::string& metho
         res.history = algo->history();
         res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       } catch (...) {
-        fail();
+        errors.capture();
       }
     }
     if (interrupt_check && omp_get_thread_num() == 0)
-      while (finished.load() < runs && !failed.load()) {
+      while (finished.load() < runs && !errors.failed()) {
         check();
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
       }
   }
-  if (error) std::rethrow_exception(error);
+  errors.rethrow();
   return out;
 }
 

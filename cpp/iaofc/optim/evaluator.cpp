@@ -2,10 +2,10 @@
 
 #include <omp.h>
 
-#include <exception>
 #include <stdexcept>
 #include <string>
 
+#include "iaofc/core/first_error.hpp"
 #include "iaofc/core/threads.hpp"
 
 namespace iaofc::optim {
@@ -30,19 +30,14 @@ void BatchEvaluator::operator()(const MatrixRef& X, VectorRef f) const {
   // A few blocks per thread: coarse enough to amortise the virtual call, fine
   // enough to balance problems whose cost varies between rows.
   const Eigen::Index blocks = std::min<Eigen::Index>(n, 4 * threads);
-  std::exception_ptr error;  // nothing may leave the parallel region (std::terminate)
+  core::FirstError errors;  // nothing may leave the parallel region (std::terminate)
 #pragma omp parallel for schedule(dynamic, 1)
   for (Eigen::Index b = 0; b < blocks; ++b) {
     const Eigen::Index begin = b * n / blocks, end = (b + 1) * n / blocks;
     if (end <= begin) continue;
-    try {
-      p_.evaluate_batch(X.middleRows(begin, end - begin), f.segment(begin, end - begin));
-    } catch (...) {
-#pragma omp critical(iaofc_optim_evaluator_error)
-      if (!error) error = std::current_exception();
-    }
+    errors.run([&] { p_.evaluate_batch(X.middleRows(begin, end - begin), f.segment(begin, end - begin)); });
   }
-  if (error) std::rethrow_exception(error);
+  errors.rethrow();
 }
 
 }  // namespace iaofc::optim

@@ -3,10 +3,10 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <exception>
 #include <memory>
 #include <stdexcept>
 
+#include "iaofc/core/first_error.hpp"
 #include "iaofc/core/threads.hpp"
 
 namespace iaofc::sim {
@@ -49,7 +49,7 @@ std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::ve
   // No more threads than jobs (results do not depend on the number of threads).
   const int n_threads = static_cast<int>(
       std::min<std::size_t>(threads > 0 ? threads : omp_get_max_threads(), std::max<std::size_t>(1, jobs.size())));
-  std::exception_ptr error;
+  core::FirstError errors;  // nothing may leave the parallel region (std::terminate)
 #pragma omp parallel num_threads(n_threads)
   {
     // Per thread: a World per map (built on first use, reset per episode) and a clone
@@ -58,7 +58,7 @@ std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::ve
     std::vector<std::unique_ptr<Controller>> mine;
 #pragma omp for schedule(dynamic, 1)
     for (long k = 0; k < static_cast<long>(jobs.size()); ++k) {
-      try {  // nothing may leave the parallel region (std::terminate)
+      errors.run([&] {
         if (worlds.empty()) {
           worlds.resize(maps.size());
           mine.resize(controllers.size());
@@ -70,13 +70,10 @@ std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::ve
         o.seed = j.seed;
         results[static_cast<std::size_t>(k)] = run_episode(*worlds[j.map], *mine[j.controller], o,
                                                            traces ? &(*traces)[static_cast<std::size_t>(k)] : nullptr);
-      } catch (...) {
-#pragma omp critical(iaofc_sim_batch_error)
-        if (!error) error = std::current_exception();
-      }
+      });
     }
   }
-  if (error) std::rethrow_exception(error);
+  errors.rethrow();
   return results;
 }
 

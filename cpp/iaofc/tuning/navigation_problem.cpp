@@ -3,9 +3,9 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <exception>
 #include <stdexcept>
 
+#include "iaofc/core/first_error.hpp"
 #include "iaofc/core/threads.hpp"
 #include "iaofc/sim/world.hpp"
 
@@ -69,7 +69,7 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
   const long jobs = static_cast<long>(X.rows()) * per;
   out.resize(jobs);
   for (auto& w : workspaces_) w->candidate = -1;
-  std::exception_ptr error;
+  core::FirstError errors;  // nothing may leave the parallel region (std::terminate)
   // No more threads than jobs: a thread with nothing to do still has to be woken up and
   // joined, which on a busy machine costs a scheduler time slice (the 1-candidate batches
   // of IAO's perturbation step would otherwise wait ~10 ms each).
@@ -80,7 +80,7 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
     sim::EpisodeOptions eo = options_.episode;
 #pragma omp for schedule(dynamic, 1)
     for (long j = 0; j < jobs; ++j) {
-      try {
+      errors.run([&] {
         const long row = j / per, e = j % per;
         if (w.candidate != row) {
           w.candidate = -1;  // a decode that throws leaves the controller half-changed
@@ -91,13 +91,10 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
         const long map = e / n_seeds, seed = e % n_seeds;
         eo.seed = options_.seeds[seed];
         out[j] = sim::run_episode(*w.worlds[map], *w.controller, eo);
-      } catch (...) {
-#pragma omp critical(iaofc_tuning_navigation)
-        if (!error) error = std::current_exception();
-      }
+      });
     }
   }
-  if (error) std::rethrow_exception(error);
+  errors.rethrow();
 }
 
 void NavigationProblem::evaluate_batch(const optim::MatrixRef& X, optim::VectorRef f) const {
