@@ -65,7 +65,10 @@ if(NOT IAOFC_FUZZY_ONLY)
   list(APPEND _layers optim sim tuning)
 endif()
 # Headers that only the library's own sources include (no installed header needs them).
-set(IAOFC_INTERNAL_HEADERS fuzzy/aggregate.hpp core/number_text.hpp sim/philox_stream.hpp)
+set(IAOFC_INTERNAL_HEADERS fuzzy/aggregate.hpp core/number_text.hpp)
+if(IAOFC_FUZZY_ONLY)
+  list(APPEND IAOFC_INTERNAL_HEADERS core/counter_stream.hpp)  # needs Random123; for optim and sim
+endif()
 set(_internal_patterns)
 foreach(h IN LISTS IAOFC_INTERNAL_HEADERS)
   list(APPEND _internal_patterns PATTERN ${h} EXCLUDE)

@@ -1,7 +1,5 @@
 #include "iaofc/sim/laser.hpp"
 
-#include <Random123/philox.h>
-
 #include <algorithm>
 #include <ctime>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "iaofc/core/counter_stream.hpp"
 #include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
 #include "iaofc/sim/world.hpp"
@@ -310,15 +309,13 @@ void LaserScanner::hit_points(LaserScan& out) const {
 void LaserScanner::apply_noise(LaserScan& out, double sigma_range, double dropout, std::uint64_t seed,
                                std::uint64_t step) const {
   if (!(sigma_range > 0.0 || dropout > 0.0)) return;
-  using G = r123::Philox4x32;
-  const G::key_type key = {{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)}};
-  constexpr double kInv = 1.0 / 4294967296.0;
+  const auto key = core::seed_key(seed);
   constexpr double kTwoPi = 2.0 * kPi;
   for (int k = 0; k < cfg_.beams; ++k) {
-    const G::ctr_type ctr = {{static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32),
-                              static_cast<std::uint32_t>(k), 0x4c415352u /* "LASR" */}};
-    const G::ctr_type u = G()(ctr, key);
-    const double u1 = (u[0] + 0.5) * kInv, u2 = (u[1] + 0.5) * kInv, u3 = (u[2] + 0.5) * kInv;
+    // Three draws of the first block of (step, beam): the counter has no free word.
+    core::Philox32Stream u(key, {{static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32),
+                                  static_cast<std::uint32_t>(k), 0x4c415352u /* "LASR" */}}, 0);
+    const double u1 = u.uniform(), u2 = u.uniform(), u3 = u.uniform();
     if (u3 < dropout) {
       out.range[k] = cfg_.range;
       out.obstacle[k] = kNoObstacle;

@@ -5,9 +5,9 @@
 #include <stdexcept>
 
 #include "iaofc/core/number_text.hpp"
+#include "iaofc/core/counter_stream.hpp"
 #include "iaofc/core/pi.hpp"
 #include "iaofc/sim/free_space.hpp"
-#include "iaofc/sim/philox_stream.hpp"
 
 namespace iaofc::sim {
 using core::number_text;
@@ -197,7 +197,9 @@ namespace {
 // a seed gives without ensure_path, or with it when its first draw has a path, is unchanged).
 Map draw_random_map(const Map& empty, std::uint64_t seed, int draw, const RandomMapOptions& o) {
   Map m = empty;
-  PhiloxStream rng(seed, 0x4d4150u /* "MAP" */ | (static_cast<std::uint32_t>(draw) << 24));
+  // Key: the seed; counter (draw index, 0, purpose, 0).
+  core::Philox32Stream rng(core::seed_key(seed),
+                           {{0, 0, 0x4d4150u /* "MAP" */ | (static_cast<std::uint32_t>(draw) << 24), 0}}, 0);
   auto clear_of_ends = [&](const Shape& s, double r) {
     return s.distance_to(m.start) >= r && s.distance_to(m.goal) >= r;
   };

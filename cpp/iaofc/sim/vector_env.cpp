@@ -1,6 +1,5 @@
 #include "iaofc/sim/vector_env.hpp"
 
-#include <Random123/philox.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "iaofc/core/counter_stream.hpp"
 #include "iaofc/core/number_text.hpp"
 #include "iaofc/core/threads.hpp"
 #include "iaofc/sim/world.hpp"
@@ -20,11 +20,10 @@ constexpr std::uint32_t kPurposeEpisode = 0x45505344;  // "EPSD"
 constexpr std::uint32_t kPurposeMap = 0x4d415044;      // "MAPD"
 
 std::uint64_t philox64(std::uint64_t key, std::uint64_t counter, std::uint32_t purpose) {
-  r123::Philox4x32::key_type k{{static_cast<std::uint32_t>(key), static_cast<std::uint32_t>(key >> 32)}};
-  r123::Philox4x32::ctr_type c{{static_cast<std::uint32_t>(counter), static_cast<std::uint32_t>(counter >> 32),
-                                purpose, 0}};
-  const auto r = r123::Philox4x32()(c, k);
-  return (static_cast<std::uint64_t>(r[1]) << 32) | r[0];
+  core::Philox32Stream s(core::seed_key(key),
+                         {{static_cast<std::uint32_t>(counter), static_cast<std::uint32_t>(counter >> 32), purpose, 0}}, 3);
+  const std::uint64_t lo = s.bits();
+  return (static_cast<std::uint64_t>(s.bits()) << 32) | lo;
 }
 
 double clip_unit(float a) {

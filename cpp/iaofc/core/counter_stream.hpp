@@ -1,0 +1,103 @@
+// CounterStream: random numbers from a counter-based generator (Philox4x32-10 or
+// Philox4x64-10, Random123). The stream is a pure function of its key and counter: block i is
+// Gen(counter with i added to word draw_word, key), so a draw never depends on threads or on
+// the order in which streams are made, and any thread can remake any stream. Callers key
+// streams by (seed, purpose, run/individual, iteration, ...), never by thread ids.
+// The one header of core/ that needs more than the standard library (Random123, header-only);
+// the embeddable fuzzy engine does not use it.
+#pragma once
+#include <Random123/philox.h>
+
+#include <cmath>
+#include <cstdint>
+
+#include "iaofc/core/pi.hpp"
+
+namespace iaofc::core {
+
+template <class Gen>
+class CounterStream {
+ public:
+  using key_type = typename Gen::key_type;
+  using ctr_type = typename Gen::ctr_type;
+  using word = typename ctr_type::value_type;
+  static constexpr int kWordBits = 8 * static_cast<int>(sizeof(word));
+
+  // draw_word: the counter word that numbers the blocks (one the keying leaves at 0; a stream
+  // that uses its first block only may name any).
+  CounterStream(key_type key, ctr_type counter, int draw_word)
+      : key_(key), ctr_(counter), draw_word_(draw_word) {}
+
+  word bits() {
+    if (pos_ == 4) refill();
+    return out_[pos_++];
+  }
+  // 32-bit words: (w + 1/2) 2^-32, in (0, 1). 64-bit words: the top 53 bits, in [0, 1).
+  double uniform() {
+    if constexpr (kWordBits == 64) {
+      return static_cast<double>(bits() >> 11) * 0x1.0p-53;
+    } else {
+      return (static_cast<double>(bits()) + 0.5) * (1.0 / 4294967296.0);
+    }
+  }
+  // In (0, 1]: safe for log.
+  double uniform_open0() {
+    if constexpr (kWordBits == 64) {
+      return static_cast<double>((bits() >> 11) + 1) * 0x1.0p-53;
+    } else {
+      return uniform();
+    }
+  }
+  double uniform(double a, double b) { return a + (b - a) * uniform(); }
+  // Integer in [lo, hi] (inclusive), from one uniform draw.
+  int integer(int lo, int hi) {
+    const int k = lo + static_cast<int>(uniform() * (hi - lo + 1));
+    return k > hi ? hi : k;
+  }
+  // Integer in [0, n) (n > 0); the modulo bias of 64-bit draws is negligible here.
+  std::uint64_t below(std::uint64_t n) { return bits() % n; }
+  // N(0, 1) by Marsaglia's polar method (both values used; no sin/cos, so about twice as
+  // fast as Box-Muller; the rejection loop is deterministic per stream).
+  double normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double u, v, s;
+    do {
+      u = 2.0 * uniform() - 1.0;
+      v = 2.0 * uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double m = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * m;
+    has_spare_ = true;
+    return u * m;
+  }
+  // Standard Cauchy by inversion.
+  double cauchy() { return std::tan(kPi * (uniform() - 0.5)); }
+
+ private:
+  void refill() {
+    out_ = Gen()(ctr_, key_);
+    ++ctr_[draw_word_];
+    pos_ = 0;
+  }
+  key_type key_;
+  ctr_type ctr_;
+  ctr_type out_{};
+  int draw_word_;
+  int pos_ = 4;
+  bool has_spare_ = false;
+  double spare_ = 0.0;
+};
+
+using Philox32Stream = CounterStream<r123::Philox4x32>;
+using Philox64Stream = CounterStream<r123::Philox4x64>;
+
+// The key of a 32-bit-word stream for a 64-bit seed: (low word, high word).
+inline r123::Philox4x32::key_type seed_key(std::uint64_t seed) {
+  return {{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)}};
+}
+
+}  // namespace iaofc::core

@@ -1,0 +1,69 @@
+// core::CounterStream (core/counter_stream.hpp), the one Philox stream of optim and sim:
+// Random123's known answers, and the keyings of the three wrappers it replaced, written out
+// with Random123 directly, so that every stream keeps its numbers.
+#include <doctest/doctest.h>
+
+#include <Random123/philox.h>
+
+#include <cstdint>
+
+#include "iaofc/core/counter_stream.hpp"
+#include "iaofc/optim/stream.hpp"
+
+using namespace iaofc;
+
+TEST_CASE("core stream: Random123's known answers for a zero key and counter") {
+  core::Philox32Stream s32({{0, 0}}, {{0, 0, 0, 0}}, 0);
+  CHECK(s32.bits() == 0x6627e8d5u);
+  CHECK(s32.bits() == 0xe169c58du);
+  CHECK(s32.bits() == 0xbc57ac4cu);
+  CHECK(s32.bits() == 0x9b00dbd8u);
+  core::Philox64Stream s64({{0, 0}}, {{0, 0, 0, 0}}, 3);
+  CHECK(s64.bits() == 0x16554d9eca36314cull);
+  CHECK(s64.bits() == 0xdb20fe9d672d0fdcull);
+  CHECK(s64.bits() == 0xd7e772cee186176bull);
+  CHECK(s64.bits() == 0x7e68b68aec7ba23bull);
+}
+
+TEST_CASE("core stream: optim's keying (seed, run | iteration, individual, purpose, draw)") {
+  optim::Stream s(12345, 7, 3, 11, 42);
+  for (std::uint64_t block = 0; block < 5; ++block) {
+    const r123::Philox4x64::ctr_type out = r123::Philox4x64()({{3, 11, 42, block}}, {{12345, 7}});
+    for (int j = 0; j < 4; ++j) {
+      const std::uint64_t w = out[j];
+      if (block % 2) {
+        CHECK(s.uniform() == static_cast<double>(w >> 11) * 0x1.0p-53);
+      } else {
+        CHECK(s.bits() == w);
+      }
+    }
+  }
+  // Same state, same normals; a different individual, other numbers.
+  optim::Stream a(1, 2, 3, 4, 5), b(1, 2, 3, 4, 5), c(1, 2, 3, 5, 5);
+  for (int k = 0; k < 9; ++k) CHECK(a.normal() == b.normal());
+  CHECK(a.uniform() != c.uniform());
+}
+
+TEST_CASE("core stream: the simulator's keying (seed | block, 0, purpose, 0), uniform (w + 1/2) 2^-32") {
+  const std::uint64_t seed = 0x0123456789abcdefull;
+  const std::uint32_t purpose = 0x4d4150u | (3u << 24);
+  core::Philox32Stream s(core::seed_key(seed), {{0, 0, purpose, 0}}, 0);
+  const r123::Philox4x32::key_type key = {{0x89abcdefu, 0x01234567u}};
+  for (std::uint32_t block = 0; block < 6; ++block) {
+    const r123::Philox4x32::ctr_type out = r123::Philox4x32()({{block, 0, purpose, 0}}, key);
+    for (int j = 0; j < 4; ++j) CHECK(s.uniform() == (out[j] + 0.5) * (1.0 / 4294967296.0));
+  }
+  // One draw per (step, ray): the first block of a counter with no free word.
+  core::Philox32Stream ray(key, {{5, 1, 2, 0x53454e53u}}, 0);
+  const r123::Philox4x32::ctr_type out = r123::Philox4x32()({{5, 1, 2, 0x53454e53u}}, key);
+  for (int j = 0; j < 3; ++j) CHECK(ray.uniform() == (out[j] + 0.5) * (1.0 / 4294967296.0));
+  // integer() covers [lo, hi] and nothing else.
+  int seen[4] = {0, 0, 0, 0};
+  for (int k = 0; k < 400; ++k) {
+    const int v = s.integer(3, 6);
+    REQUIRE(v >= 3);
+    REQUIRE(v <= 6);
+    ++seen[v - 3];
+  }
+  for (int c : seen) CHECK(c > 50);
+}
