@@ -660,95 +660,6 @@ void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) cons
 }
 
 namespace {
-// AL/AU over the padded grid, one block of kBlock points at a time with the accumulators in
-// registers: every item (a curve clipped at a firing interval) is combined by imp, then agg.
-// Also returns the totals the type reducers start from (sum y AL, sum AL, sum y AU, sum AU).
-template <class Imp, class Agg>
-Sums aggregate_blocks(std::size_t stride, std::size_t items, const int* curve, const double* flo,
-                      const double* fup, const double* SL, const double* SU, const double* Y,
-                      double* AL, double* AU, double* bs, Imp imp, Agg agg) {
-  constexpr int B = static_cast<int>(FuzzySystem::kBlock);
-  using Block = Eigen::Array<double, B, 1>;  // fixed size: SIMD packets, no allocation
-  using In = Eigen::Map<const Block>;
-  using Out = Eigen::Map<Block>;
-  Block syl = Block::Zero(), sl = Block::Zero(), syu = Block::Zero(), su = Block::Zero();
-  for (std::size_t j0 = 0; j0 < stride; j0 += B) {
-    Block l = Block::Zero(), u = Block::Zero();
-    for (std::size_t q = 0; q < items; ++q) {
-      const std::size_t off = static_cast<std::size_t>(curve[q]) * stride + j0;
-      agg(u, imp(fup[q], In(SU + off)));
-      agg(l, imp(flo[q], In(SL + off)));
-    }
-    Out(AU + j0) = u;
-    Out(AL + j0) = l;
-    const In y(Y + j0);
-    const Block yl = y * l, yu = y * u;
-    double* b = bs + 4 * (j0 / B);  // per-block totals let KM find its switch point cheaply
-    b[0] = yl.sum();
-    b[1] = l.sum();
-    b[2] = yu.sum();
-    b[3] = u.sum();
-    syl += yl;
-    sl += l;
-    syu += yu;
-    su += u;
-  }
-  return Sums{syl.sum(), sl.sum(), syu.sum(), su.sum()};
-}
-
-// KM's switch point without iterating. For y_l let the first k points take U and the rest
-// L; the centroid f(k) = N(k) / D(k) moves towards x_k when point k switches, so the test
-// x_k D(k) < N(k) holds up to the optimum k* and fails from there on, and f(k*) is the
-// minimum KM converges to (x_{k*-1} <= f(k*) <= x_{k*}). It is tested first at block starts
-// from the block totals, then point by point inside one block. y_r is the mirror image,
-// searched from the right. As in the generic reducers, y_l uses prefix sums and totals
-// minus prefixes of L only (its D >= sum L, so nothing cancels); y_r suffix sums.
-// Needs sum L > 0 (then every D > 0).
-double switch_left(const double* x, const double* L, const double* U, std::size_t n,
-                   const double* bs, std::size_t nb, const Sums& t) {
-  constexpr std::size_t B = FuzzySystem::kBlock;
-  double pxu = 0.0, pu = 0.0, pxl = 0.0, pl = 0.0;  // sums over points < k
-  std::size_t b = 1;
-  for (; b < nb; ++b) {
-    const double* s = bs + 4 * (b - 1);
-    const double qxu = pxu + s[2], qu = pu + s[3], qxl = pxl + s[0], ql = pl + s[1];
-    if (!(x[b * B] * (qu + (t.l - ql)) < qxu + (t.xl - qxl))) break;
-    pxu = qxu; pu = qu; pxl = qxl; pl = ql;
-  }
-  const std::size_t k1 = std::min(b * B, n);
-  for (std::size_t k = (b - 1) * B; k < k1; ++k) {
-    pxu += x[k] * U[k]; pu += U[k]; pxl += x[k] * L[k]; pl += L[k];
-    const double num = pxu + (t.xl - pxl), den = pu + (t.l - pl);
-    if (k + 1 == k1 || !(x[k + 1] * den < num)) return num / den;
-  }
-  return x[0];  // not reached: the block has at least one point
-}
-
-// y_r: the last n - k points take U, the rest L; scanning k downwards from n, the test
-// x_{k-1} D(k) > N(k) holds down to the optimum.
-double switch_right(const double* x, const double* L, const double* U, std::size_t n,
-                    const double* bs, std::size_t nb, const Sums& t) {
-  constexpr std::size_t B = FuzzySystem::kBlock;
-  double sxu = 0.0, su = 0.0, sxl = 0.0, sl = 0.0;  // sums over points >= k
-  std::size_t b = nb - 1;  // candidate k = b * B (block starts), from the right
-  for (; b > 0; --b) {
-    const double* s = bs + 4 * b;
-    const double qxu = sxu + s[2], qu = su + s[3], qxl = sxl + s[0], ql = sl + s[1];
-    if (!(x[b * B - 1] * (qu + (t.l - ql)) > qxu + (t.xl - qxl))) break;
-    sxu = qxu; su = qu; sxl = qxl; sl = ql;
-  }
-  // Points [b B, (b + 1) B) are not in the suffix yet; add them one at a time from the right.
-  const std::size_t k0 = b * B;
-  for (std::size_t k = std::min(k0 + B, n); k-- > k0;) {
-    sxu += x[k] * U[k]; su += U[k]; sxl += x[k] * L[k]; sl += L[k];
-    const double num = sxu + (t.xl - sxl), den = su + (t.l - sl);
-    if (k == k0 || !(x[k - 1] * den > num)) return num / den;
-  }
-  return x[n - 1];  // not reached
-}
-}  // namespace
-
-namespace {
 // Rounding can put y_l one step above y_r (seen: 8.9e-16) or a Mamdani result a few ulps
 // outside a tiny output range; the exact values satisfy lo <= y_l <= y_r <= hi.
 Interval settle(Interval iv, double lo, double hi, bool clamp) {
@@ -856,6 +767,9 @@ void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method)
   auto vprobor = [](Block& a, const auto& b) { a = a + b - a * b; };
   const double* Y = grids_pad_[o].data();
   double* BS = ws.block_sums_.data();
+  auto aggregate = [&](auto imp, auto agg) {
+    return detail::aggregate_blocks<kBlock>(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, imp, agg);
+  };
   Sums sums;
   if (agg_ == AggMethod::Max && imp_min && detail::aggregate_max_min_available()) {
     // The default operators: hand-vectorised kernel (AVX2 when the CPU has it).
@@ -867,14 +781,14 @@ void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method)
       sums.u += BS[4 * b + 3];
     }
   } else if (agg_ == AggMethod::Max) {
-    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmin, vmax);
-    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmul, vmax);
+    if (imp_min) sums = aggregate(vmin, vmax);
+    else sums = aggregate(vmul, vmax);
   } else if (agg_ == AggMethod::Sum) {
-    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmin, vsum);
-    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmul, vsum);
+    if (imp_min) sums = aggregate(vmin, vsum);
+    else sums = aggregate(vmul, vsum);
   } else {
-    if (imp_min) sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmin, vprobor);
-    else sums = aggregate_blocks(stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS, vmul, vprobor);
+    if (imp_min) sums = aggregate(vmin, vprobor);
+    else sums = aggregate(vmul, vprobor);
   }
 
   const double* grid = grids_[o].data();
@@ -894,9 +808,8 @@ void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method)
     // KM's fixed point found directly from the block totals (same switch point, no iteration;
     // the generic reducer still serves every other method and the no-lower-weight case).
     ws.no_fire_[o] = 0;
-    ws.intervals_[o] = settle({switch_left(grid, AL, AU, n, BS, stride / kBlock, sums),
-                               switch_right(grid, AL, AU, n, BS, stride / kBlock, sums)},
-                              omin, omax, true);
+    ws.intervals_[o] =
+        settle(reduce_karnik_mendel_blocks(grid, AL, AU, n, BS, stride / kBlock, kBlock, sums), omin, omax, true);
     return;
   }
   const Reduction red = type_reduce(method, grid, AL, AU, n, sums);

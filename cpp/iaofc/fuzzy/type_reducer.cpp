@@ -250,4 +250,62 @@ Reduction type_reduce(TypeReduction method, const double* x, const double* L, co
   return type_reduce(method, x, L, U, n, sums_of(x, L, U, n));
 }
 
+namespace {
+// KM's switch point without iterating. For y_l let the first k points take U and the rest
+// L; the centroid f(k) = N(k) / D(k) moves towards x_k when point k switches, so the test
+// x_k D(k) < N(k) holds up to the optimum k* and fails from there on, and f(k*) is the
+// minimum KM converges to (x_{k*-1} <= f(k*) <= x_{k*}). It is tested first at block starts
+// from the block totals, then point by point inside one block. y_r is the mirror image,
+// searched from the right. As in the generic reducers, y_l uses prefix sums and totals
+// minus prefixes of L only (its D >= sum L, so nothing cancels); y_r suffix sums.
+// Needs sum L > 0 (then every D > 0).
+double switch_left(const double* x, const double* L, const double* U, std::size_t n,
+                   const double* bs, std::size_t nb, std::size_t B, const Sums& t) {
+  double pxu = 0.0, pu = 0.0, pxl = 0.0, pl = 0.0;  // sums over points < k
+  std::size_t b = 1;
+  for (; b < nb; ++b) {
+    const double* s = bs + 4 * (b - 1);
+    const double qxu = pxu + s[2], qu = pu + s[3], qxl = pxl + s[0], ql = pl + s[1];
+    if (!(x[b * B] * (qu + (t.l - ql)) < qxu + (t.xl - qxl))) break;
+    pxu = qxu; pu = qu; pxl = qxl; pl = ql;
+  }
+  const std::size_t k1 = std::min(b * B, n);
+  for (std::size_t k = (b - 1) * B; k < k1; ++k) {
+    pxu += x[k] * U[k]; pu += U[k]; pxl += x[k] * L[k]; pl += L[k];
+    const double num = pxu + (t.xl - pxl), den = pu + (t.l - pl);
+    if (k + 1 == k1 || !(x[k + 1] * den < num)) return num / den;
+  }
+  return x[0];  // not reached: the block has at least one point
+}
+
+// y_r: the last n - k points take U, the rest L; scanning k downwards from n, the test
+// x_{k-1} D(k) > N(k) holds down to the optimum.
+double switch_right(const double* x, const double* L, const double* U, std::size_t n,
+                    const double* bs, std::size_t nb, std::size_t B, const Sums& t) {
+  double sxu = 0.0, su = 0.0, sxl = 0.0, sl = 0.0;  // sums over points >= k
+  std::size_t b = nb - 1;  // candidate k = b * B (block starts), from the right
+  for (; b > 0; --b) {
+    const double* s = bs + 4 * b;
+    const double qxu = sxu + s[2], qu = su + s[3], qxl = sxl + s[0], ql = sl + s[1];
+    if (!(x[b * B - 1] * (qu + (t.l - ql)) > qxu + (t.xl - qxl))) break;
+    sxu = qxu; su = qu; sxl = qxl; sl = ql;
+  }
+  // Points [b B, (b + 1) B) are not in the suffix yet; add them one at a time from the right.
+  const std::size_t k0 = b * B;
+  for (std::size_t k = std::min(k0 + B, n); k-- > k0;) {
+    sxu += x[k] * U[k]; su += U[k]; sxl += x[k] * L[k]; sl += L[k];
+    const double num = sxu + (t.xl - sxl), den = su + (t.l - sl);
+    if (k == k0 || !(x[k - 1] * den > num)) return num / den;
+  }
+  return x[n - 1];  // not reached
+}
+}  // namespace
+
+Interval reduce_karnik_mendel_blocks(const double* x, const double* L, const double* U, std::size_t n,
+                                     const double* block_sums, std::size_t num_blocks, std::size_t block,
+                                     const Sums& totals) {
+  return {switch_left(x, L, U, n, block_sums, num_blocks, block, totals),
+          switch_right(x, L, U, n, block_sums, num_blocks, block, totals)};
+}
+
 }  // namespace iaofc::fuzzy

@@ -52,4 +52,12 @@ Interval reduce_eiasc(const double* x, const double* L, const double* U, std::si
 Interval reduce_exact(const double* x, const double* L, const double* U, std::size_t n);
 Interval reduce_nie_tan(const double* x, const double* L, const double* U, std::size_t n);
 
+// KM's interval without iterating, from totals per block of `block` points (FuzzySystem's
+// fast path): block_sums[4 b ..] = {sum x L, sum L, sum x U, sum U} over block b of
+// num_blocks (the last zero padded; n <= num_blocks * block), `totals` over all. The switch
+// points are searched at block starts first, then inside one block. Needs totals.l > 0.
+Interval reduce_karnik_mendel_blocks(const double* x, const double* L, const double* U, std::size_t n,
+                                     const double* block_sums, std::size_t num_blocks, std::size_t block,
+                                     const Sums& totals);
+
 }  // namespace iaofc::fuzzy
