@@ -18,6 +18,7 @@
 #include "iaofc/sim/fuzzy_controller.hpp"
 #include "iaofc/sim/geometry.hpp"
 #include "iaofc/sim/map.hpp"
+#include "iaofc/sim/random_map.hpp"
 #include "iaofc/sim/vector_env.hpp"
 #include "iaofc/sim/world.hpp"
 

@@ -10,6 +10,7 @@
 
 #include "iaofc/sim/free_space.hpp"
 #include "iaofc/sim/map.hpp"
+#include "iaofc/sim/random_map.hpp"
 
 using namespace iaofc::sim;
 

@@ -5,6 +5,7 @@
 
 #include "iaofc/sim/geometry.hpp"
 #include "iaofc/sim/map.hpp"
+#include "iaofc/sim/random_map.hpp"
 #include "iaofc/sim/robot.hpp"
 
 using namespace iaofc::sim;

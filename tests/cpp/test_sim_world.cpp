@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "iaofc/sim/random_map.hpp"
 #include "iaofc/sim/world.hpp"
 
 using namespace iaofc::sim;

@@ -8,6 +8,7 @@
 #include "iaofc/fuzzy/presets.hpp"
 #include "iaofc/sim/episode.hpp"
 #include "iaofc/sim/fuzzy_controller.hpp"
+#include "iaofc/sim/random_map.hpp"
 #include "iaofc/sim/world.hpp"
 #include "iaofc/tuning/navigation_problem.hpp"
 #include "iaofc/tuning/tuning_run.hpp"

@@ -9,6 +9,7 @@
 #include "iaofc/sim/geometry.hpp"
 #include "iaofc/sim/map.hpp"
 #include "iaofc/sim/obstacle_memory.hpp"
+#include "iaofc/sim/random_map.hpp"
 #include "iaofc/sim/robot.hpp"
 #include "iaofc/sim/sensors.hpp"
 #include "iaofc/sim/world.hpp"
