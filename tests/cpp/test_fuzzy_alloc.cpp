@@ -7,7 +7,7 @@
 #include <new>
 #include <vector>
 
-#include "iaofc/fuzzy/batch.hpp"
+#include "iaofc/fuzzy/batch_evaluator.hpp"
 #include "iaofc/fuzzy/presets.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "iaofc/fuzzy/batch.hpp"
+#include "iaofc/fuzzy/batch_evaluator.hpp"
 #include "iaofc/fuzzy/fuzzy_system.hpp"
 #include "iaofc/fuzzy/presets.hpp"
 

@@ -1,6 +1,6 @@
 // Everything of the fuzzy engine in one include.
 #pragma once
-#include "iaofc/fuzzy/batch.hpp"
+#include "iaofc/fuzzy/batch_evaluator.hpp"
 #include "iaofc/fuzzy/fis_format.hpp"
 #include "iaofc/fuzzy/fuzzy_system.hpp"
 #include "iaofc/fuzzy/membership.hpp"
