@@ -1,20 +1,16 @@
 #include "iaofc/fuzzy/membership.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "iaofc/core/number_text.hpp"
 
 namespace iaofc::fuzzy {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return core::number_text(v, core::kRoundTripDigits); }
 }  // namespace
 
 // The core splits the two lag sides. Shapes that need not reach 1 between two centres

@@ -6,11 +6,13 @@
 #include <limits>
 #include <stdexcept>
 
-#include "iaofc/sim/number_text.hpp"
+#include "iaofc/core/number_text.hpp"
+#include "iaofc/core/pi.hpp"
 
 namespace iaofc::sim {
+using core::number_text;
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 void require(bool ok, const std::string& name, double value, const char* what) {
   if (!ok) throw std::invalid_argument(name + ": must be " + what + ", got " + number_text(value));

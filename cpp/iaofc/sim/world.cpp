@@ -1,7 +1,8 @@
 #include "iaofc/sim/world.hpp"
 
+#include "iaofc/core/number_text.hpp"
+#include "iaofc/core/pi.hpp"
 #include "iaofc/sim/free_space.hpp"
-#include "iaofc/sim/number_text.hpp"
 
 #include <box2d/box2d.h>
 #include <box2d/b2_distance.h>
@@ -11,9 +12,10 @@
 #include <stdexcept>
 
 namespace iaofc::sim {
+using core::number_text;
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using core::kDeg;
 constexpr std::uintptr_t kBoundaryTag = ~std::uintptr_t{0};
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
