@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings, strategies as st
 
 import iaofc.fuzzy as fuzzy
 import iaofc.sim as sim
@@ -46,8 +47,12 @@ def reference_scan(m, pose, t, beams, fov, max_range, offset):
     """Brute force in numpy: every beam against every circle, edge, wall and moving shape."""
     x, y, th = pose
     o = np.array([x + offset * math.cos(th), y + offset * math.sin(th)])
-    step = fov / beams if fov >= 360 else fov / (beams - 1)  # a full circle: n gaps
-    ang = th + np.radians(-fov / 2 + np.arange(beams) * step)
+    if beams == 1:  # one beam: straight ahead
+        ang = np.array([th])
+    elif fov >= 360:  # a full circle: n gaps, from -180
+        ang = th + np.radians(-180 + np.arange(beams) * fov / beams)
+    else:
+        ang = th + np.radians(-fov / 2 + np.arange(beams) * fov / (beams - 1))
     u = np.stack([np.cos(ang), np.sin(ang)], axis=1)
     best = np.full(beams, max_range)
     who = np.full(beams, -1)
@@ -122,6 +127,32 @@ def test_scan_equals_numpy_brute_force(beams, fov):
         np.testing.assert_allclose(got, want, rtol=0, atol=1e-9)
         assert np.array_equal(ids.astype(int), who)
         assert (who == -2).any() or (who >= 0).any()  # the poses see something
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), beams=st.sampled_from([1, 2, 37, 360, 1081]),
+       fov=st.sampled_from([10.0, 90.0, 270.0, 360.0]), max_range=st.sampled_from([0.5, 3.0, 30.0]),
+       offset=st.sampled_from([0.0, 0.12, -0.2]))
+def test_scan_equals_brute_force_on_random_scenes(seed, beams, fov, max_range, offset):
+    # Random scenes: touching, overlapping and small circles, rotated rectangles, a triangle;
+    # random free poses (some next to an obstacle), every laser geometry.
+    rng = np.random.default_rng(seed)
+    obs = [{"type": "circle", "center": [float(x), float(y)], "radius": float(r)}
+           for x, y, r in zip(rng.uniform(0.5, 7.5, 40), rng.uniform(0.5, 15.5, 40), rng.choice([0.05, 0.075, 0.3], 40))]
+    obs += [{"type": "circle", "center": [2.0 + 0.15 * k, 9.0], "radius": 0.075} for k in range(8)]  # a touching row
+    obs += [{"type": "rect", "center": [float(x), float(y)], "size": [0.6, 0.2], "angle": float(a)}
+            for x, y, a in zip(rng.uniform(1, 7, 3), rng.uniform(1, 15, 3), rng.uniform(0, 180, 3))]
+    obs.append({"type": "polygon", "points": [[5.0, 12.0], [6.0, 12.5], [5.2, 13.0]]})
+    d = {"name": "random", "size": [8.0, 16.0], "start": [0.3, 0.3, 0.0], "goal": [7.7, 15.7],
+         "start_goal_clearance": 0.0, "obstacles": obs}
+    m = sim.load_map(d)
+    w = _sim.World(m.native)
+    r = robot_config(beams, fov, max_range, offset=offset, radius=0.25)
+    for pose in free_poses(w, 4, rng, radius=0.25):
+        got, ids = w.scan(pose, r)
+        want, who = reference_scan(m, pose, 0.0, beams, fov, max_range, offset)
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-9)
+        assert np.array_equal(ids.astype(int), who)
 
 
 def test_scan_against_box2d_ray_casts():
@@ -298,3 +329,4 @@ def test_start_goal_clearance_and_scale():
     with pytest.raises(ValueError, match="^start_goal_clearance: must be"):
         sim.load_map(d)
     assert "start_goal_clearance" not in sim.load_map("static-simple").to_dict()
+
