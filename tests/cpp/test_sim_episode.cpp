@@ -1,7 +1,12 @@
 #include <doctest/doctest.h>
 
+#include <Random123/philox.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include "iaofc/fuzzy/presets.hpp"
 #include "iaofc/sim/apf.hpp"
@@ -9,6 +14,7 @@
 #include "iaofc/sim/dwa.hpp"
 #include "iaofc/sim/episode.hpp"
 #include "iaofc/sim/fuzzy_controller.hpp"
+#include "iaofc/sim/laser.hpp"
 
 using namespace iaofc::sim;
 constexpr double kPiTest = 3.14159265358979323846;
@@ -383,4 +389,31 @@ TEST_CASE("acceleration limits bound the change of the command; path guidance on
   REQUIRE(p.points.size() == 2);
   CHECK(p.length == doctest::Approx(norm(m.goal - m.start)));
   for (std::size_t i = 0; i < tg.lookahead_x.size(); ++i) CHECK(tg.lookahead_x[i] == doctest::Approx(tg.lookahead_y[i]));
+}
+
+TEST_CASE("laser noise: Philox blocks equal Random123's, Box-Muller pairs equal the double formula") {
+  // Independent reference: Random123's philox4x32 and libm in double on the same words.
+  using G = r123::Philox4x32;
+  const std::uint64_t seed = 0x123456789abcdefULL, step = 77;
+  const int beams = 1081;
+  std::vector<float> g(beams + 1);
+  std::vector<double> u(beams + 1);
+  laser_noise_draws(seed, step, beams, g.data(), u.data());
+  const G::key_type key = {{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)}};
+  double worst = 0.0;
+  for (int j = 0; j < (beams + 1) / 2; ++j) {
+    const G::ctr_type ctr = {{static_cast<std::uint32_t>(step), 0u, static_cast<std::uint32_t>(j), 0x4c535232u}};
+    const G::ctr_type w = G()(ctr, key);
+    CHECK(u[2 * j] == (w[2] + 0.5) / 4294967296.0);
+    CHECK(u[2 * j + 1] == (w[3] + 0.5) / 4294967296.0);
+    const double u1 = ((w[0] >> 8) + 0.5) / 16777216.0, u2 = (w[1] >> 8) / 16777216.0;
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    worst = std::max({worst, std::abs(g[2 * j] - r * std::cos(2 * kPiTest * u2)),
+                      std::abs(g[2 * j + 1] - r * std::sin(2 * kPiTest * u2))});
+  }
+  CHECK(worst < 2e-6);  // float math: about 1e-7 relative, |g| <= 5.9
+  // Another step or seed gives other draws.
+  std::vector<float> h(beams + 1);
+  laser_noise_draws(seed, step + 1, beams, h.data(), u.data());
+  CHECK(h[0] != g[0]);
 }

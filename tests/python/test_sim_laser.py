@@ -330,3 +330,37 @@ def test_start_goal_clearance_and_scale():
         sim.load_map(d)
     assert "start_goal_clearance" not in sim.load_map("static-simple").to_dict()
 
+
+def test_laser_noise_is_gaussian_against_scipy():
+    # End to end: the traced noisy scans minus the noiseless scans from the same poses, over
+    # sigma, are N(0, 1) draws (KS test against scipy's normal, mean, variance, tails); the
+    # dropout rate is the one asked for.
+    from scipy import stats
+
+    m = sim.load_map(clutter_map(3))
+    w = _sim.World(m.native)
+    o = episode_options(robot="jackal")
+    sigma_units, ray_range = 0.02, o.robot.ray_range
+    sigma = sigma_units * ray_range
+    e = sim.run_episode(m, sim.APF(), robot="jackal", trace=True, trace_scan=True, max_steps=120,
+                        noise_sigma=sigma_units, dropout=0.05)
+    z, dropped, hits = [], 0, 0
+    for t in range(e.steps):
+        pose = (e.trace["x"][t], e.trace["y"][t], e.trace["theta"][t])
+        clean, ids = w.scan(pose, o.robot)
+        noisy = e.trace["scan"][t]
+        ret = ids != -1
+        hits += ret.sum()
+        gone = ret & (noisy == o.robot.laser.range)
+        dropped += gone.sum()
+        ok = ret & ~gone & (clean > 10 * sigma) & (clean < o.robot.laser.range - 10 * sigma)
+        z.append((noisy[ok] - clean[ok]) / sigma)
+        assert np.array_equal(noisy[~ret], clean[~ret])  # misses stay misses
+    z = np.concatenate(z)
+    assert z.size > 50000
+    assert stats.kstest(z, "norm").pvalue > 1e-3
+    assert abs(z.mean()) < 5 / math.sqrt(z.size) and abs(z.var() - 1) < 0.02
+    for k in (2.0, 3.0):
+        p = 2 * stats.norm.sf(k)
+        assert abs(np.mean(np.abs(z) > k) - p) < 5 * math.sqrt(p / z.size)
+    assert abs(dropped / hits - 0.05) < 0.005

@@ -1,10 +1,10 @@
 #include "iaofc/sim/laser.hpp"
 
-#include <Random123/philox.h>
 
 #include <algorithm>
 #include <ctime>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -305,27 +305,100 @@ void LaserScanner::hit_points(LaserScan& out) const {
   }
 }
 
+namespace {
+// Philox4x32-10 (Random123's philox4x32, tested equal to it) written so that a loop over
+// counters vectorises: the rounds are unrolled and the 32x32->64 products map to SIMD lanes.
+inline void philox4x32_10(std::uint32_t c0, std::uint32_t c1, std::uint32_t c2, std::uint32_t c3, std::uint32_t k0,
+                          std::uint32_t k1, std::uint32_t out[4]) {
+  for (int r = 0; r < 10; ++r) {
+    const std::uint64_t p0 = static_cast<std::uint64_t>(0xD2511F53u) * c0;
+    const std::uint64_t p1 = static_cast<std::uint64_t>(0xCD9E8D57u) * c2;
+    const std::uint32_t n0 = static_cast<std::uint32_t>(p1 >> 32) ^ c1 ^ k0;
+    const std::uint32_t n2 = static_cast<std::uint32_t>(p0 >> 32) ^ c3 ^ k1;
+    c1 = static_cast<std::uint32_t>(p1);
+    c3 = static_cast<std::uint32_t>(p0);
+    c0 = n0;
+    c2 = n2;
+    k0 += 0x9E3779B9u;
+    k1 += 0xBB67AE85u;
+  }
+  out[0] = c0;
+  out[1] = c1;
+  out[2] = c2;
+  out[3] = c3;
+}
+
+// ln(x) for x > 0 normal, in float (relative error about 1e-7): x = m 2^e with m in
+// [sqrt(1/2), sqrt(2)), ln(m) from the series of atanh((m - 1) / (m + 1)). Branch-free.
+inline float ln_float(float x) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  // Shift the mantissa's range so that m lands in [sqrt(1/2), sqrt(2)).
+  const std::uint32_t adj = bits + (0x3f800000u - 0x3f3504f3u);
+  const int e = static_cast<int>(adj >> 23) - 127;
+  const std::uint32_t mb = (adj & 0x007fffffu) + 0x3f3504f3u;
+  float m;
+  std::memcpy(&m, &mb, sizeof m);
+  const float z = (m - 1.0f) / (m + 1.0f), z2 = z * z;
+  const float series = z * (2.0f + z2 * (0.666666667f + z2 * (0.4f + z2 * (0.285714286f + z2 * 0.222222222f))));
+  return static_cast<float>(e) * 0.693147181f + series;
+}
+
+// (cos, sin)(2 pi v) for v in [0, 1], in float (absolute error about 1e-7): v = q / 4 + f
+// with |f| <= 1/8, minimax-style Taylor polynomials on [-pi/4, pi/4], then the quadrant q.
+inline void cos_sin_turn(float v, float& co, float& si) {
+  const float q = static_cast<float>(static_cast<int>(4.0f * v + 0.5f));
+  const float a = (v - 0.25f * q) * 6.28318531f, a2 = a * a;
+  const float s = a * (1.0f + a2 * (-1.0f / 6 + a2 * (1.0f / 120 + a2 * (-1.0f / 5040 + a2 * (1.0f / 362880)))));
+  const float c = 1.0f + a2 * (-0.5f + a2 * (1.0f / 24 + a2 * (-1.0f / 720 + a2 * (1.0f / 40320 + a2 * (-1.0f / 3628800)))));
+  // Rotate by q quarter turns: (c, s) -> (-s, c) -> (-c, -s) -> (s, -c).
+  const int qi = static_cast<int>(q);
+  const float odd = static_cast<float>(qi & 1), flip = 1.0f - static_cast<float>(qi & 2);
+  co = flip * (c + odd * (-s - c));
+  si = flip * (s + odd * (c - s));
+}
+}  // namespace
+
+void laser_noise_draws(std::uint64_t seed, std::uint64_t step, int beams, float* __restrict gauss,
+                       double* __restrict keep_u) {
+  const std::uint32_t k0 = static_cast<std::uint32_t>(seed), k1 = static_cast<std::uint32_t>(seed >> 32);
+  const std::uint32_t s0 = static_cast<std::uint32_t>(step), s1 = static_cast<std::uint32_t>(step >> 32);
+  constexpr double kInv = 1.0 / 4294967296.0;
+  constexpr float kInvF = 1.0f / 4294967296.0f;
+  const int pairs = (beams + 1) / 2;
+  for (int j = 0; j < pairs; ++j) {
+    std::uint32_t u[4];
+    philox4x32_10(s0, s1, static_cast<std::uint32_t>(j), 0x4c535232u /* "LSR2" */, k0, k1, u);
+    // Box-Muller, both outputs: radius from word 0, angle from word 1, each from its top 24
+    // bits (exact in float); (w + 0.5) / 2^24 is in (0, 1], so the log is finite and the
+    // largest |g| is sqrt(2 ln 2^25) = 5.9 (beyond it the normal has mass 4e-9).
+    const float r = std::sqrt(-2.0f * ln_float((static_cast<float>(u[0] >> 8) + 0.5f) * (kInvF * 256.0f)));
+    float co, si;
+    cos_sin_turn(static_cast<float>(u[1] >> 8) * (kInvF * 256.0f), co, si);
+    gauss[2 * j] = r * co;
+    gauss[2 * j + 1] = r * si;
+    keep_u[2 * j] = (u[2] + 0.5) * kInv;
+    keep_u[2 * j + 1] = (u[3] + 0.5) * kInv;
+  }
+}
+
 void LaserScanner::apply_noise(LaserScan& out, double sigma_range, double dropout, std::uint64_t seed,
                                std::uint64_t step) const {
   if (!(sigma_range > 0.0 || dropout > 0.0)) return;
-  using G = r123::Philox4x32;
-  const G::key_type key = {{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)}};
-  constexpr double kInv = 1.0 / 4294967296.0;
-  constexpr double kTwoPi = 2.0 * kPi;
-  for (int k = 0; k < cfg_.beams; ++k) {
-    const G::ctr_type ctr = {{static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32),
-                              static_cast<std::uint32_t>(k), 0x4c415352u /* "LASR" */}};
-    const G::ctr_type u = G()(ctr, key);
-    const double u1 = (u[0] + 0.5) * kInv, u2 = (u[1] + 0.5) * kInv, u3 = (u[2] + 0.5) * kInv;
-    if (u3 < dropout) {
-      out.range[k] = cfg_.range;
-      out.obstacle[k] = kNoObstacle;
-      continue;
-    }
-    if (sigma_range > 0.0 && out.obstacle[k] != kNoObstacle) {
-      const double g = std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);  // Box-Muller
-      out.range[k] = std::clamp(out.range[k] + sigma_range * g, 0.0, cfg_.range);
-    }
+  const int n = cfg_.beams;
+  gauss_.resize(static_cast<std::size_t>(n + 1));  // whole pairs
+  drop_u_.resize(static_cast<std::size_t>(n + 1));
+  laser_noise_draws(seed, step, n, gauss_.data(), drop_u_.data());
+  const double R = cfg_.range;
+  const double sig = sigma_range > 0.0 ? sigma_range : 0.0;
+  double* range = out.range.data();
+  int* obstacle = out.obstacle.data();
+  for (int k = 0; k < n; ++k) {
+    const bool dropped = drop_u_[k] < dropout;
+    const bool hit = obstacle[k] != kNoObstacle;
+    const double noisy = std::clamp(range[k] + sig * static_cast<double>(gauss_[k]), 0.0, R);
+    range[k] = dropped ? R : (hit ? noisy : range[k]);
+    obstacle[k] = dropped ? kNoObstacle : obstacle[k];
   }
 }
 

@@ -67,8 +67,8 @@ class LaserScanner {
   // The noiseless scan from pose q (the sensor at q + offset along the heading) against the
   // scene and the world's moving obstacles at their current pose.
   void scan(const LaserScene& scene, const World& world, const Pose& q, LaserScan& out) const;
-  // Per-beam noise of (seed, step, beam): a dropped beam reads a miss; otherwise
-  // sigma_range * N(0, 1) is added (clipped to [0, range]).
+  // Per-beam noise of (seed, step, beam) (laser_noise_draws): a dropped beam reads a miss;
+  // otherwise a beam that returned gets sigma_range * N(0, 1) added (clipped to [0, range]).
   void apply_noise(LaserScan& out, double sigma_range, double dropout, std::uint64_t seed,
                    std::uint64_t step) const;
   // out.points = the world-frame hit points of the beams that returned (after any noise).
@@ -86,7 +86,15 @@ class LaserScanner {
   bool blind_ = false;
   double blind_tan_ = 0.0, blind_sec_ = 0.0;
   mutable std::vector<double> idbuf_;  // per-scan workspace (one scanner per thread)
+  mutable std::vector<float> gauss_;   // per-step noise workspace
+  mutable std::vector<double> drop_u_;
 };
+
+// The laser's noise draws of one step: for beams 2j and 2j + 1 one Philox4x32-10 block keyed
+// by seed, counter (step, j, "LSR2"); gauss[2j], gauss[2j + 1] = both outputs of Box-Muller
+// (float math, about 1e-7) from its words 0 and 1, keep_u[2j], keep_u[2j + 1] = its words 2
+// and 3 as uniforms in (0, 1) for dropout. gauss and keep_u hold 2 ceil(beams / 2) values.
+void laser_noise_draws(std::uint64_t seed, std::uint64_t step, int beams, float* gauss, double* keep_u);
 
 // Benchmarks (bench_barn.py): CPU seconds per scan of robot.laser over the poses, the best of
 // `repeats` passes; time_box2d_scans casts the same beams one by one with World::cast_ray.
