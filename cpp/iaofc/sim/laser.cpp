@@ -296,13 +296,20 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
 }
 
 void LaserScanner::hit_points(LaserScan& out) const {
-  out.points.clear();
+  // Branch-free compaction: every beam writes its point, only returns advance the count.
+  const std::size_t n = static_cast<std::size_t>(cfg_.beams);
+  out.points.resize(n);
   const double c = std::cos(out.heading), s = std::sin(out.heading);
-  for (int k = 0; k < cfg_.beams; ++k) {
-    if (out.obstacle[k] == kNoObstacle) continue;
+  const double* range = out.range.data();
+  const int* obstacle = out.obstacle.data();
+  Vec2* pts = out.points.data();
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < n; ++k) {
     const double wx = c * ux_[k] - s * uy_[k], wy = s * ux_[k] + c * uy_[k];
-    out.points.push_back({out.origin.x + out.range[k] * wx, out.origin.y + out.range[k] * wy});
+    pts[m] = {out.origin.x + range[k] * wx, out.origin.y + range[k] * wy};
+    m += obstacle[k] != kNoObstacle ? 1 : 0;
   }
+  out.points.resize(m);
 }
 
 namespace {
