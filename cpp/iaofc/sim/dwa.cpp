@@ -8,6 +8,26 @@
 namespace iaofc::sim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+// The smallest squared distance from (x, y) to the points (inf if none). Four running minima
+// so that the loop pipelines and vectorises; a minimum does not depend on the order (squared
+// distances are never NaN or -0), so the result is the one a single running minimum gives.
+double nearest_d2(const Vec2* p, std::size_t n, double x, double y) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double m[4] = {kInf, kInf, kInf, kInf};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int l = 0; l < 4; ++l) {
+      const double dx = p[i + l].x - x, dy = p[i + l].y - y;
+      const double d = dx * dx + dy * dy;
+      m[l] = d < m[l] ? d : m[l];
+    }
+  for (; i < n; ++i) {
+    const double dx = p[i].x - x, dy = p[i].y - y;
+    const double d = dx * dx + dy * dy;
+    m[0] = d < m[0] ? d : m[0];
+  }
+  return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
+}
 void positive(double x, const char* name) {
   if (!(std::isfinite(x) && x > 0)) throw std::invalid_argument(std::string(name) + ": must be > 0, got " + std::to_string(x));
 }
@@ -94,11 +114,7 @@ Command DWA::command(const Observation& obs) {
       Pose q = obs.pose;
       for (int k = 1; k <= n_roll; ++k) {
         q = integrate_unicycle(obs.pose, v, w, k * roll_dt);
-        double d2 = std::numeric_limits<double>::infinity();
-        for (const Vec2& pnt : near_) {
-          const double dx = pnt.x - q.x, dy = pnt.y - q.y;
-          d2 = std::min(d2, dx * dx + dy * dy);
-        }
+        const double d2 = nearest_d2(near_.data(), near_.size(), q.x, q.y);
         const double c = std::min(p_.clearance_cap, std::sqrt(d2) - robot_.radius);
         clear = std::min(clear, c);
         if (c < p_.safety_margin && !std::isfinite(free_run)) free_run = v * (k - 1) * roll_dt;
