@@ -244,15 +244,16 @@ void init_sim(nb::module_ m) {
       .def("reset", &World::reset)
       .def_prop_ro("time", &World::time)
       .def("guidance_path",
-           [](const World& w, double clearance, double resolution) {
+           [](const World& w, double clearance, double resolution, double inflation, double inflation_weight) {
              Pts pts;
              {
                nb::gil_scoped_release release;
-               pts = from_polygon(w.guidance_path(clearance, resolution).points);
+               pts = from_polygon(w.guidance_path(clearance, resolution, inflation, inflation_weight).points);
              }
              return pts;
            },
-           "clearance"_a, "resolution"_a, "The smoothed shortest path (planned once per clearance, resolution).")
+           "clearance"_a, "resolution"_a, "inflation"_a = 0.0, "inflation_weight"_a = 0.0,
+           "The smoothed shortest path (planned once per clearance, resolution, inflation, weight).")
       .def("cast_ray", [](const World& w, Pt from, double angle, double range) {
              const RayHit h = w.cast_ray({from[0], from[1]}, angle, range);
              return std::make_pair(h.distance, h.obstacle);
@@ -295,6 +296,8 @@ void init_sim(nb::module_ m) {
       .def_rw("ray_angle_deg", &RobotConfig::ray_angle_deg)
       .def_rw("v_accel", &RobotConfig::v_accel)
       .def_rw("omega_accel", &RobotConfig::omega_accel)
+      .def_rw("slow_distance", &RobotConfig::slow_distance)
+      .def_rw("min_fraction", &RobotConfig::min_fraction)
       .def_rw("laser", &RobotConfig::laser);
   nb::class_<LaserConfig>(m, "LaserConfig")
       .def(nb::init<>())
@@ -340,6 +343,10 @@ void init_sim(nb::module_ m) {
                    [](EpisodeOptions& o, double v) { o.guidance.margin = v; })
       .def_prop_rw("path_resolution", [](const EpisodeOptions& o) { return o.guidance.resolution; },
                    [](EpisodeOptions& o, double v) { o.guidance.resolution = v; })
+      .def_prop_rw("path_inflation", [](const EpisodeOptions& o) { return o.guidance.inflation; },
+                   [](EpisodeOptions& o, double v) { o.guidance.inflation = v; })
+      .def_prop_rw("path_inflation_weight", [](const EpisodeOptions& o) { return o.guidance.inflation_weight; },
+                   [](EpisodeOptions& o, double v) { o.guidance.inflation_weight = v; })
       .def_prop_rw("cost", [](const EpisodeOptions& o) { return std::string(o.cost == CostMode::Barn ? "barn" : "paper"); },
                    [](EpisodeOptions& o, const std::string& c) {
                      if (c != "paper" && c != "barn")

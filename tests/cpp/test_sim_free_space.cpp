@@ -272,3 +272,79 @@ TEST_CASE("random_map with ensure_path: gives up with an error naming the option
   bad.path_resolution = 0;
   CHECK(error_of([&] { random_map(1, bad); }).rfind("path_resolution: ", 0) == 0);
 }
+
+namespace {
+// Least distance from the polyline to the obstacles' outlines (exact for the rectangles
+// and circles used here), sampled finely along every segment.
+double least_clearance(const Map& m, const Polygon& path) {
+  double least = HUGE_VAL;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+    for (int t = 0; t <= 200; ++t) {
+      const Vec2 p = path[k] + (t / 200.0) * (path[k + 1] - path[k]);
+      for (const Shape& s : m.obstacles) least = std::min(least, s.distance_to(p));
+    }
+  return least;
+}
+}  // namespace
+
+TEST_CASE("shortest_free_path: inflation 0 is the plain shortest path; inflation keeps away from obstacles") {
+  // One disc of radius 40 between start and goal: the plain path hugs it at the clearance.
+  Map m = open_map();
+  m.start = {50, 250};
+  m.goal = {450, 250};
+  m.obstacles.push_back(Shape::circle({250, 250}, 40));
+  const double clearance = 10, h = 2;
+  const FreeSpacePath plain = shortest_free_path(m, clearance, h);
+  const FreeSpacePath zero = shortest_free_path(m, clearance, h, 0.0, 4.0);
+  const FreeSpacePath no_weight = shortest_free_path(m, clearance, h, 30.0, 0.0);
+  REQUIRE(plain.exists);
+  REQUIRE(zero.points.size() == plain.points.size());
+  for (std::size_t k = 0; k < plain.points.size(); ++k) {
+    CHECK(zero.points[k].x == plain.points[k].x);
+    CHECK(zero.points[k].y == plain.points[k].y);
+    CHECK(no_weight.points[k].x == plain.points[k].x);
+  }
+  const double plain_least = least_clearance(m, plain.points);
+  CHECK(plain_least >= clearance - 1e-9);
+  CHECK(plain_least <= clearance + h);  // taut around the disc
+
+  const FreeSpacePath wide = shortest_free_path(m, clearance, h, 30.0, 4.0);
+  REQUIRE(wide.exists);
+  // The penalty (1 + 4 f^2) makes the detour worth it: well clear of the band's inner edge.
+  CHECK(least_clearance(m, wide.points) > clearance + 10);
+  for (std::size_t k = 0; k + 1 < wide.points.size(); ++k)
+    CHECK(segment_clear(m, wide.points[k], wide.points[k + 1], clearance));
+  // Still a short path: not longer than a half circle around the band.
+  double len = 0;
+  for (std::size_t k = 0; k + 1 < wide.points.size(); ++k) len += norm(wide.points[k + 1] - wide.points[k]);
+  CHECK(len < 300 + 3.1416 * 80);
+}
+
+TEST_CASE("shortest_free_path: inflated, a path through a gap passes its middle") {
+  // A wall across y = 240..260 with a gap x in [200, 260]; start and goal to the gap's left.
+  Map m = wall_map(200, 60);
+  m.start = {100, 100};
+  m.goal = {100, 400};
+  const double clearance = 5, h = 2;
+  auto crossing_x = [&](const Polygon& p) -> double {
+    for (std::size_t k = 0; k + 1 < p.size(); ++k)
+      if ((p[k].y - 250) * (p[k + 1].y - 250) <= 0 && p[k].y != p[k + 1].y)
+        return p[k].x + (250 - p[k].y) / (p[k + 1].y - p[k].y) * (p[k + 1].x - p[k].x);
+    return NAN;
+  };
+  const double plain_x = crossing_x(shortest_free_path(m, clearance, h).points);
+  const double wide_x = crossing_x(shortest_free_path(m, clearance, h, 30.0, 4.0).points);
+  CHECK(plain_x <= 200 + clearance + h);       // cuts the corner nearest to start and goal
+  CHECK(std::abs(wide_x - 230) <= 8);  // near the gap's middle (30 from either side)
+  CHECK(wide_x > plain_x + 15);
+  MESSAGE("crossings: plain " << plain_x << ", inflated " << wide_x);
+}
+
+TEST_CASE("shortest_free_path: bad inflation arguments throw, naming them") {
+  const Map m = open_map();
+  for (double bad : {-1.0, double(NAN), double(HUGE_VAL)}) {
+    CHECK_THROWS_WITH_AS(shortest_free_path(m, 5, 2, bad, 4), doctest::Contains("inflation:"), std::invalid_argument);
+    CHECK_THROWS_WITH_AS(shortest_free_path(m, 5, 2, 10, bad), doctest::Contains("inflation_weight:"),
+                         std::invalid_argument);
+  }
+}

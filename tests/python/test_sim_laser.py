@@ -267,6 +267,9 @@ def test_one_and_two_threads_identical_with_laser_and_path():
     (dict(guidance="path", lookahead=0.0), "^lookahead"),
     (dict(guidance="path", path_margin=-1.0), "^path_margin"),
     (dict(guidance="path", path_resolution=float("inf")), "^path_resolution"),
+    (dict(guidance="path", path_inflation=-0.1), "^path_inflation"),
+    (dict(guidance="path", path_inflation=0.5, path_inflation_weight=-1.0), "^path_inflation_weight"),
+    (dict(path_inflation=0.5), "^path_inflation: a guidance option needs guidance='path'"),
     (dict(beams=100), "^beams: a laser option needs sensor='laser'"),
     (dict(lookahead=2.0), "^lookahead: a guidance option needs guidance='path'"),
 ])

@@ -50,6 +50,10 @@ void validate_options(const EpisodeOptions& o) {
   require(std::isfinite(o.noise.sigma) && o.noise.sigma >= 0, "noise_sigma", o.noise.sigma, ">= 0");
   require(o.noise.dropout >= 0 && o.noise.dropout <= 1, "dropout", o.noise.dropout, "in [0, 1]");
   require(r.v_accel > 0, "v_accel", r.v_accel, "> 0 (inf: no limit)");
+  require(std::isnan(r.slow_distance) || (std::isfinite(r.slow_distance) && r.slow_distance > 0), "slow_distance",
+          r.slow_distance, "> 0");
+  require(std::isnan(r.min_fraction) || (r.min_fraction >= 0 && r.min_fraction <= 1), "min_fraction",
+          r.min_fraction, "in [0, 1]");
   require(r.omega_accel > 0, "omega_accel", r.omega_accel, "> 0 (inf: no limit)");
   if (r.laser.beams != 0) (void)LaserScanner(r);  // names a bad laser option
   const GuidanceOptions& g = o.guidance;
@@ -57,6 +61,9 @@ void validate_options(const EpisodeOptions& o) {
   require(std::isnan(g.margin) || (std::isfinite(g.margin) && g.margin >= 0), "path_margin", g.margin, ">= 0");
   require(std::isnan(g.resolution) || (std::isfinite(g.resolution) && g.resolution > 0), "path_resolution",
           g.resolution, "> 0");
+  require(std::isfinite(g.inflation) && g.inflation >= 0, "path_inflation", g.inflation, ">= 0");
+  require(std::isnan(g.inflation_weight) || (std::isfinite(g.inflation_weight) && g.inflation_weight >= 0),
+          "path_inflation_weight", g.inflation_weight, ">= 0");
   require(std::isfinite(o.goal_tolerance) && o.goal_tolerance > 0, "goal_tolerance", o.goal_tolerance, "> 0");
   require(o.max_steps >= 1 && o.max_steps <= 100000000, "max_steps", o.max_steps, "in [1, 1e8]");
   require(std::isfinite(o.substep_fraction) && o.substep_fraction > 0 && o.substep_fraction <= 1,
@@ -69,6 +76,7 @@ GuidanceOptions effective_guidance(const EpisodeOptions& o) {
   if (std::isnan(g.lookahead)) g.lookahead = 6.0 * r;
   if (std::isnan(g.margin)) g.margin = 0.25 * r;
   if (std::isnan(g.resolution)) g.resolution = 0.25 * (r + g.margin);
+  if (std::isnan(g.inflation_weight)) g.inflation_weight = kDefaultInflationWeight;
   return g;
 }
 
@@ -195,7 +203,7 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
   path_ = nullptr;
   if (o.guidance.mode == GuidanceMode::Path) {
     const GuidanceOptions g = effective_guidance(o);
-    path_ = &world.guidance_path(o.robot.radius + g.margin, g.resolution);
+    path_ = &world.guidance_path(o.robot.radius + g.margin, g.resolution, g.inflation, g.inflation_weight);
     follower_.reset(path_);
     lookahead_ = g.lookahead;
     if (trace) {

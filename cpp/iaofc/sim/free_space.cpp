@@ -19,6 +19,11 @@ void check_positive(double v, const char* name) {
     throw std::invalid_argument(std::string(name) + ": must be a finite number > 0, got " + number_text(v));
 }
 
+void check_non_negative(double v, const char* name) {
+  if (!std::isfinite(v) || !(v >= 0))
+    throw std::invalid_argument(std::string(name) + ": must be a finite number >= 0, got " + number_text(v));
+}
+
 // Distance from p to the nearest map edge (the map is [0, w] x [0, h]).
 double edge_distance(Vec2 p, const Map& m) {
   return std::min(std::min(p.x, m.width - p.x), std::min(p.y, m.height - p.y));
@@ -27,7 +32,10 @@ double edge_distance(Vec2 p, const Map& m) {
 // The occupancy grid: nx x ny cells of hx x hy (<= resolution), row-major, 1 = blocked.
 class OccupancyGrid {
  public:
-  OccupancyGrid(const Map& m, double clearance, double resolution) : map_(m), clearance_(clearance) {
+  // band > 0 also records, per free cell, its centre's distance to the nearest static
+  // obstacle or edge where that is below clearance + band (distance(); beyond it: +inf).
+  OccupancyGrid(const Map& m, double clearance, double resolution, double band = 0.0)
+      : map_(m), clearance_(clearance) {
     const double cx = std::ceil(m.width / resolution), cy = std::ceil(m.height / resolution);
     if (cx * cy > static_cast<double>(kMaxFreeSpaceCells))
       throw std::invalid_argument("resolution: " + number_text(resolution) + " gives a grid of " + number_text(cx) + " x " +
@@ -38,10 +46,15 @@ class OccupancyGrid {
     hx_ = m.width / nx_;
     hy_ = m.height / ny_;
     blocked_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
+    if (band > 0) distance_.assign(blocked_.size(), HUGE_VAL);
+    const double reach = clearance + band;
     // The edges: a centre closer than clearance to one.
     for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i)
-        if (edge_distance(centre(i, j), m) < clearance) blocked_[index(i, j)] = 1;
+      for (int i = 0; i < nx_; ++i) {
+        const double d = edge_distance(centre(i, j), m);
+        if (d < clearance) blocked_[index(i, j)] = 1;
+        if (band > 0 && d < reach) distance_[index(i, j)] = d;
+      }
     // Each static obstacle, only over the cells of its bounding box grown by clearance.
     for (const Shape& s : m.obstacles) {
       const bool circle = s.kind == ShapeKind::Circle;
@@ -58,17 +71,18 @@ class OccupancyGrid {
           y0 = std::min(y0, p.y); y1 = std::max(y1, p.y);
         }
       }
-      const int i0 = std::max(0, static_cast<int>(std::floor((x0 - clearance) / hx_ - 0.5)));
-      const int i1 = std::min(nx_ - 1, static_cast<int>(std::ceil((x1 + clearance) / hx_ - 0.5)));
-      const int j0 = std::max(0, static_cast<int>(std::floor((y0 - clearance) / hy_ - 0.5)));
-      const int j1 = std::min(ny_ - 1, static_cast<int>(std::ceil((y1 + clearance) / hy_ - 0.5)));
+      const int i0 = std::max(0, static_cast<int>(std::floor((x0 - reach) / hx_ - 0.5)));
+      const int i1 = std::min(nx_ - 1, static_cast<int>(std::ceil((x1 + reach) / hx_ - 0.5)));
+      const int j0 = std::max(0, static_cast<int>(std::floor((y0 - reach) / hy_ - 0.5)));
+      const int j1 = std::min(ny_ - 1, static_cast<int>(std::ceil((y1 + reach) / hy_ - 0.5)));
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
           unsigned char& b = blocked_[index(i, j)];
-          if (b) continue;
+          if (b && band <= 0) continue;
           const Vec2 c = centre(i, j);
           const double d = circle ? s.distance_to(c) : point_polygon_distance(c, outline);
           if (d < clearance) b = 1;
+          if (band > 0 && d < distance_[index(i, j)]) distance_[index(i, j)] = d;
         }
     }
   }
@@ -78,6 +92,8 @@ class OccupancyGrid {
   std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * nx_ + i; }
   Vec2 centre(int i, int j) const { return {(i + 0.5) * hx_, (j + 0.5) * hy_}; }
   bool blocked(int i, int j) const { return blocked_[index(i, j)] != 0; }
+  // The recorded distance of cell k's centre (needs band > 0): +inf beyond clearance + band.
+  double distance(std::size_t k) const { return distance_[k]; }
 
   // At least `clearance` from every static obstacle and edge.
   bool point_free(Vec2 p) const {
@@ -121,6 +137,7 @@ class OccupancyGrid {
   int nx_ = 1, ny_ = 1;
   double hx_ = 1.0, hy_ = 1.0;
   std::vector<unsigned char> blocked_;
+  std::vector<double> distance_;
 };
 
 FreeSpacePath search(const Map& m, double clearance, double resolution, bool want_path) {
@@ -194,12 +211,25 @@ bool segment_clear(const Map& m, Vec2 a, Vec2 b, double clearance) {
   return true;
 }
 
-FreeSpacePath shortest_free_path(const Map& m, double clearance, double resolution) {
+FreeSpacePath shortest_free_path(const Map& m, double clearance, double resolution, double inflation,
+                                 double inflation_weight) {
   validate_map(m);
   check_positive(clearance, "clearance");
   check_positive(resolution, "resolution");
+  check_non_negative(inflation, "inflation");
+  check_non_negative(inflation_weight, "inflation_weight");
+  const bool inflated = inflation > 0 && inflation_weight > 0;
   FreeSpacePath out;
-  const OccupancyGrid g(m, clearance, resolution);
+  const OccupancyGrid g(m, clearance, resolution, inflated ? inflation : 0.0);
+  const double reach = clearance + inflation;
+  // The step cost's factor for entering cell k (1 without inflation).
+  auto factor = [&](std::size_t k) {
+    if (!inflated) return 1.0;
+    const double d = g.distance(k);
+    if (!(d < reach)) return 1.0;
+    const double f = (reach - d) / inflation;
+    return 1.0 + inflation_weight * f * f;
+  };
   const std::vector<std::size_t> sources = g.free_cells_around(m.start);
   const std::vector<std::size_t> targets = g.free_cells_around(m.goal);
   if (sources.empty() || targets.empty()) return out;
@@ -239,7 +269,7 @@ FreeSpacePath shortest_free_path(const Map& m, double clearance, double resoluti
       }
     }
     g.for_each_step(static_cast<std::size_t>(k), [&, d = d, k = k](std::size_t nb, int di, int dj) {
-      const double nd = d + (di != 0 && dj != 0 ? hd : (di != 0 ? hx : hy));
+      const double nd = d + (di != 0 && dj != 0 ? hd : (di != 0 ? hx : hy)) * factor(nb);
       if (nd < dist[nb]) {
         dist[nb] = nd;
         parent[nb] = k;
@@ -255,12 +285,28 @@ FreeSpacePath shortest_free_path(const Map& m, double clearance, double resoluti
   raw.push_back(m.goal);
   // Shortcuts: from each kept point, walk on while the next point is still visible
   // (segment_clear), and keep the last visible one (linear in the path, not quadratic).
+  // Inflated, "visible" also means no closer to the obstacles than the grid path in between.
+  std::vector<double> point_clearance;
+  if (inflated) {
+    point_clearance.reserve(raw.size());
+    for (const Vec2& p : raw) {
+      double d = std::min(reach, edge_distance(p, m));
+      for (const Shape& sh : m.obstacles) d = std::min(d, sh.distance_to(p));
+      point_clearance.push_back(std::max(clearance, d));
+    }
+  }
   out.exists = true;
   out.points.push_back(raw.front());
   std::size_t i = 0;
   while (i + 1 < raw.size()) {
     std::size_t next = i + 1;
-    while (next + 1 < raw.size() && segment_clear(m, raw[i], raw[next + 1], clearance)) ++next;
+    double need = inflated ? std::min(point_clearance[i], point_clearance[next]) : clearance;
+    while (next + 1 < raw.size()) {
+      const double need_next = inflated ? std::min(need, point_clearance[next + 1]) : clearance;
+      if (!segment_clear(m, raw[i], raw[next + 1], need_next)) break;
+      need = need_next;
+      ++next;
+    }
     out.points.push_back(raw[next]);
     i = next;
   }

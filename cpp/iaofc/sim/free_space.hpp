@@ -53,8 +53,18 @@ bool path_exists(const Map& map, double clearance = kDefaultPathClearance,
 // from each kept point, the path walks on while the segment to the next grid point keeps
 // `clearance` from every static obstacle and edge (segment_clear, exact), and the last such
 // point is kept next (the next grid point if none is).
-// Same errors as free_space_path; exists = false without a path.
-FreeSpacePath shortest_free_path(const Map& map, double clearance, double resolution);
+//
+// With inflation > 0 the search prefers clearance, as move_base's inflated costmap does: a
+// step into a cell whose centre is d from the nearest static obstacle or edge costs its length
+// times 1 + weight * ((clearance + inflation - d) / inflation)^2 while d < clearance +
+// inflation (so up to 1 + weight beside the blocked cells, 1 beyond the inflation band), and a
+// shortcut must keep the least clearance the grid path it replaces had (capped at clearance +
+// inflation), so smoothing never pulls the path back against the obstacles it went around.
+// inflation = 0 is the plain shortest path above. Same errors as free_space_path (and
+// "inflation: ..." / "inflation_weight: ..." for a negative or non-finite value);
+// exists = false without a path.
+FreeSpacePath shortest_free_path(const Map& map, double clearance, double resolution, double inflation = 0.0,
+                                 double inflation_weight = 0.0);
 
 // Does segment ab keep at least `clearance` from every static obstacle (exact distance:
 // circles, polygon and rectangle outlines, insides) and from the map edges?

@@ -30,6 +30,7 @@ FuzzyController::FuzzyController(fuzzy::FuzzySystem system, SpeedLaw speed)
     for (int k = 0; k < 6; ++k) slot_[k] = k;
   x_.assign(system_.num_inputs(), 0.0);
   workspace_ = system_.make_workspace();
+  law_ = speed_;
 }
 
 FuzzyController FuzzyController::type1(const fuzzy::FuzzySystem& system, SpeedLaw speed) {
@@ -39,6 +40,9 @@ FuzzyController FuzzyController::type1(const fuzzy::FuzzySystem& system, SpeedLa
 void FuzzyController::reset(const EpisodeContext& ctx) {
   v_max_ = ctx.robot.v_max;
   omega_max_ = ctx.robot.omega_max;
+  law_ = speed_;
+  if (!std::isnan(ctx.robot.slow_distance)) law_.slow_distance = ctx.robot.slow_distance;
+  if (!std::isnan(ctx.robot.min_fraction)) law_.min_fraction = ctx.robot.min_fraction;
 }
 
 Command FuzzyController::command(const Observation& obs) {
@@ -51,7 +55,7 @@ Command FuzzyController::command(const Observation& obs) {
   Command c;
   c.steer = system_.evaluate(x_.data(), workspace_);
   const double d_obs = std::min(obs.dfront(), std::min(obs.dleft(), obs.dright()));
-  c.v = v_max_ * std::clamp(d_obs / speed_.slow_distance, speed_.min_fraction, 1.0);
+  c.v = v_max_ * std::clamp(d_obs / law_.slow_distance, law_.min_fraction, 1.0);
   c.omega = -c.steer * omega_max_;  // negative Steer = turn left = counter-clockwise
   return c;
 }

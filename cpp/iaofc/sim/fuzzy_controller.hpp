@@ -45,6 +45,7 @@ class FuzzyController : public Controller {
   fuzzy::FuzzySystem system_;
   fuzzy::Workspace workspace_;
   SpeedLaw speed_;
+  SpeedLaw law_;                   // this episode's: speed_ unless the robot overrides it
   std::array<int, 6> slot_{};      // system input index of DF, DLF, DRF, AG, Turn, DG
   std::vector<double> x_;          // input vector (sized once)
   double v_max_ = 30.0, omega_max_ = 2.0;

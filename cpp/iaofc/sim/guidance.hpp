@@ -18,7 +18,13 @@ struct GuidanceOptions {
   double lookahead = NAN;   // map units along the path ahead of the robot's progress
   double margin = NAN;      // planning clearance = radius + margin
   double resolution = NAN;  // planning grid cell size
+  // Prefer clearance (shortest_free_path's inflation): 0 = the plain shortest path.
+  double inflation = 0.0;         // map units beyond the planning clearance
+  double inflation_weight = NAN;  // NaN = kDefaultInflationWeight
 };
+
+// The step-cost factor beside the blocked cells with inflation (1 + weight).
+constexpr double kDefaultInflationWeight = 4.0;
 
 // A planned polyline with its cumulative arc length.
 struct GuidancePath {

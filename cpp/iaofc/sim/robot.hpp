@@ -24,6 +24,11 @@ struct RobotConfig {
   double v_accel = HUGE_VAL;     // units/s^2
   double omega_accel = HUGE_VAL; // rad/s^2
   LaserConfig laser;             // off by default: the three rays
+  // The fuzzy controllers' speed law for this episode (FuzzyController's SpeedLaw), so a
+  // robot preset or a tuning run can set it for controllers read from .fis files (which do
+  // not carry it); NaN = each controller's own. Other controllers ignore them.
+  double slow_distance = NAN;
+  double min_fraction = NAN;
 };
 
 // Wraps an angle to [-pi, pi).

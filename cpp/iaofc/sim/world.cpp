@@ -128,7 +128,7 @@ struct World::Impl {
   std::vector<Piece> pieces;  // static pieces; fixture user data = index + 1
   LaserScene laser;
   struct Plan {
-    double clearance, resolution;
+    double clearance, resolution, inflation, inflation_weight;
     std::unique_ptr<GuidancePath> path;
   };
   mutable std::vector<Plan> plans;
@@ -253,16 +253,20 @@ const Map& World::map() const { return impl_->map; }
 double World::scale() const { return impl_->scale; }
 const LaserScene& World::laser_scene() const { return impl_->laser; }
 
-const GuidancePath& World::guidance_path(double clearance, double resolution) const {
+const GuidancePath& World::guidance_path(double clearance, double resolution, double inflation,
+                                         double inflation_weight) const {
   for (const Impl::Plan& p : impl_->plans)
-    if (p.clearance == clearance && p.resolution == resolution) return *p.path;
-  const FreeSpacePath fp = shortest_free_path(impl_->map, clearance, resolution);
+    if (p.clearance == clearance && p.resolution == resolution && p.inflation == inflation &&
+        p.inflation_weight == inflation_weight)
+      return *p.path;
+  const FreeSpacePath fp = shortest_free_path(impl_->map, clearance, resolution, inflation, inflation_weight);
   if (!fp.exists)
     throw std::invalid_argument("guidance='path': no path from start to goal on map '" + impl_->map.name +
                                 "' keeping " + number_text(clearance) +
                                 " (radius + path_margin) from every static obstacle and edge at resolution " +
                                 number_text(resolution) + "; lower path_margin or use guidance='goal'");
-  impl_->plans.push_back({clearance, resolution, std::make_unique<GuidancePath>(fp.points)});
+  impl_->plans.push_back(
+      {clearance, resolution, inflation, inflation_weight, std::make_unique<GuidancePath>(fp.points)});
   return *impl_->plans.back().path;
 }
 double World::time() const { return impl_->time; }

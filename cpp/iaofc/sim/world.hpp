@@ -73,7 +73,8 @@ class World {
   // The guidance path at this planning clearance and grid resolution (shortest_free_path),
   // planned on first use and kept for the World's life, so the episodes of a batch on one
   // thread plan once. Throws std::invalid_argument naming the map when there is no path.
-  const GuidancePath& guidance_path(double clearance, double resolution) const;
+  const GuidancePath& guidance_path(double clearance, double resolution, double inflation = 0.0,
+                                    double inflation_weight = 0.0) const;
 
  private:
   struct Impl;

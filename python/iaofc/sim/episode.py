@@ -17,12 +17,13 @@ from .policy import PolicyController, run_policy_episodes
 __all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_options", "OPTION_NAMES",
            "ROBOT_PRESETS"]
 
-_ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v_accel", "omega_accel")
+_ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v_accel", "omega_accel",
+          "slow_distance", "min_fraction")
 _NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}
 _EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction", "trace_scan")
 _LASER = {"beams": "beams", "fov_deg": "fov_deg", "laser_range": "range", "laser_offset": "offset",
           "sector_deg": "sector_deg"}
-_GUIDANCE = ("lookahead", "path_margin", "path_resolution")
+_GUIDANCE = ("lookahead", "path_margin", "path_resolution", "path_inflation", "path_inflation_weight")
 _CHOICES = {"robot": None, "sensor": ("rays", "laser"), "guidance": ("goal", "path"), "cost": ("paper", "barn")}
 OPTION_NAMES = (*_CHOICES, *_ROBOT, *_NOISE, *_EPISODE, *_LASER, *_GUIDANCE)
 
@@ -83,7 +84,7 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     ``robot`` ("paper" or "jackal", see ROBOT_PRESETS) sets a preset that the other keywords
     override; ``sensor`` is "rays" (the paper's three rays) or "laser" (beams, fov_deg,
     laser_range, laser_offset, sector_deg); ``guidance`` is "goal" or "path" (lookahead,
-    path_margin, path_resolution); ``cost`` is "paper" (the paper's cost) or "barn" (BARN's
+    path_margin, path_resolution, path_inflation, path_inflation_weight); ``cost`` is "paper" (the paper's cost) or "barn" (BARN's
     metric as a cost, docs/barn.md). docs/sim.md has them all."""
     o = _sim.EpisodeOptions()
     options = _resolve(options)

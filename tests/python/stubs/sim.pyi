@@ -230,8 +230,10 @@ class World:
     @property
     def time(self) -> float: ...
 
-    def guidance_path(self, clearance: float, resolution: float) -> list[list[float]]:
-        """The smoothed shortest path (planned once per clearance, resolution)."""
+    def guidance_path(self, clearance: float, resolution: float, inflation: float = 0.0, inflation_weight: float = 0.0) -> list[list[float]]:
+        """
+        The smoothed shortest path (planned once per clearance, resolution, inflation, weight).
+        """
 
     def cast_ray(self, origin: Sequence[float], angle: float, range: float) -> tuple[float, int]: ...
 
@@ -298,6 +300,18 @@ class RobotConfig:
 
     @omega_accel.setter
     def omega_accel(self, arg: float, /) -> None: ...
+
+    @property
+    def slow_distance(self) -> float: ...
+
+    @slow_distance.setter
+    def slow_distance(self, arg: float, /) -> None: ...
+
+    @property
+    def min_fraction(self) -> float: ...
+
+    @min_fraction.setter
+    def min_fraction(self, arg: float, /) -> None: ...
 
     @property
     def laser(self) -> LaserConfig: ...
@@ -432,6 +446,18 @@ class EpisodeOptions:
 
     @path_resolution.setter
     def path_resolution(self, arg: float, /) -> None: ...
+
+    @property
+    def path_inflation(self) -> float: ...
+
+    @path_inflation.setter
+    def path_inflation(self, arg: float, /) -> None: ...
+
+    @property
+    def path_inflation_weight(self) -> float: ...
+
+    @path_inflation_weight.setter
+    def path_inflation_weight(self, arg: float, /) -> None: ...
 
     @property
     def cost(self) -> str: ...
