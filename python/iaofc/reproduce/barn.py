@@ -21,8 +21,15 @@ from typing import Any
 
 from .report import Report, write_csv
 
-#: Episode options on top of the protocol's (chosen on train worlds only; docs/barn.md).
-OPTIONS: dict[str, Any] = {"v_max": 1.2, "ray_range": 5.0, "lookahead": 1.0}
+#: Episode options on top of the protocol's (chosen on train worlds only; docs/barn.md): a
+#: clearance-preferring global path, a speed law that may stop (turning in place is safe for a
+#: disc), 1.5 m/s.
+OPTIONS: dict[str, Any] = {"v_max": 1.5, "ray_range": 5.0, "lookahead": 1.0, "path_inflation": 0.8,
+                           "slow_distance": 0.4, "min_fraction": 0.0}
+#: Tuning episodes differ from the protocol's only by having no sensor noise (a third of the
+#: cost of a step: tuning runs three times as many episodes in the same time); the test
+#: protocol keeps its noise.
+TUNE_OPTIONS: dict[str, Any] = {"noise_sigma": 0.0}
 #: The controllers reported, in order (the tuned ones are added by the run).
 BASELINES = ("table1", "type1", "dwa", "apf")
 METHODS = ("IAO", "AO")
@@ -42,7 +49,7 @@ class BarnProfile:
 
 PROFILES = {
     "quick": BarnProfile("quick", pop_size=4, max_iter=2, tune_worlds=4, tune_runs=1, test_runs=1),
-    "paper": BarnProfile("paper", pop_size=10, max_iter=8, tune_worlds=16, tune_runs=1, test_runs=10),
+    "paper": BarnProfile("paper", pop_size=12, max_iter=12, tune_worlds=32, tune_runs=1, test_runs=10),
 }
 
 
@@ -61,7 +68,7 @@ def tune_on_barn(method: str, profile: BarnProfile, progress: bool = True) -> An
     from ..fuzzy import paper_controller
     from ..sim import barn
 
-    kw = barn.protocol_options(**OPTIONS)
+    kw = barn.protocol_options(**{**OPTIONS, **TUNE_OPTIONS})
     return iaofc.tune(paper_controller(1), tuning_worlds(profile.tune_worlds), method=method,
                       pop_size=profile.pop_size, max_iter=profile.max_iter, seed=0,
                       progress=progress, episode_seeds=profile.tune_runs, radius=profile.radius,
