@@ -114,6 +114,9 @@ def _parser() -> argparse.ArgumentParser:
     n.add_argument("--seed", type=int, default=0, help="protocol seed (sensor noise of the runs)")
     n.add_argument("--robot", default="jackal", help="robot preset (default: jackal)")
     n.add_argument("--guidance", default="path", choices=("path", "goal"), help="global guidance")
+    n.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE", dest="set_options",
+                   help="an episode option on top of the preset (repeatable), e.g. --set v_max=1.5 "
+                        "--set path_inflation=0.8; `iaofc reproduce barn` writes the ones it used")
     n.add_argument("--root", default=None, metavar="DIR", help="read a BARN checkout instead of the shipped worlds")
     n.add_argument("--threads", type=int, default=None, help="OpenMP threads (default: all cores)")
     n.add_argument("--out", default="iaofc-barn", metavar="DIR", help="output folder (default: iaofc-barn)")
@@ -267,6 +270,29 @@ def _cmd_run(a: argparse.Namespace) -> int:
     return 0
 
 
+def _parse_set_options(items: list[str]) -> dict:
+    """--set OPTION=VALUE pairs: VALUE as an int, a float, true/false, or else a string."""
+    out: dict = {}
+    for item in items:
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip():
+            raise UserError(f"--set: expected OPTION=VALUE, got {item!r}")
+        value: object
+        low = text.strip().lower()
+        if low in ("true", "false"):
+            value = low == "true"
+        else:
+            try:
+                value = int(text)
+            except ValueError:
+                try:
+                    value = float(text)
+                except ValueError:
+                    value = text.strip()
+        out[key.strip()] = value
+    return out
+
+
 def _cmd_barn(a: argparse.Namespace) -> int:
     from .sim import barn, barn_report
 
@@ -281,9 +307,13 @@ def _cmd_barn(a: argparse.Namespace) -> int:
         raise UserError(f"--runs must be >= 1, got {a.runs}")
     controller = barn.controller(a.controller)
     robot = None if a.robot.lower() == "none" else a.robot
-    res = barn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
-                        guidance=a.guidance, threads=a.threads, progress=not a.no_progress,
-                        root=a.root)
+    extra = _parse_set_options(a.set_options)
+    try:
+        res = barn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
+                            guidance=a.guidance, threads=a.threads, progress=not a.no_progress,
+                            root=a.root, **extra)
+    except TypeError as e:  # an unknown option name
+        raise UserError(f"--set: {e}") from None
     path = barn_report.write_report(res, controller, a.out, root=a.root)
     print(res.to_markdown(), end="")
     print(f"wrote {path} ({res['wall_time']:.1f} s running episodes, {res['load_time']:.1f} s reading worlds)")

@@ -55,8 +55,22 @@ def test_easiest_and_hardest_and_the_figures():
     (["--worlds", "300"], "index"),
     (["--runs", "0"], "--runs"),
     (["--controller", "apf", "--guidance", "goal", "--robot", "husky", "--worlds", "1"], "robot"),
+    (["--controller", "apf", "--guidance", "goal", "--worlds", "1", "--set", "v_max"], "--set"),
+    (["--controller", "apf", "--guidance", "goal", "--worlds", "1", "--set", "warp=9"], "warp"),
+    (["--controller", "apf", "--guidance", "goal", "--worlds", "1", "--set", "v_max=-1"], "v_max"),
 ])
 def test_bad_arguments_exit_2(tmp_path, capsys, argv, msg):
     assert main(["barn", *argv, "--out", str(tmp_path / "o"), "--no-progress"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("iaofc: error:") and msg in err[0]
+
+
+def test_set_passes_episode_options(tmp_path, capsys):
+    out = tmp_path / "rep"
+    assert main(["barn", "--controller", "apf", "--worlds", "18", "--runs", "1", "--guidance", "goal",
+                 "--set", "v_max=1.0", "--set", "clearance=true", "--out", str(out), "--no-progress"]) == 0
+    runs = list(csv.DictReader(io.StringIO((out / "runs.csv").read_text())))
+    ref = barn.evaluate(barn.controller("apf"), [18], runs=1, guidance="goal", v_max=1.0, progress=False)
+    other = barn.evaluate(barn.controller("apf"), [18], runs=1, guidance="goal", progress=False)
+    assert float(runs[0]["time"]) == pytest.approx(ref.runs[0]["time"])
+    assert ref.runs[0]["time"] != other.runs[0]["time"]

@@ -313,6 +313,9 @@ def test_reproduce_barn_part_writes_its_files(tmp_path):
     p = rb.BarnProfile("smoke", pop_size=2, max_iter=1, tune_worlds=1, tune_runs=1, test_runs=1, test_worlds=1)
     report = rb.run(tmp_path, profile=p, progress=False)
     assert (tmp_path / "iaofc_barn.fis").read_text().startswith("[System]")
+    import json
+    assert json.loads((tmp_path / "options.json").read_text()) == rb.OPTIONS
+    assert "--set path_inflation=0.8" in report.read_text()
     rows = (tmp_path / "summary.csv").read_text().splitlines()
     assert rows[0].startswith("controller,simulator,Avg Time,Avg Metric,Avg Success")
     names = [r.split(",")[0] for r in rows[1:]]

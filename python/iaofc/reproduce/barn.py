@@ -19,6 +19,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from .._io import atomic_write_json
 from .report import Report, write_csv
 
 #: Episode options on top of the protocol's (chosen on train worlds only; docs/barn.md): a
@@ -92,6 +93,7 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
         tune_rows.append([method, r.initial_cost, r.cost, r.nfev, round(r.wall_time, 1)])
         if method == "IAO":
             r.save_controller(out / "iaofc_barn.fis")
+            atomic_write_json(out / "options.json", OPTIONS)
     t_tune = time.perf_counter() - t0
 
     controllers: list[tuple[str, Any]] = [(n, barn.controller(n)) for n in BASELINES]
@@ -126,5 +128,7 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
     rep.heading("Tuning (train worlds only)")
     rep.table("tuning", ["method", "initial cost", "tuned cost", "evaluations", "wall time s"], tune_rows)
     rep.link(out / "iaofc_barn.fis", "the IAO-tuned controller (iaofc_barn.fis)")
+    rep.text("Its test row again, from the files: `iaofc barn --controller " + str(out / "iaofc_barn.fis") +
+             "".join(f" --set {k}={v}" for k, v in OPTIONS.items()) + "` (the options are also in options.json).")
     rep.link(out / "per_world.csv", "per-world means of every controller")
     return rep.write()
