@@ -44,36 +44,46 @@ class BarnProfile:
     tune_worlds: int   # train worlds tuned on (every k-th of the 250)
     tune_runs: int     # sensor-noise seeds per tuning world
     test_runs: int     # runs per test world (the challenge: 10)
-    radius: float = 0.25  # tune's search box around Table 1 (fraction of each parameter's range)
+    radius: float = 0.25  # tune's search box around its start (fraction of each parameter's range)
     test_worlds: int = 50  # the first k test worlds (50: the protocol; fewer only for smoke tests)
+    stages: int = 1       # stage s > 0 restarts from stage s - 1's controller on other train worlds
 
 
 PROFILES = {
     "quick": BarnProfile("quick", pop_size=4, max_iter=2, tune_worlds=4, tune_runs=1, test_runs=1),
-    "paper": BarnProfile("paper", pop_size=12, max_iter=12, tune_worlds=32, tune_runs=1, test_runs=10),
+    "paper": BarnProfile("paper", pop_size=12, max_iter=12, tune_worlds=32, tune_runs=1, test_runs=10, stages=2),
 }
 
 
-def tuning_worlds(k: int) -> Any:
-    """k train worlds spread over the difficulty range (every (250 // k)-th train world)."""
+def tuning_worlds(k: int, stage: int = 0) -> Any:
+    """k train worlds spread over the difficulty range: every (250 // k)-th train world, from
+    the first for stage 0 and from half a step further for stage 1 (so the stages' worlds differ)."""
     from ..sim import barn
 
     train = barn.worlds("train")
-    return train[::max(1, len(train) // k)][:k]
+    step = max(1, len(train) // k)
+    return train[(stage * max(1, step // 2)) % step::step][:k]
 
 
-def tune_on_barn(method: str, profile: BarnProfile, progress: bool = True) -> Any:
-    """Tune the Table 1 controller on :func:`tuning_worlds` with the protocol's episodes and
-    the ``"barn"`` cost; returns the TuneResult."""
+def tune_on_barn(method: str, profile: BarnProfile, progress: bool = True) -> list:
+    """Tune the Table 1 controller on :func:`tuning_worlds` with the protocol's episodes (no
+    noise, :data:`TUNE_OPTIONS`) and the ``"barn"`` cost, in ``profile.stages`` stages (stage s
+    starts from stage s - 1's controller, on ``tuning_worlds(k, s)``, seed s); returns the
+    stages' TuneResults (the last one's controller is the tuned one)."""
     import iaofc
     from ..fuzzy import paper_controller
     from ..sim import barn
 
     kw = barn.protocol_options(**{**OPTIONS, **TUNE_OPTIONS})
-    return iaofc.tune(paper_controller(1), tuning_worlds(profile.tune_worlds), method=method,
-                      pop_size=profile.pop_size, max_iter=profile.max_iter, seed=0,
-                      progress=progress, episode_seeds=profile.tune_runs, radius=profile.radius,
-                      cost="barn", **kw)
+    start, out = paper_controller(1), []
+    for stage in range(profile.stages):
+        r = iaofc.tune(start, tuning_worlds(profile.tune_worlds, stage), method=method,
+                       pop_size=profile.pop_size, max_iter=profile.max_iter, seed=stage,
+                       progress=progress, episode_seeds=profile.tune_runs, radius=profile.radius,
+                       cost="barn", **kw)
+        out.append(r)
+        start = r.controller
+    return out
 
 
 def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = True) -> Path:
@@ -88,9 +98,12 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
     tuned: dict[str, Any] = {}
     tune_rows = []
     for method in METHODS:
-        r = tune_on_barn(method, p, progress)
+        stages = tune_on_barn(method, p, progress)
+        r = stages[-1]
         tuned[f"{method}-tuned"] = r.controller
-        tune_rows.append([method, r.initial_cost, r.cost, r.nfev, round(r.wall_time, 1)])
+        for k, rs in enumerate(stages):
+            tune_rows.append([method, k, ", ".join(map(str, tuning_worlds(p.tune_worlds, k).indices)),
+                              rs.initial_cost, rs.cost, rs.nfev, round(rs.wall_time, 1)])
         if method == "IAO":
             r.save_controller(out / "iaofc_barn.fis")
             atomic_write_json(out / "options.json", OPTIONS)
@@ -117,7 +130,7 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
 
     rep = Report(out / "report.md", "BARN: the Table 1 controller tuned on the train worlds")
     rep.text(f"Profile `{p.name}` ({', '.join(f'{k} {v}' for k, v in asdict(p).items() if k != 'name')}). "
-             f"Tuned on {p.tune_worlds} train worlds ({', '.join(map(str, tuning_worlds(p.tune_worlds).indices))}) "
+             f"Tuned on {p.tune_worlds} train worlds per stage ({p.stages} stage(s), worlds below) "
              f"with the `barn` cost; reported on {p.test_worlds} test worlds x {p.test_runs} run(s) with "
              f"`barn.evaluate`'s defaults (Jackal preset, laser, path guidance){' and ' + str(OPTIONS) if OPTIONS else ''}. "
              f"Tuning {t_tune:.0f} s, total {t_total:.0f} s.")
@@ -126,7 +139,8 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
               caption="Every controller on the 50 test worlds; the published row ran in Gazebo with "
                       "wheel dynamics, which this kinematic 2-D simulator does not have (docs/barn.md).")
     rep.heading("Tuning (train worlds only)")
-    rep.table("tuning", ["method", "initial cost", "tuned cost", "evaluations", "wall time s"], tune_rows)
+    rep.table("tuning", ["method", "stage", "train worlds", "initial cost", "tuned cost", "evaluations", "wall time s"],
+              tune_rows)
     rep.link(out / "iaofc_barn.fis", "the IAO-tuned controller (iaofc_barn.fis)")
     rep.text("Its test row again, from the files: `iaofc barn --controller " + str(out / "iaofc_barn.fis") +
              "".join(f" --set {k}={v}" for k, v in OPTIONS.items()) + "` (the options are also in options.json).")
