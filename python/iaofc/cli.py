@@ -17,7 +17,11 @@ from . import __version__
 from ._optional import MissingExtra
 
 PARTS = ("benchmarks", "static", "dynamic", "barn", "all")
-MAX_THREADS = 1024  # the native bound (iaofc::fuzzy::kMaxBatchThreads)
+def _max_threads() -> int:
+    """The native thread-count bound (core::kMaxThreads), read when a command needs it."""
+    from ._core.fuzzy import MAX_BATCH_THREADS
+
+    return int(MAX_BATCH_THREADS)
 DASK_TIMEOUT = 30.0  # seconds to reach a Dask scheduler (Dask's own default)
 
 
@@ -89,7 +93,7 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--result", default=None, metavar="FILE.json",
                    help="also write the full result as JSON")
     t.add_argument("--threads", type=int, default=None, metavar="N",
-                   help=f"OpenMP threads, 1 to {MAX_THREADS} (default: all cores)")
+                   help="OpenMP threads (default: all cores)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     u = sub.add_parser("run", help="run one episode and report its metrics")
@@ -192,8 +196,8 @@ def _cmd_tune(a: argparse.Namespace) -> int:
         raise UserError(f"--pop-size must be >= 2, got {a.pop_size}")
     if a.max_iter < 1:
         raise UserError(f"--max-iter must be >= 1, got {a.max_iter}")
-    if a.threads is not None and not 1 <= a.threads <= MAX_THREADS:
-        raise UserError(f"--threads must be between 1 and {MAX_THREADS}, got {a.threads}")
+    if a.threads is not None and not 1 <= a.threads <= _max_threads():
+        raise UserError(f"--threads must be between 1 and {_max_threads()}, got {a.threads}")
     # The destinations are checked before the work, so a typo does not cost a tuning run.
     _check_writable(a.out, "--out")
     if a.result:

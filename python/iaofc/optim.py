@@ -26,6 +26,7 @@ import numpy as np
 from scipy.optimize import OptimizeResult as _ScipyOptimizeResult
 
 from iaofc._checks import text, to_float
+from iaofc._core import fuzzy as _fuzzy_core
 from iaofc._core import optim as _core
 
 Problem = _core.Problem
@@ -77,8 +78,9 @@ def set_num_threads(n: int) -> None:
     """Number of OpenMP threads for native evaluation and :func:`run_many`."""
     if isinstance(n, bool) or not isinstance(n, numbers.Integral):
         raise TypeError(f"set_num_threads: n must be an int, got {type(n).__name__}")
-    if not 1 <= n <= 1024:  # the native bound, before the C int could overflow
-        raise ValueError(f"set_num_threads: n must be in [1, 1024], got {n}")
+    bound = _fuzzy_core.MAX_BATCH_THREADS  # core::kMaxThreads, before the C int could overflow
+    if not 1 <= n <= bound:
+        raise ValueError(f"set_num_threads: n must be in [1, {bound}], got {n}")
     _core.set_num_threads(int(n))
 
 

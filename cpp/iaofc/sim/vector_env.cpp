@@ -9,6 +9,7 @@
 #include <string>
 
 #include "iaofc/core/counter_stream.hpp"
+#include "iaofc/core/first_error.hpp"
 #include "iaofc/core/number_text.hpp"
 #include "iaofc/core/threads.hpp"
 #include "iaofc/sim/world.hpp"
@@ -191,7 +192,7 @@ void VectorEnv::reset(const std::int64_t* ids, std::size_t n, const std::uint64_
   }
   std::vector<int> last(envs_.size(), -1);
   for (std::size_t k = 0; k < n; ++k) last[static_cast<std::size_t>(ids[k])] = static_cast<int>(k);
-  std::exception_ptr error;
+  core::FirstError error;
   // One thread per block, so that a block's Worlds are used by one thread at a time.
 #pragma omp parallel num_threads(threads_)
   {
@@ -199,15 +200,13 @@ void VectorEnv::reset(const std::int64_t* ids, std::size_t n, const std::uint64_
     for (std::size_t k = 0; k < n; ++k) {
       const int i = static_cast<int>(ids[k]);
       if (last[static_cast<std::size_t>(i)] != static_cast<int>(k) || block_of(i) % nt != tid) continue;
-      try {
-        reset_one(i, episode_seed[k], maps ? static_cast<int>(maps[k]) : -1, obs + static_cast<std::size_t>(i) * static_cast<std::size_t>(obs_dim_));
-      } catch (...) {
-#pragma omp critical(iaofc_vector_env_error)
-        if (!error) error = std::current_exception();
-      }
+      error.run([&] {
+        reset_one(i, episode_seed[k], maps ? static_cast<int>(maps[k]) : -1,
+                  obs + static_cast<std::size_t>(i) * static_cast<std::size_t>(obs_dim_));
+      });
     }
   }
-  if (error) std::rethrow_exception(error);
+  error.rethrow();
 }
 
 void VectorEnv::step(const float* actions, const StepOutput& out) {

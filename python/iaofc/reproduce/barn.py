@@ -25,8 +25,11 @@ from .report import Report, write_csv
 #: Episode options on top of the protocol's (chosen on train worlds only; docs/barn.md): a
 #: clearance-preferring global path, a speed law that may stop (turning in place is safe for a
 #: disc), 1.5 m/s.
-OPTIONS: dict[str, Any] = {"v_max": 1.5, "ray_range": 5.0, "lookahead": 1.0, "path_inflation": 0.8,
+OPTIONS: dict[str, Any] = {"v_max": 1.5, "ray_range": 5.0, "lookahead": 0.8, "path_inflation": 0.6,
                            "slow_distance": 0.4, "min_fraction": 0.0}
+#: The options the controllers were tuned with (OPTIONS before the tuned controller's
+#: look-ahead and inflation were chosen on the 250 train worlds; docs/barn.md).
+TUNING_OPTIONS: dict[str, Any] = {**OPTIONS, "lookahead": 1.0, "path_inflation": 0.8}
 #: Tuning episodes differ from the protocol's only by having no sensor noise (a third of the
 #: cost of a step: tuning runs three times as many episodes in the same time); the test
 #: protocol keeps its noise.
@@ -74,7 +77,7 @@ def tune_on_barn(method: str, profile: BarnProfile, progress: bool = True) -> li
     from ..fuzzy import paper_controller
     from ..sim import barn
 
-    kw = barn.protocol_options(**{**OPTIONS, **TUNE_OPTIONS})
+    kw = barn.protocol_options(**{**TUNING_OPTIONS, **TUNE_OPTIONS})
     start, out = paper_controller(1), []
     for stage in range(profile.stages):
         r = iaofc.tune(start, tuning_worlds(profile.tune_worlds, stage), method=method,
