@@ -11,6 +11,7 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
+from ..sim.episode import DEFAULT_MAX_STEPS
 from ..sim.vector_env import METRIC_NAMES, OBS_NAMES, OUTCOMES, VectorStepper, resolve_maps
 
 __all__ = ["NavigationEnv", "NavigationVectorEnv", "make_barn_env", "make_barn_vector_env",
@@ -177,7 +178,7 @@ class NavigationEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(self, map_or_maps: Any = None, *, sensor: str | None = None, guidance: str = "goal",
-                 robot: str = "paper", reward: Any = None, max_steps: int = 2000, include_scan: bool = False,
+                 robot: str = "paper", reward: Any = None, max_steps: int = DEFAULT_MAX_STEPS, include_scan: bool = False,
                  laser: dict | None = None, render_mode: str | None = None, **options: Any):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode: expected None or 'rgb_array', got {render_mode!r}")
@@ -278,7 +279,7 @@ class NavigationVectorEnv(VectorEnv):
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
 
     def __init__(self, num_envs: int = 1, map_or_maps: Any = None, *, sensor: str | None = None, guidance: str = "goal",
-                 robot: str = "paper", reward: Any = None, max_steps: int = 2000, include_scan: bool = False,
+                 robot: str = "paper", reward: Any = None, max_steps: int = DEFAULT_MAX_STEPS, include_scan: bool = False,
                  laser: dict | None = None, threads: int | None = None, copy: bool = True,
                  render_mode: str | None = None, **options: Any):
         if render_mode is not None:

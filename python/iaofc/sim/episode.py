@@ -41,10 +41,12 @@ ROBOT_PRESETS: dict[str, dict[str, Any]] = {
         "ray_range": 2.5, "ray_angle_deg": 45.0,
         "sensor": "laser", "beams": 1081, "fov_deg": 270.0, "laser_range": 30.0, "laser_offset": 0.12,
         "noise_sigma": 0.008,
-        "goal_tolerance": 1.0, "max_steps": 2000,
+        "goal_tolerance": 1.0, "max_steps": round(100.0 / 0.05),  # BARN's 100 s at 20 Hz
         "lookahead": 1.5, "path_margin": 0.05, "path_resolution": 0.05,
     },
 }
+#: The simulator's timeout (steps), from its one definition in C++ (EpisodeOptions).
+DEFAULT_MAX_STEPS: int = int(_sim.EpisodeOptions().max_steps)
 _DEFAULT_BEAMS = 1081  # sensor="laser" without beams: the UST-10's count
 
 _METRICS = ("outcome", "steps", "time", "path_length", "cost", "min_clearance", "mean_clearance",

@@ -16,13 +16,9 @@ from typing import Any, Callable, ClassVar, Sequence
 import numpy as np
 
 from .._checks import text
-from .._core import sim as _sim
+from ..sim.episode import DEFAULT_MAX_STEPS  # the simulator's timeout, from C++
 
 __all__ = ["TuneConfig", "DEFAULT_MAX_STEPS"]
-
-
-# The simulator's timeout (2000 steps), from its one definition in C++ (EpisodeOptions).
-DEFAULT_MAX_STEPS = int(_sim.EpisodeOptions().max_steps)
 
 # Old spellings kept for one release: old name -> new name.
 DEPRECATED_NAMES = {"n_threads": "threads", "noise": "noise_sigma"}
