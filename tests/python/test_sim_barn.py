@@ -315,7 +315,7 @@ def test_reproduce_barn_part_writes_its_files(tmp_path):
     assert (tmp_path / "iaofc_barn.fis").read_text().startswith("[System]")
     import json
     assert json.loads((tmp_path / "options.json").read_text()) == rb.OPTIONS
-    assert "--set path_inflation=0.8" in report.read_text()
+    assert f"--set path_inflation={rb.OPTIONS['path_inflation']}" in report.read_text()
     rows = (tmp_path / "summary.csv").read_text().splitlines()
     assert rows[0].startswith("controller,simulator,Avg Time,Avg Metric,Avg Success")
     names = [r.split(",")[0] for r in rows[1:]]
