@@ -67,3 +67,22 @@ TEST_CASE("core stream: the simulator's keying (seed | block, 0, purpose, 0), un
   }
   for (int c : seen) CHECK(c > 50);
 }
+
+TEST_CASE("core stream: philox4x32_block is Random123's Philox4x32 (known answer, then many counters and keys)") {
+  std::uint32_t out[4];
+  core::philox4x32_block(0, 0, 0, 0, 0, 0, out);
+  CHECK(out[0] == 0x6627e8d5u);
+  CHECK(out[1] == 0xe169c58du);
+  CHECK(out[2] == 0xbc57ac4cu);
+  CHECK(out[3] == 0x9b00dbd8u);
+  std::uint64_t x = 0x9E3779B97F4A7C15ull;  // a splitmix-like walk over counters and keys
+  for (int t = 0; t < 2000; ++t) {
+    x = x * 6364136223846793005ull + 1442695040888963407ull;
+    const std::uint32_t c0 = static_cast<std::uint32_t>(x), c1 = static_cast<std::uint32_t>(x >> 32),
+                        c2 = static_cast<std::uint32_t>(x >> 7), c3 = static_cast<std::uint32_t>(x >> 21),
+                        k0 = static_cast<std::uint32_t>(x >> 13), k1 = static_cast<std::uint32_t>(x >> 29);
+    const r123::Philox4x32::ctr_type ref = r123::Philox4x32()({{c0, c1, c2, c3}}, {{k0, k1}});
+    core::philox4x32_block(c0, c1, c2, c3, k0, k1, out);
+    for (int w = 0; w < 4; ++w) REQUIRE(out[w] == ref[w]);
+  }
+}

@@ -95,6 +95,29 @@ class CounterStream {
 using Philox32Stream = CounterStream<r123::Philox4x32>;
 using Philox64Stream = CounterStream<r123::Philox4x64>;
 
+// One Philox4x32-10 block, the same function as r123::Philox4x32()({{c0, c1, c2, c3}}, {{k0,
+// k1}}) (tested equal), written with plain 32 x 32 -> 64-bit products so that a loop over
+// counters vectorises (the laser draws a block per two beams every step).
+inline void philox4x32_block(std::uint32_t c0, std::uint32_t c1, std::uint32_t c2, std::uint32_t c3, std::uint32_t k0,
+                             std::uint32_t k1, std::uint32_t out[4]) {
+  for (int r = 0; r < 10; ++r) {
+    const std::uint64_t p0 = static_cast<std::uint64_t>(0xD2511F53u) * c0;
+    const std::uint64_t p1 = static_cast<std::uint64_t>(0xCD9E8D57u) * c2;
+    const std::uint32_t n0 = static_cast<std::uint32_t>(p1 >> 32) ^ c1 ^ k0;
+    const std::uint32_t n2 = static_cast<std::uint32_t>(p0 >> 32) ^ c3 ^ k1;
+    c1 = static_cast<std::uint32_t>(p1);
+    c3 = static_cast<std::uint32_t>(p0);
+    c0 = n0;
+    c2 = n2;
+    k0 += 0x9E3779B9u;
+    k1 += 0xBB67AE85u;
+  }
+  out[0] = c0;
+  out[1] = c1;
+  out[2] = c2;
+  out[3] = c3;
+}
+
 // The key of a 32-bit-word stream for a 64-bit seed: (low word, high word).
 inline r123::Philox4x32::key_type seed_key(std::uint64_t seed) {
   return {{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)}};

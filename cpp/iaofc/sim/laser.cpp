@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "iaofc/core/counter_stream.hpp"
 #include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
 #include "iaofc/sim/world.hpp"
@@ -315,28 +316,6 @@ void LaserScanner::hit_points(LaserScan& out) const {
 }
 
 namespace {
-// Philox4x32-10 (Random123's philox4x32, tested equal to it) written so that a loop over
-// counters vectorises: the rounds are unrolled and the 32x32->64 products map to SIMD lanes.
-inline void philox4x32_10(std::uint32_t c0, std::uint32_t c1, std::uint32_t c2, std::uint32_t c3, std::uint32_t k0,
-                          std::uint32_t k1, std::uint32_t out[4]) {
-  for (int r = 0; r < 10; ++r) {
-    const std::uint64_t p0 = static_cast<std::uint64_t>(0xD2511F53u) * c0;
-    const std::uint64_t p1 = static_cast<std::uint64_t>(0xCD9E8D57u) * c2;
-    const std::uint32_t n0 = static_cast<std::uint32_t>(p1 >> 32) ^ c1 ^ k0;
-    const std::uint32_t n2 = static_cast<std::uint32_t>(p0 >> 32) ^ c3 ^ k1;
-    c1 = static_cast<std::uint32_t>(p1);
-    c3 = static_cast<std::uint32_t>(p0);
-    c0 = n0;
-    c2 = n2;
-    k0 += 0x9E3779B9u;
-    k1 += 0xBB67AE85u;
-  }
-  out[0] = c0;
-  out[1] = c1;
-  out[2] = c2;
-  out[3] = c3;
-}
-
 // ln(x) for x > 0 normal, in float (relative error about 1e-7): x = m 2^e with m in
 // [sqrt(1/2), sqrt(2)), ln(m) from the series of atanh((m - 1) / (m + 1)). Branch-free.
 inline float ln_float(float x) {
@@ -377,7 +356,7 @@ void laser_noise_draws(std::uint64_t seed, std::uint64_t step, int beams, float*
   const int pairs = (beams + 1) / 2;
   for (int j = 0; j < pairs; ++j) {
     std::uint32_t u[4];
-    philox4x32_10(s0, s1, static_cast<std::uint32_t>(j), 0x4c535232u /* "LSR2" */, k0, k1, u);
+    core::philox4x32_block(s0, s1, static_cast<std::uint32_t>(j), 0x4c535232u /* "LSR2" */, k0, k1, u);
     // Box-Muller, both outputs: radius from word 0, angle from word 1, each from its top 24
     // bits (exact in float); (w + 0.5) / 2^24 is in (0, 1], so the log is finite and the
     // largest |g| is sqrt(2 ln 2^25) = 5.9 (beyond it the normal has mass 4e-9).
