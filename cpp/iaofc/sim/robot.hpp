@@ -12,7 +12,7 @@ struct Pose {
   double x = 0.0, y = 0.0, theta = 0.0;  // map units, radians (counter-clockwise from +x)
 };
 
-// Physical robot and sensor geometry; defaults from docs/sim.md (spec: simulation.md).
+// Physical robot and sensor geometry; defaults from docs/sim.md.
 struct RobotConfig {
   double radius = 5.0;           // disc radius
   double v_max = 30.0;           // units/s

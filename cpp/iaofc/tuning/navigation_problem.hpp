@@ -1,7 +1,7 @@
 // NavigationProblem: an optim::Problem whose objective is how well a controller drives.
 // A candidate vector is decoded by a ParameterSpace into a FuzzySystem, which drives the
 // robot through every (map, seed) episode; the objective is the mean episode cost
-// (spec: simulation.md, Cost) over those episodes.
+// (docs/sim.md#cost) over those episodes.
 //
 // evaluate_batch parallelises itself (OpenMP over the candidates' episodes, dynamic
 // schedule for balance); each thread owns a workspace made once in the constructor:
