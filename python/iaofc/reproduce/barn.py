@@ -26,10 +26,10 @@ from .report import Report, write_csv
 #: clearance-preferring global path, a speed law that may stop (turning in place is safe for a
 #: disc), 1.5 m/s.
 OPTIONS: dict[str, Any] = {"v_max": 1.5, "ray_range": 5.0, "lookahead": 0.8, "path_inflation": 0.6,
-                           "slow_distance": 0.4, "min_fraction": 0.0}
+                           "slow_distance": 0.4, "min_fraction": 0.0, "ray_angle_deg": 55.0}
 #: The options the controllers were tuned with (OPTIONS before the tuned controller's
-#: look-ahead and inflation were chosen on the 250 train worlds; docs/barn.md).
-TUNING_OPTIONS: dict[str, Any] = {**OPTIONS, "lookahead": 1.0, "path_inflation": 0.8}
+#: look-ahead, inflation and side sectors were chosen on the 250 train worlds; docs/barn.md).
+TUNING_OPTIONS: dict[str, Any] = {**OPTIONS, "lookahead": 1.0, "path_inflation": 0.8, "ray_angle_deg": 45.0}
 #: Tuning episodes differ from the protocol's only by having no sensor noise (a third of the
 #: cost of a step: tuning runs three times as many episodes in the same time); the test
 #: protocol keeps its noise.
