@@ -110,8 +110,9 @@ def _parser() -> argparse.ArgumentParser:
     u.add_argument("--json", default=None, metavar="FILE.json", help="write the metrics as JSON")
 
     n = sub.add_parser("barn", help="run the BARN challenge's test protocol and write a report")
-    n.add_argument("--controller", default="table1", metavar="{table1,type1,dwa,apf,PATH.fis}",
-                   help="the controller (default: the paper's Table 1)")
+    n.add_argument("--controller", default="table1", metavar="{table1,type1,dwa,apf,tuned,PATH.fis}",
+                   help="the controller (default: the paper's Table 1; tuned: the shipped IAO-tuned one, "
+                        "run with the options it was reported with)")
     n.add_argument("--worlds", default="test", metavar="test|train|all|I,J,...",
                    help="which worlds (default: the 50 test worlds)")
     n.add_argument("--runs", type=int, default=10, help="runs per world (default: 10)")
@@ -317,6 +318,8 @@ def _cmd_barn(a: argparse.Namespace) -> int:
     controller = barn.controller(a.controller)
     robot = None if a.robot.lower() == "none" else a.robot
     extra = _parse_set_options(a.set_options)
+    if a.controller == "tuned":  # the options it is reported with, under any --set
+        extra = {**barn.tuned_options(), **extra}
     try:
         res = barn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
                             guidance=a.guidance, threads=a.threads, progress=not a.no_progress,

@@ -74,3 +74,19 @@ def test_set_passes_episode_options(tmp_path, capsys):
     other = barn.evaluate(barn.controller("apf"), [18], runs=1, guidance="goal", progress=False)
     assert float(runs[0]["time"]) == pytest.approx(ref.runs[0]["time"])
     assert ref.runs[0]["time"] != other.runs[0]["time"]
+
+
+def test_the_shipped_tuned_controller_runs_with_its_options(tmp_path):
+    from iaofc.fuzzy import paper_controller
+    from iaofc.reproduce import barn as rb
+
+    assert barn.tuned_options() == rb.OPTIONS  # the shipped file states the options it is reported with
+    tuned = barn.controller("tuned")
+    assert tuned.system.to_fis() != paper_controller(1).to_fis()  # it is tuned
+    out = tmp_path / "rep"
+    assert main(["barn", "--controller", "tuned", "--worlds", "1,2", "--runs", "1", "--out", str(out),
+                 "--no-progress"]) == 0
+    runs = list(csv.DictReader(io.StringIO((out / "runs.csv").read_text())))
+    ref = barn.evaluate(tuned, [1, 2], runs=1, progress=False, **barn.tuned_options())
+    assert [r["outcome"] for r in runs] == [r["outcome"] for r in ref.runs]
+    assert [float(r["time"]) for r in runs] == pytest.approx([r["time"] for r in ref.runs])

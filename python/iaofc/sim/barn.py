@@ -33,7 +33,7 @@ __all__ = ["world", "worlds", "reference_path", "optimal_path", "optimal_time", 
            "to_barn", "from_barn", "evaluate", "BarnResult", "BarnWorld", "NUM_WORLDS", "START", "GOAL",
            "START_HEADING_DEG", "BOUNDS", "ORIGIN", "SUCCESS_RADIUS", "TIME_LIMIT", "OPTIMAL_SPEED",
            "START_GOAL_CLEARANCE", "PUBLISHED_DWA", "PROTOCOL_NOISE", "protocol_options", "controller", "CONTROLLERS",
-           "run_seeds", "SUMMARY_KEYS", "BarnWorlds"]
+           "tuned_options", "run_seeds", "SUMMARY_KEYS", "BarnWorlds"]
 
 NUM_WORLDS: int = 300
 #: Start and goal in BARN's (Gazebo) frame, metres; the start faces +y (run.py: 1.57 rad).
@@ -283,7 +283,17 @@ def world(i: int, root: Any = None) -> BarnWorld:
 # ------------------------------------------------------------------ controllers
 
 #: Names :func:`controller` knows (the CLI's --controller choices besides a .fis file).
-CONTROLLERS = ("table1", "type1", "dwa", "apf")
+CONTROLLERS = ("table1", "type1", "dwa", "apf", "tuned")
+_TUNED = "iaofc_barn"  # data/barn/iaofc_barn.fis and .json: the shipped IAO-tuned controller
+
+
+def tuned_options() -> dict:
+    """The episode options the shipped ``tuned`` controller is reported with (docs/barn.md,
+    "Measured results"; ``iaofc.reproduce.barn.OPTIONS`` when it was tuned): pass them to
+    :func:`evaluate` with ``controller("tuned")`` to get its row again."""
+    import json
+
+    return dict(json.loads((_DATA / f"{_TUNED}.json").read_text())["options"])
 # DWA's and APF's defaults are in the paper's map units (robot radius 5); on BARN (metres) their
 # lengths are scaled by the ratio of robot radii, 0.267 / 5.
 _LENGTH_SCALE = 0.267 / 5.0
@@ -292,8 +302,9 @@ _LENGTH_SCALE = 0.267 / 5.0
 def controller(name: "str | os.PathLike") -> Any:
     """A controller for BARN by name: ``table1`` (the paper's IT2 Table 1), ``type1`` (its type-1
     version), ``dwa`` / ``apf`` (the baselines with their length parameters scaled from map
-    units to metres by 0.267 / 5, unless the simulator derives them from the robot itself), or
-    a path to a ``.fis`` file."""
+    units to metres by 0.267 / 5, unless the simulator derives them from the robot itself),
+    ``tuned`` (the shipped IAO-tuned Table 1 of docs/barn.md; run it with
+    :func:`tuned_options`), or a path to a ``.fis`` file."""
     from ..fuzzy import paper_controller
     from .controllers import APF, DWA, FuzzyController
 
@@ -303,6 +314,10 @@ def controller(name: "str | os.PathLike") -> Any:
         return FuzzyController(paper_controller(1))
     if s == "type1":
         return FuzzyController(paper_controller(1), type1=True)
+    if s == "tuned":
+        from ..fuzzy import read_fis
+
+        return FuzzyController(read_fis(_DATA / f"{_TUNED}.fis"))
     # A simulator whose DWA/APF derive their length defaults from the robot leaves them NaN
     # until an episode fills them in: then its defaults are already right for the Jackal.
     if s == "dwa":
