@@ -13,6 +13,7 @@
 #include "iaofc/sim/batch.hpp"
 #include "iaofc/sim/dwa.hpp"
 #include "iaofc/sim/episode.hpp"
+#include "sim_test_controllers.hpp"
 #include "iaofc/sim/fuzzy_controller.hpp"
 #include "iaofc/sim/laser.hpp"
 
@@ -20,18 +21,7 @@ using namespace iaofc::sim;
 constexpr double kPiTest = 3.14159265358979323846;
 
 namespace {
-// Drives at a fixed command (a controller with no decisions, for physics tests).
-class Constant : public Controller {
- public:
-  Constant(double v, double w) : v_(v), w_(w) {}
-  void reset(const EpisodeContext&) override {}
-  Command command(const Observation&) override { return {v_, w_}; }
-  std::unique_ptr<Controller> clone() const override { return std::make_unique<Constant>(*this); }
-  std::string name() const override { return "constant"; }
-
- private:
-  double v_, w_;
-};
+using test::Constant;
 
 Map simple_map() {
   Map m;

@@ -8,21 +8,12 @@
 
 #include "iaofc/sim/episode.hpp"
 #include "iaofc/sim/vector_env.hpp"
+#include "sim_test_controllers.hpp"
 
 using namespace iaofc::sim;
 
 namespace {
-class Constant : public Controller {
- public:
-  Constant(double v, double w) : v_(v), w_(w) {}
-  void reset(const EpisodeContext&) override {}
-  Command command(const Observation&) override { return {v_, w_}; }
-  std::unique_ptr<Controller> clone() const override { return std::make_unique<Constant>(*this); }
-  std::string name() const override { return "constant"; }
-
- private:
-  double v_, w_;
-};
+using test::Constant;
 
 Map two_obstacles() {
   Map m;
