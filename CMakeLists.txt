@@ -51,11 +51,12 @@ if(NOT IAOFC_FUZZY_ONLY)
 
   iaofc_layer(sim)
   target_link_libraries(iaofc_sim PUBLIC iaofc_fuzzy box2d::box2d OpenMP::OpenMP_CXX)
-  # The laser's noise loop vectorises only when sqrt need not set errno and compares may be
-  # speculated; neither changes a computed value.
+  # The laser's beam and noise loops vectorise only when sqrt need not set errno and compares
+  # may be speculated; neither changes a computed value. No FMA contraction: the AVX2 and
+  # baseline kernels of its beam loops must compute the same bits.
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(${PROJECT_SOURCE_DIR}/cpp/iaofc/sim/laser.cpp PROPERTIES
-      COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+      COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off;-Wno-psabi")
   endif()
   target_include_directories(iaofc_sim SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
 

@@ -3,7 +3,8 @@
 1. The 1081-beam scan of the Jackal's UST-10 (270 deg, 30 m) from 200 free poses per world:
    iaofc's analytic scan (World.scan) against the same 1081 beams cast one by one with Box2D
    (World.cast_ray), side by side, in CPU microseconds per scan (best of several passes; CPU
-   time, so other load on a shared machine counts less). Target: <= 10 us per scan.
+   time, so other load on a shared machine counts less), with the beam kernels this CPU runs
+   (AVX2 where it has it) and with the baseline ones. Target: <= 10 us per scan.
 2. Control steps per second with the laser: run_batch with robot="jackal", guidance="path" and
    the Table 1 controller (and APF) on the worlds, 1 and 2 threads, per CPU second and wall.
 3. With --protocol: the wall time of BARN's full test protocol (50 test worlds x 10 runs,
@@ -90,16 +91,21 @@ def main() -> None:
     robot = jackal_robot()
     rng = np.random.default_rng(0)
     maps = []
-    print("1081-beam scan (UST-10: 270 deg, 30 m), CPU us per scan, best of passes")
-    print(f"{'world':>14} {'obstacles':>9} {'iaofc scan':>11} {'Box2D rays':>11} {'ratio':>7}")
+    kernels = _sim.laser_kernels()
+    print(f"1081-beam scan (UST-10: 270 deg, 30 m), CPU us per scan, best of passes; kernels: {kernels}")
+    print(f"{'world':>14} {'obstacles':>9} {'iaofc scan':>11} {'baseline':>10} {'Box2D rays':>11} {'ratio':>7}")
     for i in args.worlds:
         m = barn.world(i)
         maps.append(m)
         w = _sim.World(m.native)
         poses = free_poses(w, args.poses, rng)
         t_scan = _sim.time_scans(w, robot, poses, 10)
+        _sim.force_baseline_laser_kernels(True)
+        t_base = _sim.time_scans(w, robot, poses, 10)
+        _sim.force_baseline_laser_kernels(False)
         t_box = _sim.time_scans(w, robot, poses[: max(10, args.poses // 10)], 3, box2d=True)
-        print(f"{m.name:>14} {len(m.obstacles):>9} {t_scan * 1e6:>9.1f} us {t_box * 1e6:>8.0f} us {t_box / t_scan:>6.1f}x")
+        print(f"{m.name:>14} {len(m.obstacles):>9} {t_scan * 1e6:>9.1f} us {t_base * 1e6:>7.1f} us "
+              f"{t_box * 1e6:>8.0f} us {t_box / t_scan:>6.1f}x")
     print()
     print("control steps with the laser (robot='jackal', guidance='path'), 8 noise seeds per world "
           "(planning and World building included)")

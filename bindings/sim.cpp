@@ -318,6 +318,10 @@ void init_sim(nb::module_ m) {
         "world"_a, "robot"_a, "poses"_a, "repeats"_a, "box2d"_a = false,
         "Benchmark: seconds per scan of robot.laser over the poses (box2d=True: the same beams as "
         "World.cast_ray calls), best of `repeats` passes (GIL released).");
+  m.def("laser_kernels", &laser_kernels,
+        "The scan's beam kernels in use: 'avx2' or 'baseline' (the same results).");
+  m.def("force_baseline_laser_kernels", &force_baseline_laser_kernels, "on"_a,
+        "Tests and benchmarks: run later scans on the baseline kernels (process wide).");
   nb::class_<SensorNoise>(m, "SensorNoise")
       .def(nb::init<>())
       .def_rw("sigma", &SensorNoise::sigma)

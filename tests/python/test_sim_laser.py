@@ -113,8 +113,16 @@ def free_poses(world, n, rng, size=(8.0, 16.0), radius=0.267):
     return out
 
 
+@pytest.fixture(params=["auto", "baseline"])
+def kernels(request):
+    """Runs a test on the widest beam kernels this CPU has and on the baseline ones."""
+    _sim.force_baseline_laser_kernels(request.param == "baseline")
+    yield _sim.laser_kernels()
+    _sim.force_baseline_laser_kernels(False)
+
+
 @pytest.mark.parametrize("beams, fov", [(1081, 270.0), (360, 360.0), (37, 90.0)])
-def test_scan_equals_numpy_brute_force(beams, fov):
+def test_scan_equals_numpy_brute_force(beams, fov, kernels):
     m = mixed_map()
     w = _sim.World(m.native)
     r = robot_config(beams, fov, 12.0)
@@ -134,6 +142,15 @@ def test_scan_equals_numpy_brute_force(beams, fov):
        fov=st.sampled_from([10.0, 90.0, 270.0, 360.0]), max_range=st.sampled_from([0.5, 3.0, 30.0]),
        offset=st.sampled_from([0.0, 0.12, -0.2]))
 def test_scan_equals_brute_force_on_random_scenes(seed, beams, fov, max_range, offset):
+    for baseline in (False, True):
+        _sim.force_baseline_laser_kernels(baseline)
+        try:
+            _random_scene_matches_brute_force(seed, beams, fov, max_range, offset)
+        finally:
+            _sim.force_baseline_laser_kernels(False)
+
+
+def _random_scene_matches_brute_force(seed, beams, fov, max_range, offset):
     # Random scenes: touching, overlapping and small circles, rotated rectangles, a triangle;
     # random free poses (some next to an obstacle), every laser geometry.
     rng = np.random.default_rng(seed)
@@ -153,6 +170,30 @@ def test_scan_equals_brute_force_on_random_scenes(seed, beams, fov, max_range, o
         want, who = reference_scan(m, pose, 0.0, beams, fov, max_range, offset)
         np.testing.assert_allclose(got, want, rtol=0, atol=1e-9)
         assert np.array_equal(ids.astype(int), who)
+
+
+def test_beam_kernels_give_the_same_bits_on_barn_worlds():
+    # The AVX2 kernels (where the CPU has them) and the baseline ones: the same scans, bit for
+    # bit, ranges and ids, on BARN clutter from free poses (some next to a cylinder).
+    from iaofc.sim import barn
+
+    rng = np.random.default_rng(11)
+    scans = {False: [], True: []}
+    for i in (0, 77, 150, 299):
+        m = barn.world(i)
+        w = _sim.World(m.native)
+        r = robot_config()
+        poses = free_poses(w, 25, rng, size=m.size)
+        for baseline in (False, True):
+            _sim.force_baseline_laser_kernels(baseline)
+            try:
+                scans[baseline] += [w.scan(p, r) for p in poses]
+            finally:
+                _sim.force_baseline_laser_kernels(False)
+    for (d0, i0), (d1, i1) in zip(scans[False], scans[True]):
+        assert np.array_equal(np.asarray(d0).view(np.uint64), np.asarray(d1).view(np.uint64))
+        assert np.array_equal(i0, i1)
+    assert _sim.laser_kernels() in ("avx2", "baseline")
 
 
 def test_scan_against_box2d_ray_casts():

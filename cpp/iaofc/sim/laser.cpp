@@ -2,6 +2,7 @@
 
 
 #include <algorithm>
+#include <atomic>
 #include <ctime>
 #include <cmath>
 #include <cstring>
@@ -23,9 +24,11 @@ using core::kPi;
 // so every angular interval is widened by this much: it only decides which beams are tested.
 constexpr double kAngleSlack = 1e-4;
 
-// atan(z) for |z| <= 1, minimax polynomial (max error about 1e-5 rad).
-inline double atan_unit(double z) {
-  const double z2 = z * z;
+// atan(z) for |z| <= 1, minimax polynomial (max error about 1e-5 rad); T: double or lanes of
+// doubles (always inlined, so that it is compiled for the kernel that uses it).
+template <class T>
+inline __attribute__((always_inline)) T atan_unit(T z) {
+  const T z2 = z * z;
   return z * (0.99997726 + z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 + z2 * -0.01172120)))));
 }
 // atan2(y, x) to about 1e-5 rad, in [-pi, pi].
@@ -107,6 +110,9 @@ LaserScanner::LaserScanner(const RobotConfig& robot) : cfg_(robot.laser) {
     const double b = c.offset * ux_[k];
     rim_[k] = -b + std::sqrt(std::max(0.0, b * b - (c.offset * c.offset - radius * radius)));
   }
+  // Padding to whole blocks of four beams for the scan's loops: direction (0, 0) meets nothing.
+  ux_.resize((static_cast<std::size_t>(n) + 3) & ~std::size_t{3}, 0.0);
+  uy_.resize(ux_.size(), 0.0);
   // Behind the sensor a field of view under 360 degrees leaves a blind cone of half-angle
   // (360 - fov) / 2 - a margin; obstacles wholly inside it are skipped without a bearing.
   const double blind_half = 0.5 * (2 * kPi - fov) - 0.01;
@@ -153,6 +159,288 @@ RayReadings LaserScanner::sectors(const LaserScan& scan, double ray_range) const
   return r;
 }
 
+namespace {
+// The beam loops run on lanes of doubles (GCC / Clang vector extensions): four lanes in AVX2
+// code on x86-64 CPUs that have it (chosen once, at the first scan), two (SSE2, NEON)
+// otherwise. Both do the same IEEE operations in the same order (laser.cpp is compiled without
+// FMA contraction), so they give the same bits. Every helper is inlined into the kernel that
+// uses it, so that it is compiled for that kernel's instruction set.
+#define IAOFC_LANES inline __attribute__((always_inline))
+
+struct Lanes4 {
+  static constexpr int W = 4;
+  typedef double D __attribute__((vector_size(32)));
+  typedef long long M __attribute__((vector_size(32)));  // lane masks: -1 true, 0 false
+  typedef int I __attribute__((vector_size(16)));
+  static IAOFC_LANES D iota() { return D{0, 1, 2, 3}; }
+};
+struct Lanes2 {
+  static constexpr int W = 2;
+  typedef double D __attribute__((vector_size(16)));
+  typedef long long M __attribute__((vector_size(16)));
+  typedef int I __attribute__((vector_size(8)));
+  static IAOFC_LANES D iota() { return D{0, 1}; }
+};
+
+template <class L>
+IAOFC_LANES typename L::D load(const double* p) {
+  typename L::D v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class L>
+IAOFC_LANES void store(double* p, const typename L::D& v) { std::memcpy(p, &v, sizeof v); }
+template <class L>
+IAOFC_LANES typename L::D splat(double x) { return typename L::D{} + x; }
+template <class L>
+IAOFC_LANES typename L::M splat_mask(bool b) { return typename L::M{} + (b ? -1LL : 0LL); }
+template <class L>
+IAOFC_LANES typename L::D vsqrt(typename L::D x) {
+  for (int q = 0; q < L::W; ++q) x[q] = std::sqrt(x[q]);
+  return x;
+}
+template <class L>
+IAOFC_LANES bool any(typename L::M m) {
+  long long r = 0;
+  for (int q = 0; q < L::W; ++q) r |= m[q];
+  return r != 0;
+}
+// floor / ceil of v (NaN reads lo), clamped to [lo, hi] (small: |v| < 2^51), as integral
+// doubles: adding and subtracting 1.5 * 2^52 rounds to the nearest integer.
+template <class L>
+IAOFC_LANES typename L::D nearest_clamped(typename L::D v, double lo, double hi) {
+  v = v > lo ? v : splat<L>(lo);
+  v = v < hi ? v : splat<L>(hi);
+  constexpr double kRound = 6755399441055744.0;
+  return (v + kRound) - kRound;
+}
+template <class L>
+IAOFC_LANES typename L::D floor_clamped(typename L::D v, double lo, double hi) {
+  const typename L::D t = nearest_clamped<L>(v, lo, hi);
+  return t > v ? t - 1.0 : t;
+}
+template <class L>
+IAOFC_LANES typename L::D ceil_clamped(typename L::D v, double lo, double hi) {
+  const typename L::D t = nearest_clamped<L>(v, lo, hi);
+  return t < v ? t + 1.0 : t;
+}
+template <class L>
+IAOFC_LANES void store_int(int* p, typename L::D integral) {
+  const typename L::I k = __builtin_convertvector(integral, typename L::I);
+  std::memcpy(p, &k, sizeof k);
+}
+// fast_atan2 on lanes without branches (the same polynomial; it only decides which beams are
+// tested).
+template <class L>
+IAOFC_LANES typename L::D atan2_lanes(typename L::D y, typename L::D x) {
+  typedef typename L::D D;
+  const D ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
+  const D mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  const D a0 = atan_unit(mn / mx);  // NaN for x = y = 0: such a circle tests every beam anyway
+  const D a1 = ay > ax ? 0.5 * kPi - a0 : a0;
+  const D a2 = x < 0 ? kPi - a1 : a1;
+  return y < 0 ? -a2 : a2;
+}
+
+struct ScanFrame {
+  double ox, oy, c, s;  // sensor origin, cos / sin of the heading
+  double range;
+  int beams;
+  double a0, inv_da;
+  bool blind;
+  double blind_tan, blind_sec;
+};
+
+// What a scan's static circles need: the scene's circles in, per circle out its sensor-frame
+// centre, its power cc = d^2 - r^2, its radius plus a rounding margin and up to two ranges of
+// beams [K0, K1], [K2, K3] (empty when K1 < K0). Outputs hold whole blocks of four circles.
+struct CircleArgs {
+  std::size_t m;
+  const double *cx, *cy, *cr;
+  const int* id;
+  double *x, *y, *cc, *reach;
+  int *k0, *k1, *k2, *k3;
+};
+
+// The circles' beam ranges, L::W circles at a time. A circle whose sensor is inside or close
+// (r^2 >= 0.49 d^2) tests every beam; one beyond the range or in the blind cone behind none;
+// any other the beams of its angular interval (a superset: the bearing's error and
+// tan(asin(r / d)) >= asin(r / d) are covered by kAngleSlack), as two ranges when the
+// interval crosses +-pi. Lanes past m are empty.
+template <class L>
+IAOFC_LANES void circle_ranges(const ScanFrame& f, const CircleArgs& a) {
+  typedef typename L::D D;
+  typedef typename L::M M;
+  const double R = f.range, n1 = static_cast<double>(f.beams - 1);
+  const M blind = splat_mask<L>(f.blind);
+  for (std::size_t i = 0; i < a.m; i += L::W) {
+    const std::size_t lanes = std::min<std::size_t>(L::W, a.m - i);
+    D px, py, r;
+    if (lanes == L::W) {
+      px = load<L>(a.cx + i);
+      py = load<L>(a.cy + i);
+      r = load<L>(a.cr + i);
+    } else {  // the last, partial block
+      px = py = r = splat<L>(0.0);
+      for (std::size_t q = 0; q < lanes; ++q) {
+        px[q] = a.cx[i + q];
+        py[q] = a.cy[i + q];
+        r[q] = a.cr[i + q];
+      }
+    }
+    const M valid = L::iota() < static_cast<double>(lanes);
+    const D dx = px - f.ox, dy = py - f.oy;
+    const D x = f.c * dx + f.s * dy, y = -f.s * dx + f.c * dy;
+    const D d2 = x * x + y * y, cc = d2 - r * r;
+    const M full = (cc <= 0) | (r * r >= 0.49 * d2);
+    const M far = cc > (R + r) * (R + r) - r * r;
+    const M behind = blind & (x < 0) & (-x * f.blind_tan - (y < 0 ? -y : y) >= f.blind_sec * r);
+    const M none = ~valid | (~full & (far | behind));
+    const D half = r / vsqrt<L>(full ? splat<L>(1.0) : cc) + kAngleSlack;
+    const D phi = atan2_lanes<L>(y, x);
+    const D lo = phi - half, hi = phi + half;
+    // The copy of the interval shifted by 2 pi that can still meet the field of view.
+    const D shift = hi >= kPi ? splat<L>(-2 * kPi) : (lo <= -kPi ? splat<L>(2 * kPi) : splat<L>(0.0));
+    const M wraps = shift != 0.0;
+    const D k0 = ceil_clamped<L>((lo - f.a0) * f.inv_da, -1.0, n1 + 1);
+    const D k1 = floor_clamped<L>((hi - f.a0) * f.inv_da, -1.0, n1 + 1);
+    const D k2 = ceil_clamped<L>((lo + shift - f.a0) * f.inv_da, -1.0, n1 + 1);
+    const D k3 = floor_clamped<L>((hi + shift - f.a0) * f.inv_da, -1.0, n1 + 1);
+    store<L>(a.x + i, x);
+    store<L>(a.y + i, y);
+    store<L>(a.cc + i, cc);
+    // No beam meets the circle nearer than d - r, so a beam ending at b needs no cast when
+    // (b + r + margin)^2 <= d^2: the margin (>= 1e-9 (1 + d)) is far above the rounding of the
+    // cast and of the test, so that skipping is exact.
+    store<L>(a.reach + i, r + 1e-9 * (1.0 + (x < 0 ? -x : x) + (y < 0 ? -y : y)));
+    const D zero = splat<L>(0.0), last = splat<L>(n1), empty = splat<L>(-1.0);
+    store_int<L>(a.k0 + i, full ? zero : (k0 > 0 ? k0 : zero));
+    store_int<L>(a.k1 + i, none ? empty : (full ? last : (k1 < n1 ? k1 : last)));
+    store_int<L>(a.k2 + i, k2 > 0 ? k2 : zero);
+    store_int<L>(a.k3 + i, (none | full | ~wraps) ? empty : (k3 < n1 ? k3 : last));
+  }
+}
+
+// The exact ray-circle intersections on the circles' beams, in map order (a later circle
+// takes a beam only when strictly nearer). Whole aligned blocks of four beams: a beam outside
+// a circle's interval cannot hit it, so testing it changes nothing, and best / fid are padded
+// to a multiple of four (the padding beams are dropped).
+template <class L>
+IAOFC_LANES void cast_circles(const CircleArgs& a, const double* __restrict ux, const double* __restrict uy,
+                              double* __restrict best, double* __restrict fid) {
+  typedef typename L::D D;
+  typedef typename L::M M;
+  for (std::size_t j = 0; j < a.m; ++j) {
+    const double x = a.x[j], y = a.y[j], cc = a.cc[j], reach = a.reach[j], d2 = x * x + y * y;
+    const D oid = splat<L>(static_cast<double>(a.id[j]));
+    const bool inside = cc <= 0;
+    for (int part = 0; part < 2; ++part) {
+      const int k0 = part == 0 ? a.k0[j] : a.k2[j], k1 = part == 0 ? a.k1[j] : a.k3[j];
+      if (k1 < k0) continue;
+      for (int k = k0 & ~3, end = k1 | 3; k <= end; k += L::W) {
+        const D bb = load<L>(best + k);
+        const D far = bb + reach;
+        if (!any<L>(far * far > d2)) continue;  // every beam of the block already ends nearer
+        const D b = x * load<L>(ux + k) + y * load<L>(uy + k);
+        const D disc = b * b - cc;
+        D t = b - vsqrt<L>(disc < 0 ? splat<L>(0.0) : disc);
+        if (inside) t = splat<L>(0.0);
+        const M hit = (disc >= 0) & (t >= 0) & (t < bb);
+        store<L>(best + k, hit ? t : bb);
+        store<L>(fid + k, hit ? oid : load<L>(fid + k));
+      }
+    }
+  }
+}
+
+// The map boundary, seen from inside, after every obstacle: wall w (+x, -x, +y, -y) at
+// perpendicular distance p[w] (walls at or beyond the range skipped), approached by beam k at
+// rate dot(u_k, n_w) in the sensor frame; it takes the beam when p < best * rate (so a beam
+// already ending nearer needs no division). A beam approaches at most one wall of each axis
+// (the two rates of an axis are negatives of each other), so one test per axis.
+struct WallArgs {
+  int n4;  // beams, padded to a multiple of four
+  double p[4], sx[4], sy[4];
+  bool active[4];
+};
+template <class L>
+IAOFC_LANES void cast_walls(const WallArgs& a, const double* __restrict ux, const double* __restrict uy,
+                            double* __restrict best, double* __restrict fid) {
+  typedef typename L::D D;
+  typedef typename L::M M;
+  const D boundary = splat<L>(static_cast<double>(kBoundaryId));
+  for (int k = 0; k < a.n4; k += L::W) {
+    const D u = load<L>(ux + k), w = load<L>(uy + k);
+    D b = load<L>(best + k), id = load<L>(fid + k);
+    for (int axis = 0; axis < 2; ++axis) {
+      const int w0 = 2 * axis, w1 = w0 + 1;
+      // The rate of the axis's second wall is exactly -r0 (its normal is -n), so one product.
+      const D r0 = u * a.sx[w0] + w * a.sy[w0];
+      const M first = r0 > 0;
+      const D rate = first ? r0 : -r0, pw = first ? splat<L>(a.p[w0]) : splat<L>(a.p[w1]);
+      const M on = first ? splat_mask<L>(a.active[w0]) : splat_mask<L>(a.active[w1]);
+      const M hit = on & (rate > 0) & (pw < b * rate);
+      if (!any<L>(hit)) continue;
+      b = hit ? pw / rate : b;
+      id = hit ? boundary : id;
+    }
+    store<L>(best + k, b);
+    store<L>(fid + k, id);
+  }
+}
+
+// The kernels for one instruction set.
+void static_casts_base(const ScanFrame& f, const CircleArgs& c, const WallArgs& w, const double* ux,
+                       const double* uy, double* best, double* fid, bool walls_only) {
+  if (!walls_only) {
+    circle_ranges<Lanes2>(f, c);
+    cast_circles<Lanes2>(c, ux, uy, best, fid);
+  } else {
+    cast_walls<Lanes2>(w, ux, uy, best, fid);
+  }
+}
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define IAOFC_HAVE_AVX2_KERNELS 1
+__attribute__((target("avx2"))) void static_casts_avx2(const ScanFrame& f, const CircleArgs& c, const WallArgs& w,
+                                                       const double* ux, const double* uy, double* best, double* fid,
+                                                       bool walls_only) {
+  if (!walls_only) {
+    circle_ranges<Lanes4>(f, c);
+    cast_circles<Lanes4>(c, ux, uy, best, fid);
+  } else {
+    cast_walls<Lanes4>(w, ux, uy, best, fid);
+  }
+}
+#endif
+std::atomic<bool> g_force_baseline{false};
+bool use_avx2() {
+#ifdef IAOFC_HAVE_AVX2_KERNELS
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2 && !g_force_baseline.load(std::memory_order_relaxed);
+#else
+  return false;
+#endif
+}
+// The static circles (walls_only = false) or the map boundary (true), with the widest kernels
+// this CPU runs.
+void static_casts(const ScanFrame& f, const CircleArgs& c, const WallArgs& w, const double* ux, const double* uy,
+                  double* best, double* fid, bool walls_only) {
+#ifdef IAOFC_HAVE_AVX2_KERNELS
+  if (use_avx2()) return static_casts_avx2(f, c, w, ux, uy, best, fid, walls_only);
+#endif
+  static_casts_base(f, c, w, ux, uy, best, fid, walls_only);
+}
+}  // namespace
+
+const char* laser_kernels() { return use_avx2() ? "avx2" : "baseline"; }
+void force_baseline_laser_kernels(bool on) { g_force_baseline.store(on, std::memory_order_relaxed); }
+
+void LaserScanner::CircleWork::resize(std::size_t m) {
+  const std::size_t m4 = (m + 3) & ~std::size_t{3};  // whole blocks of four circles
+  for (auto* v : {&x, &y, &cc, &reach}) v->resize(m4);
+  for (auto* v : {&k0, &k1, &k2, &k3}) v->resize(m4);
+}
+
 void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q, LaserScan& out) const {
   const int n = cfg_.beams;
   const double R = cfg_.range;
@@ -160,9 +448,11 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
   const Vec2 o{q.x + cfg_.offset * c, q.y + cfg_.offset * s};
   out.origin = o;
   out.heading = q.theta;
-  out.range.assign(static_cast<std::size_t>(n), R);
+  // range and the ids are padded to whole blocks of four beams while casting (cast_circles).
+  const std::size_t n4 = ux_.size();
+  out.range.assign(n4, R);
   out.obstacle.resize(static_cast<std::size_t>(n));
-  idbuf_.assign(static_cast<std::size_t>(n), static_cast<double>(kNoObstacle));
+  idbuf_.assign(n4, static_cast<double>(kNoObstacle));
   double* best = out.range.data();
   const double lo_fov = a0_, hi_fov = a0_ + (n - 1) * da_;
   const double inv_da = da_ > 0 ? 1.0 / da_ : 0.0;
@@ -245,10 +535,17 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
     rx = c * dx + s * dy;
     ry = -s * dx + c * dy;
   };
-  for (std::size_t i = 0; i < sc.cx.size(); ++i) {
-    double x, y;
-    to_sensor(sc.cx[i], sc.cy[i], x, y);
-    circle(x, y, sc.cr[i], static_cast<double>(sc.cid[i]));
+  // The static circles (most of a BARN scan): their beam ranges, then the casts.
+  const ScanFrame frame{o.x, o.y, c, s, R, n, a0_, inv_da, blind_, blind_tan_, blind_sec_};
+  WallArgs walls_args{};
+  {
+    CircleWork& w = circles_;
+    const std::size_t m = sc.cx.size();
+    w.resize(m);
+    const CircleArgs args{m,          sc.cx.data(), sc.cy.data(), sc.cr.data(), sc.cid.data(), w.x.data(),
+                          w.y.data(), w.cc.data(),  w.reach.data(), w.k0.data(), w.k1.data(),  w.k2.data(),
+                          w.k3.data()};
+    static_casts(frame, args, walls_args, ux_.data(), uy_.data(), best, fid, false);
   }
   for (std::size_t i = 0; i < sc.ax.size(); ++i) {
     double px, py, qx, qy;
@@ -275,27 +572,22 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
       }
     }
   }
-  // The map boundary last (seen from inside): a wall at perpendicular distance p can only
-  // be nearer than best[k] if best[k] > p, so most beams in clutter skip the division.
-  const double walls[4][3] = {{1, 0, sc.width - o.x}, {-1, 0, o.x}, {0, 1, sc.height - o.y}, {0, -1, o.y}};
-  for (const auto& wall : walls) {
-    const double nx = wall[0], ny = wall[1], p = std::max(0.0, wall[2]);
-    if (p >= R) continue;
-    // The wall's normal in the sensor frame; beam k approaches it at rate dot(u_k, n) > 0,
-    // which only the beams within 90 degrees of the normal do.
-    const double sx = c * nx + s * ny, sy = -s * nx + c * ny;
-    const double phi = std::atan2(sy, sx);
-    for_beams(phi - 0.5 * kPi, phi + 0.5 * kPi, [&](int k0, int k1) {
-      for (int k = k0; k <= k1; ++k) {
-        const double rate = ux_[k] * sx + uy_[k] * sy;
-        if (rate > 0 && p < best[k] * rate) {  // the wall is nearer than the best hit so far
-          best[k] = p / rate;
-          fid[k] = kBoundaryId;
-        }
-      }
-    });
+  // The map boundary last (seen from inside): see cast_walls.
+  {
+    const double walls[4][3] = {{1, 0, sc.width - o.x}, {-1, 0, o.x}, {0, 1, sc.height - o.y}, {0, -1, o.y}};
+    WallArgs& a = walls_args;
+    a.n4 = static_cast<int>(n4);
+    for (int w = 0; w < 4; ++w) {
+      const double nx = walls[w][0], ny = walls[w][1];
+      a.p[w] = std::max(0.0, walls[w][2]);
+      a.active[w] = a.p[w] < R;
+      a.sx[w] = c * nx + s * ny;  // the wall's normal in the sensor frame
+      a.sy[w] = -s * nx + c * ny;
+    }
+    static_casts(frame, CircleArgs{}, a, ux_.data(), uy_.data(), best, fid, true);
   }
   for (int k = 0; k < n; ++k) out.obstacle[k] = static_cast<int>(fid[k]);
+  out.range.resize(static_cast<std::size_t>(n));
 }
 
 void LaserScanner::hit_points(LaserScan& out) const {

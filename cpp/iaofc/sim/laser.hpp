@@ -81,11 +81,19 @@ class LaserScanner {
  private:
   LaserConfig cfg_;
   double a0_ = 0.0, da_ = 0.0;
-  std::vector<double> ux_, uy_, rim_;  // sensor-frame directions, rim distance per beam
+  std::vector<double> ux_, uy_, rim_;  // sensor-frame directions (padded, see scan), rim distance per beam
   int sector_lo_[kNumRays] = {0, 0, 0}, sector_hi_[kNumRays] = {0, 0, 0};
   bool blind_ = false;
   double blind_tan_ = 0.0, blind_sec_ = 0.0;
   mutable std::vector<double> idbuf_;  // per-scan workspace (one scanner per thread)
+  // Per-scan workspace of the static circles (laser.cpp, scan): sensor-frame centre, power
+  // d^2 - r^2, radius plus a rounding margin, and up to two beam ranges each.
+  struct CircleWork {
+    std::vector<double> x, y, cc, reach;
+    std::vector<int> k0, k1, k2, k3;
+    void resize(std::size_t m);
+  };
+  mutable CircleWork circles_;
   mutable std::vector<float> gauss_;   // per-step noise workspace
   mutable std::vector<double> drop_u_;
 };
@@ -95,6 +103,12 @@ class LaserScanner {
 // (float math, about 1e-7) from its words 0 and 1, keep_u[2j], keep_u[2j + 1] = its words 2
 // and 3 as uniforms in (0, 1) for dropout. gauss and keep_u hold 2 ceil(beams / 2) values.
 void laser_noise_draws(std::uint64_t seed, std::uint64_t step, int beams, float* gauss, double* keep_u);
+
+// The scan's beam kernels: "avx2" (four lanes, on x86-64 CPUs that have AVX2) or "baseline"
+// (two lanes); both give the same bits. Tests and benchmarks may force the baseline (process
+// wide, for scans that start afterwards).
+const char* laser_kernels();
+void force_baseline_laser_kernels(bool on);
 
 // Benchmarks (bench_barn.py): CPU seconds per scan of robot.laser over the poses, the best of
 // `repeats` passes; time_box2d_scans casts the same beams one by one with World::cast_ray.

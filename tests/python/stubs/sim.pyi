@@ -357,6 +357,16 @@ def time_scans(world: World, robot: RobotConfig, poses: Sequence[Sequence[float]
     Benchmark: seconds per scan of robot.laser over the poses (box2d=True: the same beams as World.cast_ray calls), best of `repeats` passes (GIL released).
     """
 
+def laser_kernels() -> str:
+    """
+    The scan's beam kernels in use: 'avx2' or 'baseline' (the same results).
+    """
+
+def force_baseline_laser_kernels(on: bool) -> None:
+    """
+    Tests and benchmarks: run later scans on the baseline kernels (process wide).
+    """
+
 class SensorNoise:
     def __init__(self) -> None: ...
 
