@@ -40,6 +40,161 @@ struct CollectFixtures : b2QueryCallback {
   }
 };
 
+// Box2D 2.4 keeps its broad-phase tree private (b2BroadPhase::m_tree, b2DynamicTree::m_root and
+// m_nodes). The explicit-instantiation rule ([temp.spec]: access is not checked in the template
+// arguments of an explicit instantiation) gives this file read access to them, so that the
+// tree can be copied once into the flat layout below. Nothing writes through them.
+template <typename Tag, typename Tag::type M>
+struct Expose {
+  friend typename Tag::type member(Tag) { return M; }
+};
+struct BroadPhaseTree {
+  using type = b2DynamicTree b2BroadPhase::*;
+  friend type member(BroadPhaseTree);
+};
+struct TreeRoot {
+  using type = int32 b2DynamicTree::*;
+  friend type member(TreeRoot);
+};
+struct TreeNodes {
+  using type = b2TreeNode* b2DynamicTree::*;
+  friend type member(TreeNodes);
+};
+template struct Expose<BroadPhaseTree, &b2BroadPhase::m_tree>;
+template struct Expose<TreeRoot, &b2DynamicTree::m_root>;
+template struct Expose<TreeNodes, &b2DynamicTree::m_nodes>;
+
+// The World's static broad-phase tree (the static pieces and the boundary's four edges; the
+// moving obstacles are not in it), copied after construction (nothing is added later) into an
+// array in the order b2DynamicTree's Query and RayCast visit it: their stack pushes child1 then
+// child2, so they walk the tree depth first, child2's subtree before child1's, which is the
+// array's order. A node that fails a test jumps past its subtree (skip), one that passes goes on
+// to the next entry, so a walk visits the same nodes in the same order with the same float
+// tests (centre and extents precomputed by the same b2AABB functions) as Box2D's, hence the same
+// hits, the same clipping and the same tie order, without the stack, the wrapper's virtual calls
+// and the node indirections (tested against b2World::RayCast and QueryAABB).
+struct FlatTree {
+  struct Node {
+    b2AABB aabb;  // fat
+    b2Vec2 center, extents;
+    int32 skip = 0;   // the entry after this node's subtree
+    int32 leaf = -1;  // index into leaves, -1 for an inner node
+  };
+  struct Leaf {
+    b2Fixture* fixture = nullptr;
+    const b2Shape* shape = nullptr;
+    const b2Transform* xf = nullptr;
+    int32 child = 0;
+    bool boundary = false;
+  };
+  std::vector<Node> nodes;
+  std::vector<Leaf> leaves;
+
+  void build(const b2World& world) {
+    const b2DynamicTree& tree = world.GetContactManager().m_broadPhase.*member(BroadPhaseTree{});
+    const b2TreeNode* tn = tree.*member(TreeNodes{});
+    add(tn, tree.*member(TreeRoot{}));
+  }
+  void add(const b2TreeNode* tn, int32 id) {
+    if (id == b2_nullNode) return;
+    const b2TreeNode& t = tn[id];
+    const std::size_t k = nodes.size();
+    Node n;
+    n.aabb = t.aabb;
+    n.center = t.aabb.GetCenter();
+    n.extents = t.aabb.GetExtents();
+    if (t.IsLeaf()) {
+      const auto* proxy = static_cast<const b2FixtureProxy*>(t.userData);
+      Leaf l;
+      l.fixture = proxy->fixture;
+      l.shape = proxy->fixture->GetShape();
+      l.xf = &proxy->fixture->GetBody()->GetTransform();
+      l.child = proxy->childIndex;
+      l.boundary = proxy->fixture->GetUserData().pointer == kBoundaryTag;
+      n.leaf = static_cast<int32>(leaves.size());
+      leaves.push_back(l);
+    }
+    nodes.push_back(n);
+    if (!t.IsLeaf()) {
+      add(tn, t.child2);  // popped first by Box2D's stack
+      add(tn, t.child1);
+    }
+    nodes[k].skip = static_cast<int32>(nodes.size());
+  }
+
+  // b2World::QueryAABB with a callback that collects the non-boundary fixtures: the same
+  // fixtures in the same order.
+  void query(const b2AABB& box, std::vector<b2Fixture*>& out) const {
+    const Node* nd = nodes.data();
+    for (std::size_t i = 0, n = nodes.size(); i < n;) {
+      if (!b2TestOverlap(nd[i].aabb, box)) {
+        i = static_cast<std::size_t>(nd[i].skip);
+        continue;
+      }
+      if (nd[i].leaf >= 0 && !leaves[static_cast<std::size_t>(nd[i].leaf)].boundary)
+        out.push_back(leaves[static_cast<std::size_t>(nd[i].leaf)].fixture);
+      ++i;
+    }
+  }
+
+  // b2World::RayCast(p1, p2) with a callback that keeps the closest hit (returns the hit's
+  // fraction to clip the ray): the same shapes' RayCast calls with the same inputs in the same
+  // order. Returns the fixture of the last reported hit (nullptr if none) and its fraction.
+  b2Fixture* ray_cast(const b2Vec2& p1, const b2Vec2& p2, float* fraction) const {
+    // As b2DynamicTree::RayCast.
+    b2Vec2 r = p2 - p1;
+    r.Normalize();
+    const b2Vec2 v = b2Cross(1.0f, r);
+    const b2Vec2 abs_v = b2Abs(v);
+    float maxFraction = 1.0f;
+    b2AABB seg;
+    {
+      const b2Vec2 t = p1 + maxFraction * (p2 - p1);
+      seg.lowerBound = b2Min(p1, t);
+      seg.upperBound = b2Max(p1, t);
+    }
+    b2Fixture* hit = nullptr;
+    const Node* nd = nodes.data();
+    for (std::size_t i = 0, n = nodes.size(); i < n;) {
+      const Node& node = nd[i];
+      if (!b2TestOverlap(node.aabb, seg)) {
+        i = static_cast<std::size_t>(node.skip);
+        continue;
+      }
+      const float separation = b2Abs(b2Dot(v, p1 - node.center)) - b2Dot(abs_v, node.extents);
+      if (separation > 0.0f) {
+        i = static_cast<std::size_t>(node.skip);
+        continue;
+      }
+      if (node.leaf >= 0) {
+        // b2WorldRayCastWrapper: the fixture's RayCast (its shape's, with its body's
+        // transform); on a hit the callback's return value (the fraction) clips the ray. A
+        // miss returns maxFraction unchanged, which leaves the segment box as it is.
+        const Leaf& l = leaves[static_cast<std::size_t>(node.leaf)];
+        b2RayCastInput in;
+        in.p1 = p1;
+        in.p2 = p2;
+        in.maxFraction = maxFraction;
+        b2RayCastOutput out;
+        if (l.shape->RayCast(&out, in, *l.xf, l.child)) {
+          const float value = out.fraction;
+          hit = l.fixture;
+          *fraction = value;
+          if (value == 0.0f) return hit;  // Box2D ends the cast on 0
+          if (value > 0.0f) {
+            maxFraction = value;
+            const b2Vec2 t = p1 + maxFraction * (p2 - p1);
+            seg.lowerBound = b2Min(p1, t);
+            seg.upperBound = b2Max(p1, t);
+          }
+        }
+      }
+      ++i;
+    }
+    return hit;
+  }
+};
+
 // Convex Box2D polygon from map-unit points, relative to `origin`, without skin radius
 // (there are no dynamic bodies, so the skin would only blur distances and overlaps).
 b2PolygonShape make_polygon(const Polygon& piece, Vec2 origin, double scale) {
@@ -137,6 +292,15 @@ struct World::Impl {
   mutable std::vector<Plan> plans;
   mutable std::vector<b2Fixture*> candidates;
   mutable CollectFixtures collector;
+  FlatTree tree;               // the static broad-phase tree, flat (built last)
+  bool box2d_queries = false;  // set_box2d_queries: Box2D's own walks (the reference)
+
+  // Every static non-boundary fixture whose fat AABB overlaps box, in Box2D's order.
+  void query(const b2AABB& box) const {
+    candidates.clear();
+    if (box2d_queries) world->QueryAABB(&collector, box);
+    else tree.query(box, candidates);
+  }
 
   b2Vec2 to_b2(Vec2 p) const {
     return {static_cast<float>(p.x * scale), static_cast<float>(p.y * scale)};
@@ -248,8 +412,11 @@ World::World(const Map& map, double scale) : impl_(std::make_unique<Impl>()) {
     }
     w.moving.push_back(std::move(m));
   }
+  w.tree.build(*w.world);
   set_time(0.0);
 }
+
+void World::set_box2d_queries(bool on) { impl_->box2d_queries = on; }
 
 World::~World() = default;
 
@@ -318,12 +485,21 @@ RayHit World::cast_ray(Vec2 from, double angle, double c, double s, double range
   if (!(s1 > s0)) return hit;  // the ray never enters the map
   const Vec2 a{from.x + s0 * c, from.y + s0 * s}, to{from.x + s1 * c, from.y + s1 * s};
   const b2Vec2 p1 = w.to_b2(a), p2 = w.to_b2(to);
-  ClosestRay cb;
-  if ((p2 - p1).LengthSquared() > 0.0f) w.world->RayCast(&cb, p1, p2);
   float best = 1.0f;
-  if (cb.hit) {
-    best = cb.fraction;
-    hit.obstacle = cb.tag == kBoundaryTag ? kBoundaryId : w.pieces[cb.tag - 1].obstacle;
+  if ((p2 - p1).LengthSquared() > 0.0f) {
+    std::uintptr_t tag = 0;
+    bool found = false;
+    if (w.box2d_queries) {
+      ClosestRay cb;
+      w.world->RayCast(&cb, p1, p2);
+      found = cb.hit;
+      best = cb.fraction;
+      tag = cb.tag;
+    } else if (b2Fixture* f = w.tree.ray_cast(p1, p2, &best)) {
+      found = true;
+      tag = f->GetUserData().pointer;
+    }
+    if (found) hit.obstacle = tag == kBoundaryTag ? kBoundaryId : w.pieces[tag - 1].obstacle;
   }
   b2RayCastInput in;
   in.p1 = p1;
@@ -364,11 +540,10 @@ RayReadings World::sense(const Pose& q, const RobotConfig& robot) const {
 bool World::disc_collides(Vec2 c, double r) const {
   const Impl& w = *impl_;
   if (c.x - r < 0 || c.y - r < 0 || c.x + r > w.map.width || c.y + r > w.map.height) return true;
-  w.candidates.clear();
   b2AABB box;
   box.lowerBound = w.to_b2({c.x - r, c.y - r});
   box.upperBound = w.to_b2({c.x + r, c.y + r});
-  w.world->QueryAABB(&w.collector, box);
+  w.query(box);
   return w.overlaps(c, r, true);
 }
 
@@ -384,11 +559,10 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   // direct call with absurd values cannot overflow the int.
   const int n = static_cast<int>(std::clamp(std::ceil((travel + obstacle_travel) / step_len), 1.0, 1e9));
   // Every static fixture the disc can touch during the period.
-  w.candidates.clear();
   b2AABB box;
   box.lowerBound = w.to_b2({q.x - r - travel, q.y - r - travel});
   box.upperBound = w.to_b2({q.x + r + travel, q.y + r + travel});
-  w.world->QueryAABB(&w.collector, box);
+  w.query(box);
   const double t0 = w.time;
   // sin and cos of the start heading once for all the sub-steps' arcs.
   const double sin_q = std::sin(q.theta), cos_q = std::cos(q.theta);
@@ -442,11 +616,10 @@ double World::clearance(Vec2 c, double r) const {
   b2AABB prev;
   bool have_prev = false;
   for (double half = r + 16.0 * std::min(1.0, std::max(w.map.width, w.map.height) / 500.0);; half *= 2.0) {
-    w.candidates.clear();
     b2AABB box;
     box.lowerBound = w.to_b2({c.x - half, c.y - half});
     box.upperBound = w.to_b2({c.x + half, c.y + half});
-    w.world->QueryAABB(&w.collector, box);
+    w.query(box);
     for (b2Fixture* f : w.candidates) {
       const b2AABB& fa = f->GetAABB(0);  // polygons and circles have one child
       if (have_prev && b2TestOverlap(prev, fa)) continue;

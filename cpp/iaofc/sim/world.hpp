@@ -72,6 +72,10 @@ class World {
   // Distance from the disc's rim to the nearest obstacle or map edge (current time);
   // negative if overlapping the map edge, 0 if touching or overlapping an obstacle.
   double clearance(Vec2 c, double r) const;
+  // Rays and bounding-box queries walk a flat copy of Box2D's static broad-phase tree in
+  // Box2D's own order (the same hits, ties and candidates). on = true: through Box2D's
+  // b2World::RayCast and QueryAABB instead (the reference the copy is tested against; slower).
+  void set_box2d_queries(bool on);
   // The static geometry as the scan sensor sees it (built with the World).
   const LaserScene& laser_scene() const;
   // The guidance path at this planning clearance and grid resolution (shortest_free_path),
