@@ -218,6 +218,7 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
   d0_ = norm(map.goal - map.start);
   prev_turn_ = prev_v_ = prev_omega_ = 0.0;
   prev_front_ = kNoObstacle;
+  clearance_hint_ = ClearanceHint{};
   min_clear_ = std::numeric_limits<double>::infinity();
   sum_clear_ = sum_heading_ = sum_domega_ = 0.0;
   step_ = 0;
@@ -300,7 +301,7 @@ bool EpisodeStepper::step(const Command& cmd) {
 
   double clear = std::numeric_limits<double>::quiet_NaN();
   if (o_.clearance) {
-    clear = hit >= 0 ? 0.0 : world.clearance({q_.x, q_.y}, robot.radius);
+    clear = hit >= 0 ? 0.0 : world.clearance({q_.x, q_.y}, robot.radius, &clearance_hint_);
     min_clear_ = std::min(min_clear_, clear);
     sum_clear_ += clear;
   }

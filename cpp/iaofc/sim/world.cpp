@@ -584,7 +584,17 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   return hit;
 }
 
-double World::clearance(Vec2 c, double r) const {
+double World::clearance(Vec2 c, double r) const { return clearance(c, r, nullptr); }
+
+namespace {
+// |a - b| within an ulp (std::hypot is exact but slower; the bound it feeds has a margin).
+double moved(Vec2 a, Vec2 b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+}  // namespace
+
+double World::clearance(Vec2 c, double r, ClearanceHint* hint) const {
   const Impl& w = *impl_;
   const double edge = std::min(std::min(c.x, w.map.width - c.x), std::min(c.y, w.map.height - c.y)) - r;
   double best = edge;
@@ -603,9 +613,6 @@ double World::clearance(Vec2 c, double r) const {
     b2Distance(&out, &cache, &in);
     return static_cast<double>(out.distance) / w.scale;
   };
-  // Expanding box search: an obstacle within d of the rim lies in the box of half-size
-  // r + d, so the search stops once the best distance found fits in the box.
-  // (The first box's size only sets where the search starts: 16 units on the paper's 500 map.)
   // Two shortcuts that leave the minimum unchanged: a fixture found by the previous, smaller
   // box was measured then (its AABB overlaps that box), and a fixture whose AABB is farther
   // than the best distance so far (by a margin far above float rounding: b2Distance measures
@@ -613,28 +620,68 @@ double World::clearance(Vec2 c, double r) const {
   // and the AABB holds the shape) cannot be the nearest.
   const double margin = 1e-3 / w.scale;  // 0.001 Box2D units; rounding is ~1e-5 at 50 units
   const b2Vec2 cb = w.to_b2(c);
-  b2AABB prev;
-  bool have_prev = false;
-  for (double half = r + 16.0 * std::min(1.0, std::max(w.map.width, w.map.height) / 500.0);; half *= 2.0) {
+  // Measures the candidates of the last query that can still be the nearest (bound: below
+  // which the nearest is known to be).
+  auto measure = [&](const b2AABB* prev, double bound) {
+    for (b2Fixture* f : w.candidates) {
+      const b2AABB& fa = f->GetAABB(0);  // polygons and circles have one child
+      if (prev && b2TestOverlap(*prev, fa)) continue;
+      const double dx = std::max({0.0, static_cast<double>(fa.lowerBound.x) - cb.x, cb.x - static_cast<double>(fa.upperBound.x)});
+      const double dy = std::max({0.0, static_cast<double>(fa.lowerBound.y) - cb.y, cb.y - static_cast<double>(fa.upperBound.y)});
+      if (std::sqrt(dx * dx + dy * dy) / w.scale - r > std::min(best, bound) + margin) continue;
+      best = std::min(best, distance_to(f->GetShape(), f->GetBody()->GetTransform()));
+    }
+  };
+  // The warm start. The static part now is at most u = the last one + the distance moved (the
+  // true distance is 1-Lipschitz in the centre; b2Distance's float error, ~1e-5 Box2D units, is
+  // far below the margins added), and at most the edge distance. Every fixture whose b2Distance
+  // can be below u has its fat AABB (0.1 Box2D units larger than the shape) in the box of
+  // half-size r + u, and one whose AABB is farther than u cannot be the nearest: the minimum
+  // over the fixtures measured is the minimum over all of them, as the expanding search's is
+  // (the same b2Distance values), so it is the same value.
+  const double u = hint && hint->valid && hint->radius == r
+                       ? std::min(edge, hint->static_clearance + moved(c, hint->center) + 2.0 * margin)
+                       : HUGE_VAL;
+  if (u < 0.0 && edge < 0.0) {
+    // The disc leaves the map: every obstacle's distance is >= 0, so the edge is the minimum.
+  } else if (u >= 0.0 && u < HUGE_VAL) {
+    const double half = r + u + margin;
     b2AABB box;
     box.lowerBound = w.to_b2({c.x - half, c.y - half});
     box.upperBound = w.to_b2({c.x + half, c.y + half});
     w.query(box);
-    for (b2Fixture* f : w.candidates) {
-      const b2AABB& fa = f->GetAABB(0);  // polygons and circles have one child
-      if (have_prev && b2TestOverlap(prev, fa)) continue;
-      const double dx = std::max({0.0, static_cast<double>(fa.lowerBound.x) - cb.x, cb.x - static_cast<double>(fa.upperBound.x)});
-      const double dy = std::max({0.0, static_cast<double>(fa.lowerBound.y) - cb.y, cb.y - static_cast<double>(fa.upperBound.y)});
-      if (std::sqrt(dx * dx + dy * dy) / w.scale - r > best + margin) continue;
-      best = std::min(best, distance_to(f->GetShape(), f->GetBody()->GetTransform()));
+    measure(nullptr, u);
+  } else {
+    // Expanding box search: an obstacle within d of the rim lies in the box of half-size r + d,
+    // so the search stops once the best distance found fits in the box. (The first box's size
+    // only sets where the search starts: 16 units on the paper's 500 map.)
+    b2AABB prev;
+    bool have_prev = false;
+    for (double half = r + 16.0 * std::min(1.0, std::max(w.map.width, w.map.height) / 500.0);; half *= 2.0) {
+      b2AABB box;
+      box.lowerBound = w.to_b2({c.x - half, c.y - half});
+      box.upperBound = w.to_b2({c.x + half, c.y + half});
+      w.query(box);
+      measure(have_prev ? &prev : nullptr, HUGE_VAL);
+      if (best <= half - r || half - r >= edge) break;
+      prev = box;
+      have_prev = true;
     }
-    if (best <= half - r || half - r >= edge) break;
-    prev = box;
-    have_prev = true;
   }
+  if (hint) *hint = ClearanceHint{std::isfinite(best), c, r, best};
+  // The moving obstacles at their current transforms, with the same shortcut as the static
+  // fixtures: a shape whose AABB is farther than the best distance so far cannot be nearer.
+  auto moving_distance = [&](const b2Shape& s, const b2Transform& xf) {
+    b2AABB fa;
+    s.ComputeAABB(&fa, xf, 0);
+    const double dx = std::max({0.0, static_cast<double>(fa.lowerBound.x) - cb.x, cb.x - static_cast<double>(fa.upperBound.x)});
+    const double dy = std::max({0.0, static_cast<double>(fa.lowerBound.y) - cb.y, cb.y - static_cast<double>(fa.upperBound.y)});
+    if (std::sqrt(dx * dx + dy * dy) / w.scale - r > best + margin) return;
+    best = std::min(best, distance_to(&s, xf));
+  };
   for (const Impl::Moving& m : w.moving) {
-    if (m.is_circle) best = std::min(best, distance_to(&m.circle, m.xf));
-    else for (const b2PolygonShape& p : m.polygons) best = std::min(best, distance_to(&p, m.xf));
+    if (m.is_circle) moving_distance(m.circle, m.xf);
+    else for (const b2PolygonShape& p : m.polygons) moving_distance(p, m.xf);
   }
   return best;
 }

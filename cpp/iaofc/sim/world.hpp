@@ -30,6 +30,17 @@ struct RayHit {
 // units and its smallest features stay far above Box2D's linear slop (0.005).
 double default_world_scale(const Map& map);
 
+// What World::clearance(c, r, hint) keeps between calls on the same World with the same r: the
+// static part of the last clearance (the map edge and the static obstacles, without the moving
+// ones) and where it was measured. The clearance is 1-Lipschitz in the centre, so it bounds the
+// next call's static part. Reset (valid = false) when the World or r changes.
+struct ClearanceHint {
+  bool valid = false;
+  Vec2 center;
+  double radius = 0.0;
+  double static_clearance = 0.0;
+};
+
 class World {
  public:
   // Validates the map (std::invalid_argument naming the JSON path) before touching Box2D.
@@ -72,6 +83,11 @@ class World {
   // Distance from the disc's rim to the nearest obstacle or map edge (current time);
   // negative if overlapping the map edge, 0 if touching or overlapping an obstacle.
   double clearance(Vec2 c, double r) const;
+  // The same value, warm-started by hint (see ClearanceHint) when it is valid, and hint updated
+  // for the next call: the static part (edge and static obstacles) is searched only within
+  // hint->static_clearance + |c - hint->center| (+ a float margin), which bounds it, so the
+  // search takes one box query instead of an expanding series. hint = nullptr: clearance(c, r).
+  double clearance(Vec2 c, double r, ClearanceHint* hint) const;
   // Rays and bounding-box queries walk a flat copy of Box2D's static broad-phase tree in
   // Box2D's own order (the same hits, ties and candidates). on = true: through Box2D's
   // b2World::RayCast and QueryAABB instead (the reference the copy is tested against; slower).

@@ -122,23 +122,26 @@ def _map_option(options: dict | None, stepper: VectorStepper, per_env: bool = Fa
 
 
 _OUTCOME_OBJECTS = np.array(OUTCOMES, dtype=object)
+# The info keys after "outcome", in their order: (metric, its mask).
+_INFO_KEYS = tuple((name, "_" + name) for name in METRIC_NAMES[1:])
 
 
 def _end_infos(s: VectorStepper) -> dict:
     """The infos of a vector step where some episodes ended: every metric as an array of N with
     its ``_`` mask (0, or None for ``outcome``, where the mask is False), plus map and
     episode_seed. Built from the ended rows only: new arrays every call."""
-    n = s.num_envs
     ended = s.ended.copy()
-    idx = np.flatnonzero(ended)
-    vals = np.zeros((len(METRIC_NAMES), n))  # one row per metric, 0 where no episode ended
-    vals[:, idx] = s.metrics[idx].T
-    outcome = np.empty(n, dtype=object)  # None
-    outcome[idx] = _OUTCOME_OBJECTS[vals[0, idx].astype(np.int64)]
+    idx = ended.nonzero()[0]
+    rows = s.metrics[idx]
+    vals = np.zeros((len(METRIC_NAMES), ended.size))  # one row per metric, 0 where no episode ended
+    vals[:, idx] = rows.T
+    outcome = np.empty(ended.size, dtype=object)  # None
+    outcome[idx] = _OUTCOME_OBJECTS[rows[:, 0].astype(np.intp)]
     infos: dict = {"outcome": outcome, "_outcome": ended}
-    for k, name in enumerate(METRIC_NAMES[1:], start=1):
-        infos[name] = vals[k].astype(np.int64) if name == "steps" else vals[k]
-        infos["_" + name] = ended
+    for (name, mask), row in zip(_INFO_KEYS, vals[1:]):
+        infos[name] = row
+        infos[mask] = ended
+    infos["steps"] = vals[1].astype(np.int64)
     infos["map"], infos["episode_seed"] = s.episodes()
     infos["_map"] = infos["_episode_seed"] = ended
     return infos

@@ -175,8 +175,8 @@ class VectorStepper:
 
     def episodes(self) -> tuple[np.ndarray, np.ndarray]:
         """(map index, episode seed) of every environment's current episode, as new arrays."""
-        maps = np.zeros(self.num_envs, np.int64)
-        seeds = np.zeros(self.num_envs, np.uint64)
+        maps = np.empty(self.num_envs, np.int64)  # every entry written natively
+        seeds = np.empty(self.num_envs, np.uint64)
         self.native.episodes(maps, seeds)
         return maps, seeds
 
