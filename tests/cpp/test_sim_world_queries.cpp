@@ -41,6 +41,13 @@ std::vector<Map> test_maps() {
     o.num_obstacles = seed == 2u ? 30 : 15;
     maps.push_back(random_map(seed, o));
   }
+  {  // more than FlatTree's leaf-scan limit (64 leaves): the rays descend the tree
+    RandomMapOptions o;
+    o.num_obstacles = 90;
+    o.num_dynamic = 2;
+    o.ensure_path = false;
+    maps.push_back(random_map(11, o));
+  }
   Map touch;
   touch.name = "touching";
   touch.obstacles.push_back(Shape::rect({100, 250}, 100, 100));  // shares the edge x = 150 ...
@@ -116,7 +123,7 @@ TEST_CASE("rays and box queries over the flat tree equal Box2D's own, hit, tie a
 }
 
 TEST_CASE("ties: a ray through the corner two touching obstacles share hits the one Box2D reports") {
-  const Map m = test_maps()[3];  // "touching": rects meet along x = 150
+  const Map m = test_maps()[4];  // "touching": rects meet along x = 150
   World fast(m), ref(m);
   ref.set_box2d_queries(true);
   for (double y0 : {50.0, 150.0, 250.0, 350.0, 450.0}) {

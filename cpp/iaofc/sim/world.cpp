@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace iaofc::sim {
@@ -88,13 +89,44 @@ struct FlatTree {
     bool boundary = false;
   };
   std::vector<Node> nodes;
-  std::vector<Leaf> leaves;
+  std::vector<Leaf> leaves;   // in the walk's order
+  std::vector<Node> leaf_nodes;  // leaves' nodes, in the walk's order (leaf_nodes[k].leaf == k)
+  // Up to this many leaves a ray tests every leaf in order instead of descending the tree
+  // (cheaper for small trees: the paper's maps have 10-40 leaves; box queries prune well
+  // enough to keep the tree). The same hits in the same order: the overlap test against the
+  // clipped segment is exact and monotone (an ancestor contains its leaves exactly: float
+  // min / max unions), so a leaf culled by an ancestor's overlap test fails its own; a leaf the
+  // tree would have culled by an ancestor's separating-axis test is tested, but it cannot report
+  // a hit: its shape lies 0.1 Box2D units (the fat margin) inside the ancestor's box, and that
+  // test errs only by float rounding (~1e-5) at the box's boundary, so the ray misses the shape.
+  static constexpr std::size_t kLeafScanMax = 64;
+  // The leaves' fat AABBs in blocks of four (walk order; the last block padded with boxes
+  // that overlap nothing).
+  using V4f = float __attribute__((vector_size(16)));
+  using V4i = std::int32_t __attribute__((vector_size(16)));
+  struct Block {
+    V4f lox, loy, hix, hiy;
+  };
+  std::vector<Block> blocks;
+  static unsigned lowest_bit(unsigned m) { return static_cast<unsigned>(__builtin_ctz(m)); }
 
   void build(const b2World& world) {
     const b2DynamicTree& tree = world.GetContactManager().m_broadPhase.*member(BroadPhaseTree{});
     const b2TreeNode* tn = tree.*member(TreeNodes{});
     add(tn, tree.*member(TreeRoot{}));
+    for (const Node& n : nodes)
+      if (n.leaf >= 0) leaf_nodes.push_back(n);
+    blocks.resize((leaf_nodes.size() + 3) / 4);
+    for (std::size_t k = 0; k < 4 * blocks.size(); ++k) {
+      Block& b = blocks[k / 4];
+      const bool real = k < leaf_nodes.size();
+      b.lox[k % 4] = real ? leaf_nodes[k].aabb.lowerBound.x : 1e30f;
+      b.loy[k % 4] = real ? leaf_nodes[k].aabb.lowerBound.y : 1e30f;
+      b.hix[k % 4] = real ? leaf_nodes[k].aabb.upperBound.x : -1e30f;
+      b.hiy[k % 4] = real ? leaf_nodes[k].aabb.upperBound.y : -1e30f;
+    }
   }
+  bool scan_leaves() const { return leaves.size() <= kLeafScanMax; }
   void add(const b2TreeNode* tn, int32 id) {
     if (id == b2_nullNode) return;
     const b2TreeNode& t = tn[id];
@@ -124,7 +156,35 @@ struct FlatTree {
 
   // b2World::QueryAABB with a callback that collects the non-boundary fixtures: the same
   // fixtures in the same order.
+  // Lanes of leaf block b (bit j: leaf 4 b + j) whose fat AABB overlaps box: b2TestOverlap's
+  // float subtractions and comparisons, four leaves at a time.
+  unsigned overlap_mask(std::size_t b, const b2AABB& box) const {
+    const Block& k = blocks[b];
+    const V4f blx = {box.lowerBound.x, box.lowerBound.x, box.lowerBound.x, box.lowerBound.x};
+    const V4f bly = {box.lowerBound.y, box.lowerBound.y, box.lowerBound.y, box.lowerBound.y};
+    const V4f bux = {box.upperBound.x, box.upperBound.x, box.upperBound.x, box.upperBound.x};
+    const V4f buy = {box.upperBound.y, box.upperBound.y, box.upperBound.y, box.upperBound.y};
+    const V4f zero = {0.0f, 0.0f, 0.0f, 0.0f};
+    // d1 = box.lower - leaf.upper, d2 = leaf.lower - box.upper; apart if any is > 0.
+    const V4i apart = ((blx - k.hix) > zero) | ((bly - k.hiy) > zero) | ((k.lox - bux) > zero) | ((k.loy - buy) > zero);
+#if defined(__SSE__)
+    return ~static_cast<unsigned>(__builtin_ia32_movmskps(reinterpret_cast<V4f>(apart))) & 0xFu;
+#else
+    return (apart[0] ? 0u : 1u) | (apart[1] ? 0u : 2u) | (apart[2] ? 0u : 4u) | (apart[3] ? 0u : 8u);
+#endif
+  }
+
+  // b2World::QueryAABB with a callback that collects the non-boundary fixtures: the same
+  // fixtures in the same order.
   void query(const b2AABB& box, std::vector<b2Fixture*>& out) const {
+    if (scan_leaves()) {
+      for (std::size_t b = 0, nb = blocks.size(); b < nb; ++b)
+        for (unsigned m = overlap_mask(b, box); m; m &= m - 1) {
+          const Leaf& l = leaves[4 * b + lowest_bit(m)];
+          if (!l.boundary) out.push_back(l.fixture);
+        }
+      return;
+    }
     const Node* nd = nodes.data();
     for (std::size_t i = 0, n = nodes.size(); i < n;) {
       if (!b2TestOverlap(nd[i].aabb, box)) {
@@ -154,6 +214,44 @@ struct FlatTree {
       seg.upperBound = b2Max(p1, t);
     }
     b2Fixture* hit = nullptr;
+    auto separated = [&](const Node& node) {
+      return b2Abs(b2Dot(v, p1 - node.center)) - b2Dot(abs_v, node.extents) > 0.0f;
+    };
+    // A leaf that passes both tests: b2WorldRayCastWrapper's call of the fixture's RayCast (its
+    // shape's, with its body's transform); on a hit the callback's return value (the fraction)
+    // clips the ray. A miss returns maxFraction unchanged, which leaves the segment box as it
+    // is. Returns 1 when the segment box changed, -1 when the cast ends, else 0.
+    auto visit = [&](const Node& node) -> int {
+      const Leaf& l = leaves[static_cast<std::size_t>(node.leaf)];
+      b2RayCastInput in;
+      in.p1 = p1;
+      in.p2 = p2;
+      in.maxFraction = maxFraction;
+      b2RayCastOutput out;
+      if (!l.shape->RayCast(&out, in, *l.xf, l.child)) return 0;
+      const float value = out.fraction;
+      hit = l.fixture;
+      *fraction = value;
+      if (value == 0.0f) return -1;  // Box2D ends the cast on 0
+      if (!(value > 0.0f)) return 0;
+      maxFraction = value;
+      const b2Vec2 t = p1 + maxFraction * (p2 - p1);
+      seg.lowerBound = b2Min(p1, t);
+      seg.upperBound = b2Max(p1, t);
+      return 1;
+    };
+    if (scan_leaves()) {
+      for (std::size_t b = 0, nb = blocks.size(); b < nb; ++b) {
+        for (unsigned m = overlap_mask(b, seg); m;) {
+          const Node& node = leaf_nodes[4 * b + lowest_bit(m)];
+          const int changed = separated(node) ? 0 : visit(node);
+          if (changed < 0) return hit;
+          m &= m - 1;
+          if (changed) m &= overlap_mask(b, seg);  // the later lanes against the clipped segment
+        }
+      }
+      return hit;
+    }
     const Node* nd = nodes.data();
     for (std::size_t i = 0, n = nodes.size(); i < n;) {
       const Node& node = nd[i];
@@ -161,34 +259,11 @@ struct FlatTree {
         i = static_cast<std::size_t>(node.skip);
         continue;
       }
-      const float separation = b2Abs(b2Dot(v, p1 - node.center)) - b2Dot(abs_v, node.extents);
-      if (separation > 0.0f) {
+      if (separated(node)) {
         i = static_cast<std::size_t>(node.skip);
         continue;
       }
-      if (node.leaf >= 0) {
-        // b2WorldRayCastWrapper: the fixture's RayCast (its shape's, with its body's
-        // transform); on a hit the callback's return value (the fraction) clips the ray. A
-        // miss returns maxFraction unchanged, which leaves the segment box as it is.
-        const Leaf& l = leaves[static_cast<std::size_t>(node.leaf)];
-        b2RayCastInput in;
-        in.p1 = p1;
-        in.p2 = p2;
-        in.maxFraction = maxFraction;
-        b2RayCastOutput out;
-        if (l.shape->RayCast(&out, in, *l.xf, l.child)) {
-          const float value = out.fraction;
-          hit = l.fixture;
-          *fraction = value;
-          if (value == 0.0f) return hit;  // Box2D ends the cast on 0
-          if (value > 0.0f) {
-            maxFraction = value;
-            const b2Vec2 t = p1 + maxFraction * (p2 - p1);
-            seg.lowerBound = b2Min(p1, t);
-            seg.upperBound = b2Max(p1, t);
-          }
-        }
-      }
+      if (node.leaf >= 0 && visit(node) < 0) return hit;
       ++i;
     }
     return hit;
