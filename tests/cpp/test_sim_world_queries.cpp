@@ -188,3 +188,32 @@ TEST_CASE("the clearance hint's static part excludes the moving obstacles") {
   hint.radius = 6;
   CHECK(same_bits(w.clearance({250, 280}, 5, &hint), c));
 }
+
+TEST_CASE("sense and sweep with a kept heading sin / cos give the same bits as without") {
+  const Map m = test_maps()[0];
+  World w(m);
+  RobotConfig robot;
+  Rng rng{12345};
+  int mismatches = 0, reused = 0;
+  HeadingTrig trig;  // carried along as the stepper does: sweep -> next sense -> next sweep
+  Pose q{250, 250, 0.3};
+  for (int k = 0; k < 3000; ++k) {
+    if (k % 100 == 0) q = {rng.uniform(20, 480), rng.uniform(20, 480), k % 200 ? rng.uniform(-4, 4) : -0.0};
+    if (k % 7 == 3) trig.theta += 1e-3;  // a stale one must be ignored
+    reused += trig.of(q.theta);
+    const RayReadings a = w.sense(q, robot, &trig), b = w.sense(q, robot);
+    for (int i = 0; i < kNumRays; ++i)
+      if (!same_bits(a.range[i], b.range[i]) || a.obstacle[i] != b.obstacle[i]) ++mismatches;
+    const double v = rng.uniform(0, 30), om = k % 5 ? rng.uniform(-2, 2) : 0.0;
+    Pose ea, eb;
+    const double ha = w.sweep_collides(q, v, om, robot, 0.25, &ea, &trig);
+    const double hb = w.sweep_collides(q, v, om, robot, 0.25, &eb);
+    if (!same_bits(ha, hb) || !same_bits(ea.x, eb.x) || !same_bits(ea.y, eb.y) || !same_bits(ea.theta, eb.theta))
+      ++mismatches;
+    if (trig.valid && (!same_bits(trig.sin, std::sin(ea.theta)) || !same_bits(trig.cos, std::cos(ea.theta))))
+      ++mismatches;
+    q = ha < 0 ? ea : Pose{250, 250, ea.theta};
+  }
+  CHECK(mismatches == 0);
+  CHECK(reused > 1500);
+}

@@ -219,6 +219,7 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
   prev_turn_ = prev_v_ = prev_omega_ = 0.0;
   prev_front_ = kNoObstacle;
   clearance_hint_ = ClearanceHint{};
+  trig_ = HeadingTrig{};
   min_clear_ = std::numeric_limits<double>::infinity();
   sum_clear_ = sum_heading_ = sum_domega_ = 0.0;
   step_ = 0;
@@ -254,7 +255,7 @@ const Observation& EpisodeStepper::observe() {
     obs.rays = scanner_.sectors(scan_, robot.ray_range);
     obs.scan = &scan_;
   } else {
-    obs.rays = world_->sense(q_, robot);
+    obs.rays = world_->sense(q_, robot, &trig_);
     apply_sensor_noise(obs.rays, o_.noise, o_.seed, static_cast<std::uint64_t>(step_));
   }
   const Vec2 to_goal = obs.goal - Vec2{q_.x, q_.y};
@@ -291,7 +292,7 @@ bool EpisodeStepper::step(const Command& cmd) {
   }
   // The sweep's pose at the fraction it stopped at is integrate_unicycle(q_, v, w, frac * dt).
   Pose end;
-  const double hit = world.sweep_collides(q_, v, w, robot, o_.substep_fraction, &end);
+  const double hit = world.sweep_collides(q_, v, w, robot, o_.substep_fraction, &end, &trig_);
   const double frac = hit < 0 ? 1.0 : hit;
   q_ = end;
   res_.path_length += v * frac * robot.dt;

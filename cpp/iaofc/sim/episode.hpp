@@ -137,6 +137,7 @@ class EpisodeStepper {
   Pose q_;
   double d0_ = 0.0;
   double goal_distance_ = 0.0;
+  HeadingTrig trig_;              // sin, cos of the heading (the sweep's last arc; the front ray)
   ClearanceHint clearance_hint_;  // the last step's static clearance (World is shared: kept here)
   double prev_turn_ = 0.0, prev_v_ = 0.0, prev_omega_ = 0.0;
   int prev_front_ = kNoObstacle;

@@ -2,6 +2,8 @@
 // integrated exactly over a control period (an arc, or a segment when omega = 0).
 #pragma once
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "iaofc/core/pi.hpp"
 #include "iaofc/sim/sensors.hpp"
@@ -40,12 +42,27 @@ inline double wrap_angle(double a) {
   return a - kPi;
 }
 
+// sin and cos of a heading, kept by a caller that needs them again (HeadingTrig::of checks the
+// angle bit for bit, so a stale one is never used).
+struct HeadingTrig {
+  bool valid = false;
+  double theta = 0.0, sin = 0.0, cos = 0.0;
+  bool of(double a) const {
+    std::uint64_t x, y;
+    std::memcpy(&x, &a, sizeof x);
+    std::memcpy(&y, &theta, sizeof y);
+    return valid && x == y;
+  }
+};
+
 // Exact solution of x' = v cos(theta), y' = v sin(theta), theta' = omega after time t.
 // theta is not wrapped (the trace keeps the continuous heading).
 // sin_q, cos_q: sin(q.theta) and cos(q.theta), for callers that integrate several arcs from
 // the same pose (the collision sweep's sub-steps): the same operations as the overload
 // below, so the same bits.
-inline Pose integrate_unicycle(const Pose& q, double sin_q, double cos_q, double v, double omega, double t) {
+// trig, if given, receives sin and cos of out.theta when this computed them (the arc case).
+inline Pose integrate_unicycle(const Pose& q, double sin_q, double cos_q, double v, double omega, double t,
+                               HeadingTrig* trig = nullptr) {
   const double dth = omega * t;
   Pose out;
   out.theta = q.theta + dth;
@@ -54,10 +71,13 @@ inline Pose integrate_unicycle(const Pose& q, double sin_q, double cos_q, double
     const double mid = q.theta + 0.5 * dth;
     out.x = q.x + v * t * std::cos(mid);
     out.y = q.y + v * t * std::sin(mid);
+    if (trig) trig->valid = false;
   } else {
     const double r = v / omega;
-    out.x = q.x + r * (std::sin(out.theta) - sin_q);
-    out.y = q.y - r * (std::cos(out.theta) - cos_q);
+    const double s = std::sin(out.theta), c = std::cos(out.theta);
+    out.x = q.x + r * (s - sin_q);
+    out.y = q.y - r * (c - cos_q);
+    if (trig) *trig = HeadingTrig{true, out.theta, s, c};
   }
   return out;
 }

@@ -597,13 +597,35 @@ RayHit World::cast_ray(Vec2 from, double angle, double c, double s, double range
   return hit;
 }
 
-RayReadings World::sense(const Pose& q, const RobotConfig& robot) const {
+namespace {
+// sin and cos of a as one call: what GCC makes of std::cos(a) and std::sin(a) side by side
+// (glibc's sincos), which it no longer did in the branch below, so the same bits as before.
+inline void sin_cos(double a, double* s, double* c) {
+#if defined(__GLIBC__) && defined(_GNU_SOURCE)
+  ::sincos(a, s, c);
+#else
+  *c = std::cos(a);
+  *s = std::sin(a);
+#endif
+}
+}  // namespace
+
+RayReadings World::sense(const Pose& q, const RobotConfig& robot) const { return sense(q, robot, nullptr); }
+
+RayReadings World::sense(const Pose& q, const RobotConfig& robot, HeadingTrig* trig) const {
   RayReadings r;
   const double side = robot.ray_angle_deg * kDeg;
   const double offsets[kNumRays] = {side, 0.0, -side};
   for (int i = 0; i < kNumRays; ++i) {
     const double a = q.theta + offsets[i];
-    const double c = std::cos(a), s = std::sin(a);
+    double c, s;
+    if (trig && trig->of(a)) {  // the front ray (a = q.theta + 0.0 has q.theta's bits unless -0)
+      c = trig->cos;
+      s = trig->sin;
+    } else {
+      sin_cos(a, &s, &c);
+      if (trig && i == kRayFront && HeadingTrig{true, q.theta}.of(a)) *trig = HeadingTrig{true, a, s, c};
+    }
     const Vec2 rim{q.x + robot.radius * c, q.y + robot.radius * s};
     const RayHit h = cast_ray(rim, a, c, s, robot.ray_range);
     r.obstacle[i] = h.obstacle;
@@ -623,7 +645,7 @@ bool World::disc_collides(Vec2 c, double r) const {
 }
 
 double World::sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
-                             double substep_fraction, Pose* end) const {
+                             double substep_fraction, Pose* end, HeadingTrig* trig) const {
   Impl& w = *impl_;
   const double r = robot.radius, dt = robot.dt;
   const double travel = std::abs(v) * dt;
@@ -640,12 +662,20 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   w.query(box);
   const double t0 = w.time;
   // sin and cos of the start heading once for all the sub-steps' arcs.
-  const double sin_q = std::sin(q.theta), cos_q = std::cos(q.theta);
+  double sin_q, cos_q;
+  if (trig && trig->of(q.theta)) {
+    sin_q = trig->sin;
+    cos_q = trig->cos;
+  } else {
+    sin_q = std::sin(q.theta);
+    cos_q = std::cos(q.theta);
+  }
+  HeadingTrig last;  // of the last sub-step's pose
   double hit = -1.0;
   Pose p = q;
   for (int k = 1; k <= n && hit < 0; ++k) {
     const double s = static_cast<double>(k) / n;
-    p = integrate_unicycle(q, sin_q, cos_q, v, omega, s * dt);
+    p = integrate_unicycle(q, sin_q, cos_q, v, omega, s * dt, &last);
     if (p.x - r < 0 || p.y - r < 0 || p.x + r > w.map.width || p.y + r > w.map.height) {
       hit = s;
       break;
@@ -656,6 +686,7 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   if (!w.moving.empty()) w.place_moving(t0);
   // The loop ends at its last sub-step (s = n / n = 1 exactly) when nothing is hit.
   if (end) *end = p;
+  if (trig) *trig = last;
   return hit;
 }
 

@@ -69,6 +69,9 @@ class World {
   RayHit cast_ray(Vec2 from, double angle, double cos_angle, double sin_angle, double range) const;
   // The robot's three rays from its rim (see sensors.hpp for order and normalisation).
   RayReadings sense(const Pose& q, const RobotConfig& robot) const;
+  // The same; trig: sin and cos of q.theta if the caller has them (used when trig->of(q.theta)),
+  // else filled in for the caller (the front ray computes them).
+  RayReadings sense(const Pose& q, const RobotConfig& robot, HeadingTrig* trig) const;
 
   // Does a disc of radius r at c overlap an obstacle or leave the map (current time)?
   bool disc_collides(Vec2 c, double r) const;
@@ -78,8 +81,10 @@ class World {
   // fraction of dt of the first colliding sub-step, or a negative number if none. end, if
   // given, receives integrate_unicycle(q, v, omega, f * dt) for that fraction f (1 if none),
   // the pose the sweep computed there (the same bits), so the caller need not integrate again.
+  // trig: in, sin and cos of q.theta if trig->of(q.theta); out, those of end->theta when the
+  // sweep computed them (else not valid).
   double sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
-                        double substep_fraction = 0.25, Pose* end = nullptr) const;
+                        double substep_fraction = 0.25, Pose* end = nullptr, HeadingTrig* trig = nullptr) const;
   // Distance from the disc's rim to the nearest obstacle or map edge (current time);
   // negative if overlapping the map edge, 0 if touching or overlapping an obstacle.
   double clearance(Vec2 c, double r) const;
