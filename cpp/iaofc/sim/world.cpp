@@ -102,13 +102,22 @@ struct FlatTree {
   static constexpr std::size_t kLeafScanMax = 64;
   // The leaves' fat AABBs in blocks of four (walk order; the last block padded with boxes
   // that overlap nothing).
+#if defined(__GNUC__)  // GCC and Clang: vector extensions
   using V4f = float __attribute__((vector_size(16)));
   using V4i = std::int32_t __attribute__((vector_size(16)));
+  static unsigned lowest_bit(unsigned m) { return static_cast<unsigned>(__builtin_ctz(m)); }
+#else
+  using V4f = float[4];
+  static unsigned lowest_bit(unsigned m) {
+    unsigned j = 0;
+    while (!(m & (1u << j))) ++j;
+    return j;
+  }
+#endif
   struct Block {
     V4f lox, loy, hix, hiy;
   };
   std::vector<Block> blocks;
-  static unsigned lowest_bit(unsigned m) { return static_cast<unsigned>(__builtin_ctz(m)); }
 
   void build(const b2World& world) {
     const b2DynamicTree& tree = world.GetContactManager().m_broadPhase.*member(BroadPhaseTree{});
@@ -154,11 +163,15 @@ struct FlatTree {
     nodes[k].skip = static_cast<int32>(nodes.size());
   }
 
-  // b2World::QueryAABB with a callback that collects the non-boundary fixtures: the same
-  // fixtures in the same order.
   // Lanes of leaf block b (bit j: leaf 4 b + j) whose fat AABB overlaps box: b2TestOverlap's
   // float subtractions and comparisons, four leaves at a time.
   unsigned overlap_mask(std::size_t b, const b2AABB& box) const {
+#if !defined(__GNUC__)
+    unsigned m = 0;
+    for (std::size_t j = 0; j < 4; ++j)
+      if (4 * b + j < leaf_nodes.size() && b2TestOverlap(leaf_nodes[4 * b + j].aabb, box)) m |= 1u << j;
+    return m;
+#else
     const Block& k = blocks[b];
     const V4f blx = {box.lowerBound.x, box.lowerBound.x, box.lowerBound.x, box.lowerBound.x};
     const V4f bly = {box.lowerBound.y, box.lowerBound.y, box.lowerBound.y, box.lowerBound.y};
@@ -171,6 +184,7 @@ struct FlatTree {
     return ~static_cast<unsigned>(__builtin_ia32_movmskps(reinterpret_cast<V4f>(apart))) & 0xFu;
 #else
     return (apart[0] ? 0u : 1u) | (apart[1] ? 0u : 2u) | (apart[2] ? 0u : 4u) | (apart[3] ? 0u : 8u);
+#endif
 #endif
   }
 
