@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace iaofc::sim {
@@ -37,6 +38,249 @@ struct CollectFixtures : b2QueryCallback {
   bool ReportFixture(b2Fixture* f) override {
     if (f->GetUserData().pointer != kBoundaryTag) out->push_back(f);
     return true;
+  }
+};
+
+// Box2D 2.4 keeps its broad-phase tree private (b2BroadPhase::m_tree, b2DynamicTree::m_root and
+// m_nodes). The explicit-instantiation rule ([temp.spec]: access is not checked in the template
+// arguments of an explicit instantiation) gives this file read access to them, so that the
+// tree can be copied once into the flat layout below. Nothing writes through them.
+template <typename Tag, typename Tag::type M>
+struct Expose {
+  friend typename Tag::type member(Tag) { return M; }
+};
+struct BroadPhaseTree {
+  using type = b2DynamicTree b2BroadPhase::*;
+  friend type member(BroadPhaseTree);
+};
+struct TreeRoot {
+  using type = int32 b2DynamicTree::*;
+  friend type member(TreeRoot);
+};
+struct TreeNodes {
+  using type = b2TreeNode* b2DynamicTree::*;
+  friend type member(TreeNodes);
+};
+template struct Expose<BroadPhaseTree, &b2BroadPhase::m_tree>;
+template struct Expose<TreeRoot, &b2DynamicTree::m_root>;
+template struct Expose<TreeNodes, &b2DynamicTree::m_nodes>;
+
+// The World's static broad-phase tree (the static pieces and the boundary's four edges; the
+// moving obstacles are not in it), copied after construction (nothing is added later) into an
+// array in the order b2DynamicTree's Query and RayCast visit it: their stack pushes child1 then
+// child2, so they walk the tree depth first, child2's subtree before child1's, which is the
+// array's order. A node that fails a test jumps past its subtree (skip), one that passes goes on
+// to the next entry, so a walk visits the same nodes in the same order with the same float
+// tests (centre and extents precomputed by the same b2AABB functions) as Box2D's, hence the same
+// hits, the same clipping and the same tie order, without the stack, the wrapper's virtual calls
+// and the node indirections (tested against b2World::RayCast and QueryAABB).
+struct FlatTree {
+  struct Node {
+    b2AABB aabb;  // fat
+    b2Vec2 center, extents;
+    int32 skip = 0;   // the entry after this node's subtree
+    int32 leaf = -1;  // index into leaves, -1 for an inner node
+  };
+  struct Leaf {
+    b2Fixture* fixture = nullptr;
+    const b2Shape* shape = nullptr;
+    const b2Transform* xf = nullptr;
+    int32 child = 0;
+    bool boundary = false;
+  };
+  std::vector<Node> nodes;
+  std::vector<Leaf> leaves;   // in the walk's order
+  std::vector<Node> leaf_nodes;  // leaves' nodes, in the walk's order (leaf_nodes[k].leaf == k)
+  // Up to this many leaves a ray tests every leaf in order instead of descending the tree
+  // (cheaper for small trees: the paper's maps have 10-40 leaves; box queries prune well
+  // enough to keep the tree). The same hits in the same order: the overlap test against the
+  // clipped segment is exact and monotone (an ancestor contains its leaves exactly: float
+  // min / max unions), so a leaf culled by an ancestor's overlap test fails its own; a leaf the
+  // tree would have culled by an ancestor's separating-axis test is tested, but it cannot report
+  // a hit: its shape lies 0.1 Box2D units (the fat margin) inside the ancestor's box, and that
+  // test errs only by float rounding (~1e-5) at the box's boundary, so the ray misses the shape.
+  static constexpr std::size_t kLeafScanMax = 64;
+  // The leaves' fat AABBs in blocks of four (walk order; the last block padded with boxes
+  // that overlap nothing).
+#if defined(__GNUC__)  // GCC and Clang: vector extensions
+  using V4f = float __attribute__((vector_size(16)));
+  using V4i = std::int32_t __attribute__((vector_size(16)));
+  static unsigned lowest_bit(unsigned m) { return static_cast<unsigned>(__builtin_ctz(m)); }
+#else
+  using V4f = float[4];
+  static unsigned lowest_bit(unsigned m) {
+    unsigned j = 0;
+    while (!(m & (1u << j))) ++j;
+    return j;
+  }
+#endif
+  struct Block {
+    V4f lox, loy, hix, hiy;
+  };
+  std::vector<Block> blocks;
+
+  void build(const b2World& world) {
+    const b2DynamicTree& tree = world.GetContactManager().m_broadPhase.*member(BroadPhaseTree{});
+    const b2TreeNode* tn = tree.*member(TreeNodes{});
+    add(tn, tree.*member(TreeRoot{}));
+    for (const Node& n : nodes)
+      if (n.leaf >= 0) leaf_nodes.push_back(n);
+    blocks.resize((leaf_nodes.size() + 3) / 4);
+    for (std::size_t k = 0; k < 4 * blocks.size(); ++k) {
+      Block& b = blocks[k / 4];
+      const bool real = k < leaf_nodes.size();
+      b.lox[k % 4] = real ? leaf_nodes[k].aabb.lowerBound.x : 1e30f;
+      b.loy[k % 4] = real ? leaf_nodes[k].aabb.lowerBound.y : 1e30f;
+      b.hix[k % 4] = real ? leaf_nodes[k].aabb.upperBound.x : -1e30f;
+      b.hiy[k % 4] = real ? leaf_nodes[k].aabb.upperBound.y : -1e30f;
+    }
+  }
+  bool scan_leaves() const { return leaves.size() <= kLeafScanMax; }
+  void add(const b2TreeNode* tn, int32 id) {
+    if (id == b2_nullNode) return;
+    const b2TreeNode& t = tn[id];
+    const std::size_t k = nodes.size();
+    Node n;
+    n.aabb = t.aabb;
+    n.center = t.aabb.GetCenter();
+    n.extents = t.aabb.GetExtents();
+    if (t.IsLeaf()) {
+      const auto* proxy = static_cast<const b2FixtureProxy*>(t.userData);
+      Leaf l;
+      l.fixture = proxy->fixture;
+      l.shape = proxy->fixture->GetShape();
+      l.xf = &proxy->fixture->GetBody()->GetTransform();
+      l.child = proxy->childIndex;
+      l.boundary = proxy->fixture->GetUserData().pointer == kBoundaryTag;
+      n.leaf = static_cast<int32>(leaves.size());
+      leaves.push_back(l);
+    }
+    nodes.push_back(n);
+    if (!t.IsLeaf()) {
+      add(tn, t.child2);  // popped first by Box2D's stack
+      add(tn, t.child1);
+    }
+    nodes[k].skip = static_cast<int32>(nodes.size());
+  }
+
+  // Lanes of leaf block b (bit j: leaf 4 b + j) whose fat AABB overlaps box: b2TestOverlap's
+  // float subtractions and comparisons, four leaves at a time.
+  unsigned overlap_mask(std::size_t b, const b2AABB& box) const {
+#if !defined(__GNUC__)
+    unsigned m = 0;
+    for (std::size_t j = 0; j < 4; ++j)
+      if (4 * b + j < leaf_nodes.size() && b2TestOverlap(leaf_nodes[4 * b + j].aabb, box)) m |= 1u << j;
+    return m;
+#else
+    const Block& k = blocks[b];
+    const V4f blx = {box.lowerBound.x, box.lowerBound.x, box.lowerBound.x, box.lowerBound.x};
+    const V4f bly = {box.lowerBound.y, box.lowerBound.y, box.lowerBound.y, box.lowerBound.y};
+    const V4f bux = {box.upperBound.x, box.upperBound.x, box.upperBound.x, box.upperBound.x};
+    const V4f buy = {box.upperBound.y, box.upperBound.y, box.upperBound.y, box.upperBound.y};
+    const V4f zero = {0.0f, 0.0f, 0.0f, 0.0f};
+    // d1 = box.lower - leaf.upper, d2 = leaf.lower - box.upper; apart if any is > 0.
+    const V4i apart = ((blx - k.hix) > zero) | ((bly - k.hiy) > zero) | ((k.lox - bux) > zero) | ((k.loy - buy) > zero);
+#if defined(__SSE__)
+    return ~static_cast<unsigned>(__builtin_ia32_movmskps(reinterpret_cast<V4f>(apart))) & 0xFu;
+#else
+    return (apart[0] ? 0u : 1u) | (apart[1] ? 0u : 2u) | (apart[2] ? 0u : 4u) | (apart[3] ? 0u : 8u);
+#endif
+#endif
+  }
+
+  // b2World::QueryAABB with a callback that collects the non-boundary fixtures: the same
+  // fixtures in the same order.
+  void query(const b2AABB& box, std::vector<b2Fixture*>& out) const {
+    if (scan_leaves()) {
+      for (std::size_t b = 0, nb = blocks.size(); b < nb; ++b)
+        for (unsigned m = overlap_mask(b, box); m; m &= m - 1) {
+          const Leaf& l = leaves[4 * b + lowest_bit(m)];
+          if (!l.boundary) out.push_back(l.fixture);
+        }
+      return;
+    }
+    const Node* nd = nodes.data();
+    for (std::size_t i = 0, n = nodes.size(); i < n;) {
+      if (!b2TestOverlap(nd[i].aabb, box)) {
+        i = static_cast<std::size_t>(nd[i].skip);
+        continue;
+      }
+      if (nd[i].leaf >= 0 && !leaves[static_cast<std::size_t>(nd[i].leaf)].boundary)
+        out.push_back(leaves[static_cast<std::size_t>(nd[i].leaf)].fixture);
+      ++i;
+    }
+  }
+
+  // b2World::RayCast(p1, p2) with a callback that keeps the closest hit (returns the hit's
+  // fraction to clip the ray): the same shapes' RayCast calls with the same inputs in the same
+  // order. Returns the fixture of the last reported hit (nullptr if none) and its fraction.
+  b2Fixture* ray_cast(const b2Vec2& p1, const b2Vec2& p2, float* fraction) const {
+    // As b2DynamicTree::RayCast.
+    b2Vec2 r = p2 - p1;
+    r.Normalize();
+    const b2Vec2 v = b2Cross(1.0f, r);
+    const b2Vec2 abs_v = b2Abs(v);
+    float maxFraction = 1.0f;
+    b2AABB seg;
+    {
+      const b2Vec2 t = p1 + maxFraction * (p2 - p1);
+      seg.lowerBound = b2Min(p1, t);
+      seg.upperBound = b2Max(p1, t);
+    }
+    b2Fixture* hit = nullptr;
+    auto separated = [&](const Node& node) {
+      return b2Abs(b2Dot(v, p1 - node.center)) - b2Dot(abs_v, node.extents) > 0.0f;
+    };
+    // A leaf that passes both tests: b2WorldRayCastWrapper's call of the fixture's RayCast (its
+    // shape's, with its body's transform); on a hit the callback's return value (the fraction)
+    // clips the ray. A miss returns maxFraction unchanged, which leaves the segment box as it
+    // is. Returns 1 when the segment box changed, -1 when the cast ends, else 0.
+    auto visit = [&](const Node& node) -> int {
+      const Leaf& l = leaves[static_cast<std::size_t>(node.leaf)];
+      b2RayCastInput in;
+      in.p1 = p1;
+      in.p2 = p2;
+      in.maxFraction = maxFraction;
+      b2RayCastOutput out;
+      if (!l.shape->RayCast(&out, in, *l.xf, l.child)) return 0;
+      const float value = out.fraction;
+      hit = l.fixture;
+      *fraction = value;
+      if (value == 0.0f) return -1;  // Box2D ends the cast on 0
+      if (!(value > 0.0f)) return 0;
+      maxFraction = value;
+      const b2Vec2 t = p1 + maxFraction * (p2 - p1);
+      seg.lowerBound = b2Min(p1, t);
+      seg.upperBound = b2Max(p1, t);
+      return 1;
+    };
+    if (scan_leaves()) {
+      for (std::size_t b = 0, nb = blocks.size(); b < nb; ++b) {
+        for (unsigned m = overlap_mask(b, seg); m;) {
+          const Node& node = leaf_nodes[4 * b + lowest_bit(m)];
+          const int changed = separated(node) ? 0 : visit(node);
+          if (changed < 0) return hit;
+          m &= m - 1;
+          if (changed) m &= overlap_mask(b, seg);  // the later lanes against the clipped segment
+        }
+      }
+      return hit;
+    }
+    const Node* nd = nodes.data();
+    for (std::size_t i = 0, n = nodes.size(); i < n;) {
+      const Node& node = nd[i];
+      if (!b2TestOverlap(node.aabb, seg)) {
+        i = static_cast<std::size_t>(node.skip);
+        continue;
+      }
+      if (separated(node)) {
+        i = static_cast<std::size_t>(node.skip);
+        continue;
+      }
+      if (node.leaf >= 0 && visit(node) < 0) return hit;
+      ++i;
+    }
+    return hit;
   }
 };
 
@@ -137,6 +381,15 @@ struct World::Impl {
   mutable std::vector<Plan> plans;
   mutable std::vector<b2Fixture*> candidates;
   mutable CollectFixtures collector;
+  FlatTree tree;               // the static broad-phase tree, flat (built last)
+  bool box2d_queries = false;  // set_box2d_queries: Box2D's own walks (the reference)
+
+  // Every static non-boundary fixture whose fat AABB overlaps box, in Box2D's order.
+  void query(const b2AABB& box) const {
+    candidates.clear();
+    if (box2d_queries) world->QueryAABB(&collector, box);
+    else tree.query(box, candidates);
+  }
 
   b2Vec2 to_b2(Vec2 p) const {
     return {static_cast<float>(p.x * scale), static_cast<float>(p.y * scale)};
@@ -248,8 +501,11 @@ World::World(const Map& map, double scale) : impl_(std::make_unique<Impl>()) {
     }
     w.moving.push_back(std::move(m));
   }
+  w.tree.build(*w.world);
   set_time(0.0);
 }
+
+void World::set_box2d_queries(bool on) { impl_->box2d_queries = on; }
 
 World::~World() = default;
 
@@ -318,12 +574,21 @@ RayHit World::cast_ray(Vec2 from, double angle, double c, double s, double range
   if (!(s1 > s0)) return hit;  // the ray never enters the map
   const Vec2 a{from.x + s0 * c, from.y + s0 * s}, to{from.x + s1 * c, from.y + s1 * s};
   const b2Vec2 p1 = w.to_b2(a), p2 = w.to_b2(to);
-  ClosestRay cb;
-  if ((p2 - p1).LengthSquared() > 0.0f) w.world->RayCast(&cb, p1, p2);
   float best = 1.0f;
-  if (cb.hit) {
-    best = cb.fraction;
-    hit.obstacle = cb.tag == kBoundaryTag ? kBoundaryId : w.pieces[cb.tag - 1].obstacle;
+  if ((p2 - p1).LengthSquared() > 0.0f) {
+    std::uintptr_t tag = 0;
+    bool found = false;
+    if (w.box2d_queries) {
+      ClosestRay cb;
+      w.world->RayCast(&cb, p1, p2);
+      found = cb.hit;
+      best = cb.fraction;
+      tag = cb.tag;
+    } else if (b2Fixture* f = w.tree.ray_cast(p1, p2, &best)) {
+      found = true;
+      tag = f->GetUserData().pointer;
+    }
+    if (found) hit.obstacle = tag == kBoundaryTag ? kBoundaryId : w.pieces[tag - 1].obstacle;
   }
   b2RayCastInput in;
   in.p1 = p1;
@@ -346,13 +611,35 @@ RayHit World::cast_ray(Vec2 from, double angle, double c, double s, double range
   return hit;
 }
 
-RayReadings World::sense(const Pose& q, const RobotConfig& robot) const {
+namespace {
+// sin and cos of a as one call: what GCC makes of std::cos(a) and std::sin(a) side by side
+// (glibc's sincos), which it no longer did in the branch below, so the same bits as before.
+inline void sin_cos(double a, double* s, double* c) {
+#if defined(__GLIBC__) && defined(_GNU_SOURCE)
+  ::sincos(a, s, c);
+#else
+  *c = std::cos(a);
+  *s = std::sin(a);
+#endif
+}
+}  // namespace
+
+RayReadings World::sense(const Pose& q, const RobotConfig& robot) const { return sense(q, robot, nullptr); }
+
+RayReadings World::sense(const Pose& q, const RobotConfig& robot, HeadingTrig* trig) const {
   RayReadings r;
   const double side = robot.ray_angle_deg * kDeg;
   const double offsets[kNumRays] = {side, 0.0, -side};
   for (int i = 0; i < kNumRays; ++i) {
     const double a = q.theta + offsets[i];
-    const double c = std::cos(a), s = std::sin(a);
+    double c, s;
+    if (trig && trig->of(a)) {  // the front ray (a = q.theta + 0.0 has q.theta's bits unless -0)
+      c = trig->cos;
+      s = trig->sin;
+    } else {
+      sin_cos(a, &s, &c);
+      if (trig && i == kRayFront && HeadingTrig{true, q.theta}.of(a)) *trig = HeadingTrig{true, a, s, c};
+    }
     const Vec2 rim{q.x + robot.radius * c, q.y + robot.radius * s};
     const RayHit h = cast_ray(rim, a, c, s, robot.ray_range);
     r.obstacle[i] = h.obstacle;
@@ -364,16 +651,15 @@ RayReadings World::sense(const Pose& q, const RobotConfig& robot) const {
 bool World::disc_collides(Vec2 c, double r) const {
   const Impl& w = *impl_;
   if (c.x - r < 0 || c.y - r < 0 || c.x + r > w.map.width || c.y + r > w.map.height) return true;
-  w.candidates.clear();
   b2AABB box;
   box.lowerBound = w.to_b2({c.x - r, c.y - r});
   box.upperBound = w.to_b2({c.x + r, c.y + r});
-  w.world->QueryAABB(&w.collector, box);
+  w.query(box);
   return w.overlaps(c, r, true);
 }
 
 double World::sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
-                             double substep_fraction, Pose* end) const {
+                             double substep_fraction, Pose* end, HeadingTrig* trig) const {
   Impl& w = *impl_;
   const double r = robot.radius, dt = robot.dt;
   const double travel = std::abs(v) * dt;
@@ -384,19 +670,26 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   // direct call with absurd values cannot overflow the int.
   const int n = static_cast<int>(std::clamp(std::ceil((travel + obstacle_travel) / step_len), 1.0, 1e9));
   // Every static fixture the disc can touch during the period.
-  w.candidates.clear();
   b2AABB box;
   box.lowerBound = w.to_b2({q.x - r - travel, q.y - r - travel});
   box.upperBound = w.to_b2({q.x + r + travel, q.y + r + travel});
-  w.world->QueryAABB(&w.collector, box);
+  w.query(box);
   const double t0 = w.time;
   // sin and cos of the start heading once for all the sub-steps' arcs.
-  const double sin_q = std::sin(q.theta), cos_q = std::cos(q.theta);
+  double sin_q, cos_q;
+  if (trig && trig->of(q.theta)) {
+    sin_q = trig->sin;
+    cos_q = trig->cos;
+  } else {
+    sin_q = std::sin(q.theta);
+    cos_q = std::cos(q.theta);
+  }
+  HeadingTrig last;  // of the last sub-step's pose
   double hit = -1.0;
   Pose p = q;
   for (int k = 1; k <= n && hit < 0; ++k) {
     const double s = static_cast<double>(k) / n;
-    p = integrate_unicycle(q, sin_q, cos_q, v, omega, s * dt);
+    p = integrate_unicycle(q, sin_q, cos_q, v, omega, s * dt, &last);
     if (p.x - r < 0 || p.y - r < 0 || p.x + r > w.map.width || p.y + r > w.map.height) {
       hit = s;
       break;
@@ -407,10 +700,21 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   if (!w.moving.empty()) w.place_moving(t0);
   // The loop ends at its last sub-step (s = n / n = 1 exactly) when nothing is hit.
   if (end) *end = p;
+  if (trig) *trig = last;
   return hit;
 }
 
-double World::clearance(Vec2 c, double r) const {
+double World::clearance(Vec2 c, double r) const { return clearance(c, r, nullptr); }
+
+namespace {
+// |a - b| within an ulp (std::hypot is exact but slower; the bound it feeds has a margin).
+double moved(Vec2 a, Vec2 b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+}  // namespace
+
+double World::clearance(Vec2 c, double r, ClearanceHint* hint) const {
   const Impl& w = *impl_;
   const double edge = std::min(std::min(c.x, w.map.width - c.x), std::min(c.y, w.map.height - c.y)) - r;
   double best = edge;
@@ -429,9 +733,6 @@ double World::clearance(Vec2 c, double r) const {
     b2Distance(&out, &cache, &in);
     return static_cast<double>(out.distance) / w.scale;
   };
-  // Expanding box search: an obstacle within d of the rim lies in the box of half-size
-  // r + d, so the search stops once the best distance found fits in the box.
-  // (The first box's size only sets where the search starts: 16 units on the paper's 500 map.)
   // Two shortcuts that leave the minimum unchanged: a fixture found by the previous, smaller
   // box was measured then (its AABB overlaps that box), and a fixture whose AABB is farther
   // than the best distance so far (by a margin far above float rounding: b2Distance measures
@@ -439,29 +740,68 @@ double World::clearance(Vec2 c, double r) const {
   // and the AABB holds the shape) cannot be the nearest.
   const double margin = 1e-3 / w.scale;  // 0.001 Box2D units; rounding is ~1e-5 at 50 units
   const b2Vec2 cb = w.to_b2(c);
-  b2AABB prev;
-  bool have_prev = false;
-  for (double half = r + 16.0 * std::min(1.0, std::max(w.map.width, w.map.height) / 500.0);; half *= 2.0) {
-    w.candidates.clear();
+  // Measures the candidates of the last query that can still be the nearest (bound: below
+  // which the nearest is known to be).
+  auto measure = [&](const b2AABB* prev, double bound) {
+    for (b2Fixture* f : w.candidates) {
+      const b2AABB& fa = f->GetAABB(0);  // polygons and circles have one child
+      if (prev && b2TestOverlap(*prev, fa)) continue;
+      const double dx = std::max({0.0, static_cast<double>(fa.lowerBound.x) - cb.x, cb.x - static_cast<double>(fa.upperBound.x)});
+      const double dy = std::max({0.0, static_cast<double>(fa.lowerBound.y) - cb.y, cb.y - static_cast<double>(fa.upperBound.y)});
+      if (std::sqrt(dx * dx + dy * dy) / w.scale - r > std::min(best, bound) + margin) continue;
+      best = std::min(best, distance_to(f->GetShape(), f->GetBody()->GetTransform()));
+    }
+  };
+  // The warm start. The static part now is at most u = the last one + the distance moved (the
+  // true distance is 1-Lipschitz in the centre; b2Distance's float error, ~1e-5 Box2D units, is
+  // far below the margins added), and at most the edge distance. Every fixture whose b2Distance
+  // can be below u has its fat AABB (0.1 Box2D units larger than the shape) in the box of
+  // half-size r + u, and one whose AABB is farther than u cannot be the nearest: the minimum
+  // over the fixtures measured is the minimum over all of them, as the expanding search's is
+  // (the same b2Distance values), so it is the same value.
+  const double u = hint && hint->valid && hint->radius == r
+                       ? std::min(edge, hint->static_clearance + moved(c, hint->center) + 2.0 * margin)
+                       : HUGE_VAL;
+  if (u < 0.0 && edge < 0.0) {
+    // The disc leaves the map: every obstacle's distance is >= 0, so the edge is the minimum.
+  } else if (u >= 0.0 && u < HUGE_VAL) {
+    const double half = r + u + margin;
     b2AABB box;
     box.lowerBound = w.to_b2({c.x - half, c.y - half});
     box.upperBound = w.to_b2({c.x + half, c.y + half});
-    w.world->QueryAABB(&w.collector, box);
-    for (b2Fixture* f : w.candidates) {
-      const b2AABB& fa = f->GetAABB(0);  // polygons and circles have one child
-      if (have_prev && b2TestOverlap(prev, fa)) continue;
-      const double dx = std::max({0.0, static_cast<double>(fa.lowerBound.x) - cb.x, cb.x - static_cast<double>(fa.upperBound.x)});
-      const double dy = std::max({0.0, static_cast<double>(fa.lowerBound.y) - cb.y, cb.y - static_cast<double>(fa.upperBound.y)});
-      if (std::sqrt(dx * dx + dy * dy) / w.scale - r > best + margin) continue;
-      best = std::min(best, distance_to(f->GetShape(), f->GetBody()->GetTransform()));
+    w.query(box);
+    measure(nullptr, u);
+  } else {
+    // Expanding box search: an obstacle within d of the rim lies in the box of half-size r + d,
+    // so the search stops once the best distance found fits in the box. (The first box's size
+    // only sets where the search starts: 16 units on the paper's 500 map.)
+    b2AABB prev;
+    bool have_prev = false;
+    for (double half = r + 16.0 * std::min(1.0, std::max(w.map.width, w.map.height) / 500.0);; half *= 2.0) {
+      b2AABB box;
+      box.lowerBound = w.to_b2({c.x - half, c.y - half});
+      box.upperBound = w.to_b2({c.x + half, c.y + half});
+      w.query(box);
+      measure(have_prev ? &prev : nullptr, HUGE_VAL);
+      if (best <= half - r || half - r >= edge) break;
+      prev = box;
+      have_prev = true;
     }
-    if (best <= half - r || half - r >= edge) break;
-    prev = box;
-    have_prev = true;
   }
+  if (hint) *hint = ClearanceHint{std::isfinite(best), c, r, best};
+  // The moving obstacles at their current transforms, with the same shortcut as the static
+  // fixtures: a shape whose AABB is farther than the best distance so far cannot be nearer.
+  auto moving_distance = [&](const b2Shape& s, const b2Transform& xf) {
+    b2AABB fa;
+    s.ComputeAABB(&fa, xf, 0);
+    const double dx = std::max({0.0, static_cast<double>(fa.lowerBound.x) - cb.x, cb.x - static_cast<double>(fa.upperBound.x)});
+    const double dy = std::max({0.0, static_cast<double>(fa.lowerBound.y) - cb.y, cb.y - static_cast<double>(fa.upperBound.y)});
+    if (std::sqrt(dx * dx + dy * dy) / w.scale - r > best + margin) return;
+    best = std::min(best, distance_to(&s, xf));
+  };
   for (const Impl::Moving& m : w.moving) {
-    if (m.is_circle) best = std::min(best, distance_to(&m.circle, m.xf));
-    else for (const b2PolygonShape& p : m.polygons) best = std::min(best, distance_to(&p, m.xf));
+    if (m.is_circle) moving_distance(m.circle, m.xf);
+    else for (const b2PolygonShape& p : m.polygons) moving_distance(p, m.xf);
   }
   return best;
 }

@@ -30,6 +30,17 @@ struct RayHit {
 // units and its smallest features stay far above Box2D's linear slop (0.005).
 double default_world_scale(const Map& map);
 
+// What World::clearance(c, r, hint) keeps between calls on the same World with the same r: the
+// static part of the last clearance (the map edge and the static obstacles, without the moving
+// ones) and where it was measured. The clearance is 1-Lipschitz in the centre, so it bounds the
+// next call's static part. Reset (valid = false) when the World or r changes.
+struct ClearanceHint {
+  bool valid = false;
+  Vec2 center;
+  double radius = 0.0;
+  double static_clearance = 0.0;
+};
+
 class World {
  public:
   // Validates the map (std::invalid_argument naming the JSON path) before touching Box2D.
@@ -58,6 +69,9 @@ class World {
   RayHit cast_ray(Vec2 from, double angle, double cos_angle, double sin_angle, double range) const;
   // The robot's three rays from its rim (see sensors.hpp for order and normalisation).
   RayReadings sense(const Pose& q, const RobotConfig& robot) const;
+  // The same; trig: sin and cos of q.theta if the caller has them (used when trig->of(q.theta)),
+  // else filled in for the caller (the front ray computes them).
+  RayReadings sense(const Pose& q, const RobotConfig& robot, HeadingTrig* trig) const;
 
   // Does a disc of radius r at c overlap an obstacle or leave the map (current time)?
   bool disc_collides(Vec2 c, double r) const;
@@ -67,11 +81,22 @@ class World {
   // fraction of dt of the first colliding sub-step, or a negative number if none. end, if
   // given, receives integrate_unicycle(q, v, omega, f * dt) for that fraction f (1 if none),
   // the pose the sweep computed there (the same bits), so the caller need not integrate again.
+  // trig: in, sin and cos of q.theta if trig->of(q.theta); out, those of end->theta when the
+  // sweep computed them (else not valid).
   double sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
-                        double substep_fraction = 0.25, Pose* end = nullptr) const;
+                        double substep_fraction = 0.25, Pose* end = nullptr, HeadingTrig* trig = nullptr) const;
   // Distance from the disc's rim to the nearest obstacle or map edge (current time);
   // negative if overlapping the map edge, 0 if touching or overlapping an obstacle.
   double clearance(Vec2 c, double r) const;
+  // The same value, warm-started by hint (see ClearanceHint) when it is valid, and hint updated
+  // for the next call: the static part (edge and static obstacles) is searched only within
+  // hint->static_clearance + |c - hint->center| (+ a float margin), which bounds it, so the
+  // search takes one box query instead of an expanding series. hint = nullptr: clearance(c, r).
+  double clearance(Vec2 c, double r, ClearanceHint* hint) const;
+  // Rays and bounding-box queries walk a flat copy of Box2D's static broad-phase tree in
+  // Box2D's own order (the same hits, ties and candidates). on = true: through Box2D's
+  // b2World::RayCast and QueryAABB instead (the reference the copy is tested against; slower).
+  void set_box2d_queries(bool on);
   // The static geometry as the scan sensor sees it (built with the World).
   const LaserScene& laser_scene() const;
   // The guidance path at this planning clearance and grid resolution (shortest_free_path),
