@@ -1,11 +1,15 @@
 #include <doctest/doctest.h>
 
+#include <atomic>
+#include <chrono>
 #include <limits>
+#include <thread>
 #include <memory>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
 
+#include "iaofc/core/worker_pool.hpp"
 #include "iaofc/sim/episode.hpp"
 #include "iaofc/sim/vector_env.hpp"
 #include "sim_test_controllers.hpp"
@@ -126,4 +130,44 @@ TEST_CASE("next-step autoreset, episode seeds and map draws") {
   w.time = std::numeric_limits<double>::infinity();
   CHECK_THROWS_WITH_AS(VectorEnv({two_obstacles()}, o, w, 1, AutoReset::NextStep), doctest::Contains("reward.time"),
                        std::invalid_argument);
+}
+
+TEST_CASE("core: WorkerPool runs every task exactly once per call, with spinning and sleeping workers") {
+  for (const double spin_us : {0.0, 200.0}) {
+    for (int workers = 1; workers <= 3; ++workers) {
+      iaofc::core::WorkerPool pool(workers, spin_us);
+      CHECK(pool.workers() == workers);
+      std::vector<std::atomic<int>> hits(7);
+      std::atomic<long long> sum{0};
+      for (int call = 0; call < 3000; ++call) {
+        const int n = 1 + call % 7;
+        for (auto& h : hits) h.store(0);
+        pool.run(n, [&](int i) {
+          hits[static_cast<std::size_t>(i)].fetch_add(1);
+          sum.fetch_add(i + call);
+        });
+        // run returns only when every task is done: each index once, none beyond n.
+        for (int i = 0; i < 7; ++i) REQUIRE(hits[static_cast<std::size_t>(i)].load() == (i < n ? 1 : 0));
+      }
+      long long want = 0;
+      for (int call = 0; call < 3000; ++call)
+        for (int i = 0; i < 1 + call % 7; ++i) want += i + call;
+      CHECK(sum.load() == want);
+    }
+  }
+}
+
+TEST_CASE("core: WorkerPool's caller finishes the work when the workers are asleep or slow") {
+  // Workers that sleep at once (spin 0) and a call right after: the caller claims what they
+  // have not started, so the call completes whatever the workers do; a slow task on one thread
+  // does not stop the others from taking the rest.
+  iaofc::core::WorkerPool pool(1, 0.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the worker is asleep by now
+  std::vector<int> out(64, 0);
+  pool.run(64, [&](int i) {
+    if (i == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    out[static_cast<std::size_t>(i)] = i * i;
+  });
+  for (int i = 0; i < 64; ++i) CHECK(out[static_cast<std::size_t>(i)] == i * i);
+  pool.run(0, [&](int) { FAIL("no task for n = 0"); });
 }

@@ -12,6 +12,7 @@
 #include "iaofc/core/first_error.hpp"
 #include "iaofc/core/number_text.hpp"
 #include "iaofc/core/threads.hpp"
+#include "iaofc/core/worker_pool.hpp"
 #include "iaofc/sim/world.hpp"
 
 namespace iaofc::sim {
@@ -127,6 +128,7 @@ VectorEnv::VectorEnv(std::vector<Map> maps, const EpisodeOptions& options, const
   for (auto& e : envs_) e = std::make_unique<Env>();
   worlds_.resize(static_cast<std::size_t>(threads_));
   for (auto& w : worlds_) w.resize(maps_.size());
+  if (threads_ > 1) pool_ = std::make_unique<core::WorkerPool>(threads_ - 1);
 }
 
 VectorEnv::~VectorEnv() = default;
@@ -210,13 +212,21 @@ void VectorEnv::reset(const std::int64_t* ids, std::size_t n, const std::uint64_
 }
 
 void VectorEnv::step(const float* actions, const StepOutput& out) {
+  core::FirstError error;
+  // Block b: a contiguous range of environments and their Worlds, on whichever thread of the
+  // pool takes it (one at a time), so results do not depend on the threads.
+  auto block_step = [&](int block) { error.run([&] { step_block(block, actions, out); }); };
+  if (pool_) {
+    pool_->run(threads_, block_step);
+  } else {
+    block_step(0);  // one thread, one block
+  }
+  error.rethrow();
+}
+
+void VectorEnv::step_block(int block, const float* actions, const StepOutput& out) {
   const RobotConfig& robot = options_.robot;
-#pragma omp parallel num_threads(threads_)
   {
-    const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
-    // This thread's blocks, each a contiguous range of environments (one block per thread
-    // unless OpenMP gave fewer threads than asked for).
-    for (int block = tid; block < threads_; block += nt)
     for (int i = block_begin(block), end = block_begin(block + 1); i < end; ++i) {
       Env& e = *envs_[static_cast<std::size_t>(i)];
       float* obs_row = out.obs + static_cast<std::size_t>(i) * static_cast<std::size_t>(obs_dim_);

@@ -15,6 +15,10 @@
 #include "iaofc/sim/episode.hpp"
 #include "iaofc/sim/map.hpp"
 
+namespace iaofc::core {
+class WorkerPool;
+}
+
 namespace iaofc::sim {
 
 // The default reward of a step (docs/gym.md): progress * (d_before - d_after) / d_start
@@ -67,7 +71,7 @@ struct StepOutput {
   double* prev_distance = nullptr; // N: before the step
 };
 
-// Fewest environments per OpenMP thread (smaller batches use fewer threads).
+// Fewest environments per thread (smaller batches use fewer threads).
 constexpr int kMinEnvsPerThread = 64;
 
 class VectorEnv {
@@ -97,7 +101,8 @@ class VectorEnv {
              const std::int64_t* maps, float* obs);
   // Advances every environment one control period with actions (N x 2, normalised: v =
   // (a0 + 1) / 2 * v_max, omega = a1 * omega_max, each clipped to [-1, 1]; NaN reads 0 of the
-  // clipped range's midpoint, i.e. a = 0). Does not throw; allocates nothing.
+  // clipped range's midpoint, i.e. a = 0). Allocates nothing; throws only on an internal error
+  // (after every block has finished its step).
   void step(const float* actions, const StepOutput& out);
   // The same into the arrays given once to bind_outputs (every pointer non-null; they must
   // outlive the steps): what the Python binding calls, so that a step converts one array.
@@ -121,6 +126,7 @@ class VectorEnv {
  private:
   struct Env;
   void reset_one(int i, std::uint64_t seed, int map, float* obs_row);
+  void step_block(int block, const float* actions, const StepOutput& out);
   World& world_for(int block, int map);
   std::vector<Map> maps_;
   EpisodeOptions options_;
@@ -133,6 +139,9 @@ class VectorEnv {
   // One World per (block of environments, map), built on first use: the environments of a
   // block are stepped by one thread at a time, and each restores its own time before a step.
   std::vector<std::vector<std::unique_ptr<World>>> worlds_;
+  // The step's threads (threads_ - 1 workers and the caller; none for one thread): steps come
+  // back to back, so its idle workers spin briefly instead of sleeping at once (core/worker_pool.hpp).
+  std::unique_ptr<core::WorkerPool> pool_;
   bool tracing_ = false;
   StepOutput bound_;
   int block_of(int i) const;
