@@ -226,63 +226,61 @@ void VectorEnv::step(const float* actions, const StepOutput& out) {
 
 void VectorEnv::step_block(int block, const float* actions, const StepOutput& out) {
   const RobotConfig& robot = options_.robot;
-  {
-    for (int i = block_begin(block), end = block_begin(block + 1); i < end; ++i) {
-      Env& e = *envs_[static_cast<std::size_t>(i)];
-      float* obs_row = out.obs + static_cast<std::size_t>(i) * static_cast<std::size_t>(obs_dim_);
-      out.reward[i] = 0.0;
-      out.terminated[i] = out.truncated[i] = out.ended[i] = out.reset[i] = false;
-      out.prev_distance[i] = out.distance[i] = e.distance;
-      if (!e.started) continue;
-      if (e.pending_reset && autoreset_ == AutoReset::NextStep) {
-        // A World is built here only on an env's first episode on a map (the reset cannot
-        // fail: maps and options were validated at construction).
-        try {
-          ++e.episode;
-          reset_one(i, next_episode_seed(e.base_seed, e.episode), -1, obs_row);
-        } catch (...) {
-          e.pending_reset = true;
-          continue;
-        }
-        out.reset[i] = true;
-        out.prev_distance[i] = out.distance[i] = e.distance;
+  for (int i = block_begin(block), end = block_begin(block + 1); i < end; ++i) {
+    Env& e = *envs_[static_cast<std::size_t>(i)];
+    float* obs_row = out.obs + static_cast<std::size_t>(i) * static_cast<std::size_t>(obs_dim_);
+    out.reward[i] = 0.0;
+    out.terminated[i] = out.truncated[i] = out.ended[i] = out.reset[i] = false;
+    out.prev_distance[i] = out.distance[i] = e.distance;
+    if (!e.started) continue;
+    if (e.pending_reset && autoreset_ == AutoReset::NextStep) {
+      // A World is built here only on an env's first episode on a map (the reset cannot
+      // fail: maps and options were validated at construction).
+      try {
+        ++e.episode;
+        reset_one(i, next_episode_seed(e.base_seed, e.episode), -1, obs_row);
+      } catch (...) {
+        e.pending_reset = true;
         continue;
       }
-      if (e.stepper.done() && e.reported) continue;
-      World& world = *worlds_[static_cast<std::size_t>(block)][static_cast<std::size_t>(e.map)];
-      world.set_time(e.time);
-      const float* a = actions + static_cast<std::size_t>(i) * 2;
-      Command cmd;
-      cmd.v = 0.5 * (clip_unit(a[0]) + 1.0) * robot.v_max;
-      cmd.omega = clip_unit(a[1]) * robot.omega_max;
-      const double before = e.distance;
-      // An episode over at its reset (the disc overlaps an obstacle at the start) is
-      // reported as a collision by its first step, which does not move.
-      e.stepper.step(cmd);
-      e.time = world.time();
-      e.distance = e.stepper.goal_distance();
-      const Observation& obs = e.stepper.observe();
-      double r = -reward_.time;
-      if (options_.guidance.mode == GuidanceMode::Path)  // progress along the planned path
-        r += reward_.progress * (e.remaining - obs.distance_goal);
-      else if (e.d_start > 0)
-        r += reward_.progress * (before - e.distance) / e.d_start;
-      e.remaining = obs.distance_goal;
-      write_obs(obs, obs_row, include_scan_, options_.robot.laser.range);
-      if (e.stepper.done()) {
-        const EpisodeResult& res = e.stepper.result();
-        out.terminated[i] = res.outcome != Outcome::Timeout;
-        out.truncated[i] = res.outcome == Outcome::Timeout;
-        out.ended[i] = true;
-        if (res.outcome == Outcome::Goal) r += reward_.goal;
-        if (res.outcome == Outcome::Collision) r -= reward_.collision;
-        write_metrics(res, out.metrics + static_cast<std::size_t>(i) * kNumMetrics);
-        e.pending_reset = e.reported = true;
-      }
-      out.reward[i] = r;
-      out.prev_distance[i] = before;
-      out.distance[i] = e.distance;
+      out.reset[i] = true;
+      out.prev_distance[i] = out.distance[i] = e.distance;
+      continue;
     }
+    if (e.stepper.done() && e.reported) continue;
+    World& world = *worlds_[static_cast<std::size_t>(block)][static_cast<std::size_t>(e.map)];
+    world.set_time(e.time);
+    const float* a = actions + static_cast<std::size_t>(i) * 2;
+    Command cmd;
+    cmd.v = 0.5 * (clip_unit(a[0]) + 1.0) * robot.v_max;
+    cmd.omega = clip_unit(a[1]) * robot.omega_max;
+    const double before = e.distance;
+    // An episode over at its reset (the disc overlaps an obstacle at the start) is
+    // reported as a collision by its first step, which does not move.
+    e.stepper.step(cmd);
+    e.time = world.time();
+    e.distance = e.stepper.goal_distance();
+    const Observation& obs = e.stepper.observe();
+    double r = -reward_.time;
+    if (options_.guidance.mode == GuidanceMode::Path)  // progress along the planned path
+      r += reward_.progress * (e.remaining - obs.distance_goal);
+    else if (e.d_start > 0)
+      r += reward_.progress * (before - e.distance) / e.d_start;
+    e.remaining = obs.distance_goal;
+    write_obs(obs, obs_row, include_scan_, options_.robot.laser.range);
+    if (e.stepper.done()) {
+      const EpisodeResult& res = e.stepper.result();
+      out.terminated[i] = res.outcome != Outcome::Timeout;
+      out.truncated[i] = res.outcome == Outcome::Timeout;
+      out.ended[i] = true;
+      if (res.outcome == Outcome::Goal) r += reward_.goal;
+      if (res.outcome == Outcome::Collision) r -= reward_.collision;
+      write_metrics(res, out.metrics + static_cast<std::size_t>(i) * kNumMetrics);
+      e.pending_reset = e.reported = true;
+    }
+    out.reward[i] = r;
+    out.prev_distance[i] = before;
+    out.distance[i] = e.distance;
   }
 }
 
