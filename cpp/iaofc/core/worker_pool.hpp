@@ -62,6 +62,15 @@ class WorkerPool {
 
  private:
   static constexpr std::uint64_t kClosed = 0xffffffffu;
+  // One spin: a pause, which leaves the core's resources to the other thread on it (a
+  // spinning worker beside the caller's Python would otherwise slow it down).
+  static void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#elif defined(__aarch64__)
+    asm volatile("yield");
+#endif
+  }
 
   // Claims the next task of the published generation: the index, or -1 when none is left. A
   // successful claim on a word (gen, i) means the caller is still in that generation's run (it
@@ -85,7 +94,8 @@ class WorkerPool {
     for (;;) {
       // Spin for spin_ after the last task, then sleep until the next run (or the end).
       const auto t0 = std::chrono::steady_clock::now();
-      for (int spins = 0; generation_.load() == seen && !stop_.load(); ++spins) {
+      for (int spins = 0; generation_.load(std::memory_order_relaxed) == seen && !stop_.load(); ++spins) {
+        relax();
         if ((spins & 255) == 255 && std::chrono::steady_clock::now() - t0 > spin_) {
           std::unique_lock<std::mutex> lock(mutex_);
           sleepers_.fetch_add(1);
@@ -101,9 +111,12 @@ class WorkerPool {
 
   std::vector<std::thread> threads_;
   std::chrono::duration<double, std::micro> spin_;
-  std::atomic<std::uint64_t> claims_{0};      // generation << 32 | next task index
-  std::atomic<std::uint64_t> generation_{0};  // bumped once a run's tasks can be claimed
-  std::atomic<int> n_{0}, done_{0}, sleepers_{0};
+  std::atomic<std::uint64_t> claims_{0};  // generation << 32 | next task index
+  // Bumped once a run's tasks can be claimed; on a line of its own, so that the spinning
+  // workers' reads do not contend with the claims and the done count.
+  alignas(64) std::atomic<std::uint64_t> generation_{0};
+  alignas(64) std::atomic<int> n_{0};
+  std::atomic<int> done_{0}, sleepers_{0};
   std::atomic<bool> stop_{false};
   void (*call_)(void*, int) = nullptr;
   void* ctx_ = nullptr;
