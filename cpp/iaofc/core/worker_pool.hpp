@@ -8,7 +8,8 @@
 // at worst it runs at the speed of one thread.
 //
 // Which thread runs which task is not fixed, so a task must depend only on its index. One
-// caller at a time (not reentrant); task must not throw (wrap it with FirstError).
+// caller at a time (not reentrant); task must not throw (wrap it with FirstError). Like an
+// OpenMP runtime's threads, the workers do not survive fork(): make pools after forking.
 #pragma once
 #include <atomic>
 #include <chrono>
