@@ -389,47 +389,41 @@ IAOFC_LANES void cast_walls(const WallArgs& a, const double* __restrict ux, cons
   }
 }
 
-// The kernels for one instruction set.
-void static_casts_base(const ScanFrame& f, const CircleArgs& c, const WallArgs& w, const double* ux,
-                       const double* uy, double* best, double* fid, bool walls_only) {
-  if (!walls_only) {
-    circle_ranges<Lanes2>(f, c);
-    cast_circles<Lanes2>(c, ux, uy, best, fid);
-  } else {
-    cast_walls<Lanes2>(w, ux, uy, best, fid);
-  }
-}
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define IAOFC_HAVE_AVX2_KERNELS 1
-__attribute__((target("avx2"))) void static_casts_avx2(const ScanFrame& f, const CircleArgs& c, const WallArgs& w,
-                                                       const double* ux, const double* uy, double* best, double* fid,
-                                                       bool walls_only) {
-  if (!walls_only) {
-    circle_ranges<Lanes4>(f, c);
-    cast_circles<Lanes4>(c, ux, uy, best, fid);
-  } else {
-    cast_walls<Lanes4>(w, ux, uy, best, fid);
-  }
-}
-#endif
 std::atomic<bool> g_force_baseline{false};
 bool use_avx2() {
-#ifdef IAOFC_HAVE_AVX2_KERNELS
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
   static const bool avx2 = __builtin_cpu_supports("avx2");
   return avx2 && !g_force_baseline.load(std::memory_order_relaxed);
 #else
   return false;
 #endif
 }
-// The static circles (walls_only = false) or the map boundary (true), with the widest kernels
-// this CPU runs.
-void static_casts(const ScanFrame& f, const CircleArgs& c, const WallArgs& w, const double* ux, const double* uy,
-                  double* best, double* fid, bool walls_only) {
-#ifdef IAOFC_HAVE_AVX2_KERNELS
-  if (use_avx2()) return static_casts_avx2(f, c, w, ux, uy, best, fid, walls_only);
-#endif
-  static_casts_base(f, c, w, ux, uy, best, fid, walls_only);
+
+// The kernels for one instruction set each: the lane templates are inlined into them, so they
+// are compiled for it. The caller picks with use_avx2().
+void circles_baseline(const ScanFrame& f, const CircleArgs& c, const double* ux, const double* uy, double* best,
+                      double* fid) {
+  circle_ranges<Lanes2>(f, c);
+  cast_circles<Lanes2>(c, ux, uy, best, fid);
 }
+void walls_baseline(const WallArgs& w, const double* ux, const double* uy, double* best, double* fid) {
+  cast_walls<Lanes2>(w, ux, uy, best, fid);
+}
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+__attribute__((target("avx2"))) void circles_avx2(const ScanFrame& f, const CircleArgs& c, const double* ux,
+                                                  const double* uy, double* best, double* fid) {
+  circle_ranges<Lanes4>(f, c);
+  cast_circles<Lanes4>(c, ux, uy, best, fid);
+}
+__attribute__((target("avx2"))) void walls_avx2(const WallArgs& w, const double* ux, const double* uy, double* best,
+                                                double* fid) {
+  cast_walls<Lanes4>(w, ux, uy, best, fid);
+}
+#else
+// No AVX2 kernels here (use_avx2() is false): the baseline ones under the same names.
+constexpr auto circles_avx2 = circles_baseline;
+constexpr auto walls_avx2 = walls_baseline;
+#endif
 }  // namespace
 
 const char* laser_kernels() { return use_avx2() ? "avx2" : "baseline"; }
@@ -537,7 +531,7 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
   };
   // The static circles (most of a BARN scan): their beam ranges, then the casts.
   const ScanFrame frame{o.x, o.y, c, s, R, n, a0_, inv_da, blind_, blind_tan_, blind_sec_};
-  WallArgs walls_args{};
+  const bool avx2 = use_avx2();
   {
     CircleWork& w = circles_;
     const std::size_t m = sc.cx.size();
@@ -545,7 +539,7 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
     const CircleArgs args{m,          sc.cx.data(), sc.cy.data(), sc.cr.data(), sc.cid.data(), w.x.data(),
                           w.y.data(), w.cc.data(),  w.reach.data(), w.k0.data(), w.k1.data(),  w.k2.data(),
                           w.k3.data()};
-    static_casts(frame, args, walls_args, ux_.data(), uy_.data(), best, fid, false);
+    (avx2 ? circles_avx2 : circles_baseline)(frame, args, ux_.data(), uy_.data(), best, fid);
   }
   for (std::size_t i = 0; i < sc.ax.size(); ++i) {
     double px, py, qx, qy;
@@ -575,7 +569,7 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
   // The map boundary last (seen from inside): see cast_walls.
   {
     const double walls[4][3] = {{1, 0, sc.width - o.x}, {-1, 0, o.x}, {0, 1, sc.height - o.y}, {0, -1, o.y}};
-    WallArgs& a = walls_args;
+    WallArgs a;
     a.n4 = static_cast<int>(n4);
     for (int w = 0; w < 4; ++w) {
       const double nx = walls[w][0], ny = walls[w][1];
@@ -584,7 +578,7 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
       a.sx[w] = c * nx + s * ny;  // the wall's normal in the sensor frame
       a.sy[w] = -s * nx + c * ny;
     }
-    static_casts(frame, CircleArgs{}, a, ux_.data(), uy_.data(), best, fid, true);
+    (avx2 ? walls_avx2 : walls_baseline)(a, ux_.data(), uy_.data(), best, fid);
   }
   for (int k = 0; k < n; ++k) out.obstacle[k] = static_cast<int>(fid[k]);
   out.range.resize(static_cast<std::size_t>(n));
