@@ -196,6 +196,13 @@ def test_beam_kernels_give_the_same_bits_on_barn_worlds():
     assert _sim.laser_kernels() in ("avx2", "baseline")
 
 
+@pytest.mark.parametrize("pose", [(math.nan, 1.0, 0.0), (1.0, math.inf, 0.0), (1.0, 1.0, -math.inf)])
+def test_scan_refuses_a_non_finite_pose(pose):
+    w = _sim.World(mixed_map().native)
+    with pytest.raises(ValueError, match="scan: pose must be finite"):
+        w.scan(pose, robot_config())
+
+
 def test_scan_against_box2d_ray_casts():
     # Box2D casts in float (coordinates of ~50 Box2D units here, float eps 6e-8: about 2e-6 m):
     # a beam agrees to about 1e-5 m, except near grazing incidence, where the float error of

@@ -436,6 +436,11 @@ void LaserScanner::CircleWork::resize(std::size_t m) {
 }
 
 void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q, LaserScan& out) const {
+  // A non-finite pose would give a scan of garbage (no NaN reaches Box2D here, but none
+  // should reach the caller either).
+  if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.theta))
+    throw std::invalid_argument("scan: pose must be finite, got [" + number_text(q.x) + ", " + number_text(q.y) +
+                                ", " + number_text(q.theta) + "]");
   const int n = cfg_.beams;
   const double R = cfg_.range;
   const double c = std::cos(q.theta), s = std::sin(q.theta);

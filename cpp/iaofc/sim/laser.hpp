@@ -65,7 +65,8 @@ class LaserScanner {
   double rim(int k) const { return rim_[static_cast<std::size_t>(k)]; }
 
   // The noiseless scan from pose q (the sensor at q + offset along the heading) against the
-  // scene and the world's moving obstacles at their current pose.
+  // scene and the world's moving obstacles at their current pose. Throws
+  // std::invalid_argument for a non-finite pose.
   void scan(const LaserScene& scene, const World& world, const Pose& q, LaserScan& out) const;
   // Per-beam noise of (seed, step, beam) (laser_noise_draws): a dropped beam reads a miss;
   // otherwise a beam that returned gets sigma_range * N(0, 1) added (clipped to [0, range]).
