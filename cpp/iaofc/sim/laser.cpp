@@ -15,6 +15,17 @@
 #include "iaofc/core/pi.hpp"
 #include "iaofc/sim/world.hpp"
 
+// AVX2 kernels (next to the baseline ones) on x86-64 with GCC or Clang.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define IAOFC_LASER_AVX2 1
+#include <immintrin.h>
+#else
+#define IAOFC_LASER_AVX2 0
+#endif
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace iaofc::sim {
 using core::number_text;
 namespace {
@@ -160,88 +171,7 @@ RayReadings LaserScanner::sectors(const LaserScan& scan, double ray_range) const
 }
 
 namespace {
-// The beam loops run on lanes of doubles (GCC / Clang vector extensions): four lanes in AVX2
-// code on x86-64 CPUs that have it (chosen once, at the first scan), two (SSE2, NEON)
-// otherwise. Both do the same IEEE operations in the same order (laser.cpp is compiled without
-// FMA contraction), so they give the same bits. Every helper is inlined into the kernel that
-// uses it, so that it is compiled for that kernel's instruction set.
-#define IAOFC_LANES inline __attribute__((always_inline))
-
-struct Lanes4 {
-  static constexpr int W = 4;
-  typedef double D __attribute__((vector_size(32)));
-  typedef long long M __attribute__((vector_size(32)));  // lane masks: -1 true, 0 false
-  typedef int I __attribute__((vector_size(16)));
-  static IAOFC_LANES D iota() { return D{0, 1, 2, 3}; }
-};
-struct Lanes2 {
-  static constexpr int W = 2;
-  typedef double D __attribute__((vector_size(16)));
-  typedef long long M __attribute__((vector_size(16)));
-  typedef int I __attribute__((vector_size(8)));
-  static IAOFC_LANES D iota() { return D{0, 1}; }
-};
-
-template <class L>
-IAOFC_LANES typename L::D load(const double* p) {
-  typename L::D v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-template <class L>
-IAOFC_LANES void store(double* p, const typename L::D& v) { std::memcpy(p, &v, sizeof v); }
-template <class L>
-IAOFC_LANES typename L::D splat(double x) { return typename L::D{} + x; }
-template <class L>
-IAOFC_LANES typename L::M splat_mask(bool b) { return typename L::M{} + (b ? -1LL : 0LL); }
-template <class L>
-IAOFC_LANES typename L::D vsqrt(typename L::D x) {
-  for (int q = 0; q < L::W; ++q) x[q] = std::sqrt(x[q]);
-  return x;
-}
-template <class L>
-IAOFC_LANES bool any(typename L::M m) {
-  long long r = 0;
-  for (int q = 0; q < L::W; ++q) r |= m[q];
-  return r != 0;
-}
-// floor / ceil of v (NaN reads lo), clamped to [lo, hi] (small: |v| < 2^51), as integral
-// doubles: adding and subtracting 1.5 * 2^52 rounds to the nearest integer.
-template <class L>
-IAOFC_LANES typename L::D nearest_clamped(typename L::D v, double lo, double hi) {
-  v = v > lo ? v : splat<L>(lo);
-  v = v < hi ? v : splat<L>(hi);
-  constexpr double kRound = 6755399441055744.0;
-  return (v + kRound) - kRound;
-}
-template <class L>
-IAOFC_LANES typename L::D floor_clamped(typename L::D v, double lo, double hi) {
-  const typename L::D t = nearest_clamped<L>(v, lo, hi);
-  return t > v ? t - 1.0 : t;
-}
-template <class L>
-IAOFC_LANES typename L::D ceil_clamped(typename L::D v, double lo, double hi) {
-  const typename L::D t = nearest_clamped<L>(v, lo, hi);
-  return t < v ? t + 1.0 : t;
-}
-template <class L>
-IAOFC_LANES void store_int(int* p, typename L::D integral) {
-  const typename L::I k = __builtin_convertvector(integral, typename L::I);
-  std::memcpy(p, &k, sizeof k);
-}
-// fast_atan2 on lanes without branches (the same polynomial; it only decides which beams are
-// tested).
-template <class L>
-IAOFC_LANES typename L::D atan2_lanes(typename L::D y, typename L::D x) {
-  typedef typename L::D D;
-  const D ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
-  const D mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
-  const D a0 = atan_unit(mn / mx);  // NaN for x = y = 0: such a circle tests every beam anyway
-  const D a1 = ay > ax ? 0.5 * kPi - a0 : a0;
-  const D a2 = x < 0 ? kPi - a1 : a1;
-  return y < 0 ? -a2 : a2;
-}
-
+// The kernels' arguments (laser_kernels.inc).
 struct ScanFrame {
   double ox, oy, c, s;  // sensor origin, cos / sin of the heading
   double range;
@@ -262,136 +192,61 @@ struct CircleArgs {
   int *k0, *k1, *k2, *k3;
 };
 
-// The circles' beam ranges, L::W circles at a time. A circle whose sensor is inside or close
-// (r^2 >= 0.49 d^2) tests every beam; one beyond the range or in the blind cone behind none;
-// any other the beams of its angular interval (a superset: the bearing's error and
-// tan(asin(r / d)) >= asin(r / d) are covered by kAngleSlack), as two ranges when the
-// interval crosses +-pi. Lanes past m are empty.
-template <class L>
-IAOFC_LANES void circle_ranges(const ScanFrame& f, const CircleArgs& a) {
-  typedef typename L::D D;
-  typedef typename L::M M;
-  const double R = f.range, n1 = static_cast<double>(f.beams - 1);
-  const M blind = splat_mask<L>(f.blind);
-  for (std::size_t i = 0; i < a.m; i += L::W) {
-    const std::size_t lanes = std::min<std::size_t>(L::W, a.m - i);
-    D px, py, r;
-    if (lanes == L::W) {
-      px = load<L>(a.cx + i);
-      py = load<L>(a.cy + i);
-      r = load<L>(a.cr + i);
-    } else {  // the last, partial block
-      px = py = r = splat<L>(0.0);
-      for (std::size_t q = 0; q < lanes; ++q) {
-        px[q] = a.cx[i + q];
-        py[q] = a.cy[i + q];
-        r[q] = a.cr[i + q];
-      }
-    }
-    const M valid = L::iota() < static_cast<double>(lanes);
-    const D dx = px - f.ox, dy = py - f.oy;
-    const D x = f.c * dx + f.s * dy, y = -f.s * dx + f.c * dy;
-    const D d2 = x * x + y * y, cc = d2 - r * r;
-    const M full = (cc <= 0) | (r * r >= 0.49 * d2);
-    const M far = cc > (R + r) * (R + r) - r * r;
-    const M behind = blind & (x < 0) & (-x * f.blind_tan - (y < 0 ? -y : y) >= f.blind_sec * r);
-    const M none = ~valid | (~full & (far | behind));
-    const D half = r / vsqrt<L>(full ? splat<L>(1.0) : cc) + kAngleSlack;
-    const D phi = atan2_lanes<L>(y, x);
-    const D lo = phi - half, hi = phi + half;
-    // The copy of the interval shifted by 2 pi that can still meet the field of view.
-    const D shift = hi >= kPi ? splat<L>(-2 * kPi) : (lo <= -kPi ? splat<L>(2 * kPi) : splat<L>(0.0));
-    const M wraps = shift != 0.0;
-    const D k0 = ceil_clamped<L>((lo - f.a0) * f.inv_da, -1.0, n1 + 1);
-    const D k1 = floor_clamped<L>((hi - f.a0) * f.inv_da, -1.0, n1 + 1);
-    const D k2 = ceil_clamped<L>((lo + shift - f.a0) * f.inv_da, -1.0, n1 + 1);
-    const D k3 = floor_clamped<L>((hi + shift - f.a0) * f.inv_da, -1.0, n1 + 1);
-    store<L>(a.x + i, x);
-    store<L>(a.y + i, y);
-    store<L>(a.cc + i, cc);
-    // No beam meets the circle nearer than d - r, so a beam ending at b needs no cast when
-    // (b + r + margin)^2 <= d^2: the margin (>= 1e-9 (1 + d)) is far above the rounding of the
-    // cast and of the test, so that skipping is exact.
-    store<L>(a.reach + i, r + 1e-9 * (1.0 + (x < 0 ? -x : x) + (y < 0 ? -y : y)));
-    const D zero = splat<L>(0.0), last = splat<L>(n1), empty = splat<L>(-1.0);
-    store_int<L>(a.k0 + i, full ? zero : (k0 > 0 ? k0 : zero));
-    store_int<L>(a.k1 + i, none ? empty : (full ? last : (k1 < n1 ? k1 : last)));
-    store_int<L>(a.k2 + i, k2 > 0 ? k2 : zero);
-    store_int<L>(a.k3 + i, (none | full | ~wraps) ? empty : (k3 < n1 ? k3 : last));
-  }
-}
-
-// The exact ray-circle intersections on the circles' beams, in map order (a later circle
-// takes a beam only when strictly nearer). Whole aligned blocks of four beams: a beam outside
-// a circle's interval cannot hit it, so testing it changes nothing, and best / fid are padded
-// to a multiple of four (the padding beams are dropped).
-template <class L>
-IAOFC_LANES void cast_circles(const CircleArgs& a, const double* __restrict ux, const double* __restrict uy,
-                              double* __restrict best, double* __restrict fid) {
-  typedef typename L::D D;
-  typedef typename L::M M;
-  for (std::size_t j = 0; j < a.m; ++j) {
-    const double x = a.x[j], y = a.y[j], cc = a.cc[j], reach = a.reach[j], d2 = x * x + y * y;
-    const D oid = splat<L>(static_cast<double>(a.id[j]));
-    const bool inside = cc <= 0;
-    for (int part = 0; part < 2; ++part) {
-      const int k0 = part == 0 ? a.k0[j] : a.k2[j], k1 = part == 0 ? a.k1[j] : a.k3[j];
-      if (k1 < k0) continue;
-      for (int k = k0 & ~3, end = k1 | 3; k <= end; k += L::W) {
-        const D bb = load<L>(best + k);
-        const D far = bb + reach;
-        if (!any<L>(far * far > d2)) continue;  // every beam of the block already ends nearer
-        const D b = x * load<L>(ux + k) + y * load<L>(uy + k);
-        const D disc = b * b - cc;
-        D t = b - vsqrt<L>(disc < 0 ? splat<L>(0.0) : disc);
-        if (inside) t = splat<L>(0.0);
-        const M hit = (disc >= 0) & (t >= 0) & (t < bb);
-        store<L>(best + k, hit ? t : bb);
-        store<L>(fid + k, hit ? oid : load<L>(fid + k));
-      }
-    }
-  }
-}
-
-// The map boundary, seen from inside, after every obstacle: wall w (+x, -x, +y, -y) at
-// perpendicular distance p[w] (walls at or beyond the range skipped), approached by beam k at
-// rate dot(u_k, n_w) in the sensor frame; it takes the beam when p < best * rate (so a beam
-// already ending nearer needs no division). A beam approaches at most one wall of each axis
-// (the two rates of an axis are negatives of each other), so one test per axis.
+// The map boundary's four walls as cast_walls (laser_kernels.inc) sees them: per wall its
+// distance p, its normal (sx, sy) in the sensor frame and whether it is within the range; per
+// block of four beams the one wall all its beams meet first (-1: test both axes).
 struct WallArgs {
   int n4;  // beams, padded to a multiple of four
   double p[4], sx[4], sy[4];
   bool active[4];
+  const signed char* mode;
 };
-template <class L>
-IAOFC_LANES void cast_walls(const WallArgs& a, const double* __restrict ux, const double* __restrict uy,
-                            double* __restrict best, double* __restrict fid) {
-  typedef typename L::D D;
-  typedef typename L::M M;
-  const D boundary = splat<L>(static_cast<double>(kBoundaryId));
-  for (int k = 0; k < a.n4; k += L::W) {
-    const D u = load<L>(ux + k), w = load<L>(uy + k);
-    D b = load<L>(best + k), id = load<L>(fid + k);
-    for (int axis = 0; axis < 2; ++axis) {
-      const int w0 = 2 * axis, w1 = w0 + 1;
-      // The rate of the axis's second wall is exactly -r0 (its normal is -n), so one product.
-      const D r0 = u * a.sx[w0] + w * a.sy[w0];
-      const M first = r0 > 0;
-      const D rate = first ? r0 : -r0, pw = first ? splat<L>(a.p[w0]) : splat<L>(a.p[w1]);
-      const M on = first ? splat_mask<L>(a.active[w0]) : splat_mask<L>(a.active[w1]);
-      const M hit = on & (rate > 0) & (pw < b * rate);
-      if (!any<L>(hit)) continue;
-      b = hit ? pw / rate : b;
-      id = hit ? boundary : id;
-    }
-    store<L>(best + k, b);
-    store<L>(fid + k, id);
-  }
-}
+// A block is given one wall only when its beams are at least this far (radians) inside the
+// wall's sector, as seen by fast_atan2 (error 1e-5): then, along them, the other axis's wall
+// is farther by a factor of at least 1 + 2 * (kWallGuard - 1e-5), far above rounding.
+constexpr double kWallGuard = 2e-3;
+}  // namespace
 
+// The kernels, once per instruction set (see laser_kernels.inc): baseline::circles / walls
+// on two lanes, avx2::circles / walls on four, compiled for AVX2 and run only where the CPU
+// has it (use_avx2).
+namespace {
+namespace baseline {
+#define IAOFC_LASER_LANES 2
+#include "iaofc/sim/laser_kernels.inc"
+#undef IAOFC_LASER_LANES
+}  // namespace baseline
+}  // namespace
+#if IAOFC_LASER_AVX2
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2")
+#endif
+namespace {
+namespace avx2 {
+#define IAOFC_LASER_LANES 4
+#include "iaofc/sim/laser_kernels.inc"
+#undef IAOFC_LASER_LANES
+}  // namespace avx2
+}  // namespace
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+#else
+// No AVX2 kernels here (use_avx2() is false): the baseline ones under the same names.
+namespace {
+namespace avx2 = baseline;
+}
+#endif
+
+namespace {
 std::atomic<bool> g_force_baseline{false};
 bool use_avx2() {
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#if IAOFC_LASER_AVX2
   static const bool avx2 = __builtin_cpu_supports("avx2");
   return avx2 && !g_force_baseline.load(std::memory_order_relaxed);
 #else
@@ -399,31 +254,6 @@ bool use_avx2() {
 #endif
 }
 
-// The kernels for one instruction set each: the lane templates are inlined into them, so they
-// are compiled for it. The caller picks with use_avx2().
-void circles_baseline(const ScanFrame& f, const CircleArgs& c, const double* ux, const double* uy, double* best,
-                      double* fid) {
-  circle_ranges<Lanes2>(f, c);
-  cast_circles<Lanes2>(c, ux, uy, best, fid);
-}
-void walls_baseline(const WallArgs& w, const double* ux, const double* uy, double* best, double* fid) {
-  cast_walls<Lanes2>(w, ux, uy, best, fid);
-}
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-__attribute__((target("avx2"))) void circles_avx2(const ScanFrame& f, const CircleArgs& c, const double* ux,
-                                                  const double* uy, double* best, double* fid) {
-  circle_ranges<Lanes4>(f, c);
-  cast_circles<Lanes4>(c, ux, uy, best, fid);
-}
-__attribute__((target("avx2"))) void walls_avx2(const WallArgs& w, const double* ux, const double* uy, double* best,
-                                                double* fid) {
-  cast_walls<Lanes4>(w, ux, uy, best, fid);
-}
-#else
-// No AVX2 kernels here (use_avx2() is false): the baseline ones under the same names.
-constexpr auto circles_avx2 = circles_baseline;
-constexpr auto walls_avx2 = walls_baseline;
-#endif
 }  // namespace
 
 const char* laser_kernels() { return use_avx2() ? "avx2" : "baseline"; }
@@ -536,7 +366,7 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
   };
   // The static circles (most of a BARN scan): their beam ranges, then the casts.
   const ScanFrame frame{o.x, o.y, c, s, R, n, a0_, inv_da, blind_, blind_tan_, blind_sec_};
-  const bool avx2 = use_avx2();
+  const bool wide = use_avx2();
   {
     CircleWork& w = circles_;
     const std::size_t m = sc.cx.size();
@@ -544,7 +374,7 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
     const CircleArgs args{m,          sc.cx.data(), sc.cy.data(), sc.cr.data(), sc.cid.data(), w.x.data(),
                           w.y.data(), w.cc.data(),  w.reach.data(), w.k0.data(), w.k1.data(),  w.k2.data(),
                           w.k3.data()};
-    (avx2 ? circles_avx2 : circles_baseline)(frame, args, ux_.data(), uy_.data(), best, fid);
+    (wide ? avx2::circles : baseline::circles)(frame, args, ux_.data(), uy_.data(), best, fid);
   }
   for (std::size_t i = 0; i < sc.ax.size(); ++i) {
     double px, py, qx, qy;
@@ -583,10 +413,45 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
       a.sx[w] = c * nx + s * ny;  // the wall's normal in the sensor frame
       a.sy[w] = -s * nx + c * ny;
     }
-    (avx2 ? walls_avx2 : walls_baseline)(a, ux_.data(), uy_.data(), best, fid);
+    a.mode = wall_blocks(sc, o, c, s);
+    (wide ? avx2::walls : baseline::walls)(a, ux_.data(), uy_.data(), best, fid);
   }
   for (int k = 0; k < n; ++k) out.obstacle[k] = static_cast<int>(fid[k]);
   out.range.resize(static_cast<std::size_t>(n));
+}
+
+const signed char* LaserScanner::wall_blocks(const LaserScene& sc, Vec2 o, double c, double s) const {
+  const int n = cfg_.beams;
+  const int blocks = static_cast<int>(ux_.size() / 4);
+  wall_mode_.assign(static_cast<std::size_t>(blocks), -1);
+  // From strictly inside the map only (on or outside it a wall can be at distance 0).
+  if (n < 2 || !(o.x > 0 && o.x < sc.width && o.y > 0 && o.y < sc.height)) return wall_mode_.data();
+  // Seen from inside, the corners (W, 0), (W, H), (0, H), (0, 0) split the directions into
+  // four sectors of less than pi each, counter-clockwise: +x, +y, -x, -y.
+  const double corner_x[4] = {sc.width, sc.width, 0.0, 0.0}, corner_y[4] = {0.0, sc.height, sc.height, 0.0};
+  const signed char wall_of_sector[4] = {0, 2, 1, 3};
+  double phi[4];
+  for (int i = 0; i < 4; ++i) {
+    const double dx = corner_x[i] - o.x, dy = corner_y[i] - o.y;
+    phi[i] = fast_atan2(-s * dx + c * dy, c * dx + s * dy);
+  }
+  const double inv_da = 1.0 / da_;
+  for (int i = 0; i < 4; ++i) {
+    double lo = phi[i], hi = phi[(i + 1) % 4];
+    if (hi <= lo) hi += 2 * kPi;
+    lo += kWallGuard;
+    hi -= kWallGuard;
+    if (hi <= lo) continue;
+    for (double sh : {-2 * kPi, 0.0, 2 * kPi}) {
+      const double k0 = std::ceil((lo + sh - a0_) * inv_da), k1 = std::floor((hi + sh - a0_) * inv_da);
+      if (k1 < 0 || k0 > n - 1 || k0 > k1) continue;
+      // The blocks wholly inside [k0, k1] (the padding beams after n - 1 meet nothing).
+      const int b0 = (std::max(0, static_cast<int>(k0)) + 3) / 4;
+      const int b1 = k1 >= n - 1 ? blocks - 1 : (static_cast<int>(k1) + 1) / 4 - 1;
+      for (int b = b0; b <= b1; ++b) wall_mode_[static_cast<std::size_t>(b)] = wall_of_sector[i];
+    }
+  }
+  return wall_mode_.data();
 }
 
 void LaserScanner::hit_points(LaserScan& out) const {

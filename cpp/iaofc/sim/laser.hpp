@@ -87,6 +87,9 @@ class LaserScanner {
   bool blind_ = false;
   double blind_tan_ = 0.0, blind_sec_ = 0.0;
   mutable std::vector<double> idbuf_;  // per-scan workspace (one scanner per thread)
+  // Per block of four beams the one boundary wall it meets first, or -1 (laser.cpp).
+  const signed char* wall_blocks(const LaserScene& scene, Vec2 origin, double c, double s) const;
+  mutable std::vector<signed char> wall_mode_;
   // Per-scan workspace of the static circles (laser.cpp, scan): sensor-frame centre, power
   // d^2 - r^2, radius plus a rounding margin, and up to two beam ranges each.
   struct CircleWork {
