@@ -294,7 +294,7 @@ def test_tune_on_barn_worlds_with_the_protocol_keywords():
 
     kw = barn.protocol_options(v_max=1.2, ray_range=5.0)
     ws = barn.worlds("train")[:2]
-    r = iaofc.tune(paper_controller(1), ws, pop_size=3, max_iter=1, progress=False, n_threads=2,
+    r = iaofc.tune(paper_controller(1), ws, pop_size=3, max_iter=1, progress=False, threads=2,
                    cost="barn", **kw)
     # the start controller's cost is the mean barn cost of the same episodes run one by one
     by_hand = [sim.run_episode(w, paper_controller(1), seed=0, cost="barn", **kw).cost for w in ws]

@@ -39,8 +39,11 @@ constexpr double kAngleSlack = 1e-4;
 // doubles (always inlined, so that it is compiled for the kernel that uses it).
 template <class T>
 inline __attribute__((always_inline)) T atan_unit(T z) {
-  const T z2 = z * z;
-  return z * (0.99997726 + z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 + z2 * -0.01172120)))));
+  // Estrin's scheme (three levels instead of Horner's six: a shorter dependency chain).
+  const T z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const T p01 = 0.99997726 + z2 * -0.33262347, p23 = 0.19354346 + z2 * -0.11643287;
+  const T p45 = 0.05265332 + z2 * -0.01172120;
+  return z * (p01 + z4 * p23 + z8 * p45);
 }
 // atan2(y, x) to about 1e-5 rad, in [-pi, pi].
 inline double fast_atan2(double y, double x) {
@@ -82,6 +85,9 @@ LaserScene LaserScene::from_map(const Map& map) {
       add_outline(sh.outline(), static_cast<int>(i));
     }
   }
+  // A handful of circles gains nothing from an order.
+  if (s.cx.size() >= 8 && s.cx.size() <= CircleOrder::kMaxCircles)
+    s.circle_order = std::make_shared<const CircleOrder>(s.cx, s.cy, s.cr, s.width, s.height);
   for (const DynamicObstacle& d : map.dynamic) {
     Moving m;
     m.is_circle = d.shape.kind == ShapeKind::Circle;
@@ -92,6 +98,45 @@ LaserScene LaserScene::from_map(const Map& map) {
     s.moving.push_back(std::move(m));
   }
   return s;
+}
+
+CircleOrder::CircleOrder(const std::vector<double>& cx, const std::vector<double>& cy,
+                         const std::vector<double>& cr, double width, double height)
+    : cx_(cx), cy_(cy), cr_(cr) {
+  // At most 1024 square cells: an order is m 16-bit indices, built only for visited cells.
+  cell_ = std::max(std::sqrt(width * height / 1024.0), 1e-9);
+  nx_ = std::clamp(static_cast<int>(std::ceil(width / cell_)), 1, 1024);
+  ny_ = std::clamp(static_cast<int>(std::ceil(height / cell_)), 1, 1024 / nx_);
+  const int cells = nx_ * ny_;
+  ready_ = std::make_unique<std::atomic<const std::uint16_t*>[]>(static_cast<std::size_t>(cells));
+  for (int i = 0; i < cells; ++i) ready_[i].store(nullptr, std::memory_order_relaxed);
+  cells_.resize(static_cast<std::size_t>(cells));
+}
+
+const std::uint16_t* CircleOrder::from(Vec2 p) const {
+  // The sensor may be anywhere (even outside the map): the nearest cell's order serves.
+  const int i = std::clamp(static_cast<int>(std::floor(std::clamp(p.x / cell_, -1.0, 2048.0))), 0, nx_ - 1);
+  const int j = std::clamp(static_cast<int>(std::floor(std::clamp(p.y / cell_, -1.0, 2048.0))), 0, ny_ - 1);
+  const int cell = j * nx_ + i;
+  const std::uint16_t* order = ready_[cell].load(std::memory_order_acquire);
+  return order != nullptr ? order : build(cell);
+}
+
+const std::uint16_t* CircleOrder::build(int cell) const {
+  std::lock_guard<std::mutex> lock(build_mutex_);
+  if (const std::uint16_t* done = ready_[cell].load(std::memory_order_acquire)) return done;
+  const double gx = (cell % nx_ + 0.5) * cell_, gy = (cell / nx_ + 0.5) * cell_;
+  const std::size_t m = cx_.size();
+  std::vector<std::pair<double, std::uint16_t>> key(m);
+  for (std::size_t k = 0; k < m; ++k)
+    key[k] = {std::hypot(cx_[k] - gx, cy_[k] - gy) - cr_[k], static_cast<std::uint16_t>(k)};
+  std::sort(key.begin(), key.end());
+  auto order = std::make_unique<std::uint16_t[]>(m);
+  for (std::size_t k = 0; k < m; ++k) order[k] = key[k].second;
+  const std::uint16_t* out = order.get();
+  cells_[static_cast<std::size_t>(cell)] = std::move(order);
+  ready_[cell].store(out, std::memory_order_release);
+  return out;
 }
 
 LaserScanner::LaserScanner(const RobotConfig& robot) : cfg_(robot.laser) {
@@ -181,15 +226,18 @@ struct ScanFrame {
   double blind_tan, blind_sec;
 };
 
-// What a scan's static circles need: the scene's circles in, per circle out its sensor-frame
-// centre, its power cc = d^2 - r^2, its radius plus a rounding margin and up to two ranges of
+// What a scan's static circles need: the scene's circles and the order to visit them in
+// (null: map order) in, per circle in that order out its sensor-frame centre, its power
+// cc = d^2 - r^2, its radius (or a mark: every beam, none), its radius plus a rounding margin, its obstacle id and up to two ranges of
 // beams [K0, K1], [K2, K3] (empty when K1 < K0). Outputs hold whole blocks of four circles.
 struct CircleArgs {
   std::size_t m;
   const double *cx, *cy, *cr;
   const int* id;
-  double *x, *y, *cc, *reach;
-  int *k0, *k1, *k2, *k3;
+  const std::uint16_t* order;
+  double *x, *y, *cc, *radius, *reach;
+  int *ids;
+  int* jobs;  // out: (circle, first block's beam, last block's last beam) per beam range
 };
 
 // The map boundary's four walls as cast_walls (laser_kernels.inc) sees them: per wall its
@@ -260,9 +308,10 @@ const char* laser_kernels() { return use_avx2() ? "avx2" : "baseline"; }
 void force_baseline_laser_kernels(bool on) { g_force_baseline.store(on, std::memory_order_relaxed); }
 
 void LaserScanner::CircleWork::resize(std::size_t m) {
-  const std::size_t m4 = (m + 3) & ~std::size_t{3};  // whole blocks of four circles
-  for (auto* v : {&x, &y, &cc, &reach}) v->resize(m4);
-  for (auto* v : {&k0, &k1, &k2, &k3}) v->resize(m4);
+  const std::size_t m8 = (m + 7) & ~std::size_t{7};  // whole blocks of eight circles (the float lanes)
+  for (auto* v : {&x, &y, &cc, &radius, &reach}) v->resize(m8);
+  id.resize(m8);
+  jobs.resize(6 * m8);  // up to two ranges per circle
 }
 
 void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q, LaserScan& out) const {
@@ -371,9 +420,9 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
     CircleWork& w = circles_;
     const std::size_t m = sc.cx.size();
     w.resize(m);
-    const CircleArgs args{m,          sc.cx.data(), sc.cy.data(), sc.cr.data(), sc.cid.data(), w.x.data(),
-                          w.y.data(), w.cc.data(),  w.reach.data(), w.k0.data(), w.k1.data(),  w.k2.data(),
-                          w.k3.data()};
+    const std::uint16_t* order = sc.circle_order ? sc.circle_order->from(o) : nullptr;
+    const CircleArgs args{m,          sc.cx.data(),    sc.cy.data(), sc.cr.data(), sc.cid.data(), order,
+                          w.x.data(), w.y.data(),      w.cc.data(),  w.radius.data(), w.reach.data(), w.id.data(),  w.jobs.data()};
     (wide ? avx2::circles : baseline::circles)(frame, args, ux_.data(), uy_.data(), best, fid);
   }
   for (std::size_t i = 0; i < sc.ax.size(); ++i) {

@@ -5,7 +5,10 @@
 // intersected exactly with those beams only, so a scan costs about the beams each obstacle
 // covers, not beams x obstacles.
 #pragma once
+#include <atomic>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "iaofc/sim/geometry.hpp"
@@ -17,11 +20,37 @@ namespace iaofc::sim {
 
 class World;
 
+// The static circles in near-to-far order from each cell of a grid over the map (nearest
+// surface from the cell's centre first), so that a scan's nearer circles take the beams first
+// and the farther ones' blocks are mostly skipped. Each cell's order is built on the first
+// scan from it (about m log m), under a lock, and published atomically: one CircleOrder may
+// be used by any number of threads.
+class CircleOrder {
+ public:
+  CircleOrder(const std::vector<double>& cx, const std::vector<double>& cy, const std::vector<double>& cr,
+              double width, double height);
+  // The order from the cell of p (clamped to the grid): m indices into the circles.
+  const std::uint16_t* from(Vec2 p) const;
+  // Most circles an order is kept for (indices are 16-bit); beyond, scans keep map order.
+  static constexpr std::size_t kMaxCircles = 65535;
+
+ private:
+  const std::uint16_t* build(int cell) const;
+  std::vector<double> cx_, cy_, cr_;
+  double cell_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  mutable std::unique_ptr<std::atomic<const std::uint16_t*>[]> ready_;
+  mutable std::vector<std::unique_ptr<std::uint16_t[]>> cells_;
+  mutable std::mutex build_mutex_;
+};
+
 // The static part of a map as the scanner sees it (built once per World).
 struct LaserScene {
   // Circles: centre, radius, obstacle id.
   std::vector<double> cx, cy, cr;
   std::vector<int> cid;
+  // Near-to-far orders of the circles (null: too few or too many circles, map order).
+  std::shared_ptr<const CircleOrder> circle_order;
   // Segments (polygon and rectangle edges): endpoints, obstacle id.
   std::vector<double> ax, ay, bx, by;
   std::vector<int> sid;
@@ -90,11 +119,12 @@ class LaserScanner {
   // Per block of four beams the one boundary wall it meets first, or -1 (laser.cpp).
   const signed char* wall_blocks(const LaserScene& scene, Vec2 origin, double c, double s) const;
   mutable std::vector<signed char> wall_mode_;
-  // Per-scan workspace of the static circles (laser.cpp, scan): sensor-frame centre, power
-  // d^2 - r^2, radius plus a rounding margin, and up to two beam ranges each.
+  // Per-scan workspace of the static circles (laser.cpp, scan), in the scan's circle order:
+  // sensor-frame centre, power d^2 - r^2, radius plus a rounding margin, obstacle id and up to
+  // two beam ranges each.
   struct CircleWork {
-    std::vector<double> x, y, cc, reach;
-    std::vector<int> k0, k1, k2, k3;
+    std::vector<double> x, y, cc, radius, reach;
+    std::vector<int> id, jobs;
     void resize(std::size_t m);
   };
   mutable CircleWork circles_;

@@ -72,27 +72,95 @@ inline D atan2_lanes(D y, D x) {
   return y < 0 ? -a2 : a2;
 }
 
-// The circles' beam ranges, W circles at a time. A circle whose sensor is inside or close
+// Float lanes, twice as many, for the circles' bearings and beam ranges: those only decide
+// which beams are cast, and every error of float math is far inside kAngleSlack.
+constexpr int FW = 2 * W;
+typedef float F __attribute__((vector_size(4 * FW)));
+typedef int FM __attribute__((vector_size(4 * FW)));  // float lane masks
+typedef float F2 __attribute__((vector_size(4 * W)));  // W floats (one double block's worth)
+// Two blocks of doubles as one block of floats.
+inline F to_float(const double* p) {
+  const F2 a = __builtin_convertvector(load(p), F2), b = __builtin_convertvector(load(p + W), F2);
+#if IAOFC_LASER_LANES == 4
+  return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
+#else
+  return __builtin_shufflevector(a, b, 0, 1, 2, 3);
+#endif
+}
+inline F fsplat(float x) { return F{} + x; }
+// 1 / sqrt(v) to a relative error of at most 1.5 * 2^-12 (the SSE / AVX estimate), or exact.
+inline F rsqrt_estimate(F v) {
+#if IAOFC_LASER_LANES == 4 && IAOFC_LASER_AVX2
+  return reinterpret_cast<F>(_mm256_rsqrt_ps(reinterpret_cast<__m256>(v)));
+#elif IAOFC_LASER_LANES == 2 && defined(__SSE2__)
+  return reinterpret_cast<F>(_mm_rsqrt_ps(reinterpret_cast<__m128>(v)));
+#else
+  for (int q = 0; q < FW; ++q) v[q] = 1.0f / std::sqrt(v[q]);
+  return v;
+#endif
+}
+inline F fnearest_clamped(F v, float lo, float hi) {  // as nearest_clamped, |v| < 2^22
+  v = v > lo ? v : fsplat(lo);
+  v = v < hi ? v : fsplat(hi);
+  constexpr float kRound = 12582912.0f;
+  return (v + kRound) - kRound;
+}
+inline F ffloor_clamped(F v, float lo, float hi) {
+  const F t = fnearest_clamped(v, lo, hi);
+  return t > v ? t - 1.0f : t;
+}
+inline F fceil_clamped(F v, float lo, float hi) {
+  const F t = fnearest_clamped(v, lo, hi);
+  return t < v ? t + 1.0f : t;
+}
+inline void fstore_int(int* p, F integral) {
+  const FM k = __builtin_convertvector(integral, FM);
+  std::memcpy(p, &k, sizeof k);
+}
+// atan2 in float lanes: atan_unit's polynomial (Estrin's scheme), error about 1e-5 rad.
+inline F fatan2(F y, F x) {
+  const F ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
+  const F mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  const F z = mn / mx;  // NaN for x = y = 0: such a circle tests every beam anyway
+  const F z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const F p01 = 0.99997726f + z2 * -0.33262347f, p23 = 0.19354346f + z2 * -0.11643287f;
+  const F p45 = 0.05265332f + z2 * -0.01172120f;
+  const F a0 = z * (p01 + z4 * p23 + z8 * p45);
+  const F a1 = ay > ax ? static_cast<float>(0.5 * kPi) - a0 : a0;
+  const F a2 = x < 0 ? static_cast<float>(kPi) - a1 : a1;
+  return y < 0 ? -a2 : a2;
+}
+
+// The circles' beam ranges, W circles at a time, in two passes (each a short dependency
+// chain, so that the CPU overlaps many circles). A circle whose sensor is inside or close
 // (r^2 >= 0.49 d^2) tests every beam; one beyond the range or in the blind cone behind none;
 // any other the beams of its angular interval (a superset: the bearing's error and
 // tan(asin(r / d)) >= asin(r / d) are covered by kAngleSlack), as two ranges when the
 // interval crosses +-pi. Lanes past m are empty.
-inline void circle_ranges(const ScanFrame& f, const CircleArgs& a) {
-  const double R = f.range, n1 = static_cast<double>(f.beams - 1);
+// Pass 1's radius for a circle that tests every beam and for one that tests none.
+constexpr double kRadiusAll = -2.0, kRadiusNone = -1.0;
+inline std::size_t circle_ranges(const ScanFrame& f, const CircleArgs& a) {
+  const double R = f.range;
   const M blind = splat_mask(f.blind);
-  for (std::size_t i = 0; i < a.m; i += W) {
-    const std::size_t lanes = std::min<std::size_t>(W, a.m - i);
+  // Pass 1 (doubles): the sensor-frame centre, the power and which beams to test, up to a
+  // whole block of pass 2's lanes (the lanes past m test none).
+  const std::size_t mf = (a.m + FW - 1) / FW * FW;
+  for (std::size_t i = 0; i < mf; i += W) {
+    const std::size_t lanes = i < a.m ? std::min<std::size_t>(W, a.m - i) : 0;
     D px, py, r;
-    if (lanes == W) {
+    if (lanes == W && a.order == nullptr) {
       px = load(a.cx + i);
       py = load(a.cy + i);
       r = load(a.cr + i);
-    } else {  // the last, partial block
+      std::memcpy(a.ids + i, a.id + i, sizeof(int) * W);
+    } else {  // in the scan's circle order, or the last, partial block
       px = py = r = splat(0.0);
       for (std::size_t q = 0; q < lanes; ++q) {
-        px[q] = a.cx[i + q];
-        py[q] = a.cy[i + q];
-        r[q] = a.cr[i + q];
+        const std::size_t j = a.order != nullptr ? a.order[i + q] : i + q;
+        px[q] = a.cx[j];
+        py[q] = a.cy[j];
+        r[q] = a.cr[j];
+        a.ids[i + q] = a.id[j];
       }
     }
     const M valid = iota() < static_cast<double>(lanes);
@@ -103,56 +171,94 @@ inline void circle_ranges(const ScanFrame& f, const CircleArgs& a) {
     const M far = cc > (R + r) * (R + r) - r * r;
     const M behind = blind & (x < 0) & (-x * f.blind_tan - (y < 0 ? -y : y) >= f.blind_sec * r);
     const M none = ~valid | (~full & (far | behind));
-    const D half = r / vsqrt(full ? splat(1.0) : cc) + kAngleSlack;
-    const D phi = atan2_lanes(y, x);
-    const D lo = phi - half, hi = phi + half;
-    // The copy of the interval shifted by 2 pi that can still meet the field of view.
-    const D shift = hi >= kPi ? splat(-2 * kPi) : (lo <= -kPi ? splat(2 * kPi) : splat(0.0));
-    const M wraps = shift != 0.0;
-    const D k0 = ceil_clamped((lo - f.a0) * f.inv_da, -1.0, n1 + 1);
-    const D k1 = floor_clamped((hi - f.a0) * f.inv_da, -1.0, n1 + 1);
-    const D k2 = ceil_clamped((lo + shift - f.a0) * f.inv_da, -1.0, n1 + 1);
-    const D k3 = floor_clamped((hi + shift - f.a0) * f.inv_da, -1.0, n1 + 1);
     store(a.x + i, x);
     store(a.y + i, y);
     store(a.cc + i, cc);
+    store(a.radius + i, none ? splat(kRadiusNone) : (full ? splat(kRadiusAll) : r));
     // No beam meets the circle nearer than d - r, so a beam ending at b needs no cast when
     // (b + r + margin)^2 <= d^2: the margin (>= 1e-9 (1 + d)) is far above the rounding of the
     // cast and of the test, so that skipping is exact.
     store(a.reach + i, r + 1e-9 * (1.0 + (x < 0 ? -x : x) + (y < 0 ? -y : y)));
-    const D zero = splat(0.0), last = splat(n1), empty = splat(-1.0);
-    store_int(a.k0 + i, full ? zero : (k0 > 0 ? k0 : zero));
-    store_int(a.k1 + i, none ? empty : (full ? last : (k1 < n1 ? k1 : last)));
-    store_int(a.k2 + i, k2 > 0 ? k2 : zero);
-    store_int(a.k3 + i, (none | full | ~wraps) ? empty : (k3 < n1 ? k3 : last));
   }
+  // Pass 2 (floats): the bearing, the half-width r / sqrt(cc) = tan(asin(r / d)) (widened by
+  // more than the estimate's error) and the beam ranges.
+  const float n1 = static_cast<float>(f.beams - 1), a0 = static_cast<float>(f.a0);
+  const float inv_da = static_cast<float>(f.inv_da), pi = static_cast<float>(kPi);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < mf; i += FW) {
+    const F x = to_float(a.x + i), y = to_float(a.y + i), cc = to_float(a.cc + i), r = to_float(a.radius + i);
+    const F phi = fatan2(y, x);
+    const F half = r * rsqrt_estimate(cc) * 1.0005f + static_cast<float>(kAngleSlack);
+    const FM none = r == static_cast<float>(kRadiusNone);
+    // Every beam also when the bearing or the width is not finite (a float under- or overflow).
+    const FM full = (r == static_cast<float>(kRadiusAll)) | ~(half < 4.0f) | (phi != phi);
+    const F lo = phi - half, hi = phi + half;
+    // The copy of the interval shifted by 2 pi that can still meet the field of view.
+    const F shift = hi >= pi ? fsplat(-2 * pi) : (lo <= -pi ? fsplat(2 * pi) : fsplat(0.0f));
+    const FM wraps = shift != 0.0f;
+    const F k0 = fceil_clamped((lo - a0) * inv_da, -1.0f, n1 + 1);
+    const F k1 = ffloor_clamped((hi - a0) * inv_da, -1.0f, n1 + 1);
+    const F k2 = fceil_clamped((lo + shift - a0) * inv_da, -1.0f, n1 + 1);
+    const F k3 = ffloor_clamped((hi + shift - a0) * inv_da, -1.0f, n1 + 1);
+    const F zero = fsplat(0.0f), last = fsplat(n1), empty = fsplat(-1.0f);
+    int b0[FW], b1[FW], b2[FW], b3[FW];
+    fstore_int(b0, full ? zero : (k0 > 0 ? k0 : zero));
+    fstore_int(b1, none ? empty : (full ? last : (k1 < n1 ? k1 : last)));
+    fstore_int(b2, k2 > 0 ? k2 : zero);
+    fstore_int(b3, (none | full | ~wraps) ? empty : (k3 < n1 ? k3 : last));
+    // The casts to do (CircleArgs::jobs), for the circles that have beams only: the first
+    // and last block of four beams of each range.
+    for (int q = 0; q < FW; ++q) {
+      int* job = a.jobs + 3 * n;
+      job[0] = static_cast<int>(i) + q;
+      job[1] = b0[q] & ~3;
+      job[2] = b1[q] | 3;
+      n += b1[q] >= b0[q] ? 1 : 0;
+      if (b3[q] >= b2[q]) {  // rare: the interval crosses +-pi
+        job = a.jobs + 3 * n++;
+        job[0] = static_cast<int>(i) + q;
+        job[1] = b2[q] & ~3;
+        job[2] = b3[q] | 3;
+      }
+    }
+  }
+  return n;
 }
 
-// The exact ray-circle intersections on the circles' beams, in map order (a later circle
-// takes a beam only when strictly nearer). Whole aligned blocks of four beams: a beam outside
+// The exact ray-circle intersections on the circles' beams, in the scan's circle order: a
+// circle takes a beam when strictly nearer, or as near and earlier in the map (so that any
+// order gives map order's result: the nearest hit, the first in the map among equals). Whole
+// aligned blocks of four beams: a beam outside
 // a circle's interval cannot hit it, so testing it changes nothing, and best / fid are padded
 // to a multiple of four (the padding beams are dropped).
-inline void cast_circles(const CircleArgs& a, const double* __restrict ux, const double* __restrict uy,
-                         double* __restrict best, double* __restrict fid) {
-  for (std::size_t j = 0; j < a.m; ++j) {
+inline void cast_circles(const CircleArgs& a, std::size_t jobs, const double* __restrict ux,
+                         const double* __restrict uy, double* __restrict best, double* __restrict fid) {
+  for (std::size_t g = 0; g < jobs; ++g) {
+    const int* job = a.jobs + 3 * g;
+    const std::size_t j = static_cast<std::size_t>(job[0]);
+    const int first = job[1], end = job[2];
     const double x = a.x[j], y = a.y[j], cc = a.cc[j], reach = a.reach[j], d2 = x * x + y * y;
-    const D oid = splat(static_cast<double>(a.id[j]));
+    // Skip the circle when every beam of its blocks already ends nearer (most circles behind
+    // the near ones); otherwise cast all its blocks: one branch per circle, not per block,
+    // which near-to-far order would make unpredictable.
+    M need = splat_mask(false);
+    for (int k = first; k <= end; k += W) {
+      const D far = load(best + k) + reach;
+      need |= far * far > d2;
+    }
+    if (!any(need)) continue;
+    const D oid = splat(static_cast<double>(a.ids[j]));
     const bool inside = cc <= 0;
-    for (int part = 0; part < 2; ++part) {
-      const int k0 = part == 0 ? a.k0[j] : a.k2[j], k1 = part == 0 ? a.k1[j] : a.k3[j];
-      if (k1 < k0) continue;
-      for (int k = k0 & ~3, end = k1 | 3; k <= end; k += W) {
-        const D bb = load(best + k);
-        const D far = bb + reach;
-        if (!any(far * far > d2)) continue;  // every beam of the block already ends nearer
-        const D b = x * load(ux + k) + y * load(uy + k);
-        const D disc = b * b - cc;
-        D t = b - vsqrt(disc < 0 ? splat(0.0) : disc);
-        if (inside) t = splat(0.0);
-        const M hit = (disc >= 0) & (t >= 0) & (t < bb);
-        store(best + k, hit ? t : bb);
-        store(fid + k, hit ? oid : load(fid + k));
-      }
+    for (int k = first; k <= end; k += W) {
+      const D bb = load(best + k);
+      const D b = x * load(ux + k) + y * load(uy + k);
+      const D disc = b * b - cc;
+      D t = b - vsqrt(disc < 0 ? splat(0.0) : disc);
+      if (inside) t = splat(0.0);
+      const D was = load(fid + k);
+      const M hit = (disc >= 0) & (t >= 0) & ((t < bb) | ((t == bb) & (oid < was)));
+      store(best + k, hit ? t : bb);
+      store(fid + k, hit ? oid : was);
     }
   }
 }
@@ -203,8 +309,8 @@ inline void cast_walls(const WallArgs& a, const double* __restrict ux, const dou
 
 // The kernels' entry points.
 void circles(const ScanFrame& f, const CircleArgs& c, const double* ux, const double* uy, double* best, double* fid) {
-  circle_ranges(f, c);
-  cast_circles(c, ux, uy, best, fid);
+  const std::size_t jobs = circle_ranges(f, c);
+  cast_circles(c, jobs, ux, uy, best, fid);
 }
 void walls(const WallArgs& w, const double* ux, const double* uy, double* best, double* fid) {
   cast_walls(w, ux, uy, best, fid);
