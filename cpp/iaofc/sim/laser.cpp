@@ -237,8 +237,24 @@ struct CircleArgs {
   const std::uint16_t* order;
   double *x, *y, *cc, *radius, *reach;
   int *ids;
-  int* jobs;  // out: (circle, first block's beam, last block's last beam) per beam range
+  // out: the casts to do, per range of beams: the circle (its place in the order), its first
+  // block's first beam and last block's last beam.
+  int *job_slot, *job_first, *job_end;
 };
+
+// For each mask of eight lanes, the set lanes in order (then zeros): the jobs' compaction.
+struct CompactLanes {
+  unsigned char lanes[256][8];
+  constexpr CompactLanes() : lanes() {
+    for (int m = 0; m < 256; ++m) {
+      int n = 0;
+      for (int q = 0; q < 8; ++q)
+        if (m >> q & 1) lanes[m][n++] = static_cast<unsigned char>(q);
+    }
+  }
+};
+constexpr CompactLanes kCompactLanesTable;
+constexpr const unsigned char (&kCompactLanes)[256][8] = kCompactLanesTable.lanes;
 
 // The map boundary's four walls as cast_walls (laser_kernels.inc) sees them: per wall its
 // distance p, its normal (sx, sy) in the sensor frame and whether it is within the range; per
@@ -311,7 +327,7 @@ void LaserScanner::CircleWork::resize(std::size_t m) {
   const std::size_t m8 = (m + 7) & ~std::size_t{7};  // whole blocks of eight circles (the float lanes)
   for (auto* v : {&x, &y, &cc, &radius, &reach}) v->resize(m8);
   id.resize(m8);
-  jobs.resize(6 * m8);  // up to two ranges per circle
+  for (auto* v : {&job_slot, &job_first, &job_end}) v->resize(2 * m8 + 8);  // two ranges per circle, and a block
 }
 
 void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q, LaserScan& out) const {
@@ -422,7 +438,7 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
     w.resize(m);
     const std::uint16_t* order = sc.circle_order ? sc.circle_order->from(o) : nullptr;
     const CircleArgs args{m,          sc.cx.data(),    sc.cy.data(), sc.cr.data(), sc.cid.data(), order,
-                          w.x.data(), w.y.data(),      w.cc.data(),  w.radius.data(), w.reach.data(), w.id.data(),  w.jobs.data()};
+                          w.x.data(), w.y.data(),      w.cc.data(),  w.radius.data(), w.reach.data(), w.id.data(),  w.job_slot.data(), w.job_first.data(), w.job_end.data()};
     (wide ? avx2::circles : baseline::circles)(frame, args, ux_.data(), uy_.data(), best, fid);
   }
   for (std::size_t i = 0; i < sc.ax.size(); ++i) {

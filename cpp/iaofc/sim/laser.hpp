@@ -124,7 +124,7 @@ class LaserScanner {
   // two beam ranges each.
   struct CircleWork {
     std::vector<double> x, y, cc, radius, reach;
-    std::vector<int> id, jobs;
+    std::vector<int> id, job_slot, job_first, job_end;
     void resize(std::size_t m);
   };
   mutable CircleWork circles_;

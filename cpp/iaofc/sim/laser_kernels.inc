@@ -131,6 +131,36 @@ inline F fatan2(F y, F x) {
   return y < 0 ? -a2 : a2;
 }
 
+inline bool any_lane(FM m) {
+  int r = 0;
+  for (int q = 0; q < FW; ++q) r |= m[q];
+  return r != 0;
+}
+// Appends the jobs (slot, first, end) of the lanes set in `take` to the job lists at n, in lane
+// order; returns the new count. The lists have room for FW more than the jobs.
+inline std::size_t append_jobs(const CircleArgs& a, std::size_t n, FM take, FM slot, FM first, FM end) {
+#if IAOFC_LASER_LANES == 4 && IAOFC_LASER_AVX2
+  // Eight lanes at once: a permutation that moves the taken lanes to the front.
+  const unsigned bits = static_cast<unsigned>(_mm256_movemask_ps(reinterpret_cast<__m256>(take)));
+  const __m256i perm = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(kCompactLanes[bits])));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(a.job_slot + n),
+                      _mm256_permutevar8x32_epi32(reinterpret_cast<__m256i>(slot), perm));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(a.job_first + n),
+                      _mm256_permutevar8x32_epi32(reinterpret_cast<__m256i>(first), perm));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(a.job_end + n),
+                      _mm256_permutevar8x32_epi32(reinterpret_cast<__m256i>(end), perm));
+  return n + static_cast<std::size_t>(__builtin_popcount(bits));
+#else
+  for (int q = 0; q < FW; ++q) {
+    a.job_slot[n] = slot[q];
+    a.job_first[n] = first[q];
+    a.job_end[n] = end[q];
+    n += take[q] != 0 ? 1 : 0;
+  }
+  return n;
+#endif
+}
+
 // The circles' beam ranges, W circles at a time, in two passes (each a short dependency
 // chain, so that the CPU overlaps many circles). A circle whose sensor is inside or close
 // (r^2 >= 0.49 d^2) tests every beam; one beyond the range or in the blind cone behind none;
@@ -184,6 +214,8 @@ inline std::size_t circle_ranges(const ScanFrame& f, const CircleArgs& a) {
   // more than the estimate's error) and the beam ranges.
   const float n1 = static_cast<float>(f.beams - 1), a0 = static_cast<float>(f.a0);
   const float inv_da = static_cast<float>(f.inv_da), pi = static_cast<float>(kPi);
+  F lane{};
+  for (int q = 0; q < FW; ++q) lane[q] = static_cast<float>(q);
   std::size_t n = 0;
   for (std::size_t i = 0; i < mf; i += FW) {
     const F x = to_float(a.x + i), y = to_float(a.y + i), cc = to_float(a.cc + i), r = to_float(a.radius + i);
@@ -201,26 +233,16 @@ inline std::size_t circle_ranges(const ScanFrame& f, const CircleArgs& a) {
     const F k2 = fceil_clamped((lo + shift - a0) * inv_da, -1.0f, n1 + 1);
     const F k3 = ffloor_clamped((hi + shift - a0) * inv_da, -1.0f, n1 + 1);
     const F zero = fsplat(0.0f), last = fsplat(n1), empty = fsplat(-1.0f);
-    int b0[FW], b1[FW], b2[FW], b3[FW];
-    fstore_int(b0, full ? zero : (k0 > 0 ? k0 : zero));
-    fstore_int(b1, none ? empty : (full ? last : (k1 < n1 ? k1 : last)));
-    fstore_int(b2, k2 > 0 ? k2 : zero);
-    fstore_int(b3, (none | full | ~wraps) ? empty : (k3 < n1 ? k3 : last));
+    const FM slot = __builtin_convertvector(lane, FM) + static_cast<int>(i);
+    const FM b0 = __builtin_convertvector(full ? zero : (k0 > 0 ? k0 : zero), FM);
+    const FM b1 = __builtin_convertvector(none ? empty : (full ? last : (k1 < n1 ? k1 : last)), FM);
+    const FM b2 = __builtin_convertvector(k2 > 0 ? k2 : zero, FM);
+    const FM b3 = __builtin_convertvector((none | full | ~wraps) ? empty : (k3 < n1 ? k3 : last), FM);
     // The casts to do (CircleArgs::jobs), for the circles that have beams only: the first
-    // and last block of four beams of each range.
-    for (int q = 0; q < FW; ++q) {
-      int* job = a.jobs + 3 * n;
-      job[0] = static_cast<int>(i) + q;
-      job[1] = b0[q] & ~3;
-      job[2] = b1[q] | 3;
-      n += b1[q] >= b0[q] ? 1 : 0;
-      if (b3[q] >= b2[q]) {  // rare: the interval crosses +-pi
-        job = a.jobs + 3 * n++;
-        job[0] = static_cast<int>(i) + q;
-        job[1] = b2[q] & ~3;
-        job[2] = b3[q] | 3;
-      }
-    }
+    // and last block of four beams of each range, appended in lane order.
+    n = append_jobs(a, n, b1 >= b0, slot, b0 & ~3, b1 | 3);
+    const FM second = b3 >= b2;
+    if (__builtin_expect(any_lane(second), 0)) n = append_jobs(a, n, second, slot, b2 & ~3, b3 | 3);  // crosses +-pi
   }
   return n;
 }
@@ -234,9 +256,8 @@ inline std::size_t circle_ranges(const ScanFrame& f, const CircleArgs& a) {
 inline void cast_circles(const CircleArgs& a, std::size_t jobs, const double* __restrict ux,
                          const double* __restrict uy, double* __restrict best, double* __restrict fid) {
   for (std::size_t g = 0; g < jobs; ++g) {
-    const int* job = a.jobs + 3 * g;
-    const std::size_t j = static_cast<std::size_t>(job[0]);
-    const int first = job[1], end = job[2];
+    const std::size_t j = static_cast<std::size_t>(a.job_slot[g]);
+    const int first = a.job_first[g], end = a.job_end[g];
     const double x = a.x[j], y = a.y[j], cc = a.cc[j], reach = a.reach[j], d2 = x * x + y * y;
     // Skip the circle when every beam of its blocks already ends nearer (most circles behind
     // the near ones); otherwise cast all its blocks: one branch per circle, not per block,
