@@ -196,6 +196,71 @@ def test_beam_kernels_give_the_same_bits_on_barn_worlds():
     assert _sim.laser_kernels() in ("avx2", "baseline")
 
 
+def test_scan_ties_go_to_the_first_in_the_map_from_every_cell(kernels):
+    # Two circles mirrored about a beam meet it at exactly the same distance. A scan visits the
+    # circles in its cell's near-to-far order, not the map's, so from half of these sensor
+    # positions the second circle of the map comes first: the first must still take the beam,
+    # as in the brute force (map order, strictly nearer takes). Beam 1 of 3 over 90 degrees
+    # points exactly along the heading, 0.
+    r = robot_config(3, 90.0, 30.0)
+    for k in range(60):
+        y0 = 6.0 + 0.013 * k
+        d = {"name": "mirror", "size": [8.0, 16.0], "start": [1.0, 1.0, 0.0], "goal": [7.0, 15.0],
+             "start_goal_clearance": 0.0,
+             "obstacles": [{"type": "circle", "center": [6.0, y0 + 0.3], "radius": 0.35},
+                           {"type": "circle", "center": [6.0, y0 - 0.3], "radius": 0.35}]}
+        m = sim.load_map(d)
+        got, ids = _sim.World(m.native).scan((2.0, y0, 0.0), r)
+        want, who = reference_scan(m, (2.0, y0, 0.0), 0.0, 3, 90.0, 30.0, 0.12)
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-9)
+        assert who[1] == 0 and int(ids[1]) == 0, y0
+
+
+def test_scan_of_an_empty_map_from_near_the_walls_and_corners(kernels):
+    # No obstacles: every beam ends on the boundary. Poses next to the walls and in the corners,
+    # every heading (the sensor inside: outside the map a scan is not defined); against the
+    # brute force.
+    d = {"name": "empty", "size": [8.0, 16.0], "start": [1.0, 1.0, 0.0], "goal": [7.0, 15.0],
+         "start_goal_clearance": 0.0, "obstacles": []}
+    m = sim.load_map(d)
+    w = _sim.World(m.native)
+    r = robot_config(1081, 270.0, 30.0)
+    rng = np.random.default_rng(9)
+    near = [0.001, 0.05, 0.3]
+    poses = [(x, y, float(th)) for x in near + [4.0] + [8 - e for e in near] for y in near + [8.0] + [16 - e for e in near]
+             for th in rng.uniform(-math.pi, math.pi, 3)]
+    poses += [(4.0, 8.0, k * math.pi / 4) for k in range(-4, 5)]
+    inside = [p for p in poses if 0 < p[0] + 0.12 * math.cos(p[2]) < 8 and 0 < p[1] + 0.12 * math.sin(p[2]) < 16]
+    assert len(inside) > 80
+    for pose in inside:
+        got, ids = w.scan(pose, r)
+        want, who = reference_scan(m, pose, 0.0, 1081, 270.0, 30.0, 0.12)
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-9)
+        assert np.array_equal(ids.astype(int), who)
+
+
+def test_scans_from_many_threads_at_once_equal_scans_alone():
+    # A World's scans share its per-cell circle orders, built on the first scan from each cell.
+    # Eight threads scan a fresh World at once from poses all over the map (so they build cells
+    # concurrently); every scan equals the same scan done alone on another World.
+    from concurrent.futures import ThreadPoolExecutor
+    from iaofc.sim import barn
+
+    m = barn.world(42)
+    r = robot_config()
+    alone = _sim.World(m.native)
+    poses = free_poses(alone, 160, np.random.default_rng(4), size=m.size)
+    want = [alone.scan(p, r) for p in poses]
+    shared = _sim.World(m.native)
+    chunks = [poses[k::8] for k in range(8)]
+    with ThreadPoolExecutor(8) as ex:
+        got = list(ex.map(lambda ps: [shared.scan(p, r) for p in ps], chunks))
+    for k, part in enumerate(got):
+        for (d0, i0), (d1, i1) in zip(part, want[k::8]):
+            assert np.array_equal(np.asarray(d0).view(np.uint64), np.asarray(d1).view(np.uint64))
+            assert np.array_equal(i0, i1)
+
+
 @pytest.mark.parametrize("pose", [(math.nan, 1.0, 0.0), (1.0, math.inf, 0.0), (1.0, 1.0, -math.inf)])
 def test_scan_refuses_a_non_finite_pose(pose):
     w = _sim.World(mixed_map().native)

@@ -295,36 +295,45 @@ inline void cast_circles(const CircleArgs& a, std::size_t jobs, const double* __
 inline void cast_walls(const WallArgs& a, const double* __restrict ux, const double* __restrict uy,
                        double* __restrict best, double* __restrict fid) {
   const D boundary = splat(static_cast<double>(kBoundaryId));
-  for (int k = 0; k < a.n4; k += W) {
-    const D u = load(ux + k), w = load(uy + k);
-    D b = load(best + k), id = load(fid + k);
+  for (int k = 0; k < a.n4;) {
+    // A run of blocks with the same mode.
     const int only = a.mode[k >> 2];
+    int end = k + 4;
+    while (end < a.n4 && a.mode[end >> 2] == only) end += 4;
     if (only >= 0) {
-      // The same rate as below: the axis's first wall's product, negated for its second.
-      const int w0 = only & ~1;
-      const D r0 = u * a.sx[w0] + w * a.sy[w0];
-      const D rate = (only & 1) ? -r0 : r0, pw = splat(a.p[only]);
-      const M hit = splat_mask(a.active[only]) & (rate > 0) & (pw < b * rate);
-      if (any(hit)) {
+      // Wall `only`'s rate: u . n in the sensor frame. Its normal is exactly the negative of
+      // its axis's first wall's, so this is exactly -r0 below for a second wall.
+      const double sx = a.sx[only], sy = a.sy[only];
+      const D pw = splat(a.p[only]);
+      for (; a.active[only] && k < end; k += W) {
+        const D b = load(best + k);
+        const D rate = load(ux + k) * sx + load(uy + k) * sy;
+        const M hit = (rate > 0) & (pw < b * rate);
+        if (!any(hit)) continue;
         store(best + k, hit ? pw / rate : b);
-        store(fid + k, hit ? boundary : id);
+        store(fid + k, hit ? boundary : load(fid + k));
       }
+      k = end;
       continue;
     }
-    for (int axis = 0; axis < 2; ++axis) {
-      const int w0 = 2 * axis, w1 = w0 + 1;
-      // The rate of the axis's second wall is exactly -r0 (its normal is -n), so one product.
-      const D r0 = u * a.sx[w0] + w * a.sy[w0];
-      const M first = r0 > 0;
-      const D rate = first ? r0 : -r0, pw = first ? splat(a.p[w0]) : splat(a.p[w1]);
-      const M on = first ? splat_mask(a.active[w0]) : splat_mask(a.active[w1]);
-      const M hit = on & (rate > 0) & (pw < b * rate);
-      if (!any(hit)) continue;
-      b = hit ? pw / rate : b;
-      id = hit ? boundary : id;
+    for (; k < end; k += W) {
+      const D u = load(ux + k), w = load(uy + k);
+      D b = load(best + k), id = load(fid + k);
+      for (int axis = 0; axis < 2; ++axis) {
+        const int w0 = 2 * axis, w1 = w0 + 1;
+        // The rate of the axis's second wall is exactly -r0 (its normal is -n), so one product.
+        const D r0 = u * a.sx[w0] + w * a.sy[w0];
+        const M first = r0 > 0;
+        const D rate = first ? r0 : -r0, pw = first ? splat(a.p[w0]) : splat(a.p[w1]);
+        const M on = first ? splat_mask(a.active[w0]) : splat_mask(a.active[w1]);
+        const M hit = on & (rate > 0) & (pw < b * rate);
+        if (!any(hit)) continue;
+        b = hit ? pw / rate : b;
+        id = hit ? boundary : id;
+      }
+      store(best + k, b);
+      store(fid + k, id);
     }
-    store(best + k, b);
-    store(fid + k, id);
   }
 }
 
