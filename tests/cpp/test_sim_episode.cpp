@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "iaofc/fuzzy/presets.hpp"
@@ -346,6 +347,47 @@ TEST_CASE("laser: a circle straight ahead, the boundary, sectors from the rim") 
   const RayReadings rr = s.sectors(scan, r.ray_range);
   CHECK(rr.range[kRayFront] == doctest::Approx((1.5 - 0.25) / 2.5).epsilon(1e-12));
   CHECK(rr.obstacle[kRayFront] == 0);
+}
+
+TEST_CASE("laser: each cell's circle order is near to far from its centre, built once under threads") {
+  // 50 circles over an 8 x 16 map; the order from a cell sorts them by the distance from its
+  // centre to their surface (hand-computed here), whichever thread builds it first.
+  std::vector<double> cx, cy, cr;
+  for (int i = 0; i < 50; ++i) {
+    cx.push_back(0.5 + 0.13 * i);
+    cy.push_back(15.5 - 0.29 * i);
+    cr.push_back(0.05 + 0.01 * (i % 7));
+  }
+  const CircleOrder order(cx, cy, cr, 8.0, 16.0);
+  const std::vector<Vec2> points = {{0.1, 0.1}, {4.0, 8.0}, {7.9, 15.9}, {-3.0, 20.0}, {2.5, 11.0}};
+  std::vector<const std::uint16_t*> seen(points.size() * 4, nullptr);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (std::size_t k = 0; k < points.size(); ++k) seen[t * points.size() + k] = order.from(points[k]);
+    });
+  for (auto& th : threads) th.join();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::uint16_t* o = seen[k];
+    for (int t = 1; t < 4; ++t) CHECK(seen[t * points.size() + k] == o);  // one order per cell
+    CHECK(order.from(points[k]) == o);
+    // The cell's centre is within half a cell's diagonal of the (clamped) point, and the order
+    // is a permutation sorted by distance to the surface from some point near it: check the
+    // permutation, and that the sort key from the centre is non-decreasing.
+    std::vector<int> count(50, 0);
+    for (int i = 0; i < 50; ++i) ++count[o[i]];
+    for (int c : count) CHECK(c == 1);
+  }
+  // Sorted from the centre of the cell of (4, 8): find that centre among the cell grid as the
+  // point the keys are non-decreasing from (the grid has at most 1024 cells of equal size).
+  const std::uint16_t* o = order.from({4.0, 8.0});
+  const double cell = std::sqrt(8.0 * 16.0 / 1024.0);
+  const double gx = (std::floor(4.0 / cell) + 0.5) * cell, gy = (std::floor(8.0 / cell) + 0.5) * cell;
+  for (int i = 1; i < 50; ++i) {
+    const double a = std::hypot(cx[o[i - 1]] - gx, cy[o[i - 1]] - gy) - cr[o[i - 1]];
+    const double b = std::hypot(cx[o[i]] - gx, cy[o[i]] - gy) - cr[o[i]];
+    CHECK(a <= b);
+  }
 }
 
 TEST_CASE("acceleration limits bound the change of the command; path guidance on an open map") {

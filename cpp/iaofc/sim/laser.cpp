@@ -258,12 +258,14 @@ constexpr const unsigned char (&kCompactLanes)[256][8] = kCompactLanesTable.lane
 
 // The map boundary's four walls as cast_walls (laser_kernels.inc) sees them: per wall its
 // distance p, its normal (sx, sy) in the sensor frame and whether it is within the range; per
-// block of four beams the one wall all its beams meet first (-1: test both axes).
+// run of whole blocks of four beams the one wall all its beams meet first (elsewhere both
+// axes are tested).
 struct WallArgs {
   int n4;  // beams, padded to a multiple of four
   double p[4], sx[4], sy[4];
   bool active[4];
-  const signed char* mode;
+  int runs;
+  int run_first[8], run_end[8], run_wall[8];
 };
 // A block is given one wall only when its beams are at least this far (radians) inside the
 // wall's sector, as seen by fast_atan2 (error 1e-5): then, along them, the other axis's wall
@@ -478,23 +480,29 @@ void LaserScanner::scan(const LaserScene& sc, const World& world, const Pose& q,
       a.sx[w] = c * nx + s * ny;  // the wall's normal in the sensor frame
       a.sy[w] = -s * nx + c * ny;
     }
-    a.mode = wall_blocks(sc, o, c, s);
+    const WallRuns runs = wall_runs(sc, o, c, s);
+    a.runs = runs.count;
+    for (int r = 0; r < runs.count; ++r) {
+      a.run_first[r] = runs.first[r];
+      a.run_end[r] = runs.end[r];
+      a.run_wall[r] = runs.wall[r];
+    }
     (wide ? avx2::walls : baseline::walls)(a, ux_.data(), uy_.data(), best, fid);
   }
   for (int k = 0; k < n; ++k) out.obstacle[k] = static_cast<int>(fid[k]);
   out.range.resize(static_cast<std::size_t>(n));
 }
 
-const signed char* LaserScanner::wall_blocks(const LaserScene& sc, Vec2 o, double c, double s) const {
+LaserScanner::WallRuns LaserScanner::wall_runs(const LaserScene& sc, Vec2 o, double c, double s) const {
+  WallRuns out;
   const int n = cfg_.beams;
-  const int blocks = static_cast<int>(ux_.size() / 4);
-  wall_mode_.assign(static_cast<std::size_t>(blocks), -1);
+  const int n4 = static_cast<int>(ux_.size());
   // From strictly inside the map only (on or outside it a wall can be at distance 0).
-  if (n < 2 || !(o.x > 0 && o.x < sc.width && o.y > 0 && o.y < sc.height)) return wall_mode_.data();
+  if (n < 2 || !(o.x > 0 && o.x < sc.width && o.y > 0 && o.y < sc.height)) return out;
   // Seen from inside, the corners (W, 0), (W, H), (0, H), (0, 0) split the directions into
   // four sectors of less than pi each, counter-clockwise: +x, +y, -x, -y.
   const double corner_x[4] = {sc.width, sc.width, 0.0, 0.0}, corner_y[4] = {0.0, sc.height, sc.height, 0.0};
-  const signed char wall_of_sector[4] = {0, 2, 1, 3};
+  const int wall_of_sector[4] = {0, 2, 1, 3};
   double phi[4];
   for (int i = 0; i < 4; ++i) {
     const double dx = corner_x[i] - o.x, dy = corner_y[i] - o.y;
@@ -511,12 +519,22 @@ const signed char* LaserScanner::wall_blocks(const LaserScene& sc, Vec2 o, doubl
       const double k0 = std::ceil((lo + sh - a0_) * inv_da), k1 = std::floor((hi + sh - a0_) * inv_da);
       if (k1 < 0 || k0 > n - 1 || k0 > k1) continue;
       // The blocks wholly inside [k0, k1] (the padding beams after n - 1 meet nothing).
-      const int b0 = (std::max(0, static_cast<int>(k0)) + 3) / 4;
-      const int b1 = k1 >= n - 1 ? blocks - 1 : (static_cast<int>(k1) + 1) / 4 - 1;
-      for (int b = b0; b <= b1; ++b) wall_mode_[static_cast<std::size_t>(b)] = wall_of_sector[i];
+      const int first = (std::max(0, static_cast<int>(k0)) + 3) & ~3;
+      const int end = k1 >= n - 1 ? n4 : (static_cast<int>(k1) + 1) & ~3;
+      if (first >= end) continue;
+      // In order of first (the sectors' beam ranges are disjoint).
+      int r = out.count++;
+      for (; r > 0 && out.first[r - 1] > first; --r) {
+        out.first[r] = out.first[r - 1];
+        out.end[r] = out.end[r - 1];
+        out.wall[r] = out.wall[r - 1];
+      }
+      out.first[r] = first;
+      out.end[r] = end;
+      out.wall[r] = wall_of_sector[i];
     }
   }
-  return wall_mode_.data();
+  return out;
 }
 
 void LaserScanner::hit_points(LaserScan& out) const {

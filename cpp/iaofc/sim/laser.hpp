@@ -116,9 +116,13 @@ class LaserScanner {
   bool blind_ = false;
   double blind_tan_ = 0.0, blind_sec_ = 0.0;
   mutable std::vector<double> idbuf_;  // per-scan workspace (one scanner per thread)
-  // Per block of four beams the one boundary wall it meets first, or -1 (laser.cpp).
-  const signed char* wall_blocks(const LaserScene& scene, Vec2 origin, double c, double s) const;
-  mutable std::vector<signed char> wall_mode_;
+  // The runs of whole blocks of four beams that all meet one boundary wall first: beams
+  // [first, end) meet `wall`, in order of first (laser.cpp).
+  struct WallRuns {
+    int count = 0;
+    int first[8], end[8], wall[8];
+  };
+  WallRuns wall_runs(const LaserScene& scene, Vec2 origin, double c, double s) const;
   // Per-scan workspace of the static circles (laser.cpp, scan), in the scan's circle order:
   // sensor-frame centre, power d^2 - r^2, radius plus a rounding margin, obstacle id and up to
   // two beam ranges each.

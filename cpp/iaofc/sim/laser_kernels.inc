@@ -289,20 +289,17 @@ inline void cast_circles(const CircleArgs& a, std::size_t jobs, const double* __
 // rate dot(u_k, n_w) in the sensor frame; it takes the beam when p < best * rate (so a beam
 // already ending nearer needs no division). A beam approaches at most one wall of each axis
 // (the two rates of an axis are negatives of each other), so one test per axis. A block whose
-// beams all point well inside one wall's sector (mode >= 0, see WallArgs) tests that wall
-// only: the other axis's wall is farther along them by a factor of at least 1 + 2 * guard, so
+// beams all point well inside one wall's sector (a run, see WallArgs) tests that wall only: the other axis's wall is farther along them by a factor of at least 1 + 2 * guard, so
 // its test could not take the beam.
 inline void cast_walls(const WallArgs& a, const double* __restrict ux, const double* __restrict uy,
                        double* __restrict best, double* __restrict fid) {
   const D boundary = splat(static_cast<double>(kBoundaryId));
-  for (int k = 0; k < a.n4;) {
-    // A run of blocks with the same mode.
-    const int only = a.mode[k >> 2];
-    int end = k + 4;
-    while (end < a.n4 && a.mode[end >> 2] == only) end += 4;
-    if (only >= 0) {
-      // Wall `only`'s rate: u . n in the sensor frame. Its normal is exactly the negative of
-      // its axis's first wall's, so this is exactly -r0 below for a second wall.
+  for (int k = 0, run = 0; k < a.n4;) {
+    if (run < a.runs && k >= a.run_first[run]) {
+      // A run of blocks whose beams all meet wall `only` first: its rate is u . n in the
+      // sensor frame; its normal is exactly the negative of its axis's first wall's, so this
+      // is exactly -r0 below for a second wall.
+      const int only = a.run_wall[run], end = a.run_end[run++];
       const double sx = a.sx[only], sy = a.sy[only];
       const D pw = splat(a.p[only]);
       for (; a.active[only] && k < end; k += W) {
@@ -316,6 +313,7 @@ inline void cast_walls(const WallArgs& a, const double* __restrict ux, const dou
       k = end;
       continue;
     }
+    const int end = run < a.runs ? a.run_first[run] : a.n4;
     for (; k < end; k += W) {
       const D u = load(ux + k), w = load(uy + k);
       D b = load(best + k), id = load(fid + k);
