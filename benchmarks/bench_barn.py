@@ -4,7 +4,8 @@
    iaofc's analytic scan (World.scan) against the same 1081 beams cast one by one with Box2D
    (World.cast_ray), side by side, in CPU microseconds per scan (best of several passes; CPU
    time, so other load on a shared machine counts less), with the beam kernels this CPU runs
-   (AVX2 where it has it) and with the baseline ones. Target: <= 10 us per scan.
+   (AVX2 where it has it) and with the baseline ones; and from poses along the world's reference
+   path every 5 cm (what an episode sees). Target: <= 10 us per scan.
 2. Control steps per second with the laser: run_batch with robot="jackal", guidance="path" and
    the Table 1 controller (and APF) on the worlds, 1 and 2 threads, per CPU second and wall.
 3. With --protocol: the wall time of BARN's full test protocol (50 test worlds x 10 runs,
@@ -35,6 +36,20 @@ def free_poses(world, n, rng):
         x, y, th = rng.uniform(0.3, 7.7), rng.uniform(0.3, 15.7), rng.uniform(-math.pi, math.pi)
         if not world.disc_collides([x, y], 0.267):
             out.append((x, y, th))
+    return out
+
+
+def path_poses(m, step=0.05):
+    """Poses along the world's reference path from start to goal, every `step` m, heading along
+    it: what an episode's scans see (a scan's cost depends on where the sensor is)."""
+    pts = [np.asarray(m.start, float)] + [np.asarray(q, float) for q in m.path] + [np.asarray(m.goal, float)]
+    out = []
+    for a, b in zip(pts[:-1], pts[1:]):
+        length = float(np.linalg.norm(b - a))
+        if length < 1e-9:
+            continue
+        th = math.atan2(b[1] - a[1], b[0] - a[0])
+        out += [(float(q[0]), float(q[1]), th) for q in (a + (b - a) * t / length for t in np.arange(0, length, step))]
     return out
 
 
@@ -93,7 +108,8 @@ def main() -> None:
     maps = []
     kernels = _sim.laser_kernels()
     print(f"1081-beam scan (UST-10: 270 deg, 30 m), CPU us per scan, best of passes; kernels: {kernels}")
-    print(f"{'world':>14} {'obstacles':>9} {'iaofc scan':>11} {'baseline':>10} {'Box2D rays':>11} {'ratio':>7}")
+    print(f"{'world':>14} {'obstacles':>9} {'iaofc scan':>11} {'baseline':>10} {'Box2D rays':>11} {'ratio':>7} "
+          f"{'on the path':>12}")
     for i in args.worlds:
         m = barn.world(i)
         maps.append(m)
@@ -104,8 +120,9 @@ def main() -> None:
         t_base = _sim.time_scans(w, robot, poses, 10)
         _sim.force_baseline_laser_kernels(False)
         t_box = _sim.time_scans(w, robot, poses[: max(10, args.poses // 10)], 3, box2d=True)
+        t_path = _sim.time_scans(w, robot, path_poses(m), 10)
         print(f"{m.name:>14} {len(m.obstacles):>9} {t_scan * 1e6:>9.1f} us {t_base * 1e6:>7.1f} us "
-              f"{t_box * 1e6:>8.0f} us {t_box / t_scan:>6.1f}x")
+              f"{t_box * 1e6:>8.0f} us {t_box / t_scan:>6.1f}x {t_path * 1e6:>9.1f} us")
     print()
     print("control steps with the laser (robot='jackal', guidance='path'), 8 noise seeds per world "
           "(planning and World building included)")
