@@ -9,12 +9,14 @@
 2. Control steps per second with the laser: run_batch with robot="jackal", guidance="path" and
    the Table 1 controller (and APF) on the worlds, 1 and 2 threads, per CPU second and wall.
 3. With --protocol: the wall time of BARN's full test protocol (50 test worlds x 10 runs,
-   barn.evaluate's defaults) per controller on --threads threads (target: <= 30 s per controller
+   barn.evaluate's defaults plus the options docs/barn.md's rows are reported with,
+   iaofc.reproduce.barn.OPTIONS; --options defaults for evaluate's defaults alone) per
+   controller on --threads threads (target: <= 30 s per controller
    on 2 cores), with the CPU time of the process, the steps simulated and the summary; the
    worlds are parsed first and timed apart.
 
     python benchmarks/bench_barn.py [--worlds 0 150 299] [--poses 200]
-    python benchmarks/bench_barn.py --protocol [--runs 10] [--threads 2] [--controllers table1,type1,apf,dwa]
+    python benchmarks/bench_barn.py --protocol [--runs 10] [--threads 2] [--controllers table1,type1,apf,dwa] [--options reported|defaults]
 """
 from __future__ import annotations
 
@@ -68,9 +70,14 @@ def step_rate(maps, ctrl, threads, seeds=8, guidance="path"):
     return steps / dt, steps / dc, steps, r.success_rate()[0]
 
 
-def protocol_times(runs: int, threads: int, controllers: str, n_worlds: int = 50) -> None:
+def protocol_times(runs: int, threads: int, controllers: str, n_worlds: int = 50, options: str = "reported") -> None:
     """Part 3: barn.evaluate on the test worlds per controller, wall and CPU seconds."""
     import os
+
+    from iaofc.reproduce.barn import OPTIONS
+
+    extra = dict(OPTIONS) if options == "reported" else {}
+    print(f"options: {extra or 'barn.evaluate defaults'}")
 
     ws = barn.worlds("test")[:n_worlds]
     t0, c0 = time.perf_counter(), time.process_time()
@@ -82,7 +89,7 @@ def protocol_times(runs: int, threads: int, controllers: str, n_worlds: int = 50
     for name in controllers.split(","):
         c = barn.controller(name.strip())
         t0, c0 = time.perf_counter(), time.process_time()
-        r = barn.evaluate(c, ws, runs=runs, threads=threads, progress=False)
+        r = barn.evaluate(c, ws, runs=runs, threads=threads, progress=False, **extra)
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         steps = sum(x["steps"] for x in r.runs)
         print(f"| {name} | {len(ws)} x {runs} | {wall:.1f} | {cpu:.1f} | {steps} | "
@@ -97,11 +104,13 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=10, help="--protocol: runs per test world")
     ap.add_argument("--threads", type=int, default=2, help="--protocol: threads")
     ap.add_argument("--test-worlds", type=int, default=50, help="--protocol: the first k test worlds (50: all)")
+    ap.add_argument("--options", choices=("reported", "defaults"), default="reported",
+                    help="--protocol: docs/barn.md's OPTIONS (reported) or barn.evaluate's defaults alone")
     ap.add_argument("--controllers", default="table1,type1,apf,dwa",
                     help="--protocol: names for barn.controller or .fis paths, comma-separated")
     args = ap.parse_args()
     if args.protocol:
-        protocol_times(args.runs, args.threads, args.controllers, args.test_worlds)
+        protocol_times(args.runs, args.threads, args.controllers, args.test_worlds, args.options)
         return
     robot = jackal_robot()
     rng = np.random.default_rng(0)
