@@ -81,7 +81,9 @@ struct LaserScan {
 // Beam geometry for one LaserConfig (and robot radius): the beam directions in the sensor
 // frame and, per beam, how far the robot's rim is along it (so readings are from the rim,
 // like the three rays). Build once per configuration; scan() allocates nothing once `out`
-// has been used for a scan of this many beams.
+// has been used for a scan of this many beams, except the first scan from a cell of the
+// scene's CircleOrder, which builds that cell's order. One scanner per thread (it keeps
+// per-scan workspace); many may scan one scene at once.
 class LaserScanner {
  public:
   LaserScanner() = default;
