@@ -797,7 +797,7 @@ _ODD_ARRAYS = st.sampled_from([
 def test_evaluate_odd_arrays(x, method, threads, interval, which):
     fis = [paper_controller(1), paper_controller(1).to_type1(), _sugeno_system(), _shapes_system()][which]
     try:
-        y = fis.evaluate(x, method=method, num_threads=threads, interval=interval)
+        y = fis.evaluate(x, method=method, threads=threads, interval=interval)
     except (ValueError, TypeError) as e:
         assert str(e).strip()
         return
@@ -965,8 +965,8 @@ def test_regression_thread_counts_libgomp_cannot_create(worker):
     from iaofc import optim
     X = np.full((100, 6), 0.5)
     for n in (10**6, 10**20):
-        with pytest.raises(ValueError, match=r"num_threads must be in \[0, 1024\]"):
-            paper_controller(1).evaluate(X, num_threads=n)
+        with pytest.raises(ValueError, match=r"threads must be in \[0, 1024\]"):
+            paper_controller(1).evaluate(X, threads=n)
         with pytest.raises(ValueError, match=r"set_num_threads: n must be in \[1, 1024\]"):
             optim.set_num_threads(n)
         r = worker.run("batch", [0, 1], n)

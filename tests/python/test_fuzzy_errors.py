@@ -36,8 +36,8 @@ def test_wrong_shapes_and_dtypes(fis):
         fis.evaluate(np.ones(6, dtype=complex))
     with pytest.raises(TypeError, match="real numbers"):
         fis.evaluate([None] * 6)
-    with pytest.raises(ValueError, match="num_threads"):
-        fis.evaluate(np.ones((2, 6)), num_threads=-1)
+    with pytest.raises(ValueError, match="threads must be in"):
+        fis.evaluate(np.ones((2, 6)), threads=-1)
 
 
 def test_invalid_mf_parameters_name_variable_mf_value():

@@ -208,7 +208,7 @@ def test_batch_equals_single_and_threads_agree():
     fis = paper_controller(1)
     X = random_inputs(300, 3)
     y, yl, yr = fis.evaluate(X, interval=True)
-    y1 = fis.evaluate(X, num_threads=1)
+    y1 = fis.evaluate(X, threads=1)
     np.testing.assert_array_equal(y, y1)
     for i in range(0, 300, 7):
         a, b, c = fis.evaluate(X[i], interval=True)

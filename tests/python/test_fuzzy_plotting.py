@@ -7,7 +7,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from iaofc.fuzzy import paper_controller, plot_membership, plot_output
-from iaofc.fuzzy.report import SITUATIONS, run, situation_table
+from iaofc.reproduce.controller import SITUATIONS, run, situation_table
 
 
 def test_plot_membership_one_panel_per_variable():

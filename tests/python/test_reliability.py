@@ -157,7 +157,7 @@ def test_lone_surrogates_are_value_errors_naming_the_item(call, item):
 def test_tune_type1(threads):
     # used to raise "a type-1 system needs scale 1 and lag 0, got ... lag [0.2 0.2]"
     r = iaofc.tune(paper_controller(1), ["static-simple"], type1=True, pop_size=5, max_iter=2,
-                   progress=False, n_threads=threads)
+                   progress=False, threads=threads)
     assert np.isfinite(r.cost) and r.cost <= r.initial_cost
     # the cost is the type-1 controller's: driving the type-1 form of the result gives it
     t1 = r.controller.to_type1() if hasattr(r.controller, "to_type1") else r.controller
@@ -165,7 +165,7 @@ def test_tune_type1(threads):
     assert e.cost == pytest.approx(r.cost, rel=1e-12)
     # and the same on the other thread count (bit-identical)
     other = iaofc.tune(paper_controller(1), ["static-simple"], type1=True, pop_size=5, max_iter=2,
-                       progress=False, n_threads=3 - threads)
+                       progress=False, threads=3 - threads)
     assert other.cost == r.cost
 
 

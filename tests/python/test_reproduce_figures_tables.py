@@ -17,7 +17,7 @@ from iaofc.fuzzy import paper_controller  # noqa: E402
 from iaofc.reproduce import benchmarks as rb  # noqa: E402
 from iaofc.reproduce.report import csv_cell, markdown_table, write_csv  # noqa: E402
 from iaofc.sim.plotting import plot_dynamic_track, plot_map  # noqa: E402
-from iaofc.sim.report import failure_note  # noqa: E402
+from iaofc.reproduce.navigation import failure_note  # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -61,7 +61,7 @@ def test_gif(tmp_path, dynamic_episode):
 def test_report_dynamic_writes_pictures_and_metrics(tmp_path):
     import json
 
-    from iaofc.sim import report
+    from iaofc.reproduce import navigation as report
 
     ctrls = {"IT2 Table 1": fuzzy.paper_controller(1), "APF": sim.APF()}
     files = report.run_dynamic(tmp_path, ctrls, gif=False)
@@ -76,7 +76,7 @@ def test_report_dynamic_writes_pictures_and_metrics(tmp_path):
 
 def test_report_progress_accepts_a_flag_or_a_callable(capsys):
     # `iaofc reproduce` passes progress=True to every part; the sim report must print, not call it.
-    from iaofc.sim.report import progress_callback
+    from iaofc.reproduce.navigation import progress_callback
 
     progress_callback(True)("static-simple")
     assert "sim: static-simple" in capsys.readouterr().out

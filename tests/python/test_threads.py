@@ -66,9 +66,9 @@ def _rows(fis, n, seed=0):
 def test_shared_system_evaluated_by_threads_gives_the_serial_values():
     fis = paper_controller(7)
     X = _rows(fis, 3000)
-    want = fis.evaluate(X, num_threads=1)
+    want = fis.evaluate(X, threads=1)
     singles = [fis.evaluate(X[k]) for k in range(N_THREADS)]
-    got = _in_threads(lambda k: (fis.evaluate(X, num_threads=2), fis.evaluate(X[k])))
+    got = _in_threads(lambda k: (fis.evaluate(X, threads=2), fis.evaluate(X[k])))
     for k, (batch, single) in enumerate(got):
         np.testing.assert_array_equal(batch, want)
         assert single == singles[k]
@@ -127,7 +127,7 @@ def test_a_batch_evaluates_one_state_of_the_system():
     t = threading.Thread(target=flip)
     t.start()
     try:
-        outs = [fis.evaluate(X, num_threads=2) for _ in range(15)]  # one native call each
+        outs = [fis.evaluate(X, threads=2) for _ in range(15)]  # one native call each
     finally:
         stop.set()
         t.join()
@@ -140,8 +140,10 @@ def test_tuning_run_refuses_a_second_thread():
     from iaofc.tuning import ParameterSpace
 
     space = ParameterSpace(paper_controller(1), radius=0.1)
-    prob = _ct.NavigationProblem(space.native, [sim.load_map("static-complex").native], [0], 2000, 10.0,
-                                 0.0, 0.0, False, False, 1)
+    o = _ct.NavigationOptions()
+    o.episode = sim.episode.episode_options(0, max_steps=2000, goal_tolerance=10.0)
+    o.seeds, o.threads = [0], 1
+    prob = _ct.NavigationProblem(space.native, [sim.load_map("static-complex").native], o)
     run = _ct.TuningRun(prob, "IAO", 10, 3, 1)
     running, finished, seen = threading.Event(), threading.Event(), {"refused": [], "read": 0}
 
@@ -201,7 +203,7 @@ def test_run_many_and_minimize_from_threads_are_independent():
 
 
 def test_tune_from_threads_gives_the_serial_result():
-    kw = dict(pop_size=4, max_iter=2, seed=5, progress=False, n_threads=1)
+    kw = dict(pop_size=4, max_iter=2, seed=5, progress=False, threads=1)
     want = iaofc.tune(paper_controller(1), ["static-simple"], **kw).cost
     got = _in_threads(lambda k: iaofc.tune(paper_controller(1), ["static-simple"], **kw).cost, n=3)
     assert got == [want] * 3

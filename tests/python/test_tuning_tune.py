@@ -40,7 +40,7 @@ def test_tuning_improves_table1_on_static_complex(tuned):
     assert tuned.cost < start["cost"]
     # Independent check of the reported cost: rerun the tuned controller's episode and apply
     # the spec's formula to its metrics.
-    metrics, _ = _inputs.run_episode(tuned.controller, "static-complex", trace=False)
+    metrics = iaofc.sim.run_episode(_inputs.load_map("static-complex"), tuned.controller).metrics()
     assert tuned.cost == pytest.approx(_spec_cost(metrics, "static-complex"), rel=1e-12)
     assert tuned.metrics["static-complex"]["path_length"] == pytest.approx(metrics["path_length"])
     # Convergence history: one entry per iteration, never increasing, ends at the cost.
@@ -67,9 +67,9 @@ def test_result_round_trips(tuned, tmp_path):
 
 
 def test_same_seed_same_result_and_thread_count_independent():
-    a = tune("table1", "static-simple", seed=3, n_threads=1, **SMALL)
-    b = tune("table1", "static-simple", seed=3, n_threads=2, **SMALL)
-    c = tune("table1", "static-simple", seed=4, n_threads=2, **SMALL)
+    a = tune("table1", "static-simple", seed=3, threads=1, **SMALL)
+    b = tune("table1", "static-simple", seed=3, threads=2, **SMALL)
+    c = tune("table1", "static-simple", seed=4, threads=2, **SMALL)
     assert np.array_equal(a.x, b.x) and np.array_equal(a.history, b.history)
     assert a.nfev == b.nfev
     assert not np.array_equal(a.x, c.x)
