@@ -12,25 +12,20 @@ namespace iaofc::sim {
 using core::number_text;
 namespace {
 using core::kPi;
-// The smallest squared distance from (x, y) to the points (inf if none). Four running minima
-// so that the loop pipelines and vectorises; a minimum does not depend on the order (squared
-// distances are never NaN or -0), so the result is the one a single running minimum gives.
-double nearest_d2(const Vec2* p, std::size_t n, double x, double y) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  double m[4] = {kInf, kInf, kInf, kInf};
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (int l = 0; l < 4; ++l) {
-      const double dx = p[i + l].x - x, dy = p[i + l].y - y;
-      const double d = dx * dx + dy * dy;
-      m[l] = d < m[l] ? d : m[l];
-    }
-  for (; i < n; ++i) {
-    const double dx = p[i].x - x, dy = p[i].y - y;
-    const double d = dx * dx + dy * dy;
-    m[0] = d < m[0] ? d : m[0];
-  }
-  return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
+// Rollout steps of dt, but at most kMaxRollout of them (a tiny dt or a long horizon would
+// otherwise make one command take hours): then horizon / kMaxRollout each.
+constexpr double kMaxRollout = 1000;
+int rollout_steps(double horizon, double dt) {
+  return static_cast<int>(std::clamp(std::ceil(horizon / dt), 1.0, kMaxRollout));
+}
+double square(double x) { return x * x; }
+// norm(d) <= reach, decided from d's squared length where that is far from the boundary (the
+// exact hypot only within rounding of it).
+bool within(Vec2 d, double reach) {
+  const double d2 = d.x * d.x + d.y * d.y, r2 = reach * reach;
+  if (d2 < r2 * (1.0 - 1e-9)) return true;
+  if (d2 > r2 * (1.0 + 1e-9)) return false;
+  return norm(d) <= reach;
 }
 void positive(double x, const char* name) {
   if (!(std::isfinite(x) && x > 0)) throw std::invalid_argument(std::string(name) + ": must be > 0, got " + number_text(x));
@@ -66,8 +61,11 @@ void DWA::reset(const EpisodeContext& ctx) {
   if (std::isnan(p_.safety_margin)) e_.safety_margin = 3.0 * r.radius / 5.0;
   memory_.clear();
   near_.clear();
-  near_.reserve(static_cast<std::size_t>(p_.memory_steps) * kNumRays +
-                static_cast<std::size_t>(std::max(0, r.laser.beams)));
+  const std::size_t points = static_cast<std::size_t>(p_.memory_steps) * kNumRays +
+                             static_cast<std::size_t>(std::max(0, r.laser.beams));
+  near_.reserve(points);
+  nearest_.reserve(points);
+  arc_.reserve(static_cast<std::size_t>(p_.omega_samples) * static_cast<std::size_t>(rollout_steps(e_.horizon, r.dt)));
 }
 
 Command DWA::command(const Observation& obs) {
@@ -78,12 +76,8 @@ Command DWA::command(const Observation& obs) {
   const double v_lo = std::max(0.0, obs.v - p_.v_accel * dt), v_hi = std::min(robot_.v_max, obs.v + p_.v_accel * dt);
   const double w_lo = std::max(-robot_.omega_max, obs.omega - p_.omega_accel * dt);
   const double w_hi = std::min(robot_.omega_max, obs.omega + p_.omega_accel * dt);
-  // Rollout steps of dt, but at most kMaxRollout of them (a tiny dt or a long horizon would
-  // otherwise make one command take hours): then horizon / kMaxRollout each.
-  constexpr double kMaxRollout = 1000;
-  const double n_want = std::ceil(p_.horizon / dt);
-  const int n_roll = static_cast<int>(std::clamp(n_want, 1.0, kMaxRollout));
-  const double roll_dt = n_want > kMaxRollout ? p_.horizon / kMaxRollout : dt;
+  const int n_roll = rollout_steps(p_.horizon, dt);
+  const double roll_dt = std::ceil(p_.horizon / dt) > kMaxRollout ? p_.horizon / kMaxRollout : dt;
   // Only remembered points a rollout can come near matter.
   const double reach = v_hi * p_.horizon + robot_.radius + p_.clearance_cap;
   near_.clear();
@@ -93,7 +87,7 @@ Command DWA::command(const Observation& obs) {
     // beams on one obstacle are millimetres apart; the rollouts cost points x samples).
     const double gap2 = 0.0625 * robot_.radius * robot_.radius;
     for (const Vec2& pnt : obs.scan->points) {
-      if (norm(pnt - here) > reach) continue;
+      if (!within(pnt - here, reach)) continue;
       if (!near_.empty()) {
         const double dx = pnt.x - near_.back().x, dy = pnt.y - near_.back().y;
         if (dx * dx + dy * dy < gap2) continue;
@@ -102,27 +96,75 @@ Command DWA::command(const Observation& obs) {
     }
   } else {
     for (std::size_t m = 0; m < memory_.size(); ++m)
-      if (norm(memory_[m] - here) <= reach) near_.push_back(memory_[m]);
+      if (within(memory_[m] - here, reach)) near_.push_back(memory_[m]);
   }
+  // Exact nearest distances over the region the rollouts can reach; beyond the clearance
+  // cap (with a margin far above rounding) a point changes no clearance.
+  nearest_.reset(near_, here, v_hi * n_roll * roll_dt * (1.0 + 1e-9) + 1e-9, robot_.radius,
+                 (p_.clearance_cap + robot_.radius) * (1.0 + 1e-6) + 1e-9);
+  // A rollout's poses depend on v only through v itself: the headings' sines and cosines
+  // depend on (omega, k) alone, so they are computed once per omega and reused for every v,
+  // with the operations of integrate_unicycle (so the same bits).
+  const Pose& q0 = obs.pose;
+  const double sin_q = std::sin(q0.theta), cos_q = std::cos(q0.theta);
+  const int nw = p_.omega_samples;
+  arc_.resize(static_cast<std::size_t>(nw) * static_cast<std::size_t>(n_roll));
+  for (int j = 0; j < nw; ++j) {
+    const double w = w_lo + (w_hi - w_lo) * j / (nw - 1);
+    for (int k = 1; k <= n_roll; ++k) {
+      ArcStep& a = arc_[static_cast<std::size_t>(j) * n_roll + (k - 1)];
+      a.t = k * roll_dt;
+      const double dth = w * a.t;
+      a.theta = q0.theta + dth;
+      a.straight = std::abs(dth) < 1e-9;
+      if (a.straight) {
+        const double mid = q0.theta + 0.5 * dth;
+        a.dx = std::cos(mid);  // x += v t cos(mid), y += v t sin(mid)
+        a.dy = std::sin(mid);
+      } else {
+        a.dx = std::sin(a.theta) - sin_q;  // x += (v / w) (sin - sin_q), y -= (v / w) (cos - cos_q)
+        a.dy = std::cos(a.theta) - cos_q;
+      }
+    }
+  }
+  // Beyond this squared distance a pose is surely at least safety_margin clear (unless the
+  // cap itself is below the margin: then every pose is unsafe).
+  const double unsafe_d2 = p_.clearance_cap < p_.safety_margin
+                               ? std::numeric_limits<double>::infinity()
+                               : square((p_.safety_margin + robot_.radius) * (1.0 + 1e-6) + 1e-9);
   const double v_move = 0.05 * robot_.v_max;  // standing still is never chosen while moving is safe
   double best = -std::numeric_limits<double>::infinity();
   Command out;
   for (int i = 0; i < p_.v_samples; ++i) {
     const double v = v_lo + (v_hi - v_lo) * i / (p_.v_samples - 1);
     if (v < v_move && v_hi >= v_move) continue;
-    for (int j = 0; j < p_.omega_samples; ++j) {
-      const double w = w_lo + (w_hi - w_lo) * j / (p_.omega_samples - 1);
-      // Roll out the arc: the closest remembered point, and how far the robot gets before
-      // coming within the safety margin of one.
-      double clear = p_.clearance_cap, free_run = std::numeric_limits<double>::infinity();
-      Pose q = obs.pose;
+    for (int j = 0; j < nw; ++j) {
+      const double w = w_lo + (w_hi - w_lo) * j / (nw - 1);
+      const double r = w != 0.0 ? v / w : 0.0;  // used on arcs only (there w != 0)
+      const ArcStep* arc = &arc_[static_cast<std::size_t>(j) * n_roll];
+      // Roll out the arc: the closest point, and how far the robot gets before coming within
+      // the safety margin of one. The clearance min(cap, sqrt(d2) - radius) grows with d2 (each
+      // operation is monotonic), so the smallest is the one of the smallest d2, and the safety
+      // test is needed only for d2 near enough to fail it.
+      double min_d2 = std::numeric_limits<double>::infinity(), free_run = min_d2;
+      Pose q = q0;
       for (int k = 1; k <= n_roll; ++k) {
-        q = integrate_unicycle(obs.pose, v, w, k * roll_dt);
-        const double d2 = nearest_d2(near_.data(), near_.size(), q.x, q.y);
-        const double c = std::min(p_.clearance_cap, std::sqrt(d2) - robot_.radius);
-        clear = std::min(clear, c);
-        if (c < p_.safety_margin && !std::isfinite(free_run)) free_run = v * (k - 1) * roll_dt;
+        const ArcStep& a = arc[k - 1];
+        q.theta = a.theta;
+        if (a.straight) {
+          q.x = q0.x + v * a.t * a.dx;
+          q.y = q0.y + v * a.t * a.dy;
+        } else {
+          q.x = q0.x + r * a.dx;
+          q.y = q0.y - r * a.dy;
+        }
+        const double d2 = nearest_.d2(q.x, q.y);
+        min_d2 = d2 < min_d2 ? d2 : min_d2;
+        if (d2 <= unsafe_d2 && !std::isfinite(free_run) &&
+            std::min(p_.clearance_cap, std::sqrt(d2) - robot_.radius) < p_.safety_margin)
+          free_run = v * (k - 1) * roll_dt;
       }
+      const double clear = std::min(p_.clearance_cap, std::sqrt(min_d2) - robot_.radius);
       // Admissible: the robot can still brake before the unsafe point.
       if (std::isfinite(free_run) && v > std::sqrt(2.0 * p_.v_accel * free_run)) continue;
       if (std::isfinite(free_run) && free_run <= 0.0) continue;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "iaofc/sim/controller.hpp"
+#include "iaofc/sim/nearest_points.hpp"
 #include "iaofc/sim/obstacle_memory.hpp"
 
 namespace iaofc::sim {
@@ -43,6 +44,14 @@ class DWA : public Controller {
   RobotConfig robot_;
   ObstacleMemory memory_;
   std::vector<Vec2> near_;  // scratch, reserved in reset()
+  NearestPoints nearest_;  // near_'s exact nearest distances (command)
+  // Per (omega sample, rollout step): the time, heading and the trigonometric factors of
+  // integrate_unicycle's position (command).
+  struct ArcStep {
+    double t, theta, dx, dy;
+    bool straight;
+  };
+  std::vector<ArcStep> arc_;
 };
 
 }  // namespace iaofc::sim
