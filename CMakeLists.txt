@@ -57,9 +57,11 @@ if(NOT IAOFC_FUZZY_ONLY)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(${PROJECT_SOURCE_DIR}/cpp/iaofc/sim/laser.cpp PROPERTIES
       COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off;-Wno-psabi")
-    # DWA's nearest distances: the AVX2 and baseline kernels and a plain loop give the same bits.
-    set_source_files_properties(${PROJECT_SOURCE_DIR}/cpp/iaofc/sim/nearest_points.cpp PROPERTIES
-      COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
+    # DWA and its nearest distances: no FMA contraction, so that the AVX2 and baseline kernels and
+    # a plain loop give the same bits; sqrt need not set errno (its arguments are never negative).
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/cpp/iaofc/sim/nearest_points.cpp
+      ${PROJECT_SOURCE_DIR}/cpp/iaofc/sim/dwa.cpp PROPERTIES
+      COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off;-Wno-psabi")
   endif()
   target_include_directories(iaofc_sim SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
 

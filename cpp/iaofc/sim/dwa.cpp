@@ -19,6 +19,8 @@ int rollout_steps(double horizon, double dt) {
   return static_cast<int>(std::clamp(std::ceil(horizon / dt), 1.0, kMaxRollout));
 }
 double square(double x) { return x * x; }
+// A rollout queries every kStride-th pose first (command).
+constexpr int kStride = 4;
 // norm(d) <= reach, decided from d's squared length where that is far from the boundary (the
 // exact hypot only within rounding of it).
 bool within(Vec2 d, double reach) {
@@ -65,7 +67,9 @@ void DWA::reset(const EpisodeContext& ctx) {
                              static_cast<std::size_t>(std::max(0, r.laser.beams));
   near_.reserve(points);
   nearest_.reserve(points);
-  arc_.reserve(static_cast<std::size_t>(p_.omega_samples) * static_cast<std::size_t>(rollout_steps(e_.horizon, r.dt)));
+  const std::size_t steps = static_cast<std::size_t>(rollout_steps(e_.horizon, r.dt));
+  arc_.reserve(static_cast<std::size_t>(p_.omega_samples) * steps);
+  roll_lb_.reserve(steps);
 }
 
 Command DWA::command(const Observation& obs) {
@@ -109,29 +113,39 @@ Command DWA::command(const Observation& obs) {
   const double sin_q = std::sin(q0.theta), cos_q = std::cos(q0.theta);
   const int nw = p_.omega_samples;
   arc_.resize(static_cast<std::size_t>(nw) * static_cast<std::size_t>(n_roll));
-  for (int j = 0; j < nw; ++j) {
+  for (ArcStep& a : arc_) a.ready = false;
+  // Step k of omega sample j, computed on first use (most poses are never queried).
+  auto arc_step = [&](int j, int k) -> const ArcStep& {
+    ArcStep& a = arc_[static_cast<std::size_t>(j) * static_cast<std::size_t>(n_roll) + static_cast<std::size_t>(k - 1)];
+    if (a.ready) return a;
     const double w = w_lo + (w_hi - w_lo) * j / (nw - 1);
-    for (int k = 1; k <= n_roll; ++k) {
-      ArcStep& a = arc_[static_cast<std::size_t>(j) * n_roll + (k - 1)];
-      a.t = k * roll_dt;
-      const double dth = w * a.t;
-      a.theta = q0.theta + dth;
-      a.straight = std::abs(dth) < 1e-9;
-      if (a.straight) {
-        const double mid = q0.theta + 0.5 * dth;
-        a.dx = std::cos(mid);  // x += v t cos(mid), y += v t sin(mid)
-        a.dy = std::sin(mid);
-      } else {
-        a.dx = std::sin(a.theta) - sin_q;  // x += (v / w) (sin - sin_q), y -= (v / w) (cos - cos_q)
-        a.dy = std::cos(a.theta) - cos_q;
-      }
+    a.t = k * roll_dt;
+    const double dth = w * a.t;
+    a.theta = q0.theta + dth;
+    a.straight = std::abs(dth) < 1e-9;
+    if (a.straight) {
+      const double mid = q0.theta + 0.5 * dth;
+      a.dx = std::cos(mid);  // x += v t cos(mid), y += v t sin(mid)
+      a.dy = std::sin(mid);
+    } else {
+      a.dx = std::sin(a.theta) - sin_q;  // x += (v / w) (sin - sin_q), y -= (v / w) (cos - cos_q)
+      a.dy = std::cos(a.theta) - cos_q;
     }
-  }
+    a.ready = true;
+    return a;
+  };
   // Beyond this squared distance a pose is surely at least safety_margin clear (unless the
   // cap itself is below the margin: then every pose is unsafe).
   const double unsafe_d2 = p_.clearance_cap < p_.safety_margin
                                ? std::numeric_limits<double>::infinity()
                                : square((p_.safety_margin + robot_.radius) * (1.0 + 1e-6) + 1e-9);
+  // Skipping poses (below): distances beyond these are surely safe, and beyond the cutoff
+  // nearest_ is exact (just under it, by the margin of its cutoff); an absolute slack far
+  // above the rounding of positions and distances.
+  const double unsafe_distance = std::isfinite(unsafe_d2) ? std::sqrt(unsafe_d2) * (1.0 + 1e-9) : unsafe_d2;
+  const double exact_below = p_.clearance_cap + robot_.radius;
+  const double slack = 1e-9 * (1.0 + std::abs(q0.x) + std::abs(q0.y) + v_hi * n_roll * roll_dt);
+  roll_lb_.resize(static_cast<std::size_t>(n_roll));
   const double v_move = 0.05 * robot_.v_max;  // standing still is never chosen while moving is safe
   double best = -std::numeric_limits<double>::infinity();
   Command out;
@@ -141,29 +155,47 @@ Command DWA::command(const Observation& obs) {
     for (int j = 0; j < nw; ++j) {
       const double w = w_lo + (w_hi - w_lo) * j / (nw - 1);
       const double r = w != 0.0 ? v / w : 0.0;  // used on arcs only (there w != 0)
-      const ArcStep* arc = &arc_[static_cast<std::size_t>(j) * n_roll];
       // Roll out the arc: the closest point, and how far the robot gets before coming within
       // the safety margin of one. The clearance min(cap, sqrt(d2) - radius) grows with d2 (each
       // operation is monotonic), so the smallest is the one of the smallest d2, and the safety
       // test is needed only for d2 near enough to fail it.
-      double min_d2 = std::numeric_limits<double>::infinity(), free_run = min_d2;
-      Pose q = q0;
-      for (int k = 1; k <= n_roll; ++k) {
-        const ArcStep& a = arc[k - 1];
-        q.theta = a.theta;
-        if (a.straight) {
-          q.x = q0.x + v * a.t * a.dx;
-          q.y = q0.y + v * a.t * a.dy;
-        } else {
-          q.x = q0.x + r * a.dx;
-          q.y = q0.y - r * a.dy;
-        }
-        const double d2 = nearest_.d2(q.x, q.y);
+      double min_d2 = std::numeric_limits<double>::infinity();
+      int first_unsafe = n_roll + 1;
+      // Pose k (integrate_unicycle's operations, so its bits).
+      auto pose = [&](int k) {
+        const ArcStep& a = arc_step(j, k);
+        return a.straight ? Pose{q0.x + v * a.t * a.dx, q0.y + v * a.t * a.dy, a.theta}
+                          : Pose{q0.x + r * a.dx, q0.y - r * a.dy, a.theta};
+      };
+      // The exact query of pose k; afterwards roll_lb_[k - 1] is a lower bound of its true
+      // distance to the nearest point (the answer, or the cutoff below which it is exact).
+      auto query = [&](int k) {
+        const Pose qk = pose(k);
+        const double d2 = nearest_.d2(qk.x, qk.y);
         min_d2 = d2 < min_d2 ? d2 : min_d2;
-        if (d2 <= unsafe_d2 && !std::isfinite(free_run) &&
+        if (k < first_unsafe && d2 <= unsafe_d2 &&
             std::min(p_.clearance_cap, std::sqrt(d2) - robot_.radius) < p_.safety_margin)
-          free_run = v * (k - 1) * roll_dt;
+          first_unsafe = k;
+        roll_lb_[k - 1] = std::min(std::sqrt(d2), exact_below);
+      };
+      // Every kStride-th pose and the last, then the others in order, each skipped when the
+      // distance moves at most `step` a pose (the robot moves v roll_dt along the arc) from its
+      // queried neighbours' keeps it above the smallest so far and outside the safety margin
+      // (or after the first unsafe pose): then it changes neither result.
+      const double step = v * roll_dt * (1.0 + 1e-6) + slack;
+      for (int k = 1; k <= n_roll; k += kStride) query(k);
+      if ((n_roll - 1) % kStride != 0) query(n_roll);
+      for (int k = 1; k <= n_roll; ++k) {
+        if ((k - 1) % kStride == 0 || k == n_roll) continue;
+        const int left = k - (k - 1) % kStride, right = std::min(left + kStride, n_roll);
+        const double lb = std::max(roll_lb_[left - 1] - (k - left) * step, roll_lb_[right - 1] - (right - k) * step);
+        const bool above_min = lb > std::sqrt(min_d2) * (1.0 + 1e-9) + slack;
+        const bool safe = k > first_unsafe || lb > unsafe_distance;
+        if (!(above_min && safe)) query(k);
       }
+      const double free_run =
+          first_unsafe <= n_roll ? v * (first_unsafe - 1) * roll_dt : std::numeric_limits<double>::infinity();
+      const Pose q = pose(n_roll);
       const double clear = std::min(p_.clearance_cap, std::sqrt(min_d2) - robot_.radius);
       // Admissible: the robot can still brake before the unsafe point.
       if (std::isfinite(free_run) && v > std::sqrt(2.0 * p_.v_accel * free_run)) continue;

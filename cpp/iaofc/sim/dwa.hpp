@@ -46,12 +46,14 @@ class DWA : public Controller {
   std::vector<Vec2> near_;  // scratch, reserved in reset()
   NearestPoints nearest_;  // near_'s exact nearest distances (command)
   // Per (omega sample, rollout step): the time, heading and the trigonometric factors of
-  // integrate_unicycle's position (command).
+  // integrate_unicycle's position, once computed (command).
   struct ArcStep {
     double t, theta, dx, dy;
-    bool straight;
+    bool straight, ready;
   };
   std::vector<ArcStep> arc_;
+  // Per step of one rollout, a lower bound of its pose's distance to the nearest point (command).
+  std::vector<double> roll_lb_;
 };
 
 }  // namespace iaofc::sim

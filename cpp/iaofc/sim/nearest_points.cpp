@@ -131,14 +131,21 @@ void NearestPoints::build(std::size_t cell) {
   const double u = std::sqrt(kernel_(x_.data(), y_.data(), n8_, cx, cy)) + half_diag_;
   const double bound = (std::min(u, cutoff_) + half_diag_) * (1.0 + 1e-9) + 1e-12;
   const double bound2 = bound * bound;
-  first_[cell] = static_cast<int>(lx_.size());
+  // Branch-free: every point is written, only those within the bound advance the list.
+  const std::size_t first = lx_.size();
+  first_[cell] = static_cast<int>(first);
+  lx_.resize(first + n8_);  // within the capacity (checked above)
+  ly_.resize(first + n8_);
+  double *lx = lx_.data() + first, *ly = ly_.data() + first;
+  std::size_t m = 0;
   for (std::size_t i = 0; i < n_; ++i) {
     const double dx = x_[i] - cx, dy = y_[i] - cy;
-    if (dx * dx + dy * dy <= bound2) {
-      lx_.push_back(x_[i]);
-      ly_.push_back(y_[i]);
-    }
+    lx[m] = x_[i];
+    ly[m] = y_[i];
+    m += dx * dx + dy * dy <= bound2 ? 1 : 0;
   }
+  lx_.resize(first + m);
+  ly_.resize(first + m);
   pad8(lx_, ly_);
   count_[cell] = static_cast<int>(lx_.size()) - first_[cell];
 }
