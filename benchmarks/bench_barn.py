@@ -16,7 +16,8 @@
    worlds are parsed first and timed apart.
 
     python benchmarks/bench_barn.py [--worlds 0 150 299] [--poses 200]
-    python benchmarks/bench_barn.py --protocol [--runs 10] [--threads 2] [--controllers table1,type1,apf,dwa] [--options reported|defaults]
+    python benchmarks/bench_barn.py --protocol [--runs 10] [--threads 2] [--controllers table1,type1,apf,dwa]
+        [--options reported|defaults]
 """
 from __future__ import annotations
 
