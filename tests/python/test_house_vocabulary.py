@@ -100,7 +100,7 @@ def test_n_threads_and_noise_are_deprecated_spellings_with_equal_results():
         old = evaluate_controller("table1", "static-simple", 2, noise=0.05)
     new = evaluate_controller("table1", "static-simple", 2, noise_sigma=0.05)
     assert old["cost"] == new["cost"]
-    with pytest.raises(TypeError, match="not both"):
+    with pytest.warns(DeprecationWarning, match="n_threads"), pytest.raises(TypeError, match="not both"):
         tune("table1", "static-simple", threads=1, n_threads=1, **SMALL)
 
 
