@@ -19,8 +19,9 @@ int rollout_steps(double horizon, double dt) {
   return static_cast<int>(std::clamp(std::ceil(horizon / dt), 1.0, kMaxRollout));
 }
 double square(double x) { return x * x; }
-// A rollout queries every kStride-th pose first (command).
-constexpr int kStride = 4;
+// Intervals a rollout's bisection keeps open at once, at most (the pending right halves of
+// at most ten halvings: a rollout has at most kMaxRollout = 1000 poses).
+constexpr int kMaxDepth = 16;
 // norm(d) <= reach, decided from d's squared length where that is far from the boundary (the
 // exact hypot only within rounding of it).
 bool within(Vec2 d, double reach) {
@@ -157,9 +158,9 @@ Command DWA::command(const Observation& obs) {
       const double r = w != 0.0 ? v / w : 0.0;  // used on arcs only (there w != 0)
       // Roll out the arc: the closest point, and how far the robot gets before coming within
       // the safety margin of one. The clearance min(cap, sqrt(d2) - radius) grows with d2 (each
-      // operation is monotonic), so the smallest is the one of the smallest d2, and the safety
-      // test is needed only for d2 near enough to fail it.
-      double min_d2 = std::numeric_limits<double>::infinity();
+      // operation is monotonic), so the smallest is the one of the smallest distance, and the
+      // safety test is needed only for d2 near enough to fail it.
+      double min_dist = std::numeric_limits<double>::infinity();
       int first_unsafe = n_roll + 1;
       // Pose k (integrate_unicycle's operations, so its bits).
       auto pose = [&](int k) {
@@ -171,32 +172,46 @@ Command DWA::command(const Observation& obs) {
       // distance to the nearest point (the answer, or the cutoff below which it is exact).
       auto query = [&](int k) {
         const Pose qk = pose(k);
-        const double d2 = nearest_.d2(qk.x, qk.y);
-        min_d2 = d2 < min_d2 ? d2 : min_d2;
-        if (k < first_unsafe && d2 <= unsafe_d2 &&
-            std::min(p_.clearance_cap, std::sqrt(d2) - robot_.radius) < p_.safety_margin)
+        const double d2 = nearest_.d2(qk.x, qk.y), d = std::sqrt(d2);
+        min_dist = d < min_dist ? d : min_dist;
+        if (k < first_unsafe && d2 <= unsafe_d2 && std::min(p_.clearance_cap, d - robot_.radius) < p_.safety_margin)
           first_unsafe = k;
-        roll_lb_[k - 1] = std::min(std::sqrt(d2), exact_below);
+        roll_lb_[k - 1] = std::min(d, exact_below);
       };
-      // Every kStride-th pose and the last, then the others in order, each skipped when the
-      // distance moves at most `step` a pose (the robot moves v roll_dt along the arc) from its
-      // queried neighbours' keeps it above the smallest so far and outside the safety margin
-      // (or after the first unsafe pose): then it changes neither result.
+      // The first and last pose, then the rest by bisection: between two queried poses the
+      // distance moves at most `step` a pose (the robot travels v roll_dt along the arc), so
+      // on the poses between them it is at least the crossing of the two bounds; where that
+      // stays above the smallest distance so far and outside the safety margin (or after the
+      // first unsafe pose), none of them can change the clearance or the free run.
       const double step = v * roll_dt * (1.0 + 1e-6) + slack;
-      for (int k = 1; k <= n_roll; k += kStride) query(k);
-      if ((n_roll - 1) % kStride != 0) query(n_roll);
-      for (int k = 1; k <= n_roll; ++k) {
-        if ((k - 1) % kStride == 0 || k == n_roll) continue;
-        const int left = k - (k - 1) % kStride, right = std::min(left + kStride, n_roll);
-        const double lb = std::max(roll_lb_[left - 1] - (k - left) * step, roll_lb_[right - 1] - (right - k) * step);
-        const bool above_min = lb > std::sqrt(min_d2) * (1.0 + 1e-9) + slack;
-        const bool safe = k > first_unsafe || lb > unsafe_distance;
-        if (!(above_min && safe)) query(k);
+      query(1);
+      if (n_roll > 1) query(n_roll);
+      int stack[2 * kMaxDepth], top = 0;  // open intervals (a, b) of unqueried poses, a and b queried
+      if (n_roll > 2) {
+        stack[top++] = 1;
+        stack[top++] = n_roll;
+      }
+      while (top > 0) {
+        const int b = stack[--top], a = stack[--top];
+        const double lower = 0.5 * (roll_lb_[a - 1] + roll_lb_[b - 1] - (b - a) * step);
+        const bool above_min = lower > min_dist * (1.0 + 1e-9) + slack;
+        const bool safe = a >= first_unsafe || lower > unsafe_distance;
+        if (above_min && safe) continue;
+        const int m = a + (b - a) / 2;
+        query(m);
+        if (b - m >= 2) {
+          stack[top++] = m;
+          stack[top++] = b;
+        }
+        if (m - a >= 2) {  // the left half first
+          stack[top++] = a;
+          stack[top++] = m;
+        }
       }
       const double free_run =
           first_unsafe <= n_roll ? v * (first_unsafe - 1) * roll_dt : std::numeric_limits<double>::infinity();
       const Pose q = pose(n_roll);
-      const double clear = std::min(p_.clearance_cap, std::sqrt(min_d2) - robot_.radius);
+      const double clear = std::min(p_.clearance_cap, min_dist - robot_.radius);
       // Admissible: the robot can still brake before the unsafe point.
       if (std::isfinite(free_run) && v > std::sqrt(2.0 * p_.v_accel * free_run)) continue;
       if (std::isfinite(free_run) && free_run <= 0.0) continue;
