@@ -228,6 +228,10 @@ TEST_CASE("DWA with the laser: every command equals the reference's, bit for bit
       obs.goal = {obs.pose.x + s * 6 * u(rng), obs.pose.y + s * 6 * u(rng)};
       obs.v = robot.v_max * 0.5 * (u(rng) + 1.0);
       obs.omega = robot.omega_max * u(rng);
+      // Tiny turns: the middle samples' arcs switch between integrate_unicycle's series and its
+      // exact formula along the rollout, where r (sin - sin_q) cancels.
+      if (trial % 10 == 3) obs.omega = 3e-9 * u(rng);
+      if (trial % 10 == 7) obs.omega = 1e-7 * u(rng);
       obs.rays.range[kRayLeft] = 0.5 * (u(rng) + 1.0);
       obs.rays.range[kRayRight] = 0.5 * (u(rng) + 1.0);
       const int n = static_cast<int>(rng() % 400);

@@ -184,6 +184,12 @@ Command DWA::command(const Observation& obs) {
       // stays above the smallest distance so far and outside the safety margin (or after the
       // first unsafe pose), none of them can change the clearance or the free run.
       const double step = v * roll_dt * (1.0 + 1e-6) + slack;
+      // How far a computed pose may be from the exact arc through (v, w, t): the rounding of
+      // r (sin - sin_q), which cancels for tiny turns (r = v / w is then huge), and of the
+      // heading and the start; generous (about 9 units in the last place of each term).
+      const double t_max = n_roll * roll_dt;
+      const double pos_err = 1e-15 * ((std::abs(r) + v * t_max) * (1.0 + std::abs(q0.theta) + std::abs(w) * t_max) +
+                                      std::abs(q0.x) + std::abs(q0.y));
       query(1);
       if (n_roll > 1) query(n_roll);
       int stack[2 * kMaxDepth], top = 0;  // open intervals (a, b) of unqueried poses, a and b queried
@@ -193,7 +199,7 @@ Command DWA::command(const Observation& obs) {
       }
       while (top > 0) {
         const int b = stack[--top], a = stack[--top];
-        const double lower = 0.5 * (roll_lb_[a - 1] + roll_lb_[b - 1] - (b - a) * step);
+        const double lower = 0.5 * (roll_lb_[a - 1] + roll_lb_[b - 1] - (b - a) * step) - 2.0 * pos_err;
         const bool above_min = lower > min_dist * (1.0 + 1e-9) + slack;
         const bool safe = a >= first_unsafe || lower > unsafe_distance;
         if (above_min && safe) continue;
