@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "iaofc/core/cpu.hpp"
 #include "iaofc/fuzzy/aggregate.hpp"
 #include "iaofc/fuzzy/fuzzy.hpp"
 
@@ -55,7 +56,7 @@ TEST_CASE("max/min aggregation kernels: baseline == AVX2 == plain loop") {
       }
       for (int c = 0; c < 4; ++c) CHECK(std::abs(bs[4 * b + c] - s[c]) <= 1e-14);
     }
-    if (!detail::cpu_has_avx2()) continue;
+    if (!iaofc::core::cpu_has_avx2()) continue;
     detail::aggregate_max_min_avx2({stride, items, curve.data(), flo.data(), fup.data(), SL.data(),
                                     SU.data(), Y.data(), AL2.data(), AU2.data(), bs2.data()});
     CHECK(AL == AL2);

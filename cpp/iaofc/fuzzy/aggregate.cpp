@@ -1,5 +1,7 @@
 #include "iaofc/fuzzy/aggregate.hpp"
 
+#include "iaofc/core/cpu.hpp"
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define IAOFC_X86_KERNELS 1
@@ -75,16 +77,8 @@ __attribute__((target("avx2"))) void aggregate_max_min_avx2(const AggregateArgs&
   }
 }
 
-bool cpu_has_avx2() {
-  static const bool has = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return has;
-}
-
 void aggregate_max_min(const AggregateArgs& a) {
-  if (cpu_has_avx2())
+  if (core::cpu_has_avx2())
     aggregate_max_min_avx2(a);
   else
     aggregate_max_min_baseline(a);
@@ -93,7 +87,6 @@ void aggregate_max_min(const AggregateArgs& a) {
 bool aggregate_max_min_available() { return false; }
 void aggregate_max_min_baseline(const AggregateArgs&) {}
 void aggregate_max_min_avx2(const AggregateArgs&) {}
-bool cpu_has_avx2() { return false; }
 void aggregate_max_min(const AggregateArgs&) {}
 #endif
 

@@ -23,7 +23,6 @@ struct AggregateArgs {
 bool aggregate_max_min_available();
 void aggregate_max_min_baseline(const AggregateArgs& a);
 void aggregate_max_min_avx2(const AggregateArgs& a);  // only call if the CPU has AVX2
-bool cpu_has_avx2();
 // The one FuzzySystem uses: AVX2 when the CPU has it.
 void aggregate_max_min(const AggregateArgs& a);
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "iaofc/core/counter_stream.hpp"
+#include "iaofc/core/cpu.hpp"
 #include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
 #include "iaofc/sim/world.hpp"
@@ -313,8 +314,7 @@ namespace {
 std::atomic<bool> g_force_baseline{false};
 bool use_avx2() {
 #if IAOFC_LASER_AVX2
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2 && !g_force_baseline.load(std::memory_order_relaxed);
+  return core::cpu_has_avx2() && !g_force_baseline.load(std::memory_order_relaxed);
 #else
   return false;
 #endif

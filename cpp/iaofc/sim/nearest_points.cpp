@@ -5,6 +5,8 @@
 #include <cstring>
 #include <limits>
 
+#include "iaofc/core/cpu.hpp"
+
 namespace iaofc::sim {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -48,8 +50,7 @@ __attribute__((target("avx2"))) double nearest_d2_avx2(const double* xs, const d
 
 NearestPoints::Kernel choose_kernel() {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-  static const NearestPoints::Kernel k = __builtin_cpu_supports("avx2") ? nearest_d2_avx2 : nearest_d2_baseline;
-  return k;
+  return core::cpu_has_avx2() ? nearest_d2_avx2 : nearest_d2_baseline;
 #else
   return nearest_d2_baseline;
 #endif
