@@ -56,6 +56,24 @@ def test_one_controller_shared_by_threads_gives_the_serial_costs(make):
     assert sim.run_episode("static-simple", make(), seed=0, **opts).cost == serial[0]
 
 
+def test_dwa_with_the_laser_shared_by_threads_gives_the_serial_costs():
+    # The Jackal's laser: DWA's per-command nearest-point lists live in each episode's clone.
+    from iaofc.sim import barn
+
+    world = barn.world(1)  # a train world
+    dwa = sim.DWA()
+    opts = dict(robot="jackal", guidance="path", max_steps=150, noise_sigma=0.01)
+
+    def run(seed):
+        m = sim.run_episode(world, dwa, seed=seed, **opts).metrics()
+        del m["compute_time_per_step"]  # wall time, not a result
+        return m
+
+    serial = [run(s) for s in range(N_THREADS)]
+    assert _in_threads(run) == serial
+    assert len({m["path_length"] for m in serial}) > 1  # the seeds' noise gives different runs
+
+
 def _rows(fis, n, seed=0):
     rng = np.random.default_rng(seed)
     lo = np.array([v.range[0] for v in fis.inputs])
