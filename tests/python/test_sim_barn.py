@@ -11,7 +11,7 @@ import pytest
 import iaofc.sim as sim
 from iaofc.sim import barn
 
-ARCHIVE = Path(barn.__file__).resolve().parent.parent / "data" / "barn" / "barn-worlds.tar.xz"
+ARCHIVE = Path(sim.__file__).resolve().parent.parent / "data" / "barn" / "barn-worlds.tar.xz"
 
 
 def shipped_member(name):

@@ -1,0 +1,47 @@
+"""The challenge's metric: the reference path of a world, its optimal time (OT) and the
+navigation metric of a run."""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ._archive import _index, _path_cells, _root
+from ._frames import _CELL, _CELL_FRAMES, GOAL, START
+
+#: The speed of the optimal time (m/s): OT = length of the optimal path / 2 m/s.
+OPTIMAL_SPEED: float = 2.0
+
+
+def reference_path(i: int, frame: str = "geometry", root: Any = None) -> np.ndarray:
+    """World i's precomputed path (path_i.npy) as an (n, 2) array of cell centres in BARN's
+    frame. ``frame="geometry"``: where the cells are (the generator's frame, 0.15 x - 4.425,
+    0.15 y + 5.175; keeps >= 0.375 m from every cylinder); ``"metric"``: the challenge's scripts'
+    conversion (0.15 x - 4.575, 0.15 y + 5.075), used only for the metric's optimal time."""
+    if frame not in _CELL_FRAMES:
+        raise ValueError(f"frame: expected 'geometry' or 'metric', got {frame!r}")
+    cells = _path_cells(_index(i), _root(root))
+    x0, y0 = _CELL_FRAMES[frame]
+    return np.column_stack([_CELL * cells[:, 0] + x0, _CELL * cells[:, 1] + y0])
+
+
+def optimal_path(i: int, root: Any = None) -> np.ndarray:
+    """The path the metric measures, in BARN's frame: start, every cell (metric frame), goal."""
+    return np.vstack([START, reference_path(i, "metric", root), GOAL])
+
+
+def optimal_time(i: int, root: Any = None) -> float:
+    """OT of world i: the length of :func:`optimal_path` at 2 m/s (seconds)."""
+    p = optimal_path(i, root)
+    return float(np.sum(np.hypot(*np.diff(p, axis=0).T)) / OPTIMAL_SPEED)
+
+
+def navigation_metric(success: Any, time: Any, optimal_time: Any) -> np.ndarray:
+    """The challenge's score of a run: success * OT / clip(T, 2 OT, 8 OT) (at most 0.5).
+    Broadcasts over arrays; a failed run scores 0 whatever its time (NaN times included)."""
+    s = np.asarray(success, dtype=bool)
+    ot = np.asarray(optimal_time, dtype=float)
+    t = np.asarray(time, dtype=float)
+    score = ot / np.clip(np.where(s, t, 8 * ot), 2 * ot, 8 * ot)
+    return np.where(s, score, 0.0)
+

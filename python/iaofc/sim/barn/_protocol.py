@@ -1,0 +1,147 @@
+"""The challenge's test protocol: :func:`protocol_options` and :func:`evaluate`."""
+from __future__ import annotations
+
+import math
+import time as _time
+from typing import Any
+
+import numpy as np
+
+from ._archive import _index, _root
+from ._metric import navigation_metric
+from ._result import BarnResult
+from ._worlds import BarnWorld, BarnWorlds, _split, world
+
+#: The protocol: success = centre within 1 m of the goal; 100 s of simulated time; 2 m/s for OT.
+SUCCESS_RADIUS: float = 1.0
+TIME_LIMIT: float = 100.0
+#: The protocol's range noise (metres, one standard deviation per reading; the UST-10LX's
+#: stated accuracy is +-40 mm): evaluate() passes noise_sigma = PROTOCOL_NOISE / ray_range
+#: (the simulator's noise is in units of the readings' range) unless told otherwise.
+PROTOCOL_NOISE: float = 0.02
+
+_OUTCOMES = ("goal", "collision", "timeout")
+
+
+def protocol_options(robot: Any = "jackal", guidance: Any = "path", **options: Any) -> dict:
+    """The episode keywords of the BARN protocol, as :func:`evaluate` gives them to
+    :func:`iaofc.sim.run_batch` (and as ``iaofc.tune`` takes them, so tuning sees the same
+    episodes): ``robot``, ``guidance``, the other ``options``, the protocol's success radius
+    (1 m, as ``goal_tolerance``) and time limit (100 s, as ``max_steps`` = 100 s / dt with the
+    dt the episodes will use), the sensor noise: ``noise_sigma`` = :data:`PROTOCOL_NOISE`
+    metres over the readings' range (``ray_range``) unless given."""
+    from ..episode import episode_options
+
+    for k in ("goal_tolerance", "max_steps"):
+        if k in options:
+            raise ValueError(f"{k}: fixed by the BARN protocol (success within {SUCCESS_RADIUS} m, "
+                             f"{TIME_LIMIT:g} s); not an option of evaluate")
+    kw = dict(options)
+    if robot is not None:
+        kw["robot"] = robot
+    if guidance is not None:
+        kw["guidance"] = guidance
+    robot_cfg = episode_options(0, **kw).robot  # validates the options, naming the bad one
+    kw.setdefault("noise_sigma", PROTOCOL_NOISE / float(robot_cfg.ray_range))
+    kw["goal_tolerance"] = SUCCESS_RADIUS
+    kw["max_steps"] = max(1, int(math.floor(TIME_LIMIT / float(robot_cfg.dt) + 1e-9)))
+    episode_options(0, **kw)
+    return kw
+
+
+def _world_list(ws: Any, root: str | None) -> tuple[list[int], str | None]:
+    """(indices, root) of evaluate's ``worlds``: a split name, a BarnWorlds, BarnWorld maps,
+    an index or indices."""
+    bad = f"worlds: expected 'test', 'train', 'all', worlds(...), BARN world maps or indices, got {ws!r}"
+    if isinstance(ws, str):
+        if ws not in ("test", "train", "all"):
+            raise ValueError(bad)
+        return _split(ws), root
+    if isinstance(ws, BarnWorlds):
+        if root is not None and ws.root is not None and ws.root != root:
+            raise ValueError(f"worlds were read from {ws.root!r} but root={root!r}")
+        out, root = ws.indices, root if root is not None else ws.root
+    elif isinstance(ws, BarnWorld):
+        out = [ws.index]
+    elif isinstance(ws, (int, np.integer)) and not isinstance(ws, bool):
+        out = [_index(ws)]
+    else:
+        try:
+            out = [w.index if isinstance(w, BarnWorld) else _index(w) for w in ws]
+        except TypeError:
+            raise ValueError(bad) from None
+    if not out:
+        raise ValueError("worlds: empty")
+    return out, root
+
+
+def run_seeds(seed: int, runs: int) -> list[int]:
+    """The episode (sensor-noise) seeds of runs 0...runs-1 under protocol seed ``seed``:
+    seed * 2**20 + run, so that two protocol seeds never share a run's noise."""
+    return [seed * 2**20 + r for r in range(runs)]
+
+
+def evaluate(controller: Any, worlds: Any = "test", runs: int = 10, seed: int = 0,
+             robot: Any = "jackal", guidance: Any = "path", threads: int | None = None,
+             progress: bool = True, root: Any = None, **options: Any) -> BarnResult:
+    """Run the BARN challenge's protocol: ``runs`` runs of ``controller`` on each world, judged
+    as the challenge's run.py does (docs/barn.md, "Protocol").
+
+    ``worlds``: ``"test"`` (the 50 test worlds), ``"train"``, ``"all"``, a :class:`BarnWorlds`
+    (e.g. ``worlds("train")[:10]``), BARN world maps, an index or a list of indices.
+    ``robot``, ``guidance`` and the other ``options`` (``sensor``, ``noise_sigma``, ``dt``, ...)
+    go to :func:`iaofc.sim.run_batch`; the protocol fixes the success radius (1 m, as
+    ``goal_tolerance``) and the time limit (100 s, as ``max_steps`` = 100 s / dt).
+    The runs of one world differ by their sensor-noise seed (:func:`run_seeds`); the noise is
+    the protocol's (:func:`protocol_options`) unless given. Everything runs natively in
+    parallel (``threads``: OpenMP's default), a few worlds per call; same arguments, same
+    result for any thread count. ``progress`` shows a bar over worlds.
+    """
+    from ..controllers import as_controller
+    from ..episode import run_batch
+
+    ws, root = _world_list(worlds, _root(root))
+    if not isinstance(runs, (int, np.integer)) or isinstance(runs, bool) or not 1 <= runs <= 2**20:
+        raise ValueError(f"runs: expected an integer in [1, 2**20], got {runs!r}")
+    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or not 0 <= seed < 2**43:
+        raise ValueError(f"seed: expected an integer in [0, 2**43), got {seed!r}")
+    kw = protocol_options(robot, guidance, **options)
+    native = as_controller(controller)
+    seeds = run_seeds(int(seed), int(runs))
+    t_load = _time.perf_counter()
+    maps = [world(i, root) for i in ws]  # parsed once per process, then cached
+    load_time = _time.perf_counter() - t_load
+    group = max(1, math.ceil(64 / runs))  # enough episodes per native call for every thread
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=len(ws), desc=f"BARN {native.name}", unit="world", leave=False)
+    rows: list[dict] = []
+    t0 = _time.perf_counter()
+    try:
+        for lo in range(0, len(maps), group):
+            chunk = maps[lo:lo + group]
+            b = run_batch(chunk, [native], seeds, threads=threads, **kw)
+            for k, m in enumerate(chunk):
+                for r, s in enumerate(seeds):
+                    e = b.episodes[0][k][r]
+                    ok = e.outcome == "goal"
+                    rows.append({"world": m.index, "run": r, "seed": s, "outcome": e.outcome,
+                                 "time": float(e.time),
+                                 "metric": float(navigation_metric(ok, e.time, m.optimal_time)),
+                                 "path_length": float(e.path_length),
+                                 "min_clearance": float(e.min_clearance),
+                                 "optimal_time": m.optimal_time, "steps": int(e.steps)})
+            if bar is not None:
+                bar.update(len(chunk))
+    finally:
+        if bar is not None:
+            bar.close()
+    unknown = {r["outcome"] for r in rows} - set(_OUTCOMES)
+    if unknown:  # a new outcome of the simulator must be mapped onto the protocol's three
+        raise RuntimeError(f"BARN protocol: unexpected episode outcome(s) {sorted(unknown)}")
+    return BarnResult.from_runs(rows, controller=native.name, options=dict(kw), seed=int(seed),
+                                runs_per_world=int(runs), run_seeds=seeds,
+                                wall_time=_time.perf_counter() - t0, load_time=load_time,
+                                robot=robot, guidance=guidance)

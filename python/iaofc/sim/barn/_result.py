@@ -1,0 +1,112 @@
+"""The protocol's result: :class:`BarnResult` (runs, per-world means, summary, Markdown, CSV)."""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+#: The challenge's published baseline: ROS move_base + DWA in Gazebo, 50 test worlds x 10 runs.
+PUBLISHED_DWA: dict = {"Avg Time": 33.47, "Avg Metric": 0.1693, "Avg Success": 0.88,
+                       "Avg Collision": 0.048, "Avg Timeout": 0.072}
+
+_RUN_FIELDS = ("world", "run", "seed", "outcome", "time", "metric", "path_length", "min_clearance",
+               "optimal_time", "steps")
+_WORLD_FIELDS = ("world", "runs", "success", "collision", "timeout", "time", "metric", "path_length",
+                 "min_clearance", "optimal_time")
+SUMMARY_KEYS = ("Avg Time", "Avg Metric", "Avg Success", "Avg Collision", "Avg Timeout")
+
+
+class BarnResult(dict):
+    """The protocol's result (a dict with attribute access, like scipy's OptimizeResult).
+
+    ``runs``: one dict per run (world, run, seed, outcome, time, metric, path_length,
+    min_clearance, optimal_time, steps); ``per_world``: per world the means over its runs (time over
+    successful runs, NaN if none); ``summary``: the means over worlds (Avg Time over the worlds
+    with a success); ``controller``, ``worlds``, ``options`` (the keywords run_batch got, so a
+    run can be replayed: ``run_batch(world, controller, [run_seeds[r]], **options)``),
+    ``run_seeds``, ``seed``, ``runs_per_world``, ``robot``, ``guidance``, ``wall_time`` (seconds
+    running the episodes) and ``load_time`` (seconds reading worlds not yet cached).
+    """
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    @classmethod
+    def from_runs(cls, runs: list[dict], **meta: Any) -> "BarnResult":
+        """Per-world means and the summary of run rows (world, outcome, time, metric, ...)."""
+        order: list[int] = []
+        by_world: dict[int, list[dict]] = {}
+        for r in runs:
+            if r["world"] not in by_world:
+                order.append(r["world"])
+                by_world[r["world"]] = []
+            by_world[r["world"]].append(r)
+        per_world = []
+        for w in order:
+            rs = by_world[w]
+            ok = [r for r in rs if r["outcome"] == "goal"]
+            per_world.append({
+                "world": w, "runs": len(rs),
+                "success": len(ok) / len(rs),
+                "collision": sum(r["outcome"] == "collision" for r in rs) / len(rs),
+                "timeout": sum(r["outcome"] == "timeout" for r in rs) / len(rs),
+                "time": float(np.mean([r["time"] for r in ok])) if ok else math.nan,
+                "metric": float(np.mean([r["metric"] for r in rs])),
+                "path_length": float(np.mean([r["path_length"] for r in rs])),
+                "min_clearance": float(np.nanmean([r["min_clearance"] for r in rs]))
+                if any(not math.isnan(r["min_clearance"]) for r in rs) else math.nan,
+                "optimal_time": rs[0]["optimal_time"],
+            })
+        times = [p["time"] for p in per_world if not math.isnan(p["time"])]
+        summary = {
+            "Avg Time": float(np.mean(times)) if times else math.nan,
+            "Avg Metric": float(np.mean([p["metric"] for p in per_world])),
+            "Avg Success": float(np.mean([p["success"] for p in per_world])),
+            "Avg Collision": float(np.mean([p["collision"] for p in per_world])),
+            "Avg Timeout": float(np.mean([p["timeout"] for p in per_world])),
+        }
+        return cls(runs=runs, per_world=per_world, summary=summary, worlds=order, **meta)
+
+    def to_markdown(self, baseline: bool = True) -> str:
+        """The summary as a Markdown table (with the published DWA row when ``baseline``)."""
+        head = "| controller | simulator | " + " | ".join(SUMMARY_KEYS) + " |"
+        lines = [head, "|" + "---|" * (len(SUMMARY_KEYS) + 2)]
+        s = self["summary"]
+        lines.append(f"| {self.get('controller', '?')} | iaofc (kinematic 2-D) | "
+                     + " | ".join(_fmt(s[k], k) for k in SUMMARY_KEYS) + " |")
+        if baseline:
+            lines.append("| DWA (published) | Gazebo + move_base | "
+                         + " | ".join(_fmt(PUBLISHED_DWA[k], k) for k in SUMMARY_KEYS) + " |")
+        return "\n".join(lines) + "\n"
+
+    def to_csv(self, per: str = "world") -> str:
+        """CSV text: ``per="world"`` one row per world (means), ``"run"`` one row per run."""
+        if per not in ("world", "run"):
+            raise ValueError(f"per: expected 'world' or 'run', got {per!r}")
+        fields, rows = (_WORLD_FIELDS, self["per_world"]) if per == "world" else (_RUN_FIELDS, self["runs"])
+        out = [",".join(fields)]
+        for r in rows:
+            out.append(",".join(_csv(r[f]) for f in fields))
+        return "\n".join(out) + "\n"
+
+    def __repr__(self) -> str:
+        s = self["summary"]
+        return (f"BarnResult({self.get('controller', '?')!r}, {len(self['per_world'])} worlds x "
+                f"{len(self['runs']) // max(1, len(self['per_world']))} runs: "
+                + ", ".join(f"{k} {_fmt(s[k], k)}" for k in SUMMARY_KEYS) + ")")
+
+
+def _fmt(v: float, key: str) -> str:
+    if isinstance(v, float) and math.isnan(v):
+        return "n/a"
+    return f"{v:.2f}" if key == "Avg Time" else f"{v:.4f}"
+
+
+def _csv(v: Any) -> str:
+    if isinstance(v, float):
+        return "" if math.isnan(v) else repr(v)
+    return str(v)
