@@ -325,3 +325,27 @@ def test_reproduce_barn_part_writes_its_files(tmp_path):
     res = barn.evaluate(barn.controller(tmp_path / "iaofc_barn.fis"), [0], runs=1, progress=False, **rb.OPTIONS)
     iao = [r.split(",") for r in rows[1:] if r.startswith("IAO-tuned")][0]
     assert float(iao[4]) == res.summary["Avg Success"]
+
+
+def test_barn_imports_no_layer_above_it():
+    # iaofc.sim.barn sits in the sim layer: it may import sim, fuzzy and the neutral private
+    # modules (iaofc._controllers, ...), never iaofc.tuning / reproduce / cli (parsed, not grepped).
+    import ast
+
+    folder = Path(barn.__file__).parent
+    files = sorted(folder.glob("*.py"))
+    assert len(files) >= 7
+    for f in files:
+        for node in ast.walk(ast.parse(f.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom):
+                # resolve the relative import against iaofc.sim.barn.<module>
+                base = ["iaofc", "sim", "barn"][: 3 - (node.level - 1)] if node.level else []
+                mod = ".".join(base + ([node.module] if node.module else []))
+                names = [mod + "." + a.name for a in node.names]
+            elif isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            else:
+                continue
+            for n in names:
+                assert not n.startswith(("iaofc.tuning", "iaofc.reproduce", "iaofc.cli", "iaofc.gym")), \
+                    f"{f.name} imports {n}"

@@ -57,8 +57,8 @@ def controller(name: "str | os.PathLike") -> Any:
             return APF()
         return APF(influence=a.influence * k, repulsive_gain=a.repulsive_gain * k**3)
     if s.endswith(".fis") or Path(s).is_file():
-        from ...tuning import _inputs
+        from ..._controllers import load_system  # the package's one .fis/preset loader (below sim)
 
-        return FuzzyController(_inputs.load_controller(s))
+        return FuzzyController(load_system(s))
     raise ValueError(f"controller: expected one of {', '.join(CONTROLLERS)} or a .fis file, got {s!r}")
 
