@@ -1,7 +1,9 @@
 """Gazebo SDF import: counts, positions, composed poses and box yaw against hand-computed values;
 every refusal names the file and the model; untrusted XML (entity bombs, external entities)."""
 import math
+import os
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -64,7 +66,7 @@ def write(tmp_path, text, name="w.world"):
     return p
 
 
-# A field far enough from start (0, 0) and goal (30, 0) for the default start/goal clearance (5).
+# A field far enough from start (0, 0) and goal (30, 0) for a start/goal clearance of 5.
 MODELS = (cylinder("c1", 10, 6) + cylinder("c2", 15, -7, r=0.25) + cylinder("c3", 20, 8, r=1.0)
           + box("b1", "12 -10 0.5 0 0 0.5", "4 1 1"))
 # The <state> section repeats every model (at other poses here, so reading it would show).
@@ -164,9 +166,10 @@ def test_start_or_goal_inside_an_obstacle(tmp_path):
         load_gazebo_world(p, start=(10, 6), goal=(30, 0))
     with pytest.raises(ValueError, match=r"w\.world: goal .* inside model 'b1'"):
         load_gazebo_world(p, start=(0, 0), goal=(12.5, -10))
-    # close but outside: the map validation's clearance (5) refuses it, naming the model
+    # close but outside: the map validation's clearance refuses it, naming the model
     with pytest.raises(ValueError, match=r"w\.world: start: within 5 of model 'c1'"):
-        load_gazebo_world(p, start=(10, 4), goal=(30, 0), margin=6)
+        load_gazebo_world(p, start=(10, 4), goal=(30, 0), margin=6, extra={"start_goal_clearance": 5})
+    assert load_gazebo_world(p, start=(10, 4), goal=(30, 0), margin=6).start_goal_clearance == 0.3
     with pytest.raises(ValueError, match="goal"):
         load_gazebo_world(p, start=(0, 0))
 
@@ -243,3 +246,165 @@ def test_mutated_worlds_load_or_are_refused_by_name(tmp_path, data):
         assert "fuzz.world" in str(e) or str(e).startswith(("bounds", "margin"))
     else:
         assert isinstance(m, sim.Map) and len(m.obstacles) <= 6
+
+
+# ------------------------------------------------------------------ content read as written, or refused
+
+def test_include_inside_a_model_and_population_are_refused(tmp_path):
+    # Nothing is dropped: an <include> inside a model, and a <population> (models repeated by a
+    # distribution) would add obstacles the importer cannot place; both are refused by name.
+    inc = ("<model name='shelf'><pose>5 5 0 0 0 0</pose>"
+           "<include><uri>model://bookshelf</uri></include></model>")
+    p = write(tmp_path, sdf(MODELS + inc))
+    with pytest.raises(ValueError, match=r"w\.world: model 'shelf': <include> of 'model://bookshelf'"):
+        load_gazebo_world(p, start=(0, 0), goal=(30, 0), margin=6)
+    pop = ("<population name='trees'><model name='tree'>"
+           "<link name='l'><collision name='c'><geometry><cylinder><radius>0.2</radius><length>1</length>"
+           "</cylinder></geometry></collision></link></model>"
+           "<pose>5 5 0 0 0 0</pose><box><size>4 4 0.01</size></box><model_count>5</model_count>"
+           "<distribution><type>random</type></distribution></population>")
+    p = write(tmp_path, sdf(MODELS + pop))
+    with pytest.raises(ValueError, match=r"w\.world: <population> 'trees' is not supported"):
+        load_gazebo_world(p, start=(0, 0), goal=(30, 0), margin=6)
+
+
+def test_pose_in_degrees_is_honoured(tmp_path):
+    # SDF 1.9: <pose degrees='true'> gives roll, pitch, yaw in degrees. A box at (10, 0) turned
+    # by 90 degrees, its collision 1 m along the link's x: by hand at (10, 1), angle 90.
+    b = (f"<model name='b'><pose degrees='true'>10 0 0 0 0 90</pose><link name='l'>"
+         f"<collision name='c'><pose>1 0 0 0 0 0</pose>"
+         f"<geometry><box><size>2 1 1</size></box></geometry></collision></link></model>")
+    m = load_gazebo_world(write(tmp_path, sdf(b)), start=(0, 0), goal=(20, 0), bounds=(-10, 30, -10, 10))
+    o = m.obstacles[0]
+    np.testing.assert_allclose(m.to_world(o["center"]), (10, 1), atol=1e-12)
+    assert o["angle"] == pytest.approx(90.0)
+    # degrees='false' (the default) is radians; a tilt given in degrees is still a tilt
+    flat = b.replace("degrees='true'>10 0 0 0 0 90", f"degrees='false'>10 0 0 0 0 {math.pi / 2}")
+    m2 = load_gazebo_world(write(tmp_path, sdf(flat)), start=(0, 0), goal=(20, 0), bounds=(-10, 30, -10, 10))
+    assert m2.obstacles[0]["angle"] == pytest.approx(90.0)
+    tilted = b.replace("10 0 0 0 0 90", "10 0 0 0 1 90")
+    with pytest.raises(ValueError, match=r"w\.world: model 'b': tilted pose"):
+        load_gazebo_world(write(tmp_path, sdf(tilted)), start=(0, 0), goal=(20, 0), bounds=(-10, 30, -10, 10))
+    for attr in ("degrees='yes'", "rotation_format='quat_xyzw'"):
+        odd = b.replace("degrees='true'", attr)
+        with pytest.raises(ValueError, match=r"w\.world: model 'b'.*(degrees|rotation_format)"):
+            load_gazebo_world(write(tmp_path, sdf(odd)), start=(0, 0), goal=(20, 0), bounds=(-10, 30, -10, 10))
+
+
+@pytest.mark.parametrize("length", ["nan", "-3", "abc", "0", "inf"])
+def test_cylinder_length_is_checked(tmp_path, length):
+    text = cylinder("post", 5, 5).replace("<length>1</length></cylinder></geometry>\n        </collision>",
+                                          f"<length>{length}</length></cylinder></geometry>\n        </collision>")
+    assert f"<length>{length}</length>" in text
+    p = write(tmp_path, sdf(MODELS + text))
+    with pytest.raises(ValueError, match=r"w\.world: model 'post'.*cylinder length"):
+        load_gazebo_world(p, start=(0, 0), goal=(30, 0), margin=6)
+
+
+@pytest.mark.parametrize("size", ["1 1 0", "1 1 -2", "1 1 nan"])
+def test_box_height_is_checked(tmp_path, size):
+    p = write(tmp_path, sdf(MODELS + box("slab", "3 9 0 0 0 0", size)))
+    with pytest.raises(ValueError, match=r"w\.world: model 'slab'.*box size"):
+        load_gazebo_world(p, start=(0, 0), goal=(30, 0), margin=6)
+
+
+@pytest.mark.parametrize("number", ["1_000", "\uff11\uff10", "\u0663", "0x10", "1e", ".", "+-1", "1.5\u00a0"])
+def test_numbers_are_plain_decimal(tmp_path, number):
+    # Python's float() reads '1_000', full-width and Arabic-Indic digits; SDF numbers are plain
+    # ASCII decimals, so these are refused as "not a number" naming the model.
+    p = write(tmp_path, sdf(MODELS + cylinder("odd_x", number, 3)))
+    with pytest.raises(ValueError, match=r"w\.world: model 'odd_x' pose: not a number"):
+        load_gazebo_world(p, start=(0, 0), goal=(30, 0), margin=6)
+
+
+def test_plain_number_forms_are_read(tmp_path):
+    b = box("b", "+10. -0.0 0 0 0 .5", "4E0 1e+0 1")
+    m = load_gazebo_world(write(tmp_path, sdf(b)), start=(0, 0), goal=(20, 0), bounds=(-10, 30, -10, 10))
+    o = m.obstacles[0]
+    np.testing.assert_allclose(m.to_world(o["center"]), (10, 0))
+    assert o["size"] == [4, 1] and o["angle"] == pytest.approx(math.degrees(0.5))
+
+
+@pytest.mark.parametrize("yaw", ["1e308", "-1e308", "1.7976931348623157e308"])
+def test_huge_yaw_is_an_angle_modulo_a_turn(tmp_path, yaw):
+    # Model and link both turned by 1e308 rad: their sum overflows unless each yaw is taken
+    # modulo 2 pi (the documented reading); the box's angle is finite and its corners agree
+    # with the yaw reduced by hand.
+    b = box("spin", f"10 0 0 0 0 {yaw}", "2 1 1", link_pose=f"0 0 0 0 0 {yaw}")
+    m = load_gazebo_world(write(tmp_path, sdf(b)), start=(0, 0), goal=(20, 0), bounds=(-10, 30, -10, 10))
+    a = m.obstacles[0]["angle"]
+    want = math.degrees(2 * math.remainder(float(yaw), 2 * math.pi))
+    assert math.isfinite(a)
+    assert math.cos(math.radians(a)) == pytest.approx(math.cos(math.radians(want)), abs=1e-9)
+    assert math.sin(math.radians(a)) == pytest.approx(math.sin(math.radians(want)), abs=1e-9)
+
+
+# ------------------------------------------------------------------ the defaults, and their message
+
+def test_default_options_load_a_simple_world(tmp_path):
+    # A 10 m world in metres with the defaults: the start/goal clearance and the margin are
+    # metres too (0.3 and 1.0), so start and goal keep the clearance from the edges.
+    text = sdf(cylinder("post", 5, 1.0, r=0.2))
+    m = load_gazebo_world(write(tmp_path, text), goal=(10, 0))
+    assert m.start_goal_clearance == pytest.approx(0.3)
+    assert len(m.obstacles) == 1 and m.start == (1.0, 1.0) and m.origin == (-1.0, -1.0)
+
+
+def test_start_goal_clearance_message_names_the_option(tmp_path):
+    text = sdf(cylinder("post", 5, 1.0, r=0.2))
+    with pytest.raises(ValueError, match=r"start_goal_clearance.*margin"):
+        load_gazebo_world(write(tmp_path, text), goal=(10, 0), extra={"start_goal_clearance": 5.0})
+
+
+# ------------------------------------------------------------------ files that are not regular files
+
+def _returns(fn, seconds=60.0):
+    """(done, exception) of fn() run on a daemon thread: a call that blocks forever fails the
+    test instead of hanging it."""
+    import threading
+
+    box_ = {}
+
+    def run():
+        try:
+            fn()
+        except BaseException as e:  # noqa: BLE001 - handed back to the test
+            box_["e"] = e
+
+    t = threading.Thread(target=run, daemon=True)
+    t.start()
+    t.join(seconds)
+    return not t.is_alive(), box_.get("e")
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs FIFOs")
+def test_a_fifo_is_refused_not_waited_on(tmp_path):
+    fifo = tmp_path / "pipe.world"
+    os.mkfifo(fifo)
+    done, e = _returns(lambda: load_gazebo_world(fifo, goal=(10, 0)))
+    assert done, "load_gazebo_world blocked on a FIFO"
+    assert isinstance(e, ValueError) and "pipe.world" in str(e) and "not a regular file" in str(e)
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/zero"), reason="needs /dev/zero")
+def test_a_device_is_refused():
+    with pytest.raises(ValueError, match=r"/dev/zero: not a regular file"):
+        load_gazebo_world("/dev/zero", goal=(10, 0))
+
+
+def test_the_size_cap_is_on_the_bytes_read(tmp_path, monkeypatch):
+    import iaofc.sim.gazebo as gz
+
+    p = write(tmp_path, sdf(MODELS))
+    size = p.stat().st_size
+    monkeypatch.setattr(gz, "MAX_WORLD_BYTES", size - 1)
+    with pytest.raises(ValueError, match=rf"w\.world: larger than {size - 1} bytes"):
+        load_gazebo_world(p, start=(0, 0), goal=(30, 0), margin=6)
+    # a regular file that reports size 0 but has content (as /proc's do) is capped by what is read
+    proc = Path("/proc/self/status")
+    if proc.is_file() and proc.stat().st_size == 0:
+        monkeypatch.setattr(gz, "MAX_WORLD_BYTES", 10)
+        with pytest.raises(ValueError, match=r"/proc/self/status: larger than 10 bytes"):
+            load_gazebo_world(proc, goal=(10, 0))
+    monkeypatch.setattr(gz, "MAX_WORLD_BYTES", size)
+    assert len(load_gazebo_world(p, start=(0, 0), goal=(30, 0), margin=6).obstacles) == 4

@@ -8,20 +8,31 @@ from __future__ import annotations
 import math
 import os
 import re
+import stat
 from pathlib import Path
 from typing import Any, Sequence
 
 from .maps import Map
 
-__all__ = ["load_gazebo_world", "MAX_WORLD_BYTES", "MAX_MODELS"]
+__all__ = ["load_gazebo_world", "MAX_WORLD_BYTES", "MAX_MODELS", "DEFAULT_START_GOAL_CLEARANCE"]
 
 #: Largest world file read (bytes); BARN's are about 0.5 MB.
 MAX_WORLD_BYTES: int = 64 * 1024 * 1024
 #: Most obstacle models a world may have; BARN's have at most 365.
 MAX_MODELS: int = 100_000
+#: How far (metres) start and goal must keep from obstacles and edges unless ``extra`` says
+#: otherwise: a Gazebo world is in metres, where the map default (5, in the paper's map units)
+#: would refuse most worlds; 0.3 m is what BARN's worlds use (about the Jackal's radius).
+DEFAULT_START_GOAL_CLEARANCE: float = 0.3
 
 _IGNORED_GEOMETRY = ("plane",)  # ground planes: the floor, not an obstacle
 _TILT_TOL = 1e-9  # radians of roll/pitch still taken as upright
+# SDF numbers as sdformat reads them: ASCII decimals separated by XML whitespace. Python's
+# float() also takes '1_000', full-width or other Unicode digits and surrounding Unicode spaces.
+_NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+_NON_FINITE = re.compile(r"[+-]?(?:inf|infinity|nan)", re.IGNORECASE)
+_XML_SPACE = " \t\r\n"
+_BOOL = {"true": True, "1": True, "false": False, "0": False}  # sdformat's bool values
 
 
 class _Refused(ValueError):
@@ -29,16 +40,18 @@ class _Refused(ValueError):
 
 
 def _numbers(text: str | None, n: int, what: str) -> list[float]:
-    parts = (text or "").split()
+    body = (text or "").strip(_XML_SPACE)
+    parts = re.split(f"[{_XML_SPACE}]+", body) if body else []
     if len(parts) != n:
         raise _Refused(f"{what}: expected {n} numbers, got {text!r}")
     out = []
     for p in parts:
-        try:
-            v = float(p)
-        except ValueError:
-            raise _Refused(f"{what}: not a number: {p!r}") from None
-        if not math.isfinite(v):
+        if _NON_FINITE.fullmatch(p):
+            raise _Refused(f"{what}: must be finite, got {p!r}")
+        if not _NUMBER.fullmatch(p):
+            raise _Refused(f"{what}: not a number: {p!r}")
+        v = float(p)
+        if not math.isfinite(v):  # e.g. 1e999
             raise _Refused(f"{what}: must be finite, got {p!r}")
         out.append(v)
     return out
@@ -52,10 +65,20 @@ def _pose(elem: Any, what: str) -> tuple[float, float, float]:
     frame = p.get("relative_to", p.get("frame", ""))
     if frame:
         raise _Refused(f"{what}: pose relative to frame {frame!r} is not supported")
+    rotation = p.get("rotation_format", "euler_rpy")
+    if rotation.strip(_XML_SPACE) != "euler_rpy":
+        raise _Refused(f"{what}: pose rotation_format {rotation!r} is not supported (only euler_rpy)")
+    degrees = _BOOL.get(p.get("degrees", "false").strip(_XML_SPACE).lower())
+    if degrees is None:
+        raise _Refused(f"{what}: pose degrees={p.get('degrees')!r}: expected true or false")
     x, y, _z, roll, pitch, yaw = _numbers(p.text, 6, f"{what} pose")
+    if degrees:  # SDF 1.9: the three angles in degrees
+        roll, pitch, yaw = math.radians(roll), math.radians(pitch), math.radians(yaw)
     if abs(roll) > _TILT_TOL or abs(pitch) > _TILT_TOL:
         raise _Refused(f"{what}: tilted pose (roll {roll}, pitch {pitch}); only upright shapes map to 2-D")
-    return x, y, yaw
+    # A yaw is an angle modulo a turn (exact for |yaw| <= pi); huge yaws would overflow when
+    # composed (1e308 + 1e308) and leave sin/cos undefined.
+    return x, y, math.remainder(yaw, math.tau)
 
 
 def _compose(a: tuple[float, float, float], b: tuple[float, float, float]) -> tuple[float, float, float]:
@@ -76,6 +99,10 @@ def _model_shapes(model: Any, name: str) -> list[dict]:
     """The obstacle shapes (world frame) of one <model>; [] for a ground plane."""
     if model.find("model") is not None:
         raise _Refused(f"model {name!r}: nested models are not supported")
+    inc = model.find("include")
+    if inc is not None:  # the included model's obstacles would be dropped
+        raise _Refused(f"model {name!r}: <include> of {inc.findtext('uri', '?')!r} is not supported "
+                       "(inline the model)")
     mpose = _pose(model, f"model {name!r}")
     shapes = []
     for link in model.findall("link"):
@@ -93,12 +120,16 @@ def _model_shapes(model: Any, name: str) -> list[dict]:
                 continue
             if g.tag == "cylinder":
                 r = _numbers(g.findtext("radius"), 1, f"{where} cylinder radius")[0]
+                if g.find("length") is not None:  # SDF's default is 1; a given one must be a length
+                    length = _numbers(g.findtext("length"), 1, f"{where} cylinder length")[0]
+                    _positive(length, f"{where} cylinder length")
                 shapes.append({"type": "circle", "center": [x, y],
                                "radius": _positive(r, f"{where} cylinder radius")})
             elif g.tag == "box":
-                sx, sy, _sz = _numbers(g.findtext("size"), 3, f"{where} box size")
+                sx, sy, sz = _numbers(g.findtext("size"), 3, f"{where} box size")
                 _positive(sx, f"{where} box size x")
                 _positive(sy, f"{where} box size y")
+                _positive(sz, f"{where} box size z")
                 shapes.append({"type": "rect", "center": [x, y], "size": [sx, sy],
                                "angle": math.degrees(yaw)})
             else:
@@ -150,8 +181,11 @@ def load_gazebo_world(path: "str | os.PathLike", *, start: Sequence[float] | Non
     repeats the poses, is not read): every collision geometry of its links becomes a static
     obstacle, a cylinder a circle and a box a rectangle with its yaw, at the model pose composed
     with the link's and the collision's poses. Ground planes (plane geometry) and lights are
-    ignored; any other geometry (sphere, mesh, ...), nested models, ``<include>``, tilted poses
-    and poses relative to named frames are refused, naming the file and the model.
+    ignored; any other geometry (sphere, mesh, ...), nested models, ``<include>`` (in the world
+    or in a model), ``<population>``, tilted poses, poses relative to named frames or given as
+    quaternions are refused, naming the file and the model. ``<pose degrees="true">`` is read in
+    degrees; a yaw is taken modulo a turn. Numbers are ASCII decimals (``1_000`` or full-width
+    digits are refused); sizes, radii and cylinder lengths must be > 0.
 
     ``start`` = (x, y) or (x, y, heading in degrees) and ``goal`` = (x, y) are in the world
     file's frame (a Gazebo world has neither: ``goal`` is required, ``start`` defaults to the
@@ -159,22 +193,61 @@ def load_gazebo_world(path: "str | os.PathLike", *, start: Sequence[float] | Non
     frame (default: the obstacles', start's and goal's bounding box grown by ``margin``). The map frame
     is the world frame shifted so that (x_min, y_min) becomes (0, 0); the map's ``origin`` is
     (x_min, y_min) (:meth:`Map.to_world` / :meth:`Map.from_world` convert). ``name`` defaults to
-    the file's stem; ``extra`` adds keys of the map JSON (e.g. ``start_goal_clearance``).
+    the file's stem; ``extra`` adds keys of the map JSON. Start and goal must keep
+    ``start_goal_clearance`` from every obstacle and edge: :data:`DEFAULT_START_GOAL_CLEARANCE`
+    (0.3 m) unless ``extra`` gives another (e.g. ``{"start_goal_clearance": 0.5}``).
+
+    Only a regular file of at most :data:`MAX_WORLD_BYTES` is read (a FIFO or a device is refused
+    without waiting on it).
 
     ValueError, naming the file (and the model), for malformed XML, DTD entities (entity bombs)
     or external references, non-finite or missing numbers, unsupported geometry, a start or
     goal inside an obstacle, and whatever else the map validation refuses.
     """
     p = Path(os.fspath(path))
-    where = str(p)
+    data = read_regular_file(p, MAX_WORLD_BYTES)
+    return world_from_bytes(data, str(p), start=start, goal=goal, bounds=bounds, margin=margin,
+                            name=p.stem if name is None else name, extra=extra)
+
+
+_KINDS = ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
+          (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
+
+
+def read_regular_file(path: "str | os.PathLike", limit: int) -> bytes:
+    """The bytes of a regular file of at most ``limit`` bytes, or ValueError naming the file.
+
+    Anything but a regular file (a FIFO, a device, a folder) is refused before a byte is read:
+    the file is opened non-blocking, so a FIFO without a writer does not block, and /dev/zero is
+    never read. At most ``limit`` + 1 bytes are read whatever size the file reports (files in
+    /proc report 0; a file may grow while it is read)."""
+    where = str(os.fspath(path))
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0)
     try:
-        if p.stat().st_size > MAX_WORLD_BYTES:
-            raise ValueError(f"{where}: larger than {MAX_WORLD_BYTES} bytes")
-        data = p.read_bytes()
+        fd = os.open(path, flags)
     except OSError as e:
         raise ValueError(f"{where}: cannot read: {e.strerror or e}") from None
-    return world_from_bytes(data, where, start=start, goal=goal, bounds=bounds, margin=margin,
-                            name=p.stem if name is None else name, extra=extra)
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            kind = next((k for test, k in _KINDS if test(st.st_mode)), "not a file")
+            raise ValueError(f"{where}: not a regular file ({kind})")
+        if st.st_size > limit:
+            raise ValueError(f"{where}: larger than {limit} bytes")
+        chunks, n = [], 0
+        while n <= limit:
+            b = os.read(fd, min(1 << 20, limit + 1 - n))
+            if not b:
+                break
+            chunks.append(b)
+            n += len(b)
+    except OSError as e:
+        raise ValueError(f"{where}: cannot read: {e.strerror or e}") from None
+    finally:
+        os.close(fd)
+    if n > limit:
+        raise ValueError(f"{where}: larger than {limit} bytes")
+    return b"".join(chunks)
 
 
 def world_from_bytes(data: bytes, where: str, *, start: Sequence[float] | None = None,
@@ -189,6 +262,9 @@ def world_from_bytes(data: bytes, where: str, *, start: Sequence[float] | None =
         inc = world.find("include")
         if inc is not None:
             raise _Refused(f"<include> of {inc.findtext('uri', '?')!r} is not supported (inline the model)")
+        pop = world.find("population")
+        if pop is not None:  # models repeated by a distribution: none of them would be read
+            raise _Refused(f"<population> {pop.get('name', '?')!r} is not supported (write its models out)")
         models = world.findall("model")
         if len(models) > MAX_MODELS:
             raise _Refused(f"{len(models)} models; at most {MAX_MODELS}")
@@ -228,6 +304,7 @@ def world_from_bytes(data: bytes, where: str, *, start: Sequence[float] | None =
         "start": shift(sp) + sp[2:], "goal": shift(g), "origin": [x0, y0],
         "obstacles": [dict(o, center=shift(o["center"])) for o in obstacles],
     }
+    d["start_goal_clearance"] = DEFAULT_START_GOAL_CLEARANCE
     if extra:
         d.update(extra)
     try:
@@ -238,4 +315,10 @@ def world_from_bytes(data: bytes, where: str, *, start: Sequence[float] | None =
             return f"model {owners[k]!r}" if k < len(owners) else m.group(0)
 
         msg = re.sub(r"obstacles\[(\d+)\]", model, str(e))
+        if msg.startswith(("start:", "goal:")):  # point to the options that decide it
+            if "from the map edge" in msg:
+                msg += (" (the start/goal clearance: set it with extra={'start_goal_clearance': ...}, "
+                        "or grow the map with margin= or bounds=)")
+            elif " within " in msg:
+                msg += " (the start/goal clearance: set it with extra={'start_goal_clearance': ...})"
         raise ValueError(f"{where}: {msg}") from None
