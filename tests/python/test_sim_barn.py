@@ -2,6 +2,7 @@
 against hand computations, the protocol end to end (deterministic for any thread count)."""
 import io
 import math
+import os
 import tarfile
 from pathlib import Path
 
@@ -214,6 +215,9 @@ def test_root_reads_a_checkout(tmp_path):
     with pytest.raises(ValueError, match="world_6.world"):
         barn.world(6, root=tmp_path)
     (d / "world_7.world").write_text("<sdf><world name='w'><model name='m'>")
+    with pytest.raises(ValueError, match=r"no path_7\.npy"):  # both files are found first
+        barn.world(7, root=tmp_path)
+    (d / "path_files" / "path_7.npy").write_bytes(shipped_member("path_7.npy"))
     with pytest.raises(ValueError, match=r"world_7\.world: malformed XML"):
         barn.world(7, root=tmp_path)
 
@@ -349,3 +353,159 @@ def test_barn_imports_no_layer_above_it():
             for n in names:
                 assert not n.startswith(("iaofc.tuning", "iaofc.reproduce", "iaofc.cli", "iaofc.gym")), \
                     f"{f.name} imports {n}"
+
+
+# ------------------------------------------------------------------ a checkout (root=) read as it is now
+
+def checkout(folder, i, world_of=None, path_of=None):
+    """A BARN checkout under ``folder`` whose world i holds shipped world ``world_of``'s file and
+    path ``path_of``'s (default: i's own)."""
+    d = folder / "worlds" / "BARN"
+    (d / "path_files").mkdir(parents=True, exist_ok=True)
+    (d / f"world_{i}.world").write_bytes(shipped_member(f"world_{i if world_of is None else world_of}.world"))
+    (d / "path_files" / f"path_{i}.npy").write_bytes(shipped_member(f"path_{i if path_of is None else path_of}.npy"))
+    return d
+
+
+def test_a_map_given_is_the_map_evaluated(tmp_path):
+    # world 5 of this checkout holds shipped world 6 (obstacles and path): evaluating it must run
+    # world 6's geometry, not the shipped world 5 of the same index.
+    checkout(tmp_path, 5, world_of=6, path_of=6)
+    w = barn.world(5, root=tmp_path)
+    assert w.index == 5 and w.optimal_time == barn.optimal_time(6) != barn.optimal_time(5)
+    ctrl = barn.controller("table1")
+    kw = dict(runs=2, seed=3, progress=False, threads=1, **DEV)
+    got = barn.evaluate(ctrl, worlds=[w], **kw)
+    want = barn.evaluate(ctrl, worlds=[6], **kw)
+    assert got.worlds == [5] and got.per_world[0]["optimal_time"] == barn.optimal_time(6)
+    assert [(r["outcome"], r["time"], r["steps"]) for r in got.runs] == \
+        [(r["outcome"], r["time"], r["steps"]) for r in want.runs]
+    # the same through a BarnWorlds of the checkout, and a lone map
+    assert barn.evaluate(ctrl, worlds=barn.BarnWorlds([5], tmp_path), **kw).runs == got.runs
+    assert barn.evaluate(ctrl, worlds=w, **kw).runs == got.runs
+
+
+def test_checkout_cache_follows_the_file(tmp_path, monkeypatch):
+    d = checkout(tmp_path, 0)
+    w1 = barn.world(0, root=tmp_path)
+    assert barn.world(0, root=tmp_path) is w1  # unchanged files: the cached map
+    # one more cylinder in the file: a fresh parse, not the cached map
+    f = d / "world_0.world"
+    extra = ("<model name='extra_cyl'><static>1</static><pose>-3.0 7.5 0 0 0 0</pose><link name='l'>"
+             "<collision name='c'><geometry><cylinder><radius>0.075</radius><length>1</length></cylinder>"
+             "</geometry></collision></link></model>")
+    text = f.read_text()
+    k = text.index("<model ")
+    f.write_text(text[:k] + extra + text[k:])
+    w2 = barn.world(0, root=tmp_path)
+    assert w2 is not w1 and len(w2.obstacles) == len(w1.obstacles) + 1 == 210
+    # a new path file: a new optimal time
+    (d / "path_files" / "path_0.npy").write_bytes(shipped_member("path_1.npy"))
+    assert barn.optimal_time(0, root=tmp_path) == barn.optimal_time(1)
+    assert barn.world(0, root=tmp_path).optimal_time == barn.optimal_time(1)
+    # root="." is the folder it names now, not the one it named when first read
+    other = tmp_path / "other"
+    checkout(other, 0, world_of=2, path_of=2)
+    monkeypatch.chdir(tmp_path)
+    a = barn.world(0, root=".")
+    monkeypatch.chdir(other)
+    b = barn.world(0, root=".")
+    assert len(a.obstacles) == 210 and len(b.obstacles) == len(barn.world(2).obstacles)
+    assert b.optimal_time == barn.optimal_time(2)
+
+
+def write_npy(path, a, **kw):
+    buf = io.BytesIO()
+    np.save(buf, a, **kw)
+    path.write_bytes(buf.getvalue())
+
+
+@pytest.mark.parametrize("case", ["outside", "negative", "float", "gap", "start_row", "end_row", "shape"])
+def test_checkout_path_files_are_checked(tmp_path, case):
+    d = checkout(tmp_path, 5)
+    cells = np.load(io.BytesIO(shipped_member("path_5.npy")))
+    bad, msg = {
+        "outside": (np.array([[10**15, 10**15]]), "outside the 30 x 30 grid"),
+        "negative": (cells - [cells[:, 0].min() + 1, 0], "outside the 30 x 30 grid"),
+        "float": (cells.astype(float), "integer"),
+        "gap": (np.delete(cells, range(len(cells) // 2, len(cells) // 2 + 5), axis=0), "not connected"),
+        "start_row": (cells[np.argmax(cells[:, 1] > 0):], "bottom row"),
+        "end_row": (cells[:np.argmax(cells[:, 1] == 29)], "top row"),
+        "shape": (cells.ravel(), r"\(n, 2\)"),
+    }[case]
+    if case == "gap":  # the cut leaves a jump of more than one cell
+        assert np.abs(np.diff(bad, axis=0)).max() > 1
+    write_npy(d / "path_files" / "path_5.npy", bad)
+    with pytest.raises(ValueError, match=rf"path_5\.npy: .*{msg}"):
+        barn.world(5, root=tmp_path)
+    with pytest.raises(ValueError, match=r"path_5\.npy"):
+        barn.optimal_time(5, root=tmp_path)
+
+
+def test_the_shipped_paths_pass_the_path_check():
+    # every shipped path: cells in the grid, 8-connected steps, bottom row to top row (by hand)
+    for i in (0, 1, 150, 299):
+        c = np.load(io.BytesIO(shipped_member(f"path_{i}.npy")))
+        assert c.min() >= 0 and c.max() < 30 and c[0, 1] == 0 and c[-1, 1] == 29
+        assert np.abs(np.diff(c, axis=0)).max() <= 1
+        np.testing.assert_array_equal(barn.reference_path(i), barn.reference_path(i))
+
+
+def test_checkout_npy_that_is_not_an_array_is_refused_clearly(tmp_path):
+    d = checkout(tmp_path, 5)
+    p = d / "path_files" / "path_5.npy"
+    write_npy(p, np.array([{"x": 1}], dtype=object), allow_pickle=True)
+    with pytest.raises(ValueError, match=r"path_5\.npy: .*Python objects"):
+        barn.world(5, root=tmp_path)
+    p.write_bytes(np.random.default_rng(0).bytes(500))
+    with pytest.raises(ValueError, match=r"path_5\.npy: not a \.npy file"):
+        barn.world(5, root=tmp_path)
+    p.write_bytes(shipped_member("path_5.npy")[:100])  # truncated
+    with pytest.raises(ValueError, match=r"path_5\.npy"):
+        barn.world(5, root=tmp_path)
+
+
+def test_checkout_files_are_read_as_regular_files_with_the_cap(tmp_path, monkeypatch):
+    import threading
+
+    import iaofc.sim.gazebo as gz
+
+    d = checkout(tmp_path, 5)
+    size = (d / "world_5.world").stat().st_size
+    monkeypatch.setattr(gz, "MAX_WORLD_BYTES", size - 1)
+    with pytest.raises(ValueError, match=rf"world_5\.world: larger than {size - 1} bytes"):
+        barn.world(5, root=tmp_path)
+    monkeypatch.setattr(gz, "MAX_WORLD_BYTES", size)
+    assert len(barn.world(5, root=tmp_path).obstacles) == len(barn.world(5).obstacles)
+    if hasattr(os, "mkfifo"):
+        checkout(tmp_path, 8)
+        (d / "world_8.world").unlink()
+        os.mkfifo(d / "world_8.world")
+        out = {}
+
+        def load():
+            try:
+                barn.world(8, root=tmp_path)
+            except ValueError as e:
+                out["e"] = e
+
+        t = threading.Thread(target=load, daemon=True)
+        t.start()
+        t.join(60)
+        assert not t.is_alive(), "barn.world blocked on a FIFO"
+        assert "world_8.world: not a regular file" in str(out.get("e"))
+
+
+# ------------------------------------------------------------------ worlds= as evaluate reads it
+
+def test_evaluate_refuses_duplicate_and_unordered_worlds():
+    ctrl = barn.controller("table1")
+    kw = dict(runs=1, progress=False, **DEV)
+    for ws in ([1, 1], [barn.world(1), 1], (2, 1, 2), np.array([3, 3])):
+        with pytest.raises(ValueError, match=r"worlds: world \d+ is given twice"):
+            barn.evaluate(ctrl, worlds=ws, **kw)
+    for ws in ({1: 2}, {1, 2}, frozenset([1])):
+        with pytest.raises(ValueError, match="worlds: expected"):
+            barn.evaluate(ctrl, worlds=ws, **kw)
+    with pytest.raises(ValueError, match="worlds: empty"):
+        barn.evaluate(ctrl, worlds=[], **kw)

@@ -16,6 +16,7 @@ BOUNDS: tuple[float, float, float, float] = (-6.25, 1.75, -1.0, 15.0)
 ORIGIN: tuple[float, float] = (BOUNDS[0], BOUNDS[2])
 
 _CELL = 0.15  # path grid cell (2 x the cylinder radius 0.075), metres
+_GRID = 30  # the path grid: 30 x 30 cells (x 0...29 across, y 0...29 from start to goal)
 # path cell (x, y) -> BARN frame: the generator's (where the cells are) and the challenge's
 # scripts' (run.py, for the metric's path length): one cell off in x, 0.1 m in y.
 _CELL_FRAMES = {"geometry": (-4.425, 5.175), "metric": (-4.575, 5.075)}

@@ -20,19 +20,32 @@ def reference_path(i: int, frame: str = "geometry", root: Any = None) -> np.ndar
     conversion (0.15 x - 4.575, 0.15 y + 5.075), used only for the metric's optimal time."""
     if frame not in _CELL_FRAMES:
         raise ValueError(f"frame: expected 'geometry' or 'metric', got {frame!r}")
-    cells = _path_cells(_index(i), _root(root))
-    x0, y0 = _CELL_FRAMES[frame]
-    return np.column_stack([_CELL * cells[:, 0] + x0, _CELL * cells[:, 1] + y0])
+    return _cell_centres(_path_cells(_index(i), _root(root)), frame)
 
 
 def optimal_path(i: int, root: Any = None) -> np.ndarray:
     """The path the metric measures, in BARN's frame: start, every cell (metric frame), goal."""
-    return np.vstack([START, reference_path(i, "metric", root), GOAL])
+    return _optimal_path(_path_cells(_index(i), _root(root)))
 
 
 def optimal_time(i: int, root: Any = None) -> float:
     """OT of world i: the length of :func:`optimal_path` at 2 m/s (seconds)."""
-    p = optimal_path(i, root)
+    return _optimal_time(_path_cells(_index(i), _root(root)))
+
+
+# The same of given cells (a world built from one path file reads it once).
+
+def _cell_centres(cells: np.ndarray, frame: str) -> np.ndarray:
+    x0, y0 = _CELL_FRAMES[frame]
+    return np.column_stack([_CELL * cells[:, 0] + x0, _CELL * cells[:, 1] + y0])
+
+
+def _optimal_path(cells: np.ndarray) -> np.ndarray:
+    return np.vstack([START, _cell_centres(cells, "metric"), GOAL])
+
+
+def _optimal_time(cells: np.ndarray) -> float:
+    p = _optimal_path(cells)
     return float(np.sum(np.hypot(*np.diff(p, axis=0).T)) / OPTIMAL_SPEED)
 
 

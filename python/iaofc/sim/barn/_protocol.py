@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 import time as _time
+from collections.abc import Iterable, Mapping, Set
 from typing import Any
 
 import numpy as np
@@ -49,30 +50,42 @@ def protocol_options(robot: Any = "jackal", guidance: Any = "path", **options: A
     return kw
 
 
-def _world_list(ws: Any, root: str | None) -> tuple[list[int], str | None]:
-    """(indices, root) of evaluate's ``worlds``: a split name, a BarnWorlds, BarnWorld maps,
-    an index or indices."""
-    bad = f"worlds: expected 'test', 'train', 'all', worlds(...), BARN world maps or indices, got {ws!r}"
+def _world_list(ws: Any, root: str | None) -> list[BarnWorld | tuple[int, str | None]]:
+    """What evaluate runs, in order, for its ``worlds``: a split name, a BarnWorlds, BarnWorld
+    maps (run as given: a checkout's map is that checkout's), an index or indices (read from
+    ``root``). Each entry is a map or (index, root) to read; a world given twice is refused
+    (rows and means are per world number), as are unordered collections (a dict, a set)."""
+    bad = (f"worlds: expected 'test', 'train', 'all', worlds(...), BARN world maps or indices "
+           f"(in a list or tuple), got {ws!r}")
+    items: list[Any]
     if isinstance(ws, str):
         if ws not in ("test", "train", "all"):
             raise ValueError(bad)
-        return _split(ws), root
-    if isinstance(ws, BarnWorlds):
+        items = _split(ws)
+    elif isinstance(ws, BarnWorlds):
         if root is not None and ws.root is not None and ws.root != root:
             raise ValueError(f"worlds were read from {ws.root!r} but root={root!r}")
-        out, root = ws.indices, root if root is not None else ws.root
-    elif isinstance(ws, BarnWorld):
-        out = [ws.index]
-    elif isinstance(ws, (int, np.integer)) and not isinstance(ws, bool):
-        out = [_index(ws)]
+        root = root if root is not None else ws.root
+        items = ws.indices
+    elif isinstance(ws, BarnWorld) or (isinstance(ws, (int, np.integer)) and not isinstance(ws, bool)):
+        items = [ws]
+    elif isinstance(ws, (Mapping, Set)) or not isinstance(ws, Iterable):
+        raise ValueError(bad)
     else:
-        try:
-            out = [w.index if isinstance(w, BarnWorld) else _index(w) for w in ws]
-        except TypeError:
-            raise ValueError(bad) from None
+        items = list(ws)
+    out: list[BarnWorld | tuple[int, str | None]] = []
+    seen: set[int] = set()
+    for w in items:
+        entry = w if isinstance(w, BarnWorld) else (_index(w), root)
+        i = entry.index if isinstance(entry, BarnWorld) else entry[0]
+        if i in seen:
+            raise ValueError(f"worlds: world {i} is given twice (results are per world; "
+                             "use runs= for more runs of one world)")
+        seen.add(i)
+        out.append(entry)
     if not out:
         raise ValueError("worlds: empty")
-    return out, root
+    return out
 
 
 def run_seeds(seed: int, runs: int) -> list[int]:
@@ -100,7 +113,7 @@ def evaluate(controller: Any, worlds: Any = "test", runs: int = 10, seed: int = 
     from ..controllers import as_controller
     from ..episode import run_batch
 
-    ws, root = _world_list(worlds, _root(root))
+    ws = _world_list(worlds, _root(root))
     if not isinstance(runs, (int, np.integer)) or isinstance(runs, bool) or not 1 <= runs <= 2**20:
         raise ValueError(f"runs: expected an integer in [1, 2**20], got {runs!r}")
     if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or not 0 <= seed < 2**43:
@@ -109,7 +122,8 @@ def evaluate(controller: Any, worlds: Any = "test", runs: int = 10, seed: int = 
     native = as_controller(controller)
     seeds = run_seeds(int(seed), int(runs))
     t_load = _time.perf_counter()
-    maps = [world(i, root) for i in ws]  # parsed once per process, then cached
+    # parsed once per process, then cached (a checkout's again when its files change)
+    maps = [w if isinstance(w, BarnWorld) else world(*w) for w in ws]
     load_time = _time.perf_counter() - t_load
     group = max(1, math.ceil(64 / runs))  # enough episodes per native call for every thread
     bar = None

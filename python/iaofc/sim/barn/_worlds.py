@@ -10,9 +10,10 @@ import numpy as np
 
 from ..gazebo import world_from_bytes
 from ..maps import Map
-from ._archive import NUM_WORLDS, _index, _root, _world_bytes
+from ._archive import (NUM_WORLDS, FileId, _checkout_cells, _index, _path_cells, _path_file, _root, _world_bytes,
+                       _world_file)
 from ._frames import BOUNDS, GOAL, START, START_HEADING_DEG, from_barn
-from ._metric import optimal_path, optimal_time, reference_path
+from ._metric import _cell_centres, _optimal_path, _optimal_time
 
 #: Start and goal must keep this much (m) from every obstacle and edge (the map key).
 START_GOAL_CLEARANCE: float = 0.3
@@ -83,28 +84,40 @@ class BarnWorld(Map):
     metric_path = property(lambda self: self._metric_path.copy())
 
 
-@functools.lru_cache(maxsize=None)
-def _world(i: int, root: str | None) -> BarnWorld:
-    data, where = _world_bytes(i, root)
+def _build(i: int, data: bytes, where: str, cells: np.ndarray) -> BarnWorld:
     # The importer validates the world in BARN's frame (models, numbers, start/goal inside a model).
     m = world_from_bytes(data, where, start=(*START, START_HEADING_DEG), goal=GOAL, bounds=BOUNDS,
                          name=f"barn-{i}", extra={"start_goal_clearance": START_GOAL_CLEARANCE})
-    ot = optimal_time(i, root)  # > 0: the path runs from start to goal, 10 m apart
+    ot = _optimal_time(cells)  # > 0: the path runs from start to goal, 10 m apart
     m._data["optimal_time"] = ot
     m.native.optimal_time = ot
     w = BarnWorld(m._data, m.native)  # the validated map, not built a second time
     w._index = i
-    w._path = from_barn(reference_path(i, "geometry", root))
-    w._metric_path = from_barn(optimal_path(i, root))
+    w._path = from_barn(_cell_centres(cells, "geometry"))
+    w._metric_path = from_barn(_optimal_path(cells))
     for a in (w._path, w._metric_path):
         a.flags.writeable = False
     return w
+
+
+@functools.lru_cache(maxsize=None)
+def _shipped_world(i: int) -> BarnWorld:
+    return _build(i, *_world_bytes(i, None), _path_cells(i, None))
+
+
+@functools.lru_cache(maxsize=NUM_WORLDS)
+def _checkout_world(i: int, world_file: FileId, path_file: FileId) -> BarnWorld:
+    """A checkout's world, cached by its files' identities (a changed file is read again)."""
+    return _build(i, *_world_bytes(i, world_file), _checkout_cells(path_file))
 
 
 def world(i: int, root: Any = None) -> BarnWorld:
     """BARN world i (0...299) as a ready map: its cylinders as circles, the challenge's start
     (heading +y) and goal, the agreed bounds, and its reference path (see :class:`BarnWorld`).
     ``root``: a BARN checkout to read instead of the shipped data (world_i.world and
-    path_i.npy, or its worlds/BARN/ and path_files/ folders)."""
-    return _world(_index(i), _root(root))
+    path_i.npy, or its worlds/BARN/ and path_files/ folders), read again when its files change."""
+    i, r = _index(i), _root(root)
+    if r is None:
+        return _shipped_world(i)
+    return _checkout_world(i, _world_file(i, r), _path_file(i, r))
 
