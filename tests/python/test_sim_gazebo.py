@@ -271,9 +271,9 @@ def test_include_inside_a_model_and_population_are_refused(tmp_path):
 def test_pose_in_degrees_is_honoured(tmp_path):
     # SDF 1.9: <pose degrees='true'> gives roll, pitch, yaw in degrees. A box at (10, 0) turned
     # by 90 degrees, its collision 1 m along the link's x: by hand at (10, 1), angle 90.
-    b = (f"<model name='b'><pose degrees='true'>10 0 0 0 0 90</pose><link name='l'>"
-         f"<collision name='c'><pose>1 0 0 0 0 0</pose>"
-         f"<geometry><box><size>2 1 1</size></box></geometry></collision></link></model>")
+    b = ("<model name='b'><pose degrees='true'>10 0 0 0 0 90</pose><link name='l'>"
+         "<collision name='c'><pose>1 0 0 0 0 0</pose>"
+         "<geometry><box><size>2 1 1</size></box></geometry></collision></link></model>")
     m = load_gazebo_world(write(tmp_path, sdf(b)), start=(0, 0), goal=(20, 0), bounds=(-10, 30, -10, 10))
     o = m.obstacles[0]
     np.testing.assert_allclose(m.to_world(o["center"]), (10, 1), atol=1e-12)
