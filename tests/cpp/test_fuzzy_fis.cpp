@@ -193,6 +193,23 @@ TEST_CASE("malformed .fis: line number and what was expected") {
   CHECK_THROWS_AS(parse_fis("[System]\nType='mamdani'\n"), std::invalid_argument);
 }
 
+TEST_CASE("MF lines are read in order, whatever number their key gives (as MATLAB's readfis)") {
+  // The pattern of MathWorks' slcp1.fis: the third MF line is labelled MF2= again.
+  const FuzzySystem plain = parse_fis(kTipper);
+  const FuzzySystem relabelled = parse_fis(replace_line(kTipper, 20, "MF2='excellent':'gaussmf',[1.5 10]"));
+  REQUIRE(relabelled.input(0).terms.size() == 3);
+  CHECK(relabelled.input(0).terms[1].name == "good");
+  CHECK(relabelled.input(0).terms[2].name == "excellent");
+  CHECK(relabelled.input(0).terms[2].mf.params == std::vector<double>{1.5, 10});
+  check_same_outputs(plain, relabelled);
+  // Lines out of label order: taken in file order too (line 18 is MF 1, line 19 MF 2).
+  std::string swapped = replace_line(kTipper, 18, "MF2='poor':'gaussmf',[1.5 0]");
+  swapped = replace_line(swapped, 19, "MF1='good':'gaussmf',[1.5 5]");
+  check_same_outputs(plain, parse_fis(swapped));
+  // The count must still agree with NumMFs.
+  CHECK(parse_error(replace_line(kTipper, 20, "")) == "line 17: NumMFs=3 but 2 MF lines follow");
+}
+
 TEST_CASE("Sugeno type-2 and type-1 systems round-trip through .fis") {
   FuzzySystem f("sg", SystemType::Sugeno, true);
   f.add_input("x", 0, 1);

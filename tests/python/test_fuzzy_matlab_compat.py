@@ -301,11 +301,10 @@ def test_duplicate_mf_names_and_repeated_keys():
     spec = tipper(outputs=[("tip", (0, 30), [("cheap", "trimf", [0, 5, 10]), ("ok", "trimf", [10, 15, 20]),
                                              ("ok", "trimf", [20, 25, 30])])])
     text = fis_text(spec)
-    # A key repeated in a section: the last one wins (MATLAB's reading).
+    # A key repeated in a section: the last one wins (MATLAB's reading). MF lines are not keys:
+    # they are read in order (test_mf_lines_are_read_in_order).
     text = text.replace("AndMethod='min'", "AndMethod='prod'\nAndMethod='min'")
     text = text.replace("Name='food'", "Name='drink'\nName='food'")
-    text = text.replace("MF2='delicious':'trapmf',[7.0 9.0 10.0 10.0]",
-                        "MF2='delicious':'trapmf',[0 1 2 3]\nMF2='delicious':'trapmf',[7.0 9.0 10.0 10.0]")
     fis = parse_fis(text)
     assert fis.and_method == "min" and fis.input_names == ["service", "food"]
     assert [m.name for m in fis.variable("tip").mfs] == ["cheap", "ok", "ok"]
@@ -318,6 +317,49 @@ def test_duplicate_mf_names_and_repeated_keys():
         fis.add_mf("tip", "ok", "trimf", [0, 1, 2])
     fis.add_mf("tip", "ok", "trimf", [0, 1, 2], allow_duplicate_name=True)
     assert fis.variable("tip").index("ok") == 1
+
+
+def slcp1_like_text():
+    """A cart-pole-like file in the pattern of MathWorks' slcp1.fis: its third MF line of an
+    input is labelled MF2= again (written here, not copied)."""
+    spec = tipper(name="cartpole", inputs=[
+        ("angle", (-0.3, 0.3), [("neg", "trimf", [-0.6, -0.3, 0.0]), ("zero", "trimf", [-0.3, 0.0, 0.3]),
+                                ("pos", "trimf", [0.0, 0.3, 0.6])]),
+        ("rate", (-1, 1), [("left", "trapmf", [-2, -1, -0.5, 0.5]), ("right", "trapmf", [-0.5, 0.5, 1, 2])])],
+        outputs=[("force", (-10, 10), [("push_l", "trimf", [-20, -10, 0]), ("none", "trimf", [-10, 0, 10]),
+                                       ("push_r", "trimf", [0, 10, 20])])])
+    text = fis_text(spec)
+    good = "MF3='pos':'trimf',[0.0 0.3 0.6]"
+    assert good in text
+    return spec, text, text.replace(good, "MF2='pos':'trimf',[0.0 0.3 0.6]")
+
+
+def test_mf_lines_are_read_in_order(tmp_path):
+    import warnings
+
+    spec, plain, relabelled = slcp1_like_text()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a file whose labels agree: no warning
+        parse_fis(plain)
+    line = relabelled.splitlines().index("MF2='pos':'trimf',[0.0 0.3 0.6]") + 1
+    with pytest.warns(UserWarning, match=rf"line {line}: input 'angle': MF line 3 is labelled MF2"):
+        fis = parse_fis(relabelled)
+    assert [m.name for m in fis.variable("angle").mfs] == ["neg", "zero", "pos"]
+    check(spec, fis)  # the third line is MF 3, as MATLAB reads it
+    p = tmp_path / "cartpole.fis"
+    p.write_bytes(b"\xef\xbb\xbf" + relabelled.replace("\n", "\r\n").encode())
+    with pytest.warns(UserWarning, match=rf"cartpole\.fis, line {line}: input 'angle'"):
+        np.testing.assert_array_equal(read_fis(p).evaluate(grid_inputs(spec)), fis.evaluate(grid_inputs(spec)))
+    # labels out of order are read in file order too, each disagreeing line named
+    swapped = plain.replace("MF1='neg'", "MF9='neg'").replace("MF1='push_l'", "MF5='push_l'")
+    with pytest.warns(UserWarning) as got:
+        fis2 = parse_fis(swapped)
+    msg = str(got[0].message)
+    assert "input 'angle': MF line 1 is labelled MF9" in msg and "output 'force': MF line 1 is labelled MF5" in msg
+    check(spec, fis2)
+    # the count is still NumMFs'
+    with pytest.raises(ValueError, match="NumMFs=3 but 4 MF lines follow"):
+        parse_fis(relabelled.replace("MF2='pos'", "MF4='extra':'trimf',[0 0.1 0.2]\nMF2='pos'"))
 
 
 def test_all_dont_care_rules_fire_at_their_weight():

@@ -231,7 +231,10 @@ struct VarSpec {
   int num_mfs_line = 0;
   int range_line = 0;
   int name_line = 0;
-  std::map<int, MfSpec> mfs;
+  // The MF lines in file order, each with the number its key gives (MFk=). As MATLAB's readfis,
+  // the j-th line is MF j whatever its label says (MathWorks' own slcp1.fis labels its third
+  // MF line MF2= again); iaofc.fuzzy warns when a label disagrees.
+  std::vector<std::pair<int, MfSpec>> mfs;
 };
 
 MfSpec parse_mf(const Line& ln, int index, const std::string& value) {
@@ -431,7 +434,7 @@ void read_variable_key(const Line& ln, const std::string& key, const std::string
     int k = 0;
     if (!parse_int(key.substr(2), k) || k < 1)
       throw ParseError(ln.number, "expected MF<number>=..., got key '" + key + "'");
-    v.mfs[k] = parse_mf(ln, k, value);  // a repeated key: the last one wins (as MATLAB)
+    v.mfs.emplace_back(k, parse_mf(ln, k, value));
   } else {
     throw ParseError(ln.number, "unknown key '" + key + "' (expected Name, Range, NumMFs or MF<n>)");
   }
@@ -644,10 +647,7 @@ void add_variables(FuzzySystem& fis, std::map<int, VarSpec>& vs, std::pair<int, 
     if (v.num_mfs >= 0 && v.num_mfs != static_cast<int>(v.mfs.size()))
       throw ParseError(v.num_mfs_line, "NumMFs=" + std::to_string(v.num_mfs) + " but " +
                                            std::to_string(v.mfs.size()) + " MF lines follow");
-    int expect = 1;
-    for (auto& [j, mf] : v.mfs) {
-      if (j != expect++)
-        throw ParseError(mf.line, "MFs must be numbered 1..N in order, found MF" + std::to_string(j));
+    for (auto& [label, mf] : v.mfs) {
       with_line(mf.line, [&] {
         const std::string where =
             std::string(kind == VariableKind::Input ? "input '" : "output '") + v.name + "', MF '" + mf.name + "'";

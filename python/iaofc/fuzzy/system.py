@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -754,7 +755,9 @@ def read_fis(path: str | os.PathLike) -> FuzzySystem:
             data = f.read()
     except OSError as e:
         raise ValueError(f"cannot open .fis file '{shown}': {e.strerror or e}") from None
-    return FuzzySystem._wrap(_native.parse_fis_bytes(data, shown))
+    fis = FuzzySystem._wrap(_native.parse_fis_bytes(data, shown))
+    _warn_mf_labels(data.decode("utf-8", "replace"), fis, f"{shown}, ")
+    return fis
 
 
 def parse_fis(text: str) -> FuzzySystem:
@@ -767,7 +770,46 @@ def parse_fis(text: str) -> FuzzySystem:
         line = text.count("\n", 0, e.start) + 1
         raise ValueError(f"line {line}: the text is not valid Unicode (a lone surrogate "
                          f"{text[e.start]!r})") from None
-    return FuzzySystem._wrap(_native.parse_fis(text))
+    fis = FuzzySystem._wrap(_native.parse_fis(text))
+    _warn_mf_labels(text, fis, "")
+    return fis
+
+
+_FIS_SPACE = " \t\r"  # what the native reader trims
+_FIS_SECTION = re.compile(r"\[(Input|Output)([0-9]+)\]")
+_FIS_MF_KEY = re.compile(r"MF([0-9]+)")
+
+
+def _warn_mf_labels(text: str, fis: FuzzySystem, where: str) -> None:
+    """Warn about MF lines whose key disagrees with their place (``MF2=`` on the third line).
+
+    The native reader takes a variable's MF lines in file order, as MATLAB's readfis does (the
+    j-th line is MF j, whatever its key says: MathWorks' slcp1.fis labels its third line MF2=
+    again); this scan only finds the lines to name, with the reader's own line rules."""
+    found = []
+    var = None
+    count = 0
+    for n, raw in enumerate(re.split(r"\r\n|\r|\n", text.lstrip("\ufeff")), 1):
+        t = raw.strip(_FIS_SPACE)
+        if not t or t[0] in "%#":
+            continue
+        if t[0] == "[":
+            m = _FIS_SECTION.fullmatch(t)
+            var, count = (m.group(1), int(m.group(2))) if m else None, 0
+            continue
+        if var is None or "=" not in t:
+            continue
+        m = _FIS_MF_KEY.fullmatch(t.split("=", 1)[0].strip(_FIS_SPACE))
+        if m:
+            count += 1
+            if int(m.group(1)) != count:
+                kind, k = var
+                names = fis.input_names if kind == "Input" else fis.output_names
+                name = names[k - 1] if 0 < k <= len(names) else f"{kind}{k}"
+                found.append(f"line {n}: {kind.lower()} {name!r}: MF line {count} is labelled MF{m.group(1)}")
+    if found:
+        warnings.warn(f"{where}{'; '.join(found)} (MF lines are read in order, as MATLAB reads them: "
+                      "the j-th line is MF j)", UserWarning, stacklevel=3)
 
 
 def paper_controller(table: int = 1) -> FuzzySystem:
