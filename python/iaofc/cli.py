@@ -127,6 +127,14 @@ def _parser() -> argparse.ArgumentParser:
     n.add_argument("--out", default="iaofc-barn", metavar="DIR", help="output folder (default: iaofc-barn)")
     n.add_argument("--no-progress", action="store_true")
 
+    e = sub.add_parser("export-c", help="write a .fis controller as dependency-free C99 (<name>.h, <name>.c)")
+    e.add_argument("fis", metavar="FILE.fis", help="the controller")
+    e.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
+    e.add_argument("--real", choices=("double", "float"), default="double",
+                   help="floating-point type of the generated code (default: %(default)s; float for FPUs without double)")
+    e.add_argument("--prefix", default=None,
+                   help="C identifier starting every public name (default: the file's name)")
+
     b = sub.add_parser("bench", help="run the benchmark scripts in benchmarks/")
     b.add_argument("names", nargs="*", help="benchmark names (e.g. tuning); default: all that exist")
     b.add_argument("--dir", default=None,
@@ -380,8 +388,19 @@ def _cmd_bench(a: argparse.Namespace) -> int:
     return status
 
 
+def _cmd_export_c(a: argparse.Namespace) -> int:
+    from .fuzzy import read_fis
+
+    fis = read_fis(a.fis)
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for path in fis.export_c(out / Path(a.fis).stem, real=a.real, prefix=a.prefix):
+        print(path)
+    return 0
+
+
 _COMMANDS = {"reproduce": _cmd_reproduce, "tune": _cmd_tune, "run": _cmd_run, "barn": _cmd_barn,
-             "bench": _cmd_bench}
+             "bench": _cmd_bench, "export-c": _cmd_export_c}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -633,6 +633,14 @@ class FuzzySystem:
         """Same rules and MFs with lag 0 and scale 1, as a type-1 system."""
         return FuzzySystem._wrap(self._sys.to_type1())
 
+    def export_c(self, path_stem: str | os.PathLike, *, real: str = "double",
+                 prefix: str | None = None) -> tuple[Path, Path]:
+        """Write ``<path_stem>.h`` and ``<path_stem>.c``: dependency-free C99 evaluating this system
+        (see :func:`iaofc.fuzzy.export_c.export_c` and docs/fuzzy.md, "Exporting to C")."""
+        from .export_c import export_c
+
+        return export_c(self, path_stem, real=real, prefix=prefix)
+
     def to_fis(self) -> str:
         """MATLAB .fis text."""
         return self._sys.to_fis()

@@ -1,0 +1,219 @@
+"""FuzzySystem.export_c: the generated C99 compiled with the host's gcc (-std=c99 -Wall -Wextra
+-Werror -pedantic) equals FuzzySystem.evaluate on 10,000 random inputs per system (paper Tables
+1 and 7, the shipped BARN-tuned controller, its type-1 version, random systems covering every MF
+shape, type reducer and defuzzifier): <= 1e-12 relative in double, <= 1e-5 in float. Then the
+float export cross-compiled for a Cortex-M4F and run under qemu-system-arm (skipped without the
+toolchain)."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from export_c_util import (
+    INPUT_SHAPES,
+    MAMDANI_T1,
+    REDUCERS,
+    SUGENO_T1,
+    HostExport,
+    host_cc,
+    output_scale,
+    random_inputs,
+    random_system,
+    relative_error,
+)
+
+import iaofc.fuzzy as fz
+from iaofc.cli import main as cli_main
+from iaofc.fuzzy.export_c import export_c
+
+pytestmark = pytest.mark.skipif(host_cc() is None, reason="no host C compiler (gcc/cc) on PATH")
+
+N_INPUTS = 10_000
+TOL = {"double": 1e-12, "float": 1e-5}
+# Type-1 defuzzifiers that are decisions on the grid: where the library's decision is within
+# float rounding of a tie, a float export may take the neighbouring grid point.
+DISCRETE = ("bisector", "mom", "som", "lom")
+
+
+def _tuned() -> fz.FuzzySystem:
+    from iaofc.sim import barn
+
+    return barn.controller("tuned").system  # what `iaofc barn --controller tuned` runs
+
+
+def _systems() -> dict[str, fz.FuzzySystem]:
+    out = {"table1": fz.paper_controller(1), "table7": fz.paper_controller(7), "barn_tuned": _tuned()}
+    out["table1_type1"] = out["table1"].to_type1()
+    out["barn_tuned_type1"] = out["barn_tuned"].to_type1()
+    seed = 100
+    for m in REDUCERS:
+        out[f"mamdani_it2_{m}"] = random_system(seed, method=m)
+        seed += 1
+    for d in MAMDANI_T1:
+        out[f"mamdani_t1_{d}"] = random_system(seed, type2=False, defuzz=d)
+        seed += 1
+    for m in REDUCERS:
+        out[f"sugeno_it2_{m}"] = random_system(seed, kind="sugeno", method=m)
+        seed += 1
+    for d in SUGENO_T1:
+        out[f"sugeno_t1_{d}"] = random_system(seed, kind="sugeno", type2=False, defuzz=d)
+        seed += 1
+    return out
+
+
+SYSTEMS = _systems()
+
+
+def test_random_systems_cover_every_shape_reducer_and_defuzzifier():
+    shapes = {mf.shape for f in SYSTEMS.values() for v in f.inputs + f.outputs for mf in v.mfs}
+    assert set(INPUT_SHAPES) | {"constant", "linear"} <= shapes
+    it2 = {(f.type, f.type_reduction) for f in SYSTEMS.values() if f.is_type2}
+    assert {(k, m) for k in ("mamdani", "sugeno") for m in REDUCERS} <= it2
+    t1 = {f.defuzz_method for f in SYSTEMS.values() if not f.is_type2}
+    assert set(MAMDANI_T1) | set(SUGENO_T1) <= t1
+    mamdani = [f for f in SYSTEMS.values() if f.type == "mamdani"]
+    assert {f.and_method for f in SYSTEMS.values()} == {"min", "prod"}
+    assert {f.or_method for f in SYSTEMS.values()} == {"max", "probor"}
+    assert {f.imp_method for f in mamdani} == {"min", "prod"}
+    assert {f.agg_method for f in mamdani} == {"max", "sum", "probor"}
+    rules = [r for f in SYSTEMS.values() for r in f.rules]
+    assert any(a < 0 for r in rules for a in r.antecedents) and any(c < 0 for r in rules for c in r.consequents)
+    assert {r.connective for r in rules} == {"and", "or"} and any(not any(r.antecedents) for r in rules)
+
+
+@pytest.mark.parametrize("real", ["double", "float"])
+@pytest.mark.parametrize("name", list(SYSTEMS))
+def test_export_equals_library(name, real, tmp_path):
+    fis = SYSTEMS[name]
+    ex = HostExport(fis, tmp_path, real=real)
+    x = random_inputs(fis, N_INPUTS, seed=7, real=real)
+    y, yl, yr, status = ex.run(x)
+    assert (status == 0).all()
+    n = len(x)
+    ly, lyl, lyr = (a.reshape(n, -1) for a in fis.evaluate(x, interval=True))
+    tol = TOL[real]
+    if real == "float" and not fis.is_type2 and fis.defuzz_method in DISCRETE:
+        scale = output_scale(fis, ly)
+        off = (np.abs(y - ly) / scale > tol).any(axis=1)
+        assert off.mean() <= 2e-3, f"{off.sum()} of {n} rows differ"
+        step = np.array([(v.range[1] - v.range[0]) / (fis.num_points - 1) for v in fis.outputs])
+        assert (np.abs(y - ly) <= step * (1 + 1e-5)).all()  # the neighbouring grid point at most
+        assert relative_error(fis, y[~off], ly[~off]) <= tol
+        return
+    assert relative_error(fis, y, ly) <= tol
+    assert relative_error(fis, yl, lyl) <= tol
+    assert relative_error(fis, yr, lyr) <= tol
+    assert (yl <= yr).all()
+
+
+def test_non_finite_input_returns_its_index_and_the_range_middle(tmp_path):
+    fis = SYSTEMS["table1"]
+    ex = HostExport(fis, tmp_path)
+    x = np.array([[0.5, 0.5, 0.5, 0.1, 0.0, 0.3]] * 4)
+    x[1, 0] = np.nan
+    x[2, 3] = np.inf
+    x[3, 5] = -np.inf
+    y, yl, yr, status = ex.run(x)
+    assert status[:, 0].tolist() == [0, 1, 4, 6] and status[:, 1].tolist() == [0, 1, 4, 6]
+    assert y[0, 0] == pytest.approx(fis.evaluate(x[0]), abs=1e-15)
+    assert (y[1:, 0] == 0.0).all() and (yl[1:, 0] == 0.0).all() and (yr[1:, 0] == 0.0).all()  # middle of [-1, 1]
+    with pytest.raises(ValueError, match="DistanceFront"):
+        fis.evaluate(x[1])
+
+
+def test_inputs_outside_the_range_and_no_rule_fired(tmp_path):
+    f = fz.FuzzySystem("edge")
+    f.add_input("a", (0, 1))
+    f.add_mf("a", "low", "trimf", [0, 0.2, 0.4])
+    f.add_output("y", (2, 6))
+    f.add_mf("y", "mid", "gaussmf", [0.5, 3.0])
+    f.add_rule([1], [1])
+    ex = HostExport(f, tmp_path)
+    x = np.array([[-0.3], [0.1], [0.9], [1.7], [0.05]])
+    y, _, _, status = ex.run(x)
+    assert (status == 0).all()
+    lib = f.evaluate(x)
+    np.testing.assert_allclose(y[:, 0], lib, rtol=1e-12, atol=0)
+    assert y[2, 0] == 4.0 and y[3, 0] == 4.0  # no rule fired: the middle of [2, 6]
+
+
+def test_generated_code_is_self_contained(tmp_path):
+    """Only <math.h> (and its own header) included; no writable globals; no heap; no recursion."""
+    fis = SYSTEMS["mamdani_it2_karnikmendel"]
+    h, c = export_c(fis, tmp_path / "ctl", real="float", prefix="ctl")
+    src, hdr = c.read_text(), h.read_text()
+    assert re.findall(r"#include\s*(\S+)", src) == ['"ctl.h"', "<math.h>"]
+    assert re.findall(r"#include", hdr) == []
+    assert "malloc" not in src and "static real ws" not in src
+    # one rule comment per rule, readable names
+    assert len(re.findall(r"/\* \d+\. IF ", src)) == fis.num_rules
+    assert "#define CTL_IN_IN0 0" in hdr and "typedef float ctl_real;" in hdr
+    obj = tmp_path / "ctl.o"
+    subprocess.run([host_cc(), "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-c", str(c), "-o", str(obj)],
+                   check=True)
+    nm = shutil.which("nm")
+    if nm is None:
+        pytest.skip("no nm")
+    syms = subprocess.run([nm, str(obj)], capture_output=True, text=True, check=True).stdout.split("\n")
+    kinds = {line.split()[-2]: line.split()[-1] for line in syms if len(line.split()) >= 2}
+    assert not {k for k in kinds if k in "DdBbCc"}, syms  # no writable data
+    undefined = {line.split()[-1] for line in syms if len(line.split()) == 2 and line.split()[0] == "U"}
+    assert undefined <= {"expf", "powf", "fabsf", "lround"}, undefined
+
+
+def test_export_checks_its_arguments(tmp_path):
+    fis = SYSTEMS["table1"]
+    with pytest.raises(ValueError, match="real must be"):
+        export_c(fis, tmp_path / "a", real="long double")
+    with pytest.raises(ValueError, match="prefix must be a C identifier"):
+        export_c(fis, tmp_path / "a", prefix="9lives")
+    with pytest.raises(FileNotFoundError, match="does not exist"):
+        export_c(fis, tmp_path / "missing" / "a")
+    big = fz.FuzzySystem("big", type2=False)
+    big.add_input("a", (0, 1e35))
+    big.add_mf("a", "t", "trimf", [0, 1, 2])
+    big.add_output("y", (0, 1))
+    big.add_mf("y", "t", "trimf", [0, 0.5, 1])
+    with pytest.raises(ValueError, match="too large for a float export"):
+        export_c(big, tmp_path / "big", real="float")
+    assert fis.export_c(tmp_path / "m", prefix="m")[1].name == "m.c"  # the method delegates
+
+
+def test_cli_export_c(tmp_path, capsys):
+    fis = SYSTEMS["table7"]
+    fis_path = fis.write_fis(tmp_path / "t7.fis")
+    out = tmp_path / "gen"
+    assert cli_main(["export-c", str(fis_path), "--out", str(out), "--real", "float", "--prefix", "steer"]) == 0
+    assert (out / "t7.h").is_file() and "typedef float steer_real;" in (out / "t7.h").read_text()
+    assert "t7.c" in capsys.readouterr().out
+    assert cli_main(["export-c", str(tmp_path / "nope.fis"), "--out", str(out)]) == 2
+    assert cli_main(["export-c", str(fis_path), "--out", str(out), "--prefix", "a-b"]) == 2
+
+
+# ---------------------------------------------------------------- the emulated Cortex-M4F
+
+ARM_TOOLS = ("arm-none-eabi-gcc", "arm-none-eabi-size", "qemu-system-arm")
+ARM_MISSING = [t for t in ARM_TOOLS if shutil.which(t) is None]
+
+
+@pytest.mark.skipif(bool(ARM_MISSING), reason=f"missing {', '.join(ARM_MISSING)} (Debian: apt-get install "
+                    "gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm)")
+@pytest.mark.parametrize("name", ["table1", "barn_tuned", "mamdani_it2_eiasc", "sugeno_it2_karnikmendel"])
+def test_cortex_m4f_under_qemu_equals_library(name, tmp_path):
+    from export_c_arm import run_on_cortex_m4f
+
+    fis = SYSTEMS[name]
+    x = random_inputs(fis, 200, seed=11, real="float")
+    res = run_on_cortex_m4f(fis, x, tmp_path, bench_rows=0)
+    n = len(x)
+    ly, lyl, lyr = (a.reshape(n, -1) for a in fis.evaluate(x, interval=True))
+    assert (res.status == 0).all()
+    assert relative_error(fis, res.y, ly) <= TOL["float"]
+    assert relative_error(fis, res.y_l, lyl) <= TOL["float"]
+    assert relative_error(fis, res.y_r, lyr) <= TOL["float"]
+    assert res.text_bytes > 0
