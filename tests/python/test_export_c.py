@@ -222,3 +222,60 @@ def test_cortex_m4f_under_qemu_equals_library(name, tmp_path):
     assert relative_error(fis, res.y_l, lyl) <= TOL_INTERVAL["float"]
     assert relative_error(fis, res.y_r, lyr) <= TOL_INTERVAL["float"]
     assert res.text_bytes > 0
+
+
+# ---------------------------------------------------------------- the worked example
+
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "embedded" / "c_export"
+
+
+def _without_version(text: str) -> str:
+    return re.sub(r"exported by iaofc \S+", "exported by iaofc", text)
+
+
+def test_example_export_is_the_shipped_controller(tmp_path):
+    """examples/embedded/c_export/iaofc_barn.[ch] are `iaofc export-c iaofc_barn.fis --real float`."""
+    h, c = _tuned().export_c(tmp_path / "iaofc_barn", real="float")
+    for fresh, shipped in ((h, EXAMPLE / "iaofc_barn.h"), (c, EXAMPLE / "iaofc_barn.c")):
+        assert _without_version(fresh.read_text()) == _without_version(shipped.read_text()), (
+            f"{shipped} is stale: run `make regen` in {EXAMPLE}")
+
+
+def _reference_commands(fis: fz.FuzzySystem, rows: np.ndarray) -> np.ndarray:
+    """navigator.c's step in numpy (docs/sim.md's inputs, the speed law) with the library."""
+    ray, v_max, w_max, slow, min_frac = 5.0, 1.5, 2.0, 0.4, 0.0
+    turn, turn_obstacle, out = 0.0, -1, []
+    for front, left, right, obstacle, x, y, th, gx, gy, frac in rows:
+        df, dlf, drf = (min(max(r / ray, 0.0), 1.0) for r in (front, left, right))
+        a = np.arctan2(gy - y, gx - x) - th
+        angle_goal = -((a + np.pi) % (2 * np.pi) - np.pi) / np.pi
+        if df >= 0.6:
+            turn = 0.0
+        elif not (turn != 0.0 and obstacle >= 0 and obstacle == turn_obstacle):
+            turn = -1.0 if angle_goal < 0 else (1.0 if angle_goal > 0 else (-1.0 if dlf > drf else 1.0))
+        turn_obstacle = int(obstacle)
+        steer = fis.evaluate([df, dlf, drf, angle_goal, turn, min(max(frac, 0.0), 1.0)])
+        out.append((v_max * min(max(min(df, dlf, drf) / slow, min_frac), 1.0), -steer * w_max))
+    return np.array(out)
+
+
+def test_example_control_loop_on_the_host(tmp_path):
+    """The 20 Hz loop skeleton with host_board.c: its commands are the library's."""
+    srcs = [EXAMPLE / f for f in ("main_loop.c", "navigator.c", "iaofc_barn.c", "host_board.c")]
+    exe = tmp_path / "host_demo"
+    subprocess.run([host_cc(), "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", f"-I{EXAMPLE}", "-o",
+                    str(exe), *map(str, srcs), "-lm"], check=True)
+    rng = np.random.default_rng(5)
+    n = 400
+    rows = np.column_stack([rng.uniform(0, 6, (n, 3)), rng.integers(-1, 3, n), rng.uniform(-5, 5, (n, 2)),
+                            rng.uniform(-np.pi, np.pi, n), rng.uniform(-5, 5, (n, 2)), rng.uniform(0, 1, n)])
+    rows = rows.astype(np.float32).astype(np.float64)  # what the board hands over
+    text = "\n".join(" ".join(f"{int(v)}" if j == 3 else repr(float(v)) for j, v in enumerate(r)) for r in rows)
+    out = subprocess.run([str(exe)], input=text + "\n", capture_output=True, text=True, check=True).stdout
+    got = np.array([[float(v) for v in line.split()] for line in out.splitlines()])
+    assert got.shape == (n, 2)
+    ref = _reference_commands(_tuned(), rows)
+    dv, dw = np.abs(got[:, 0] - ref[:, 0]).max(), np.abs(got[:, 1] - ref[:, 1]).max()
+    print(f"example loop: max |dv| {dv:.3g} m/s, max |domega| {dw:.3g} rad/s")
+    assert dv <= 1e-5 * 1.5
+    assert dw <= 1e-5 * 2.0

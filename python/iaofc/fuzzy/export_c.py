@@ -961,29 +961,52 @@ static void mamdani_output(P_workspace *ws, int o, const real *grid, const real 
         ws->item_up[items] = ws->fire_up[r];
         ++items;
     }}""".replace("P_NUM_RULES", f"{PU}_NUM_RULES"))
-        lower_part = """            if (neg) {
-                su = ONE - lo[row + j];
-                sl = ONE - up[row + j];
-            } else {
-                su = up[row + j];
-                sl = lo[row + j];
+        if type2:
+            agg_loop = """    for (j = 0; j < NP; ++j) ws->agg_lo[j] = ws->agg_up[j] = ZERO;
+    /* Curve by curve (the same order of operations at every point as the engine's). */
+    for (q = 0; q < items; ++q) {
+        const int curve = ws->item_curve[q];
+        const real *restrict su = up + (curve >> 1) * NP, *restrict sl = lo + (curve >> 1) * NP;
+        const real fu = ws->item_up[q], fl = ws->item_lo[q];
+        real *restrict AU = ws->agg_up, *restrict AL = ws->agg_lo;
+        if (curve & 1) { /* NOT term: upper 1 - LMF, lower 1 - UMF */
+            for (j = 0; j < NP; ++j) {
+                AU[j] = AGG(AU[j], IMP(fu, ONE - sl[j]));
+                AL[j] = AGG(AL[j], IMP(fl, ONE - su[j]));
             }
-            u = AGG(u, IMP(ws->item_up[q], su));
-            l = AGG(l, IMP(ws->item_lo[q], sl));""" if type2 else """            su = neg ? ONE - up[row + j] : up[row + j];
-            u = AGG(u, IMP(ws->item_up[q], su));"""
-        c.append(f"""    for (j = 0; j < NP; ++j) {{
-        real l = ZERO, u = ZERO, su{", sl" if type2 else ""};
-        for (q = 0; q < items; ++q) {{
-            const int curve = ws->item_curve[q], neg = curve & 1, row = (curve >> 1) * NP;
-{lower_part}
-        }}
-        ws->agg_lo[j] = l;
-        ws->agg_up[j] = u;
-        t.xl += grid[j] * l;
-        t.l += l;
-        t.xu += grid[j] * u;
-        t.u += u;
-    }}""".replace("NP", str(n_pts)))
+        } else {
+            for (j = 0; j < NP; ++j) {
+                AU[j] = AGG(AU[j], IMP(fu, su[j]));
+                AL[j] = AGG(AL[j], IMP(fl, sl[j]));
+            }
+        }
+    }
+    for (j = 0; j < NP; ++j) {
+        t.xl += grid[j] * ws->agg_lo[j];
+        t.l += ws->agg_lo[j];
+        t.xu += grid[j] * ws->agg_up[j];
+        t.u += ws->agg_up[j];
+    }"""
+        else:
+            agg_loop = """    for (j = 0; j < NP; ++j) ws->agg_up[j] = ZERO;
+    /* Curve by curve (the same order of operations at every point as the engine's); a type-1
+       system needs the upper set only. */
+    for (q = 0; q < items; ++q) {
+        const int curve = ws->item_curve[q];
+        const real *restrict su = up + (curve >> 1) * NP;
+        const real fu = ws->item_up[q];
+        real *restrict AU = ws->agg_up;
+        if (curve & 1) { /* NOT term: 1 - UMF */
+            for (j = 0; j < NP; ++j) AU[j] = AGG(AU[j], IMP(fu, ONE - su[j]));
+        } else {
+            for (j = 0; j < NP; ++j) AU[j] = AGG(AU[j], IMP(fu, su[j]));
+        }
+    }
+    for (j = 0; j < NP; ++j) {
+        t.xu += grid[j] * ws->agg_up[j];
+        t.u += ws->agg_up[j];
+    }"""
+        c.append(agg_loop.replace("NP", str(n_pts)))
         if type2:
             c.append(f"""    (void)lo;
     if (!reduce(grid, ws->agg_lo, ws->agg_up, {n_pts}, &t, y_l, y_r)) {{
