@@ -1,9 +1,9 @@
 """Benchmark: the C export of the paper's Table 1 controller against the library, side by side.
 
 1. Host: ns per evaluation of the exported C (double and float, gcc -O2, one thread, one input
-   vector at a time through <prefix>_evaluate_ws) beside the library's (FuzzySystem.evaluate on a
+   vector at a time through <prefix>_evaluate_ws; double also with -O3) beside the library's (FuzzySystem.evaluate on a
    batch with threads=1, i.e. the native per-row cost without Python's per-call overhead, and
-   one Python call per input vector), on the same 10,000 random inputs, best of --repeat passes,
+   one Python call per input vector), on the same 10,000 random inputs, best of --repeat interleaved passes,
    CPU time; and the ratios.
 2. Cortex-M4F under qemu-system-arm -M mps2-an386 (if arm-none-eabi-gcc and qemu-system-arm are
    installed): the float export's code size (arm-none-eabi-size of its object: code + const
@@ -78,57 +78,70 @@ def _controller(name: str) -> fz.FuzzySystem:
     return fz.paper_controller(1 if name == "table1" else 7)
 
 
-def host_ns(fis: fz.FuzzySystem, x: np.ndarray, real: str, folder: Path, repeat: int) -> float:
-    folder.mkdir(parents=True, exist_ok=True)
-    _, c = fis.export_c(folder / "fis", real=real, prefix="fis")
-    (folder / "timer.c").write_text(TIMER)
-    exe = folder / "timer"
-    subprocess.run([host_cc(), "-std=c99", "-O2", "-o", str(exe), str(c), str(folder / "timer.c"), "-lm"], check=True)
-    data = folder / "rows.bin"
-    data.write_bytes(np.ascontiguousarray(x, dtype=np.float64).tobytes())
-    out = subprocess.run([str(exe), str(data), str(len(x)), str(repeat)], capture_output=True, text=True, check=True)
-    return float(out.stdout)
+class HostTimer:
+    """The export compiled with a timing driver; each call times one pass over the rows."""
+
+    def __init__(self, fis: fz.FuzzySystem, x: np.ndarray, real: str, folder: Path, opt: str = "-O2") -> None:
+        folder.mkdir(parents=True, exist_ok=True)
+        _, c = fis.export_c(folder / "fis", real=real, prefix="fis")
+        (folder / "timer.c").write_text(TIMER)
+        self.exe = folder / "timer"
+        subprocess.run([host_cc(), "-std=c99", opt, "-o", str(self.exe), str(c), str(folder / "timer.c"), "-lm"],
+                       check=True)
+        self.data = folder / "rows.bin"
+        self.data.write_bytes(np.ascontiguousarray(x, dtype=np.float64).tobytes())
+        self.rows = len(x)
+
+    def __call__(self) -> float:
+        out = subprocess.run([str(self.exe), str(self.data), str(self.rows), "1"], capture_output=True, text=True,
+                             check=True)
+        return float(out.stdout)
 
 
-def library_ns(fis: fz.FuzzySystem, x: np.ndarray, repeat: int) -> tuple[float, float]:
-    """(batch with threads=1, one Python call per row), best CPU ns per evaluation."""
-    fis.evaluate(x[:100], threads=1)
-    batch = []
-    for _ in range(repeat):
-        t = time.process_time_ns()
-        fis.evaluate(x, threads=1)
-        batch.append((time.process_time_ns() - t) / len(x))
-    rows = x[:2000]
-    single = []
-    for _ in range(repeat):
-        t = time.process_time_ns()
-        for row in rows:
-            fis.evaluate(row)
-        single.append((time.process_time_ns() - t) / len(rows))
-    return min(batch), min(single)
+def library_batch(fis: fz.FuzzySystem, x: np.ndarray) -> float:
+    t = time.process_time_ns()
+    fis.evaluate(x, threads=1)
+    return (time.process_time_ns() - t) / len(x)
+
+
+def library_single(fis: fz.FuzzySystem, rows: np.ndarray) -> float:
+    t = time.process_time_ns()
+    for row in rows:
+        fis.evaluate(row)
+    return (time.process_time_ns() - t) / len(rows)
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--controller", default="table1", choices=("table1", "table7", "tuned"))
     ap.add_argument("--rows", type=int, default=10000)
-    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--repeat", type=int, default=7)
     a = ap.parse_args()
     if host_cc() is None:
         sys.exit("bench_export_c: no host C compiler (gcc/cc)")
     fis = _controller(a.controller)
     x = random_inputs(fis, a.rows, seed=3)
     with tempfile.TemporaryDirectory() as tmp:
-        d = host_ns(fis, x, "double", Path(tmp) / "double", a.repeat)
-        f = host_ns(fis, random_inputs(fis, a.rows, seed=3, real="float"), "float", Path(tmp) / "float", a.repeat)
-        lib_batch, lib_single = library_ns(fis, x, a.repeat)
+        timers = {"export double (gcc -O2)": HostTimer(fis, x, "double", Path(tmp) / "d2"),
+                  "export double (gcc -O3)": HostTimer(fis, x, "double", Path(tmp) / "d3", "-O3"),
+                  "export float  (gcc -O2)": HostTimer(fis, random_inputs(fis, a.rows, seed=3, real="float"), "float",
+                                                       Path(tmp) / "f2")}
+        fis.evaluate(x[:100], threads=1)
+        lib = "library, batch, 1 thread"
+        single = "library, one Python call a row"
+        best: dict[str, float] = {}
+        for _ in range(a.repeat):  # interleaved, so that changing load hits all alike
+            for name, timer in timers.items():
+                best[name] = min(best.get(name, np.inf), timer())
+            best[lib] = min(best.get(lib, np.inf), library_batch(fis, x))
+            best[single] = min(best.get(single, np.inf), library_single(fis, x[:1000]))
         print(f"controller {a.controller}: {fis.num_inputs} inputs, {fis.num_rules} rules, {fis.num_points}-point grid, "
               f"{fis.type_reduction}")
-        print("host, CPU ns per evaluation (best of %d passes over %d inputs):" % (a.repeat, a.rows))
-        print(f"  export double (gcc -O2)         {d:9.1f}")
-        print(f"  export float  (gcc -O2)         {f:9.1f}")
-        print(f"  library, batch, 1 thread        {lib_batch:9.1f}   export double / library = {d / lib_batch:.2f}")
-        print(f"  library, one Python call a row  {lib_single:9.1f}   export double / library = {d / lib_single:.3f}")
+        print(f"host, CPU ns per evaluation (best of {a.repeat} interleaved passes over {a.rows} inputs):")
+        for name, ns in best.items():
+            ratio = "" if name.startswith("export") else (
+                f"   export double -O2 / this = {best['export double (gcc -O2)'] / ns:.2f}")
+            print(f"  {name:32s} {ns:8.1f}{ratio}")
         missing = [t for t in ("arm-none-eabi-gcc", "arm-none-eabi-size", "qemu-system-arm") if shutil.which(t) is None]
         if missing:
             print(f"Cortex-M4F: skipped (missing {', '.join(missing)})")

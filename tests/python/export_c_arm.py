@@ -18,6 +18,8 @@ import numpy as np
 import iaofc.fuzzy as fz
 from iaofc.fuzzy.export_c import export_c
 
+from export_c_util import tool_env
+
 ROOT = Path(__file__).resolve().parents[2]
 QEMU_DIR = ROOT / "examples" / "embedded" / "qemu"
 ARM_FLAGS = ["-mcpu=cortex-m4", "-mthumb", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard", "-O2",
@@ -152,7 +154,7 @@ CALIB_INSTRUCTIONS = 2 * 1_000_000
 
 
 def _size(path: Path) -> tuple[int, int]:
-    out = subprocess.run(["arm-none-eabi-size", str(path)], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(["arm-none-eabi-size", str(path)], capture_output=True, text=True, env=tool_env(), check=True).stdout
     text, data, bss = (int(v) for v in out.splitlines()[1].split()[:3])
     return text, data + bss
 
@@ -168,15 +170,15 @@ def run_on_cortex_m4f(fis: fz.FuzzySystem, x: np.ndarray, folder: Path, *, bench
     (folder / "main.c").write_text(main)
     obj = folder / "fis.o"
     subprocess.run(["arm-none-eabi-gcc", *ARM_FLAGS, "-pedantic", "-c", str(c), "-o", str(obj)], check=True,
-                   capture_output=True, text=True)
+                   capture_output=True, text=True, env=tool_env())
     elf = folder / "main.elf"
     subprocess.run(["arm-none-eabi-gcc", *ARM_FLAGS, f"-I{QEMU_DIR}", f"-I{folder}", "-nostartfiles",
                     "--specs=nosys.specs", "-Wl,--gc-sections", "-T", str(QEMU_DIR / "mps2_an386.ld"),
                     str(QEMU_DIR / "startup.c"), str(folder / "main.c"), str(obj), "-lm", "-o", str(elf)],
-                   check=True, capture_output=True, text=True)
+                   check=True, capture_output=True, text=True, env=tool_env())
     proc = subprocess.run(["qemu-system-arm", "-M", "mps2-an386", "-nographic", "-monitor", "none", "-serial", "none",
                            "-icount", "shift=0", "-semihosting-config", "enable=on,target=native", "-kernel", str(elf)],
-                          capture_output=True, text=True, timeout=timeout)
+                          capture_output=True, text=True, env=tool_env(), timeout=timeout)
     if proc.returncode != 0:
         raise RuntimeError(f"qemu exited with {proc.returncode}: {proc.stdout[-2000:]}{proc.stderr[-2000:]}")
     m = fis.num_outputs

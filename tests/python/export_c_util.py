@@ -4,6 +4,7 @@ evaluates an exported system on binary rows read from stdin; the error measure."
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -19,6 +20,12 @@ INPUT_SHAPES = ("gaussmf", "gauss2mf", "gbellmf", "trimf", "trapmf", "sigmf", "d
 REDUCERS = ("karnikmendel", "ekm", "iasc", "eiasc", "exact", "nietan")
 MAMDANI_T1 = ("centroid", "bisector", "mom", "som", "lom")
 SUGENO_T1 = ("wtaver", "wtsum")
+
+
+def tool_env() -> dict:
+    """The environment for the compilers, the drivers and qemu: without the sanitizer run's
+    LD_PRELOAD (it instruments the library under test, not these tools)."""
+    return {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
 
 
 def host_cc() -> str | None:
@@ -91,7 +98,7 @@ def random_system(seed: int, *, kind: str = "mamdani", type2: bool = True, metho
                 f.add_mf(f"out{o}", f"o{t}", "constant", [float(rng.uniform(lo, hi))])
             else:
                 f.add_mf(f"out{o}", f"o{t}", "linear", [float(v) for v in rng.uniform(-1, 1, n_in + 1)])
-    for r in range(int(rng.integers(8, 16))):
+    for _ in range(int(rng.integers(8, 16))):
         ants = []
         for i in range(n_in):
             k = len(f.inputs[i].mfs)
@@ -165,14 +172,15 @@ class HostExport:
         drv = folder / f"{prefix}_driver.c"
         drv.write_text(DRIVER.replace("STEM", prefix).replace("PU_", prefix.upper() + "_").replace("P_", prefix + "_"))
         self.exe = folder / f"{prefix}_driver"
-        subprocess.run([cc, *CFLAGS, *extra_flags, "-o", str(self.exe), str(c), str(drv), "-lm"], check=True,
-                       capture_output=True, text=True)
+        proc = subprocess.run([cc, *CFLAGS, *extra_flags, "-o", str(self.exe), str(c), str(drv), "-lm"],
+                              capture_output=True, text=True, env=tool_env())
+        assert proc.returncode == 0, f"the export of {fis.name!r} does not compile:\n{proc.stderr}"
         self.num_outputs = fis.num_outputs
 
     def run(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(y, y_l, y_r) each (rows, outputs), and the return codes (rows, 2)."""
         x = np.ascontiguousarray(x, dtype=np.float64)
-        out = subprocess.run([str(self.exe)], input=x.tobytes(), capture_output=True, check=True).stdout
+        out = subprocess.run([str(self.exe)], input=x.tobytes(), capture_output=True, check=True, env=tool_env()).stdout
         m = self.num_outputs
         res = np.frombuffer(out, dtype=np.float64).reshape(x.shape[0], 3 * m + 2)
         return res[:, 0:3 * m:3], res[:, 1:3 * m:3], res[:, 2:3 * m:3], res[:, 3 * m:].astype(int)

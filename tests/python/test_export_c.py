@@ -21,6 +21,7 @@ from export_c_util import (
     SUGENO_T1,
     HostExport,
     host_cc,
+    tool_env,
     output_scale,
     random_inputs,
     random_system,
@@ -160,11 +161,11 @@ def test_generated_code_is_self_contained(tmp_path):
     obj = tmp_path / "ctl.o"
     subprocess.run([host_cc(), "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-fno-pic", "-c", str(c),
                     "-o", str(obj)],
-                   check=True)
+                   check=True, env=tool_env())
     nm = shutil.which("nm")
     if nm is None:
         pytest.skip("no nm")
-    syms = subprocess.run([nm, str(obj)], capture_output=True, text=True, check=True).stdout.split("\n")
+    syms = subprocess.run([nm, str(obj)], capture_output=True, text=True, check=True, env=tool_env()).stdout.split("\n")
     kinds = {line.split()[-2]: line.split()[-1] for line in syms if len(line.split()) >= 2}
     assert not {k for k in kinds if k in "DdBbCc"}, syms  # no writable data (the name tables are const)
     undefined = {line.split()[-1] for line in syms if len(line.split()) == 2 and line.split()[0] == "U"}
@@ -264,14 +265,15 @@ def test_example_control_loop_on_the_host(tmp_path):
     srcs = [EXAMPLE / f for f in ("main_loop.c", "navigator.c", "iaofc_barn.c", "host_board.c")]
     exe = tmp_path / "host_demo"
     subprocess.run([host_cc(), "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", f"-I{EXAMPLE}", "-o",
-                    str(exe), *map(str, srcs), "-lm"], check=True)
+                    str(exe), *map(str, srcs), "-lm"], check=True, env=tool_env())
     rng = np.random.default_rng(5)
     n = 400
     rows = np.column_stack([rng.uniform(0, 6, (n, 3)), rng.integers(-1, 3, n), rng.uniform(-5, 5, (n, 2)),
                             rng.uniform(-np.pi, np.pi, n), rng.uniform(-5, 5, (n, 2)), rng.uniform(0, 1, n)])
     rows = rows.astype(np.float32).astype(np.float64)  # what the board hands over
     text = "\n".join(" ".join(f"{int(v)}" if j == 3 else repr(float(v)) for j, v in enumerate(r)) for r in rows)
-    out = subprocess.run([str(exe)], input=text + "\n", capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([str(exe)], input=text + "\n", capture_output=True, text=True, check=True,
+                         env=tool_env()).stdout
     got = np.array([[float(v) for v in line.split()] for line in out.splitlines()])
     assert got.shape == (n, 2)
     ref = _reference_commands(_tuned(), rows)

@@ -716,15 +716,15 @@ typedef struct {
         c.append("/* Input term indices (mu_lo[], mu_up[]), input by input. */")
         c.append("enum input_term_index {")
         k = 0
-        for i, v in enumerate(inputs):
+        for v in inputs:
             for mf in v.mfs:
                 c.append(f"    {term_names[k]} = {k},{' ' * max(1, 30 - len(term_names[k]))}/* {_c_comment(v.name)} is "
                          f"{_c_comment(mf.name)} */")
                 k += 1
         c.append(f"    NUM_INPUT_TERMS = {T}\n}};\n")
-        c.append(f"static const input_term INPUT_TERMS[NUM_INPUT_TERMS] = {{")
+        c.append("static const input_term INPUT_TERMS[NUM_INPUT_TERMS] = {")
         k = 0
-        for i, v in enumerate(inputs):
+        for v in inputs:
             for mf in v.mfs:
                 p = list(mf.params) + [0.0] * (4 - len(mf.params))
                 lag_l, lag_r = (mf.lag if type2 else (0.0, 0.0))
@@ -737,7 +737,7 @@ typedef struct {
                 k += 1
         c.append("};\n")
         first = [sum(term_counts[:i]) for i in range(N + 1)]
-        c.append(f"/* Input i's terms are [INPUT_FIRST_TERM[i], INPUT_FIRST_TERM[i + 1]). */")
+        c.append("/* Input i's terms are [INPUT_FIRST_TERM[i], INPUT_FIRST_TERM[i + 1]). */")
         c.append(f"static const int INPUT_FIRST_TERM[{N + 1}] = {{{', '.join(map(str, first))}}};\n")
 
     if shapes_used:
@@ -797,7 +797,7 @@ typedef struct {{
                      f"and its terms' upper{' and lower' if type2 else ''} MFs sampled on it. */")
             c.append(f"static const real {on}_GRID[{n_pts}] = {{\n    {w.row(grid)}\n}};")
             ups, los = [], []
-            for t, mf in enumerate(v.mfs):
+            for t in range(len(v.mfs)):
                 up, lo = np.empty_like(grid), np.empty_like(grid)
                 fis.native.membership("output", o, t, grid, up, lo)  # the engine's own samples
                 ups.append(up)
@@ -936,7 +936,9 @@ static void mamdani_output(P_workspace *ws, int o, const real *grid, const real 
             comb = ("ws->group_lo[k] = MAX(ws->group_lo[k], ws->fire_lo[r]);\n"
                     "        ws->group_up[k] = MAX(ws->group_up[k], ws->fire_up[r]);") if fis.agg_method == "max" else (
                 "ws->group_lo[k] += ws->fire_lo[r];\n        ws->group_up[k] += ws->fire_up[r];")
-            c.append(f"""    /* Rules sharing a consequent: {'max' if fis.agg_method == 'max' else 'sum'} their firing first (imp(f, m) commutes with it), clip each curve once. */
+            combine = "max" if fis.agg_method == "max" else "sum"
+            c.append(f"""    /* Rules sharing a consequent: {combine} their firing first (imp(f, m) commutes with it),
+       then clip each curve once. */
     for (k = 0; k < curves; ++k) ws->group_lo[k] = ws->group_up[k] = ZERO;
     for (r = 0; r < P_NUM_RULES; ++r) {{
         const int c = RULES[r].consequent[o];
@@ -952,15 +954,15 @@ static void mamdani_output(P_workspace *ws, int o, const real *grid, const real 
             ++items;
         }}""".replace("P_NUM_RULES", f"{PU}_NUM_RULES"))
         else:
-            c.append(f"""    (void)curves;
-    for (r = 0; r < P_NUM_RULES; ++r) {{
+            c.append("""    (void)curves;
+    for (r = 0; r < P_NUM_RULES; ++r) {
         const int c = RULES[r].consequent[o];
         if (c == 0 || !(ws->fire_up[r] > ZERO)) continue;
         ws->item_curve[items] = curve_index(c);
         ws->item_lo[items] = ws->fire_lo[r];
         ws->item_up[items] = ws->fire_up[r];
         ++items;
-    }}""".replace("P_NUM_RULES", f"{PU}_NUM_RULES"))
+    }""".replace("P_NUM_RULES", f"{PU}_NUM_RULES"))
         if type2:
             agg_loop = """    for (j = 0; j < NP; ++j) ws->agg_lo[j] = ws->agg_up[j] = ZERO;
     /* Curve by curve (the same order of operations at every point as the engine's). */
@@ -1037,8 +1039,10 @@ static void mamdani_output(P_workspace *ws, int o, const real *grid, const real 
                 c.insert(_find_mamdani(c), _DEFUZZ_T1[key].replace("SMALLEST", "1" if defuzz == "som" else "0"))
     else:
         # Sugeno
+        how = "sorted and type-reduced" if type2 else (
+            "weight-averaged (wtaver)" if defuzz == "wtaver" else "summed (wtsum)")
         c.append(f"""/* 4-8. Sugeno output o: each fired rule's consequent z as a point weighted by its firing,
-   {'sorted and type-reduced' if type2 else ('weight-averaged (wtaver)' if defuzz == 'wtaver' else 'summed (wtsum)')}. cons: the output's consequent table. */
+   {how}. cons: the output's consequent table. */
 static void sugeno_output(P_workspace *ws, int o, const real *in, const real *cons, real omin,
                           real omax, real *y_l, real *y_r)
 {{
