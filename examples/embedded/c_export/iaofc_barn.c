@@ -618,7 +618,8 @@ static void mamdani_output(iaofc_barn_workspace *ws, int o, const real *grid, co
     const real middle = HALF * (omin + omax);
     int r, j, q, k, items = 0;
     sums t = {0, 0, 0, 0};
-    /* Rules sharing a consequent: max their firing first (imp(f, m) commutes with it), clip each curve once. */
+    /* Rules sharing a consequent: max their firing first (imp(f, m) commutes with it),
+       then clip each curve once. */
     for (k = 0; k < curves; ++k) ws->group_lo[k] = ws->group_up[k] = ZERO;
     for (r = 0; r < IAOFC_BARN_NUM_RULES; ++r) {
         const int c = RULES[r].consequent[o];
