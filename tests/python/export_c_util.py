@@ -195,5 +195,5 @@ def output_scale(fis: fz.FuzzySystem, lib: np.ndarray) -> np.ndarray:
 
 def relative_error(fis: fz.FuzzySystem, got: np.ndarray, lib: np.ndarray) -> float:
     """max |got - lib| / max(|lib|, scale of the output) over rows and outputs."""
-    scale = output_scale(fis, lib)
+    scale = np.maximum(output_scale(fis, lib), np.finfo(float).tiny)  # a Sugeno [0, 0] giving only 0
     return float((np.abs(got - lib) / np.maximum(np.abs(lib), scale)).max())

@@ -147,6 +147,40 @@ def test_inputs_outside_the_range_and_no_rule_fired(tmp_path):
     assert y[2, 0] == 4.0 and y[3, 0] == 4.0  # no rule fired: the middle of [2, 6]
 
 
+@pytest.mark.parametrize("kind", ["mamdani", "sugeno"])
+@pytest.mark.parametrize("type2", [True, False])
+def test_degenerate_systems(kind, type2, tmp_path):
+    """No rules, an input without terms, an output without terms, duplicate MF names, names that
+    are no C identifiers (or clash with the source's own: an input SHAPE with a term GAUSS)."""
+    f = fz.FuzzySystem('odd "name" */', kind, type2)
+    f.add_input("a b", (0, 1))
+    f.add_mf("a b", "x", "trimf", [0, 0.5, 1])
+    f.add_mf("a b", "x", "gaussmf", [0.2, 0.3], allow_duplicate_name=True)
+    f.add_input("empty", (0, 1))
+    f.add_input("9lives?", (-1, 1))
+    f.add_mf("9lives?", "low", "zmf", [-0.5, 0.5])
+    f.add_input("SHAPE", (0, 1))
+    f.add_mf("SHAPE", "GAUSS", "gaussmf", [0.3, 0.5])
+    f.add_output("y", (0, 2) if kind == "mamdani" else (0, 0))
+    if kind == "mamdani":
+        f.add_mf("y", "m", "gaussmf", [0.3, 1])
+    else:
+        f.add_mf("y", "m", "linear", [1, 2, 3, 0.5, 0.25])
+    f.add_output("none", (0, 1))
+    x = random_inputs(f, 500, seed=1)
+    for with_rules in (False, True):
+        if with_rules:
+            f.add_rule([2, 0, -1, 1], [1, 0])
+            f.add_rule([1, 0, 1, 0], [1, 0], connective="or")
+        y, _, _, status = HostExport(f, tmp_path / str(with_rules)).run(x)
+        assert (status == 0).all()
+        lib = f.evaluate(x).reshape(len(x), -1)
+        assert relative_error(f, y, lib) <= 1e-12
+        assert (y[:, 1] == 0.5).all()  # the output without terms: never fired, its range's middle
+        if not with_rules:
+            assert (y[:, 0] == (1.0 if kind == "mamdani" else 0.0)).all()
+
+
 def test_generated_code_is_self_contained(tmp_path):
     """Only <math.h> (and its own header) included; no writable globals; no heap; no recursion."""
     fis = SYSTEMS["mamdani_it2_karnikmendel"]

@@ -36,76 +36,76 @@ typedef struct {
 
 /* Input term indices (mu_lo[], mu_up[]), input by input. */
 enum input_term_index {
-    DISTANCEFRONT_LOW = 0,             /* DistanceFront is Low */
-    DISTANCEFRONT_MEDIUM = 1,          /* DistanceFront is Medium */
-    DISTANCEFRONT_LARGE = 2,           /* DistanceFront is Large */
-    DISTANCEFRONTLEFT_SMALL = 3,       /* DistanceFrontLeft is Small */
-    DISTANCEFRONTLEFT_MEDIUM = 4,      /* DistanceFrontLeft is Medium */
-    DISTANCEFRONTRIGHT_SMALL = 5,      /* DistanceFrontRight is Small */
-    DISTANCEFRONTRIGHT_MEDIUM = 6,     /* DistanceFrontRight is Medium */
-    ANGLEGOAL_NEGATIVE = 7,            /* AngleGoal is Negative */
-    ANGLEGOAL_NO = 8,                  /* AngleGoal is No */
-    ANGLEGOAL_POSITIVE = 9,            /* AngleGoal is Positive */
-    ANGLEGOAL_MORENEGATIVE = 10,        /* AngleGoal is MoreNegative */
-    ANGLEGOAL_MOREPOSITIVE = 11,        /* AngleGoal is MorePositive */
-    TURN_LEFT = 12,                     /* Turn is Left */
-    TURN_RIGHT = 13,                    /* Turn is Right */
-    DISTANCEGOAL_LOW = 14,              /* DistanceGoal is Low */
-    DISTANCEGOAL_MEDIUM = 15,           /* DistanceGoal is Medium */
-    DISTANCEGOAL_HIGH = 16,             /* DistanceGoal is High */
+    T_DISTANCEFRONT_LOW = 0,           /* DistanceFront is Low */
+    T_DISTANCEFRONT_MEDIUM = 1,        /* DistanceFront is Medium */
+    T_DISTANCEFRONT_LARGE = 2,         /* DistanceFront is Large */
+    T_DISTANCEFRONTLEFT_SMALL = 3,     /* DistanceFrontLeft is Small */
+    T_DISTANCEFRONTLEFT_MEDIUM = 4,    /* DistanceFrontLeft is Medium */
+    T_DISTANCEFRONTRIGHT_SMALL = 5,    /* DistanceFrontRight is Small */
+    T_DISTANCEFRONTRIGHT_MEDIUM = 6,   /* DistanceFrontRight is Medium */
+    T_ANGLEGOAL_NEGATIVE = 7,          /* AngleGoal is Negative */
+    T_ANGLEGOAL_NO = 8,                /* AngleGoal is No */
+    T_ANGLEGOAL_POSITIVE = 9,          /* AngleGoal is Positive */
+    T_ANGLEGOAL_MORENEGATIVE = 10,      /* AngleGoal is MoreNegative */
+    T_ANGLEGOAL_MOREPOSITIVE = 11,      /* AngleGoal is MorePositive */
+    T_TURN_LEFT = 12,                   /* Turn is Left */
+    T_TURN_RIGHT = 13,                  /* Turn is Right */
+    T_DISTANCEGOAL_LOW = 14,            /* DistanceGoal is Low */
+    T_DISTANCEGOAL_MEDIUM = 15,         /* DistanceGoal is Medium */
+    T_DISTANCEGOAL_HIGH = 16,           /* DistanceGoal is High */
     NUM_INPUT_TERMS = 17
 };
 
 static const input_term INPUT_TERMS[NUM_INPUT_TERMS] = {
-    /* DISTANCEFRONT_LOW: gaussmf [0.031750161699613824, -0.0017813640450897346], lower scale 1, lag [0.192879, 0.192879] */
+    /* T_DISTANCEFRONT_LOW: gaussmf [0.031750161699613824, -0.0017813640450897346], lower scale 1, lag [0.192879, 0.192879] */
     {SHAPE_GAUSS, {0.0317501612f, -0.00178136409f, 0.0f, 0.0f}, 1.0f, 0.19287917f, 0.19287917f,
      -0.00178136409f, -0.00178136409f, 1.23897183f, 1.23897183f},
-    /* DISTANCEFRONT_MEDIUM: gaussmf [0.053722823230842515, 0.21048623311036213], lower scale 1, lag [0.183021, 0.183021] */
+    /* T_DISTANCEFRONT_MEDIUM: gaussmf [0.053722823230842515, 0.21048623311036213], lower scale 1, lag [0.183021, 0.183021] */
     {SHAPE_GAUSS, {0.0537228249f, 0.210486233f, 0.0f, 0.0f}, 1.0f, 0.183021277f, 0.183021277f,
      0.210486233f, 0.210486233f, 1.22402203f, 1.22402203f},
-    /* DISTANCEFRONT_LARGE: sigmf [25.045282831310807, 0.37648153311290494], lower scale 1, lag [0.189966, 0.189966] */
+    /* T_DISTANCEFRONT_LARGE: sigmf [25.045282831310807, 0.37648153311290494], lower scale 1, lag [0.189966, 0.189966] */
     {SHAPE_SIG, {25.0452824f, 0.376481533f, 0.0f, 0.0f}, 1.0f, 0.189965844f, 0.189965844f,
      INFINITY, INFINITY, 1.23451579f, 1.23451579f},
-    /* DISTANCEFRONTLEFT_SMALL: gaussmf [0.02801098392382709, 0.012692607953774436], lower scale 1, lag [0.195657, 0.195657] */
+    /* T_DISTANCEFRONTLEFT_SMALL: gaussmf [0.02801098392382709, 0.012692607953774436], lower scale 1, lag [0.195657, 0.195657] */
     {SHAPE_GAUSS, {0.028010983f, 0.0126926079f, 0.0f, 0.0f}, 1.0f, 0.195657209f, 0.195657209f,
      0.0126926079f, 0.0126926079f, 1.24325109f, 1.24325109f},
-    /* DISTANCEFRONTLEFT_MEDIUM: gaussmf [0.03159766593193711, 0.13363678947702526], lower scale 0.986233, lag [0.207289, 0.207289] */
+    /* T_DISTANCEFRONTLEFT_MEDIUM: gaussmf [0.03159766593193711, 0.13363678947702526], lower scale 0.986233, lag [0.207289, 0.207289] */
     {SHAPE_GAUSS, {0.0315976664f, 0.133636788f, 0.0f, 0.0f}, 0.986233175f, 0.207288742f, 0.207288742f,
      0.133636788f, 0.133636788f, 1.26149333f, 1.26149333f},
-    /* DISTANCEFRONTRIGHT_SMALL: gaussmf [0.023980976297822556, 0.002333340779941721], lower scale 1, lag [0.182328, 0.182328] */
+    /* T_DISTANCEFRONTRIGHT_SMALL: gaussmf [0.023980976297822556, 0.002333340779941721], lower scale 1, lag [0.182328, 0.182328] */
     {SHAPE_GAUSS, {0.023980977f, 0.0023333407f, 0.0f, 0.0f}, 1.0f, 0.182327807f, 0.182327807f,
      0.0023333407f, 0.0023333407f, 1.22298396f, 1.22298396f},
-    /* DISTANCEFRONTRIGHT_MEDIUM: gaussmf [0.03674537695300535, 0.1099183839823985], lower scale 0.965878, lag [0.207212, 0.207212] */
+    /* T_DISTANCEFRONTRIGHT_MEDIUM: gaussmf [0.03674537695300535, 0.1099183839823985], lower scale 0.965878, lag [0.207212, 0.207212] */
     {SHAPE_GAUSS, {0.0367453769f, 0.109918386f, 0.0f, 0.0f}, 0.965877831f, 0.207212269f, 0.207212269f,
      0.109918386f, 0.109918386f, 1.26137173f, 1.26137173f},
-    /* ANGLEGOAL_NEGATIVE: gaussmf [0.07600746946531911, -0.21256290562686506], lower scale 0.993509, lag [0.175192, 0.175192] */
+    /* T_ANGLEGOAL_NEGATIVE: gaussmf [0.07600746946531911, -0.21256290562686506], lower scale 0.993509, lag [0.175192, 0.175192] */
     {SHAPE_GAUSS, {0.0760074705f, -0.212562904f, 0.0f, 0.0f}, 0.993509293f, 0.175191909f, 0.175191909f,
      -0.212562904f, -0.212562904f, 1.2124033f, 1.2124033f},
-    /* ANGLEGOAL_NO: gaussmf [0.040157378300976626, 0.016405902626411572], lower scale 1, lag [0.186468, 0.186468] */
+    /* T_ANGLEGOAL_NO: gaussmf [0.040157378300976626, 0.016405902626411572], lower scale 1, lag [0.186468, 0.186468] */
     {SHAPE_GAUSS, {0.0401573777f, 0.0164059028f, 0.0f, 0.0f}, 1.0f, 0.186468348f, 0.186468348f,
      0.0164059028f, 0.0164059028f, 1.22920847f, 1.22920847f},
-    /* ANGLEGOAL_POSITIVE: gaussmf [0.06542345297694334, 0.24858413391638143], lower scale 1, lag [0.189403, 0.189403] */
+    /* T_ANGLEGOAL_POSITIVE: gaussmf [0.06542345297694334, 0.24858413391638143], lower scale 1, lag [0.189403, 0.189403] */
     {SHAPE_GAUSS, {0.0654234514f, 0.248584136f, 0.0f, 0.0f}, 1.0f, 0.189403147f, 0.189403147f,
      0.248584136f, 0.248584136f, 1.23365891f, 1.23365891f},
-    /* ANGLEGOAL_MORENEGATIVE: sigmf [-26.987359203162825, -0.4095112882131762], lower scale 0.997855, lag [0.184532, 0.184532] */
+    /* T_ANGLEGOAL_MORENEGATIVE: sigmf [-26.987359203162825, -0.4095112882131762], lower scale 0.997855, lag [0.184532, 0.184532] */
     {SHAPE_SIG, {-26.98736f, -0.409511298f, 0.0f, 0.0f}, 0.997854829f, 0.184531882f, 0.184531882f,
      -INFINITY, -INFINITY, 1.22628951f, 1.22628951f},
-    /* ANGLEGOAL_MOREPOSITIVE: sigmf [28.30565758778375, 0.3943514755402124], lower scale 1, lag [0.193681, 0.193681] */
+    /* T_ANGLEGOAL_MOREPOSITIVE: sigmf [28.30565758778375, 0.3943514755402124], lower scale 1, lag [0.193681, 0.193681] */
     {SHAPE_SIG, {28.3056583f, 0.394351482f, 0.0f, 0.0f}, 1.0f, 0.193681479f, 0.193681479f,
      INFINITY, INFINITY, 1.24020469f, 1.24020469f},
-    /* TURN_LEFT: trimf [-1.830117994210618, -1.0839698848667365, -0.8110031275335562], lower scale 1, lag [0.195395, 0.195395] */
+    /* T_TURN_LEFT: trimf [-1.830117994210618, -1.0839698848667365, -0.8110031275335562], lower scale 1, lag [0.195395, 0.195395] */
     {SHAPE_TRI, {-1.83011794f, -1.08396983f, -0.811003149f, 0.0f}, 1.0f, 0.195395246f, 0.195395246f,
      -1.08396983f, -1.08396983f, 1.24284625f, 1.24284625f},
-    /* TURN_RIGHT: trimf [0.593218766767928, 1.010376228622361, 1.8086650648759204], lower scale 0.982362, lag [0.187327, 0.187327] */
+    /* T_TURN_RIGHT: trimf [0.593218766767928, 1.010376228622361, 1.8086650648759204], lower scale 0.982362, lag [0.187327, 0.187327] */
     {SHAPE_TRI, {0.593218744f, 1.01037621f, 1.80866504f, 0.0f}, 0.982362449f, 0.187327266f, 0.187327266f,
      1.01037621f, 1.01037621f, 1.23050761f, 1.23050761f},
-    /* DISTANCEGOAL_LOW: gaussmf [0.03164385855788161, -0.013903117707717502], lower scale 0.989858, lag [0.178495, 0.178495] */
+    /* T_DISTANCEGOAL_LOW: gaussmf [0.03164385855788161, -0.013903117707717502], lower scale 0.989858, lag [0.178495, 0.178495] */
     {SHAPE_GAUSS, {0.03164386f, -0.0139031177f, 0.0f, 0.0f}, 0.989858091f, 0.178495288f, 0.178495288f,
      -0.0139031177f, -0.0139031177f, 1.21727848f, 1.21727848f},
-    /* DISTANCEGOAL_MEDIUM: gaussmf [0.043452844116021766, 0.2233585406474604], lower scale 1, lag [0.178707, 0.178707] */
+    /* T_DISTANCEGOAL_MEDIUM: gaussmf [0.043452844116021766, 0.2233585406474604], lower scale 1, lag [0.178707, 0.178707] */
     {SHAPE_GAUSS, {0.043452844f, 0.223358542f, 0.0f, 0.0f}, 1.0f, 0.178706586f, 0.178706586f,
      0.223358542f, 0.223358542f, 1.21759164f, 1.21759164f},
-    /* DISTANCEGOAL_HIGH: sigmf [23.29911569466087, 0.36522307592194514], lower scale 1, lag [0.203844, 0.203844] */
+    /* T_DISTANCEGOAL_HIGH: sigmf [23.29911569466087, 0.36522307592194514], lower scale 1, lag [0.203844, 0.203844] */
     {SHAPE_SIG, {23.2991161f, 0.36522308f, 0.0f, 0.0f}, 1.0f, 0.203843981f, 0.203843981f,
      INFINITY, INFINITY, 1.25603521f, 1.25603521f},
 };
@@ -157,61 +157,61 @@ typedef struct {
 
 static const rule RULES[25] = {
     /* 1. IF DistanceFrontLeft is Small THEN Steer is MoreRight (weight 1) */
-    {1, {DISTANCEFRONTLEFT_SMALL}, 1, 1.0f, {5}},
+    {1, {T_DISTANCEFRONTLEFT_SMALL}, 1, 1.0f, {5}},
     /* 2. IF DistanceFrontLeft is Medium THEN Steer is Right (weight 1) */
-    {1, {DISTANCEFRONTLEFT_MEDIUM}, 1, 1.0f, {3}},
+    {1, {T_DISTANCEFRONTLEFT_MEDIUM}, 1, 1.0f, {3}},
     /* 3. IF DistanceFrontRight is Small THEN Steer is MoreLeft (weight 1) */
-    {1, {DISTANCEFRONTRIGHT_SMALL}, 1, 1.0f, {4}},
+    {1, {T_DISTANCEFRONTRIGHT_SMALL}, 1, 1.0f, {4}},
     /* 4. IF DistanceFrontRight is Medium THEN Steer is Left (weight 1) */
-    {1, {DISTANCEFRONTRIGHT_MEDIUM}, 1, 1.0f, {1}},
+    {1, {T_DISTANCEFRONTRIGHT_MEDIUM}, 1, 1.0f, {1}},
     /* 5. IF DistanceFront is Low AND Turn is Left THEN Steer is MoreLeft (weight 1) */
-    {2, {DISTANCEFRONT_LOW, TURN_LEFT}, 1, 1.0f, {4}},
+    {2, {T_DISTANCEFRONT_LOW, T_TURN_LEFT}, 1, 1.0f, {4}},
     /* 6. IF DistanceFront is Medium AND Turn is Left THEN Steer is Left (weight 1) */
-    {2, {DISTANCEFRONT_MEDIUM, TURN_LEFT}, 1, 1.0f, {1}},
+    {2, {T_DISTANCEFRONT_MEDIUM, T_TURN_LEFT}, 1, 1.0f, {1}},
     /* 7. IF DistanceFront is Large AND Turn is Left THEN Steer is Left (weight 1) */
-    {2, {DISTANCEFRONT_LARGE, TURN_LEFT}, 1, 1.0f, {1}},
+    {2, {T_DISTANCEFRONT_LARGE, T_TURN_LEFT}, 1, 1.0f, {1}},
     /* 8. IF DistanceFront is Low AND Turn is Right THEN Steer is MoreRight (weight 1) */
-    {2, {DISTANCEFRONT_LOW, TURN_RIGHT}, 1, 1.0f, {5}},
+    {2, {T_DISTANCEFRONT_LOW, T_TURN_RIGHT}, 1, 1.0f, {5}},
     /* 9. IF DistanceFront is Medium AND Turn is Right THEN Steer is Right (weight 1) */
-    {2, {DISTANCEFRONT_MEDIUM, TURN_RIGHT}, 1, 1.0f, {3}},
+    {2, {T_DISTANCEFRONT_MEDIUM, T_TURN_RIGHT}, 1, 1.0f, {3}},
     /* 10. IF DistanceFront is Large AND Turn is Right THEN Steer is Right (weight 1) */
-    {2, {DISTANCEFRONT_LARGE, TURN_RIGHT}, 1, 1.0f, {3}},
+    {2, {T_DISTANCEFRONT_LARGE, T_TURN_RIGHT}, 1, 1.0f, {3}},
     /* 11. IF AngleGoal is Negative AND DistanceGoal is Low THEN Steer is MoreLeft (weight 1) */
-    {2, {ANGLEGOAL_NEGATIVE, DISTANCEGOAL_LOW}, 1, 1.0f, {4}},
+    {2, {T_ANGLEGOAL_NEGATIVE, T_DISTANCEGOAL_LOW}, 1, 1.0f, {4}},
     /* 12. IF AngleGoal is MoreNegative AND DistanceGoal is Low THEN Steer is MoreLeft (weight 1) */
-    {2, {ANGLEGOAL_MORENEGATIVE, DISTANCEGOAL_LOW}, 1, 1.0f, {4}},
+    {2, {T_ANGLEGOAL_MORENEGATIVE, T_DISTANCEGOAL_LOW}, 1, 1.0f, {4}},
     /* 13. IF AngleGoal is No AND DistanceGoal is Low THEN Steer is No (weight 1) */
-    {2, {ANGLEGOAL_NO, DISTANCEGOAL_LOW}, 1, 1.0f, {2}},
+    {2, {T_ANGLEGOAL_NO, T_DISTANCEGOAL_LOW}, 1, 1.0f, {2}},
     /* 14. IF AngleGoal is Positive AND DistanceGoal is Low THEN Steer is MoreRight (weight 1) */
-    {2, {ANGLEGOAL_POSITIVE, DISTANCEGOAL_LOW}, 1, 1.0f, {5}},
+    {2, {T_ANGLEGOAL_POSITIVE, T_DISTANCEGOAL_LOW}, 1, 1.0f, {5}},
     /* 15. IF AngleGoal is MorePositive AND DistanceGoal is Low THEN Steer is MoreRight (weight 1) */
-    {2, {ANGLEGOAL_MOREPOSITIVE, DISTANCEGOAL_LOW}, 1, 1.0f, {5}},
+    {2, {T_ANGLEGOAL_MOREPOSITIVE, T_DISTANCEGOAL_LOW}, 1, 1.0f, {5}},
     /* 16. IF AngleGoal is Negative AND DistanceGoal is Medium THEN Steer is Left (weight 1) */
-    {2, {ANGLEGOAL_NEGATIVE, DISTANCEGOAL_MEDIUM}, 1, 1.0f, {1}},
+    {2, {T_ANGLEGOAL_NEGATIVE, T_DISTANCEGOAL_MEDIUM}, 1, 1.0f, {1}},
     /* 17. IF AngleGoal is MoreNegative AND DistanceGoal is Medium THEN Steer is No (weight 1) */
-    {2, {ANGLEGOAL_MORENEGATIVE, DISTANCEGOAL_MEDIUM}, 1, 1.0f, {2}},
+    {2, {T_ANGLEGOAL_MORENEGATIVE, T_DISTANCEGOAL_MEDIUM}, 1, 1.0f, {2}},
     /* 18. IF AngleGoal is No AND DistanceGoal is Medium THEN Steer is Right (weight 1) */
-    {2, {ANGLEGOAL_NO, DISTANCEGOAL_MEDIUM}, 1, 1.0f, {3}},
+    {2, {T_ANGLEGOAL_NO, T_DISTANCEGOAL_MEDIUM}, 1, 1.0f, {3}},
     /* 19. IF AngleGoal is Positive AND DistanceGoal is Medium THEN Steer is MoreRight (weight 1) */
-    {2, {ANGLEGOAL_POSITIVE, DISTANCEGOAL_MEDIUM}, 1, 1.0f, {5}},
+    {2, {T_ANGLEGOAL_POSITIVE, T_DISTANCEGOAL_MEDIUM}, 1, 1.0f, {5}},
     /* 20. IF AngleGoal is MorePositive AND DistanceGoal is High THEN Steer is Left (weight 1) */
-    {2, {ANGLEGOAL_MOREPOSITIVE, DISTANCEGOAL_HIGH}, 1, 1.0f, {1}},
+    {2, {T_ANGLEGOAL_MOREPOSITIVE, T_DISTANCEGOAL_HIGH}, 1, 1.0f, {1}},
     /* 21. IF AngleGoal is Negative AND DistanceGoal is High THEN Steer is Left (weight 1) */
-    {2, {ANGLEGOAL_NEGATIVE, DISTANCEGOAL_HIGH}, 1, 1.0f, {1}},
+    {2, {T_ANGLEGOAL_NEGATIVE, T_DISTANCEGOAL_HIGH}, 1, 1.0f, {1}},
     /* 22. IF AngleGoal is MoreNegative AND DistanceGoal is High THEN Steer is No (weight 1) */
-    {2, {ANGLEGOAL_MORENEGATIVE, DISTANCEGOAL_HIGH}, 1, 1.0f, {2}},
+    {2, {T_ANGLEGOAL_MORENEGATIVE, T_DISTANCEGOAL_HIGH}, 1, 1.0f, {2}},
     /* 23. IF AngleGoal is No AND DistanceGoal is High THEN Steer is Right (weight 1) */
-    {2, {ANGLEGOAL_NO, DISTANCEGOAL_HIGH}, 1, 1.0f, {3}},
+    {2, {T_ANGLEGOAL_NO, T_DISTANCEGOAL_HIGH}, 1, 1.0f, {3}},
     /* 24. IF AngleGoal is Positive AND DistanceGoal is High THEN Steer is Right (weight 1) */
-    {2, {ANGLEGOAL_POSITIVE, DISTANCEGOAL_HIGH}, 1, 1.0f, {3}},
+    {2, {T_ANGLEGOAL_POSITIVE, T_DISTANCEGOAL_HIGH}, 1, 1.0f, {3}},
     /* 25. IF AngleGoal is MorePositive AND DistanceGoal is Medium THEN Steer is MoreLeft (weight 1) */
-    {2, {ANGLEGOAL_MOREPOSITIVE, DISTANCEGOAL_MEDIUM}, 1, 1.0f, {4}},
+    {2, {T_ANGLEGOAL_MOREPOSITIVE, T_DISTANCEGOAL_MEDIUM}, 1, 1.0f, {4}},
 };
 
 /* ---- Outputs ---- */
 
 /* Output 'Steer': its grid linspace(-1, 1, 101) and its terms' upper and lower MFs sampled on it. */
-static const real STEER_GRID[101] = {
+static const real OUT_STEER_GRID[101] = {
     -1.0f, -0.980000019f, -0.959999979f, -0.939999998f, -0.920000017f, -0.899999976f,
     -0.879999995f, -0.860000014f, -0.839999974f, -0.819999993f, -0.800000012f, -0.779999971f,
     -0.75999999f, -0.74000001f, -0.720000029f, -0.699999988f, -0.680000007f, -0.660000026f,
@@ -230,7 +230,7 @@ static const real STEER_GRID[101] = {
     0.800000012f, 0.819999993f, 0.839999974f, 0.860000014f, 0.879999995f, 0.899999976f,
     0.920000017f, 0.939999998f, 0.959999979f, 0.980000019f, 1.0f
 };
-static const real STEER_UPPER[5][101] = {
+static const real OUT_STEER_UPPER[5][101] = {
     /* Left: gaussmf [0.07283132155824454, -0.20921723773341105], lower scale 1, lag [0.177157, 0.177157] */
     {2.51449352e-26f, 4.77498837e-25f, 8.40900087e-24f, 1.37330409e-22f, 2.07988486e-21f, 2.92120578e-20f,
     3.80482971e-19f, 4.5957733e-18f, 5.14792479e-17f, 5.34756464e-16f, 5.15145787e-15f, 4.60208382e-14f,
@@ -322,7 +322,7 @@ static const real STEER_UPPER[5][101] = {
     0.242729321f, 0.166932523f, 0.109877847f, 0.069219701f, 0.0417349413f, 0.024083538f,
     0.0133012133f, 0.00703092758f, 0.00355700497f, 0.00172229193f, 0.000798140769f},
 };
-static const real STEER_LOWER[5][101] = {
+static const real OUT_STEER_LOWER[5][101] = {
     /* Left: gaussmf [0.07283132155824454, -0.20921723773341105], lower scale 1, lag [0.177157, 0.177157] */
     {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f,
     0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f,
@@ -683,7 +683,7 @@ int iaofc_barn_evaluate_interval_ws(iaofc_barn_workspace *ws, const real in[IAOF
         }
     fuzzify(in, ws);
     fire(ws);
-    mamdani_output(ws, 0, STEER_GRID, &STEER_UPPER[0][0], &STEER_LOWER[0][0], 5, OUTPUT_RANGE[0][0], OUTPUT_RANGE[0][1], &y_l[0], &y_r[0]);
+    mamdani_output(ws, 0, OUT_STEER_GRID, &OUT_STEER_UPPER[0][0], &OUT_STEER_LOWER[0][0], 5, OUTPUT_RANGE[0][0], OUTPUT_RANGE[0][1], &y_l[0], &y_r[0]);
     return 0;
 }
 

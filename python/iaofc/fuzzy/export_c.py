@@ -123,7 +123,7 @@ def _ident(name: str) -> str:
     if not s:
         s = "X"
     if s[0].isdigit():
-        s = "_" + s
+        s = "V" + s  # not "_": _X names are reserved in C
     return s
 
 
@@ -579,7 +579,8 @@ def _generate(fis: "FuzzySystem", stem: str, real: str, prefix: str) -> tuple[st
 
     in_names = _unique([_ident(v.name) for v in inputs])
     out_names = _unique([_ident(v.name) for v in outputs])
-    term_names = _unique([f"{in_names[i]}_{_ident(mf.name)}" for i, v in enumerate(inputs) for mf in v.mfs])
+    # T_<INPUT>_<TERM> and OUT_<OUTPUT>_...: no clash with the source's own names (SHAPE_..., MIN, ...).
+    term_names = _unique([f"T_{in_names[i]}_{_ident(mf.name)}" for i, v in enumerate(inputs) for mf in v.mfs])
     shapes_used = sorted({mf.shape for v in inputs for mf in v.mfs}, key=list(_SHAPE_ENUM).index)
     linear_used = not mamdani and any(mf.shape == "linear" for v in outputs for mf in v.mfs)
     desc = (f"{'interval type-2' if type2 else 'type-1'} {'Mamdani' if mamdani else 'Sugeno'} system "
@@ -792,7 +793,7 @@ typedef struct {{
     if mamdani:
         for o, v in enumerate(outputs):
             grid = fis.grid(o)
-            on = out_names[o]
+            on = "OUT_" + out_names[o]
             c.append(f"/* Output '{_c_comment(v.name)}': its grid linspace({v.range[0]:g}, {v.range[1]:g}, {n_pts}) "
                      f"and its terms' upper{' and lower' if type2 else ''} MFs sampled on it. */")
             c.append(f"static const real {on}_GRID[{n_pts}] = {{\n    {w.row(grid)}\n}};")
@@ -816,7 +817,7 @@ typedef struct {{
     else:
         c.append("/* Sugeno consequents: z = c (constant) or z = a . x + c (linear: a per input, then c). */")
         for o, v in enumerate(outputs):
-            on = out_names[o]
+            on = "OUT_" + out_names[o]
             width = N + 1
             c.append(f"static const real {on}_CONSEQUENT[{max(len(v.mfs), 1)}][{width}] = {{")
             if not v.mfs:
@@ -1114,7 +1115,7 @@ static void sugeno_output(P_workspace *ws, int o, const real *in, const real *co
     ranges = ", ".join(f"{{{w.num(v.range[0])}, {w.num(v.range[1])}}}" for v in outputs)
     calls = []
     for o, v in enumerate(outputs):
-        on = out_names[o]
+        on = "OUT_" + out_names[o]
         if mamdani:
             lo_tab = f"&{on}_LOWER[0][0]" if type2 else f"&{on}_UPPER[0][0]"
             calls.append(f"    mamdani_output(ws, {o}, {on}_GRID, &{on}_UPPER[0][0], {lo_tab}, {len(v.mfs)}, "
