@@ -46,13 +46,13 @@ enum input_term_index {
     T_ANGLEGOAL_NEGATIVE = 7,          /* AngleGoal is Negative */
     T_ANGLEGOAL_NO = 8,                /* AngleGoal is No */
     T_ANGLEGOAL_POSITIVE = 9,          /* AngleGoal is Positive */
-    T_ANGLEGOAL_MORENEGATIVE = 10,      /* AngleGoal is MoreNegative */
-    T_ANGLEGOAL_MOREPOSITIVE = 11,      /* AngleGoal is MorePositive */
-    T_TURN_LEFT = 12,                   /* Turn is Left */
-    T_TURN_RIGHT = 13,                  /* Turn is Right */
-    T_DISTANCEGOAL_LOW = 14,            /* DistanceGoal is Low */
-    T_DISTANCEGOAL_MEDIUM = 15,         /* DistanceGoal is Medium */
-    T_DISTANCEGOAL_HIGH = 16,           /* DistanceGoal is High */
+    T_ANGLEGOAL_MORENEGATIVE = 10,     /* AngleGoal is MoreNegative */
+    T_ANGLEGOAL_MOREPOSITIVE = 11,     /* AngleGoal is MorePositive */
+    T_TURN_LEFT = 12,                  /* Turn is Left */
+    T_TURN_RIGHT = 13,                 /* Turn is Right */
+    T_DISTANCEGOAL_LOW = 14,           /* DistanceGoal is Low */
+    T_DISTANCEGOAL_MEDIUM = 15,        /* DistanceGoal is Medium */
+    T_DISTANCEGOAL_HIGH = 16,          /* DistanceGoal is High */
     NUM_INPUT_TERMS = 17
 };
 

@@ -719,8 +719,8 @@ typedef struct {
         k = 0
         for v in inputs:
             for mf in v.mfs:
-                c.append(f"    {term_names[k]} = {k},{' ' * max(1, 30 - len(term_names[k]))}/* {_c_comment(v.name)} is "
-                         f"{_c_comment(mf.name)} */")
+                item = f"{term_names[k]} = {k},"
+                c.append(f"    {item:<34s} /* {_c_comment(v.name)} is {_c_comment(mf.name)} */")
                 k += 1
         c.append(f"    NUM_INPUT_TERMS = {T}\n}};\n")
         c.append("static const input_term INPUT_TERMS[NUM_INPUT_TERMS] = {")
