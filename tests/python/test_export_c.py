@@ -7,6 +7,7 @@ toolchain)."""
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
 import subprocess
@@ -239,6 +240,17 @@ def test_cli_export_c(tmp_path, capsys):
 
 ARM_TOOLS = ("arm-none-eabi-gcc", "arm-none-eabi-size", "qemu-system-arm")
 ARM_MISSING = [t for t in ARM_TOOLS if shutil.which(t) is None]
+
+
+def _newlib_present() -> bool:
+    """arm-none-eabi-gcc prints the bare name when it has no libm.a for the target (no newlib)."""
+    out = subprocess.run(["arm-none-eabi-gcc", "-mcpu=cortex-m4", "-mthumb", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard",
+                          "-print-file-name=libm.a"], capture_output=True, text=True, env=tool_env()).stdout.strip()
+    return os.path.isabs(out) and os.path.exists(out)
+
+
+if "arm-none-eabi-gcc" not in ARM_MISSING and not _newlib_present():
+    ARM_MISSING.append("newlib (libnewlib-arm-none-eabi)")
 
 
 @pytest.mark.skipif(bool(ARM_MISSING), reason=f"missing {', '.join(ARM_MISSING)} (Debian: apt-get install "
