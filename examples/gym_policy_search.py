@@ -8,9 +8,9 @@ The policy maps the 6 observations (DLF, DF, DRF, AngleGoal, DistanceGoal, Turn)
 env: every individual drives the same training episodes (the built-in maps, sensor noise),
 all in lockstep, and scores the mean episode cost (docs/sim.md, Cost: the tuning cost).
 Evaluation: the built-in maps with fresh noise seeds, random maps none of them was tuned or
-trained on, and iaofc.sim.barn.evaluate on the 50 BARN test worlds (the challenge's protocol;
-until the simulator has the Jackal preset and path guidance, barn.evaluate's fallback Jackal:
-a 0.267 m disc at 2 m/s with the three rays reaching 30 m, steering to the goal).
+trained on, and iaofc.sim.barn.evaluate on the 50 BARN test worlds: the challenge's protocol
+(the Jackal preset with its laser, 1 m success radius, 100 s) with guidance="goal" (each
+controller steers toward the goal; no global path), since the policy was trained without one.
 
     python examples/gym_policy_search.py [--out out/gym_policy_search] [--iters 30] [--pop 16]
 """
@@ -26,7 +26,7 @@ import numpy as np
 import iaofc.gym as igym
 import iaofc.optim as optim
 import iaofc.sim as sim
-from iaofc._io import atomic_write_text
+from iaofc._io import atomic_savefig, atomic_write_text
 from iaofc.fuzzy import paper_controller
 
 OBS, ACT = 6, 2
@@ -143,6 +143,7 @@ def main() -> None:
     axes[4].bar(x + 0.2, unseen.mean_cost(), 0.4, label="8 unseen random maps")
     axes[4].set_xticks(x, ["Table 1", "Table 7", "linear"], fontsize=9)
     axes[4].set(ylabel="mean cost (lower is better; failures >= 10)", title="evaluation (run_batch)")
+    axes[4].set_ylim(0, 1.08 * max(float(np.max(builtin.mean_cost())), float(np.max(unseen.mean_cost()))))
     axes[4].legend(fontsize=8)
     if barn_results:
         met = [float(b.summary["Avg Metric"]) for b in barn_results]
@@ -150,10 +151,12 @@ def main() -> None:
         axes[5].bar(x - 0.2, met, 0.4, label="Avg Metric")
         axes[5].bar(x + 0.2, suc, 0.4, label="Avg Success")
         axes[5].set_xticks(x, ["Table 1", "Table 7", "linear"], fontsize=9)
-        axes[5].set(title=f"BARN test worlds (barn.evaluate, {args.barn_runs} runs)", ylim=(0, 1))
+        # Two title lines: one is wider than the panel. The headroom keeps a bar of 1 inside.
+        axes[5].set(title=f"BARN test worlds\n(barn.evaluate, {args.barn_runs} run(s), goal guidance)",
+                    ylim=(0, 1.05))
         axes[5].legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out / "gym_policy_search.png", dpi=90)
+    atomic_savefig(fig, out / "gym_policy_search.png", dpi=90)  # bbox "tight": nothing clipped
     summary["seconds_total"] = round(time.perf_counter() - t0, 1)
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=2))
     print(f"wrote {out / 'gym_policy_search.png'} and summary.json; total {summary['seconds_total']} s")

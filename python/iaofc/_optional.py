@@ -1,8 +1,10 @@
-"""Optional dependencies: matplotlib (+ pillow) for plots, tqdm for progress bars.
+"""Optional dependencies: matplotlib (+ pillow) for plots; tqdm for progress bars.
 
-``import iaofc.fuzzy`` / ``iaofc.sim`` / a tuning run without progress bars need only numpy, so a
-robot's controller does not carry a plotting stack. Using a plot or a progress bar without the
-extra raises an ImportError that names it.
+``import iaofc.fuzzy`` / ``iaofc.sim`` / a tuning run need only numpy, so a robot's controller
+does not carry a plotting stack. Using a plot without the extra raises an ImportError that names
+it. tqdm is a dependency (small, pure Python, no dependencies of its own) because the default
+calls show a bar (``progress=True``); should it still be missing (an install with ``--no-deps``),
+a progress bar falls back to none, with a one-time notice.
 """
 from __future__ import annotations
 
@@ -10,7 +12,7 @@ import importlib
 from types import ModuleType
 from typing import Any
 
-EXTRAS = {"matplotlib": "plot", "PIL": "plot", "tqdm": "progress"}
+EXTRAS = {"matplotlib": "plot", "PIL": "plot"}
 
 
 class MissingExtra(ImportError):
@@ -64,13 +66,23 @@ class _NoBar:
         pass
 
 
+_NOTICED_NO_TQDM = False
+
+
 def progress_bar(*args: Any, disable: bool = False, **kwargs: Any) -> Any:
-    """``tqdm.auto.tqdm(*args, **kwargs)``, or a silent stand-in when ``disable``; with progress
-    wanted and tqdm missing, an ImportError naming the extra (or pass progress=False)."""
+    """``tqdm.auto.tqdm(*args, **kwargs)``, or a silent stand-in when ``disable``. Without tqdm
+    (a dependency, but an install may have skipped it): the stand-in, and a one-time notice on
+    stderr naming the package."""
+    global _NOTICED_NO_TQDM
     if disable:
         return _NoBar()
     try:
-        tqdm = require("tqdm.auto", "a progress bar").tqdm
-    except ImportError as exc:
-        raise MissingExtra(f"{exc} (or pass progress=False / --no-progress)") from exc.__cause__
+        from tqdm.auto import tqdm
+    except ImportError:
+        if not _NOTICED_NO_TQDM:
+            import sys
+
+            _NOTICED_NO_TQDM = True
+            print("iaofc: no progress bar: tqdm is not installed (pip install tqdm)", file=sys.stderr)
+        return _NoBar()
     return tqdm(*args, **kwargs)

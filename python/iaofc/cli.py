@@ -6,6 +6,7 @@ exit with status 2; Ctrl-C exits with 130 after the command has saved what it ha
 from __future__ import annotations
 
 import argparse
+import difflib
 import os
 import subprocess
 import sys
@@ -37,8 +38,61 @@ class UserError(Exception):
     """An error in what the user asked for; printed without a traceback."""
 
 
+def controller_names(command: str) -> tuple[str, ...]:
+    """The names ``iaofc COMMAND --controller`` accepts besides a ``.fis`` file: the one list
+    its messages and checks use (barn: :data:`iaofc.sim.barn.CONTROLLERS`; run and tune: the
+    fuzzy presets of :data:`iaofc._controllers.PRESETS`)."""
+    if command == "barn":
+        from .sim.barn import CONTROLLERS
+
+        return tuple(CONTROLLERS)
+    from ._controllers import PRESETS
+
+    return tuple(PRESETS)
+
+
+def _check_controller(spec: str, command: str) -> None:
+    """Refuse a --controller that is neither one of ``command``'s names nor an existing file,
+    with the names it accepts (before any work)."""
+    names = controller_names(command)
+    if spec.lower() in names or Path(spec).exists():
+        return
+    msg = (f"--controller {spec!r}: no such file; `iaofc {command}` accepts "
+           f"{', '.join(names)} or a .fis file")
+    others = [c for c in ("barn", "run") if c != command and spec.lower() in controller_names(c)]
+    if others:
+        msg += f" ({spec!r} is a controller of `iaofc {others[0]}`)"
+    raise UserError(msg)
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose unknown options are reported by the subcommand they were given
+    to (its usage, and the closest option it has)."""
+
+    subcommands: dict[str, argparse.ArgumentParser]
+
+    def parse_args(self, args=None, namespace=None):  # type: ignore[override]
+        ns, extras = self.parse_known_args(args, namespace)
+        if extras:
+            sub = getattr(self, "subcommands", {}).get(getattr(ns, "command", None) or "")
+            owner = sub if sub is not None else self
+            owner.error(_unrecognized(extras, owner))
+        return ns
+
+
+def _unrecognized(extras: list[str], parser: argparse.ArgumentParser) -> str:
+    msg = f"unrecognized arguments: {' '.join(extras)}"
+    known = [o for a in parser._actions for o in a.option_strings]
+    for e in extras:
+        if e.startswith("-"):
+            close = difflib.get_close_matches(e.split("=")[0], known, n=1, cutoff=0.6)
+            if close:
+                return f"{msg} (did you mean {close[0]}?)"
+    return msg
+
+
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="iaofc", description=(
+    p = _Parser(prog="iaofc", description=(
         "Interval type-2 fuzzy controllers for robot path planning, tuned by metaheuristics."))
     p.add_argument("--version", action="version", version=f"iaofc {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -125,13 +179,14 @@ def _parser() -> argparse.ArgumentParser:
     n.add_argument("--root", default=None, metavar="DIR", help="read a BARN checkout instead of the shipped worlds")
     n.add_argument("--threads", type=int, default=None, help="OpenMP threads (default: all cores)")
     n.add_argument("--out", default="iaofc-barn", metavar="DIR", help="output folder (default: iaofc-barn)")
-    n.add_argument("--no-progress", action="store_true")
+    n.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     b = sub.add_parser("bench", help="run the benchmark scripts in benchmarks/")
     b.add_argument("names", nargs="*", help="benchmark names (e.g. tuning); default: all that exist")
     b.add_argument("--dir", default=None,
                    help="benchmarks folder (default: benchmarks/ of the iaofc source checkout "
                         "containing the current directory)")
+    p.subcommands = {"reproduce": r, "tune": t, "run": u, "barn": n, "bench": b}
     return p
 
 
@@ -141,6 +196,7 @@ def _cmd_reproduce(a: argparse.Namespace) -> int:
     from .reproduce import runner
 
     out = Path(a.out)
+    runner.check_out(a.part, out)  # before the work: a bad --out must not cost the run
     executor, closer = _make_executor(a.workers, a.dask, a.dask_timeout)
     try:
         path = runner.reproduce(a.part, out, profile=a.profile, executor=executor,
@@ -191,6 +247,7 @@ def _cmd_tune(a: argparse.Namespace) -> int:
     from . import tuning
     from .tuning import _inputs
 
+    _check_controller(a.controller, "tune")
     controller = _inputs.load_controller(a.controller)
     maps = [_inputs.load_map(m) for m in a.map]
     if a.pop_size < 2:
@@ -203,6 +260,8 @@ def _cmd_tune(a: argparse.Namespace) -> int:
     _check_writable(a.out, "--out")
     if a.result:
         _check_writable(a.result, "--result")
+    if a.checkpoint:
+        _check_writable(a.checkpoint, "--checkpoint")
     # --noise is the paper robot's sensor noise; passed as noise_sigma only when set, so a run
     # without it keeps the checkpoint configuration it always had.
     noise = {"noise_sigma": a.noise} if a.noise else {}
@@ -224,6 +283,11 @@ def _check_writable(path: str, option: str) -> None:
     p = Path(path)
     if p.is_dir():
         raise UserError(f"{option} {path} is a folder; give a file name")
+    anc = p.parent
+    while not anc.exists() and anc != anc.parent:
+        anc = anc.parent
+    if not anc.is_dir():
+        raise UserError(f"{option} {path}: {anc} is a file, not a folder")
     try:
         p.parent.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryFile(dir=p.parent):
@@ -254,9 +318,13 @@ def _cmd_run(a: argparse.Namespace) -> int:
     from . import sim
     from .tuning import _inputs
 
+    _check_controller(a.controller, "run")
     controller = _inputs.load_controller(a.controller)
     if a.gif and len(a.map) > 1:
         raise UserError("--gif animates one map; give a single --map")
+    for option, path in (("--plot", a.plot), ("--gif", a.gif), ("--json", a.json)):
+        if path:
+            _check_writable(path, option)
     results = []
     for m in a.map:
         world_map = _inputs.load_map(m)
@@ -315,20 +383,32 @@ def _cmd_barn(a: argparse.Namespace) -> int:
             raise UserError(f"--worlds: expected test, train, all or indices like 0,6,12, got {a.worlds!r}") from None
     if a.runs < 1:
         raise UserError(f"--runs must be >= 1, got {a.runs}")
+    _check_controller(a.controller, "barn")
     controller = barn.controller(a.controller)
     robot = None if a.robot.lower() == "none" else a.robot
     extra = _parse_set_options(a.set_options)
     if a.controller == "tuned":  # the options it is reported with, under any --set
         extra = {**barn.tuned_options(), **extra}
+    barn_report.check_out(a.out)  # before the protocol: a bad --out must not cost the run
     try:
         res = barn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
                             guidance=a.guidance, threads=a.threads, progress=not a.no_progress,
                             root=a.root, **extra)
     except TypeError as e:  # an unknown option name
         raise UserError(f"--set: {e}") from None
-    path = barn_report.write_report(res, controller, a.out, root=a.root)
+    except ValueError as e:
+        if str(e).startswith("max_steps") and "dt" in extra and "max_steps" not in extra:
+            # max_steps is the protocol's, derived from dt: say so, not the derived number.
+            raise UserError(f"--set dt={extra['dt']}: the protocol's time limit of {barn.TIME_LIMIT:g} s "
+                            f"would take more steps than the simulator allows ({e}); give a larger dt") from None
+        raise
+    figures = barn_report.can_plot()
+    path = barn_report.write_report(res, controller, a.out, root=a.root, figures=figures)
     print(res.to_markdown(), end="")
     print(f"wrote {path} ({res['wall_time']:.1f} s running episodes, {res['load_time']:.1f} s reading worlds)")
+    if not figures:
+        print(f"iaofc: the data files are written; the figures are not: {barn_report.FIGURES_NEED}",
+              file=sys.stderr)
     return 0
 
 
@@ -395,11 +475,23 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("iaofc: interrupted", file=sys.stderr)
         return 130
-    except (UserError, ValueError, FileNotFoundError, IsADirectoryError, PermissionError,
-            KeyError, MissingExtra) as exc:
+    except (UserError, ValueError, KeyError, MissingExtra) as exc:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
         print(f"iaofc: error: {msg}", file=sys.stderr)
         return 2
+    except OSError as exc:  # every I/O error names its file
+        print(f"iaofc: error: {_os_error_text(exc)}", file=sys.stderr)
+        return 2
+
+
+def _os_error_text(exc: OSError) -> str:
+    """``FILE: reason`` for an OSError (its message alone when it carries no file name or
+    names it already)."""
+    reason = exc.strerror or str(exc)
+    if exc.filename is None:
+        return str(exc)
+    name = os.fsdecode(exc.filename)
+    return reason if name in reason else f"{name}: {reason}"
 
 
 if __name__ == "__main__":  # pragma: no cover

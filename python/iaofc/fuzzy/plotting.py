@@ -20,7 +20,7 @@ __all__ = ["plot_membership", "plot_output"]
 
 def plot_membership(sys: FuzzySystem, variables: Sequence[str] | None = None, *,
                     points: int = 401, ncols: int | None = None, title: str | None = None,
-                    panel_size: tuple[float, float] = (4.2, 2.6)) -> Figure:
+                    panel_size: tuple[float, float] = (5.2, 2.8)) -> Figure:
     """One panel per variable (inputs, then outputs, or the named ``variables``): each MF's
     upper curve (solid), lower curve (dashed) and the footprint of uncertainty between them
     shaded, as in the paper's Figures 3, 6 and 15."""
@@ -49,13 +49,19 @@ def plot_membership(sys: FuzzySystem, variables: Sequence[str] | None = None, *,
         ax.set_xlim(*var.range)
         ax.set_ylim(0, 1.05)
         ax.set_title(f"({letters[k % 26]}) {var.name}", fontsize=10)
+        role = "output" if var.name in sys.output_names else "input"
+        ax.set_xlabel(f"{var.name} ({role}, range {var.range[0]:g} to {var.range[1]:g})", fontsize=8)
         ax.set_ylabel("membership", fontsize=8)
         ax.tick_params(labelsize=8)
-        ax.legend(fontsize=7, loc="best", frameon=False)
+        # Beside the panel, not over the curves (they fill the whole range).
+        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5), frameon=False)
     for ax in list(axes.flat)[len(vars_):]:
         ax.set_visible(False)
     if title:
         fig.suptitle(title)
+    if sys.is_type2:
+        fig.supxlabel("solid: upper membership function; dashed: lower; shaded: the footprint of "
+                      "uncertainty between them", fontsize=8)
     return fig
 
 

@@ -19,7 +19,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from .._io import atomic_write_json
+from .._io import atomic_write_json, atomic_write_text
 from .report import Report, write_csv
 
 #: Episode options on top of the protocol's (chosen on train worlds only; docs/barn.md): a
@@ -37,6 +37,8 @@ TUNE_OPTIONS: dict[str, Any] = {"noise_sigma": 0.0}
 #: The controllers reported, in order (the tuned ones are added by the run).
 BASELINES = ("table1", "type1", "dwa", "apf")
 METHODS = ("IAO", "AO")
+#: The name the IAO-tuned controller is saved with (iaofc_barn.fis; the shipped one has it too).
+TUNED_NAME = "IAO-tuned Table 1, BARN"
 
 
 @dataclass(frozen=True)
@@ -108,7 +110,10 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
             tune_rows.append([method, k, ", ".join(map(str, tuning_worlds(p.tune_worlds, k).indices)),
                               rs.initial_cost, rs.cost, rs.nfev, round(rs.wall_time, 1)])
         if method == "IAO":
-            r.save_controller(out / "iaofc_barn.fis")
+            # Named by what it is (a result shows the controller's name), not after its start.
+            named = r.controller.copy()
+            named.name = TUNED_NAME
+            atomic_write_text(out / "iaofc_barn.fis", named.to_fis())
             atomic_write_json(out / "options.json", OPTIONS)
     t_tune = time.perf_counter() - t0
 
@@ -145,7 +150,8 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
     rep.table("tuning", ["method", "stage", "train worlds", "initial cost", "tuned cost", "evaluations", "wall time s"],
               tune_rows)
     rep.link(out / "iaofc_barn.fis", "the IAO-tuned controller (iaofc_barn.fis)")
-    rep.text("Its test row again, from the files: `iaofc barn --controller " + str(out / "iaofc_barn.fis") +
+    # A path relative to this folder: the report is written in a temporary folder, then moved.
+    rep.text("Its test row again, from the files (in this folder): `iaofc barn --controller iaofc_barn.fis" +
              "".join(f" --set {k}={v}" for k, v in OPTIONS.items()) + "` (the options are also in options.json).")
     rep.link(out / "per_world.csv", "per-world means of every controller")
     return rep.write()

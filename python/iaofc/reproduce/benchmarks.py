@@ -104,11 +104,19 @@ def _convergence_figure(curves: dict[str, dict[str, np.ndarray]], functions: Seq
         for a, y in zip(algorithms, ys):
             ax.plot(np.arange(1, y.size + 1), y, label=a, lw=1.2)
         if log:
-            from matplotlib.ticker import LogLocator, NullFormatter
+            from matplotlib.ticker import FormatStrFormatter, LogLocator, NullFormatter
 
             ax.set_yscale("log", nonpositive="mask")
-            # At most 5 labelled decades (the curves can span 300 of them), no minor labels.
-            ax.yaxis.set_major_locator(LogLocator(base=10, numticks=5))
+            pos = np.concatenate([y[y > 0] for y in ys])
+            decades = math.log10(float(pos.max()) / float(pos.min())) if pos.size else 0.0
+            if decades < 2:
+                # Within two decades (F17, F18: 0.398..5, 3..30) a tick per decade labels at most
+                # one value: label 1, 2 and 5 of each decade instead.
+                ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0), numticks=12))
+                ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
+            else:
+                # At most 5 labelled decades (the curves can span 300 of them).
+                ax.yaxis.set_major_locator(LogLocator(base=10, numticks=5))
             ax.yaxis.set_minor_formatter(NullFormatter())
         ax.set_title(f"({chr(97 + k)}) {f}", fontsize=9)
         ax.set_xlabel("iteration", fontsize=8)
@@ -116,9 +124,17 @@ def _convergence_figure(curves: dict[str, dict[str, np.ndarray]], functions: Seq
         ax.tick_params(labelsize=7)
     for k in range(n, rows * cols):
         axes[k // cols][k % cols].axis("off")
-    axes[0][0].legend(fontsize=7)
-    fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
+    # The legend off the curves: in an empty panel if there is one, else below the panels.
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    if n < rows * cols:
+        spare = axes[(rows * cols - 1) // cols][(rows * cols - 1) % cols]
+        spare.legend(handles, labels, loc="center", fontsize=8, title="algorithm", title_fontsize=8)
+        fig.suptitle(title, fontsize=10)
+        fig.tight_layout()
+    else:
+        fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8, frameon=False)
+        fig.suptitle(title, fontsize=10)
+        fig.tight_layout(rect=(0, 0.07, 1, 1))
     return fig
 
 
@@ -250,6 +266,18 @@ def run(out_dir: str | Path, profile: str = "quick", algorithms: Sequence[str] =
                "max_iter": cfg["max_iter"], "runs": cfg["runs"], "functions": len(functions),
                "algorithms": list(algorithms), "mean_rank": {"ours": ours, "paper": theirs},
                "wilcoxon": counts if "IAO" in algorithms and len(algorithms) > 1 else None}
+    if shifted_fns:
+        # Mean errors f - f* with the optimum at its place and moved off the origin, and the mean
+        # ranks on the shifted functions: the summary's caveat of Tables 4-6.
+        errs = {f: {a: [float(finals[(f, a, False)].mean()) - _bench.get(f).optimum.value,
+                        float(finals[(f, a, True)].mean()) - _bench.get(f).optimum.value]
+                    for a in algorithms} for f in shifted_fns}
+        summary["shifted"] = {
+            "functions": list(shifted_fns), "error": errs,
+            "mean_rank": {"original": _mean_ranks({f: {a: errs[f][a][0] for a in algorithms} for f in shifted_fns},
+                                                  algorithms),
+                          "shifted": _mean_ranks({f: {a: errs[f][a][1] for a in algorithms} for f in shifted_fns},
+                                                 algorithms)}}
     written.append(atomic_write_json(out / "summary.json", summary))
 
     # Figures 10-12.

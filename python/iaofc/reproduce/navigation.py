@@ -63,7 +63,10 @@ def failure_note(eps: dict[str, Any]) -> str:
     Table 1 controller colliding on static-complex: said in words, not left to the legend."""
     failed = [f"{label}: {ep.outcome} after {ep.time:.0f} s" for label, ep in eps.items()
               if ep.outcome != "goal"]
-    return ("\n(did not reach the goal: " + "; ".join(failed) + ")") if failed else ""
+    if not failed:
+        return ""
+    # One failure per line: a single line is wider than the map (the figure grew to fit it).
+    return "\n" + "\n".join(["did not reach the goal:", *failed])
 
 
 def _plots_for(out: Path, map_name: str, eps: dict[str, Episode], trace_label: str) -> list[Path]:

@@ -79,13 +79,40 @@ def _ordinal_rank(ranks: dict[str, float], name: str) -> str:
     return f"{ranks[name]:.2f}, {order.index(name) + 1} of {len(order)}"
 
 
+def _verdict(held: bool, profile: str, what_here: str) -> str:
+    """The "Held here?" cell: at the quick budget an order between algorithms is chance, so the
+    claim is not tested there, whatever came first."""
+    if profile == "quick":
+        return f"not tested: the quick budget cannot rank the algorithms ({what_here}, by chance)"
+    return "yes" if held else f"no ({what_here})"
+
+
+def _shifted_caveat(s: dict[str, Any]) -> str | None:
+    """The benchmarks' main caveat, from its summary: IAO's errors once the optimum is moved off
+    the origin (benchmarks/shifted.md)."""
+    sh = s.get("shifted") or {}
+    err = (sh.get("error") or {}).get("F1", {}).get("IAO")
+    if not err:
+        return None
+    ranks = sh.get("mean_rank") or {}
+    n = len(s.get("algorithms") or [])
+    rank_text = ""
+    if "IAO" in ranks.get("original", {}) and "IAO" in ranks.get("shifted", {}):
+        rank_text = (f"; over F1–F{len(sh['functions'])} IAO's mean rank moves from "
+                     f"{ranks['original']['IAO']:.2f} to {ranks['shifted']['IAO']:.2f} of {n}")
+    return ("**The main caveat of Tables 4–6:** F1–F13 have their optimum at the origin, and the "
+            "tiny errors there do not survive moving it. IAO's mean error on F1 is "
+            f"{err[0]:.1e} with the optimum at the origin and {err[1]:.1e} once it is moved off it"
+            f"{rank_text} (benchmarks/shifted.md, same budget). Read the tables' small errors as "
+            "partly a pull toward the origin, not as precision a shifted problem would get.\n")
+
+
 def summary_section(out: Path, names: Any, profile: str) -> str:
     """The report's opening: per part, what the paper claims, its number, ours, and whether it
     held here; then, plainly, what the profile's budget can and cannot tell."""
     rows = []
     held = {}
-    # At the quick budget an order between algorithms is chance; say so in the verdict itself.
-    tag = " (chance at this budget)" if profile == "quick" else ""
+    caveats = []
     for name in names:
         s = _read_summary(out / name)
         if name in ("fuzzy", "sim"):
@@ -101,7 +128,8 @@ def summary_section(out: Path, names: Any, profile: str) -> str:
             ours, paper = s["mean_rank"]["ours"], s["mean_rank"]["paper"]
             if "IAO" not in ours:
                 continue
-            first = min(ours, key=ours.get) == "IAO"
+            best = min(ours, key=ours.get)
+            first = best == "IAO"
             held[name] = first
             wil = s.get("wilcoxon") or {}
             w = "; Wilcoxon IAO better/equal/worse: " + ", ".join(
@@ -110,24 +138,40 @@ def summary_section(out: Path, names: Any, profile: str) -> str:
                          f"{s['runs']} runs)", "IAO has the best mean rank",
                          f"IAO mean rank {_ordinal_rank(paper, 'IAO')}" if "IAO" in paper else "–",
                          f"IAO mean rank {_ordinal_rank(ours, 'IAO')}{w}",
-                         ("yes" if first else f"no, first: {min(ours, key=ours.get)}") + tag])
+                         _verdict(first, profile, "IAO first here" if first else f"first here: {best}")])
+            caveat = _shifted_caveat(s)
+            if caveat:
+                caveats.append(caveat)
         else:
             red = s["reduction"]
             ok = red["ours"] is not None and red["ours"] > 0 and s["lowest_total_ours"] == "IAO"
             held[name] = ok
             iao, ip = s.get("iao") or {}, s.get("iao_paper") or {}
+            if red["ours"] is None:
+                here = "no reduction computed"
+            elif red["ours"] > 0:
+                here = "IAOFC cheaper here"
+            else:
+                here = "IAOFC dearer here"
             rows.append([f"Section V.B, {name} (Table {8 if name == 'static' else 9}; "
                          f"{s['pop_size']} × {s['max_iter']}, {s['repeats']} run(s) per algorithm)",
                          f"IAOFC's normalised total cost is about {red['paper_stated']:.0%} below the "
-                         "others'",
-                         f"{_pct(red['paper_table'])} (from its table); IAOFC length "
-                         f"{ip.get('length')}, time {ip.get('time')} (no unit)",
-                         f"{_pct(red['ours'])} (lowest total: {s['lowest_total_ours']}FC); IAOFC length "
-                         f"{iao.get('length', float('nan')):.1f}, time {iao.get('time', float('nan')):.1f} s "
-                         f"on {s['table_map']}, success {iao.get('success_rate', float('nan')):.0%}",
-                         ("yes" if ok else "no") + tag])
+                         "others' (a reduction of +" f"{red['paper_stated']:.0%})",
+                         f"reduction {_pct(red['paper_table'])} (from its table: IAOFC cheaper); IAOFC "
+                         f"length {ip.get('length')}, time {ip.get('time')} (no unit)",
+                         f"reduction {_pct(red['ours'])} ({here}; lowest total: {s['lowest_total_ours']}FC); "
+                         f"IAOFC length {iao.get('length', float('nan')):.1f}, time "
+                         f"{iao.get('time', float('nan')):.1f} s on {s['table_map']}, success "
+                         f"{iao.get('success_rate', float('nan')):.0%}",
+                         _verdict(ok, profile, here)])
     lines = ["## Summary\n",
              markdown_table(["Part", "The paper's claim", "Paper", "Ours", "Held here?"], rows)]
+    if any(n in ("static", "dynamic") for n in names):
+        lines.append("Reduction = 1 − total(IAOFC) / total(other), averaged over the other algorithms "
+                     "(each total: length and time cost, each divided by its maximum): **positive means "
+                     "IAOFC's total cost is lower**, as the paper claims; negative means it is higher, "
+                     "the opposite of the claim.\n")
+    lines += caveats
     if profile == "quick":
         lines.append(
             "**The quick profile is a smoke test of every part, not a test of the paper's claims.** "
@@ -144,47 +188,88 @@ def summary_section(out: Path, names: Any, profile: str) -> str:
     return "\n".join(lines)
 
 
+#: What a reproduction folder holds: its index and one folder per part (an earlier report with
+#: these entries only is replaced as a whole).
+REPORT_ENTRIES = ("report.md", *DESCRIPTIONS)
+
+
+def check_out(part: str, out_dir: str | Path) -> Path:
+    """Refuse ``out_dir`` before any work if the report cannot be written there
+    (:func:`iaofc._io.check_report_dir`)."""
+    from .._io import check_report_dir
+
+    return check_report_dir(out_dir, REPORT_ENTRIES, "--out")
+
+
+def _check_extras() -> None:
+    """Every optional dependency the reproduction lacks, in one message naming ``iaofc[all]``
+    (its figures need matplotlib, its animation pillow; progress bars fall back to none)."""
+    import importlib.util
+
+    from .._optional import MissingExtra
+
+    missing = []
+    for module, dist in (("matplotlib", "matplotlib"), ("PIL", "pillow")):
+        try:
+            found = importlib.util.find_spec(module) is not None
+        except (ImportError, ValueError):  # a module set to None in sys.modules
+            found = False
+        if not found:
+            missing.append(dist)
+    if missing:
+        raise MissingExtra(f"iaofc reproduce needs {' and '.join(missing)}, optional dependencies of "
+                           "iaofc (its figures and animation): pip install 'iaofc[all]'")
+
+
 def reproduce(part: str, out_dir: str | Path, profile: str = "quick", executor: Any = None,
               progress: bool = True) -> Path:
     """Run ``part`` ("benchmarks", "static", "dynamic", "barn" or "all") into ``out_dir``; returns
-    ``out_dir/report.md``."""
+    ``out_dir/report.md``.
+
+    The report is written as one set (:class:`iaofc._io.ReportSet`): into a temporary sibling
+    folder that then replaces ``out_dir`` whole, so an earlier report there is never mixed with
+    the new one. Ctrl-C keeps the parts finished so far, indexed, and raises KeyboardInterrupt."""
     if part not in PART_ORDER:
         raise ValueError(f"unknown part {part!r}; choose from {', '.join(PART_ORDER)}")
     if profile not in ("quick", "paper"):
         raise ValueError(f"unknown profile {profile!r}; choose 'quick' or 'paper'")
-    from .._optional import require, require_matplotlib
+    from .._io import ReportSet
 
-    require_matplotlib("iaofc reproduce (its figures)")
-    if progress:
-        require("tqdm", "iaofc reproduce's progress bars (or --no-progress)")
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"--out {out} exists and is not a folder")
-    out.mkdir(parents=True, exist_ok=True)
+    _check_extras()
+    final = Path(out_dir)
     parts, notes = [], [f"Profile `{profile}`. Generated by `iaofc reproduce {part}`."]
     missing = []
+    interrupted = False
     t0 = time.perf_counter()
-    for name in PART_ORDER[part]:
-        sub = out / name
-        t = time.perf_counter()
-        try:
-            run_part(name, sub, profile, executor, progress)
-            desc = DESCRIPTIONS[name] + f" ({time.perf_counter() - t:.0f} s)"
-        except PartUnavailable as exc:
-            missing.append(str(exc))
-            desc = DESCRIPTIONS[name] + f" **Not produced: {exc}.**"
-        except KeyboardInterrupt:
-            # Ctrl-C: index what is already on disk (every file was written atomically) before
-            # stopping, so a long paper-profile run does not lose its finished parts.
-            parts.append((name, DESCRIPTIONS[name] + " **Interrupted: incomplete.**", sub))
-            notes.append(f"Interrupted by the user during `{name}` after "
-                         f"{time.perf_counter() - t0:.0f} s; the parts before it are complete.")
+    report_set = ReportSet(final, REPORT_ENTRIES, option="--out", keep_interrupted=True)
+    with report_set as out:
+        for name in PART_ORDER[part]:
+            sub = out / name
+            t = time.perf_counter()
+            try:
+                run_part(name, sub, profile, executor, progress)
+                report_set.check_interrupt()  # a Ctrl-C swallowed inside the part's plotting
+                desc = DESCRIPTIONS[name] + f" ({time.perf_counter() - t:.0f} s)"
+            except PartUnavailable as exc:
+                missing.append(str(exc))
+                desc = DESCRIPTIONS[name] + f" **Not produced: {exc}.**"
+            except KeyboardInterrupt:
+                # Ctrl-C: index what the finished parts wrote before stopping, so a long
+                # paper-profile run does not lose them (the set is still published whole).
+                parts.append((name, DESCRIPTIONS[name] + " **Interrupted: incomplete.**", sub))
+                notes.append(f"Interrupted by the user during `{name}` after "
+                             f"{time.perf_counter() - t0:.0f} s; the parts before it are complete.")
+                write_index(out, parts, notes=notes)
+                interrupted = True
+                break
+            parts.append((name, desc, sub))
+        if not interrupted:
+            notes.append(f"Total wall time {time.perf_counter() - t0:.0f} s.")
+            notes.insert(0, summary_section(out, PART_ORDER[part], profile))
             write_index(out, parts, notes=notes)
-            raise
-        parts.append((name, desc, sub))
-    notes.append(f"Total wall time {time.perf_counter() - t0:.0f} s.")
-    notes.insert(0, summary_section(out, PART_ORDER[part], profile))
-    path = write_index(out, parts, notes=notes)
+    if interrupted:
+        raise KeyboardInterrupt
+    path = final / "report.md"
     if missing:
         raise PartUnavailable("; ".join(missing) + f" (the rest is in {path})")
     return path

@@ -13,7 +13,7 @@ from .._io import atomic_savefig, atomic_write_text
 from . import barn
 
 __all__ = ["plot_per_world", "easiest_and_hardest", "traced_runs", "plot_montage", "write_report",
-           "SIMULATOR_NOTE"]
+           "check_out", "can_plot", "REPORT_FILES", "SIMULATOR_NOTE"]
 
 SIMULATOR_NOTE = (
     "The published row comes from Gazebo with ROS move_base: a Jackal with wheel dynamics, slip, "
@@ -30,20 +30,24 @@ def plot_per_world(result: Any) -> Any:
     plt = _plt()
     pw = result["per_world"]
     idx = np.array([p["world"] for p in pw])
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
-    a1.bar(idx, [p["success"] for p in pw], width=4, color="tab:green", label="success")
-    a1.bar(idx, [p["collision"] for p in pw], width=4, bottom=[p["success"] for p in pw],
-           color="tab:red", label="collision")
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(11, 5), sharex=True)
+    # The three outcomes stacked, so every world's bar reaches 1 (a world of timeouts is not a gap).
+    width = 0.7 * (float(np.min(np.diff(np.sort(idx)))) if len(idx) > 1 else 1.0)
+    bottom = np.zeros(len(pw))
+    for key, color in (("success", "tab:green"), ("collision", "tab:red"), ("timeout", "tab:orange")):
+        h = np.array([p[key] for p in pw], dtype=float)
+        a1.bar(idx, h, width=width, bottom=bottom, color=color, label=key)
+        bottom += h
     a1.set_ylabel("fraction of runs")
     a1.set_ylim(0, 1.05)
-    a1.legend(loc="lower left", fontsize=8)
+    a1.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, frameon=False)
     a2.plot(idx, [p["metric"] for p in pw], "o-", markersize=3, color="tab:blue")
     a2.axhline(barn.PUBLISHED_DWA["Avg Metric"], color="0.4", linestyle="--", linewidth=1,
                label=f"published DWA average ({barn.PUBLISHED_DWA['Avg Metric']}, Gazebo)")
     a2.set_ylabel("mean metric")
     a2.set_ylim(0, 0.52)
     a2.set_xlabel("BARN world index")
-    a2.legend(loc="lower left", fontsize=8)
+    a2.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, frameon=False)
     fig.suptitle(f"{result.get('controller', '?')} on BARN ({len(pw)} worlds x "
                  f"{result.get('runs_per_world', '?')} runs)")
     fig.tight_layout()
@@ -73,6 +77,17 @@ def traced_runs(result: Any, controller: Any, worlds: Sequence[int], run: int = 
     return [b.episodes[0][k][0] for k in range(len(maps))]
 
 
+def reference_line(w: Any) -> np.ndarray:
+    """The world's reference path as drawn: BARN's path through the obstacle field, joined to
+    the start at its nearer end and to the goal at the other (the path file covers only the
+    field)."""
+    path = np.asarray(w.path, dtype=float)
+    start, goal = np.asarray(w.start[:2], dtype=float), np.asarray(w.goal[:2], dtype=float)
+    if len(path) and np.hypot(*(path[-1] - start)) < np.hypot(*(path[0] - start)):
+        path = path[::-1]
+    return np.vstack([start, path, goal])
+
+
 def plot_montage(worlds_and_episodes: Sequence[tuple[int, Any, str]], *, robot_radius: float = 0.267,
                  root: Any = None) -> Any:
     """One panel per (world index, traced Episode, caption): the world, its reference path
@@ -89,7 +104,7 @@ def plot_montage(worlds_and_episodes: Sequence[tuple[int, Any, str]], *, robot_r
     for ax, (i, ep, caption) in zip(axes.flat, worlds_and_episodes):
         w = barn.world(i, root)
         plot_map(w, [ep], ax=ax, robot_radius=robot_radius, title=f"world {i}: {caption}")
-        ax.plot(w.path[:, 0], w.path[:, 1], ":", color="0.2", linewidth=1, label="reference path")
+        ax.plot(*reference_line(w).T, ":", color="0.2", linewidth=1, label="reference path")
         ax.set_xlim(0, w.size[0])
         ax.set_ylim(0, w.size[1])
         ax.legend(loc="upper left", fontsize=6)
@@ -99,9 +114,15 @@ def plot_montage(worlds_and_episodes: Sequence[tuple[int, Any, str]], *, robot_r
     return fig
 
 
-def _markdown(result: Any, montage: list[tuple[int, str]]) -> str:
+def _markdown(result: Any, montage: list[tuple[int, str]] | None) -> str:
     o = result["options"]
     opts = ", ".join(f"{k}={v!r}" for k, v in sorted(o.items()))
+    if montage is None:
+        figures = (f"The figures (`per_world.png`, `montage.png`) were not written: {FIGURES_NEED}.")
+    else:
+        figures = ("`per_world.png` (success, collision and timeout fractions and the metric against "
+                   "world index), `montage.png` (paths on the easiest and hardest worlds: "
+                   + ", ".join(f"{i} ({c})" for i, c in montage) + ").")
     lines = [
         f"# BARN: {result.get('controller', '?')}",
         "",
@@ -118,9 +139,7 @@ def _markdown(result: Any, montage: list[tuple[int, str]]) -> str:
         "(at most 0.5). Avg Time is over successful runs (per world, then over the worlds with a "
         "success); the others are means over runs per world, then over worlds (docs/barn.md).",
         "",
-        "Files: `per_world.csv` (means per world), `runs.csv` (every run), `per_world.png` "
-        "(success and metric against world index), `montage.png` (paths on the easiest and "
-        "hardest worlds: " + ", ".join(f"{i} ({c})" for i, c in montage) + ").",
+        "Files: `per_world.csv` (means per world), `runs.csv` (every run), " + figures,
         "",
     ]
     return "\n".join(lines)
@@ -131,22 +150,60 @@ def result_table(result: Any) -> str:
     return result.to_markdown(baseline=True)
 
 
-def write_report(result: Any, controller: Any, out: "str | Path", *, root: Any = None) -> Path:
-    """Write report.md, per_world.csv, runs.csv, per_world.png and montage.png into ``out``."""
-    import matplotlib.pyplot as plt
+#: The files :func:`write_report` writes (the folder holds these and nothing else).
+REPORT_FILES = ("report.md", "per_world.csv", "runs.csv", "per_world.png", "montage.png")
+#: What the figures need, as the report and the CLI say it.
+FIGURES_NEED = "they need matplotlib, an optional dependency: pip install 'iaofc[plot]'"
 
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(out / "per_world.csv", result.to_csv("world"))
-    atomic_write_text(out / "runs.csv", result.to_csv("run"))
-    fig = plot_per_world(result)
-    atomic_savefig(fig, out / "per_world.png")
-    plt.close(fig)
-    easy, hard = easiest_and_hardest(result)
-    chosen = [(i, "easiest") for i in easy] + [(i, "hardest") for i in hard]
-    eps = traced_runs(result, controller, [i for i, _ in chosen], root=root)
-    fig = plot_montage([(i, e, f"{c}, {e.outcome}") for (i, c), e in zip(chosen, eps)],
-                       robot_radius=float(result["options"].get("radius", 0.267)), root=root)
-    atomic_savefig(fig, out / "montage.png")
-    plt.close(fig)
-    return atomic_write_text(out / "report.md", _markdown(result, chosen))
+
+def can_plot() -> bool:
+    """Whether matplotlib is installed (the report's figures need it; its data files do not)."""
+    import importlib.util
+
+    try:
+        return importlib.util.find_spec("matplotlib") is not None
+    except (ImportError, ValueError):  # a module set to None in sys.modules
+        return False
+
+
+def check_out(out: "str | Path") -> Path:
+    """Refuse ``out`` before the protocol runs if the report cannot be written there
+    (:func:`iaofc._io.check_report_dir`)."""
+    from .._io import check_report_dir
+
+    return check_report_dir(out, REPORT_FILES, "--out")
+
+
+def write_report(result: Any, controller: Any, out: "str | Path", *, root: Any = None,
+                 figures: bool | None = None) -> Path:
+    """Write report.md, per_world.csv, runs.csv, per_world.png and montage.png into ``out``, as
+    one set (:class:`iaofc._io.ReportSet`: an earlier report there is replaced whole, an
+    interrupted one leaves it as it was). The data files are written first; ``figures``
+    (default: whether matplotlib is installed) False writes the data files only. Returns the
+    path of report.md."""
+    from .._io import ReportSet
+
+    if figures is None:
+        figures = can_plot()
+    with ReportSet(out, REPORT_FILES, option="--out") as tmp:
+        atomic_write_text(tmp / "runs.csv", result.to_csv("run"))
+        atomic_write_text(tmp / "per_world.csv", result.to_csv("world"))
+        easy, hard = easiest_and_hardest(result)
+        chosen = [(i, "easiest") for i in easy] + [(i, "hardest") for i in hard]
+        atomic_write_text(tmp / "report.md", _markdown(result, chosen if figures else None))
+        if figures:
+            import matplotlib.pyplot as plt
+
+            fig = plot_per_world(result)
+            try:
+                atomic_savefig(fig, tmp / "per_world.png")
+            finally:
+                plt.close(fig)
+            eps = traced_runs(result, controller, [i for i, _ in chosen], root=root)
+            fig = plot_montage([(i, e, f"{c}, {e.outcome}") for (i, c), e in zip(chosen, eps)],
+                               robot_radius=float(result["options"].get("radius", 0.267)), root=root)
+            try:
+                atomic_savefig(fig, tmp / "montage.png")
+            finally:
+                plt.close(fig)
+    return Path(out) / "report.md"

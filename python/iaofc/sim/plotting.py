@@ -118,6 +118,9 @@ def _label_track(ax: Any, xs: np.ndarray, ys: np.ndarray, color: str = "red") ->
                     arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2, "mutation_scale": 14})
 
 
+_PATH_STYLES = ("-", "--", "-.", (0, (1, 1.2)), (0, (5, 1.5, 1, 1.5, 1, 1.5)))
+
+
 def plot_map(map: Any, paths: Sequence[Any] | Any = (), labels: Sequence[str] | None = None, *,
              title: str | None = None, ax: Any = None, dynamic_track: bool = True,
              robot_radius: float = 5.0) -> Any:
@@ -141,7 +144,11 @@ def plot_map(map: Any, paths: Sequence[Any] | Any = (), labels: Sequence[str] | 
         label = labels[k] if labels else (p.controller if is_episode else f"path {k + 1}")
         if is_episode:
             label = f"{label} ({p.outcome})"
-        line, = ax.plot(xy[:, 0], xy[:, 1], linewidth=1.6, label=label)
+        # Later paths thinner and dashed, so a path drawn over an earlier one leaves it visible
+        # (two controllers that agree for a while share their first stretch).
+        style = _PATH_STYLES[k % len(_PATH_STYLES)]
+        line, = ax.plot(xy[:, 0], xy[:, 1], linewidth=max(1.0, 2.6 - 0.4 * k), linestyle=style,
+                        label=label)
         ax.add_patch(_shape_patch({"type": "circle", "center": xy[-1], "radius": robot_radius},
                                   facecolor=line.get_color(), alpha=0.5))
         if dynamic_track and is_episode and p.trace["dynamic_x"].size and m.dynamic:

@@ -76,6 +76,16 @@ def load_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
         return ValueError(" ".join(f"checkpoint {path}: {why}".split()))  # one line
 
     try:
+        with open(path, "rb") as f:
+            magic = f.read(4)
+    except (IsADirectoryError, PermissionError, FileNotFoundError) as exc:
+        raise bad(f"cannot be read ({exc.strerror or exc})") from None
+    except OSError as exc:
+        raise bad(f"cannot be read ({exc.strerror or exc})") from None
+    if magic != b"PK\x03\x04":  # an .npz is a zip archive; anything else is not a checkpoint
+        raise bad("not an iaofc checkpoint (not a .npz archive: " +
+                  ("the file is empty)" if not magic else "its first bytes are not a zip archive's)"))
+    try:
         with np.load(Path(path), allow_pickle=False) as z:
             raw = {k: z[k] for k in ("meta", *_LOG_DTYPES)}
         meta = json.loads(bytes(np.asarray(raw["meta"], dtype=np.uint8)).decode("utf-8"))
@@ -194,6 +204,30 @@ def evaluate_controller(controller: Any, maps: Any, episode_seeds: int | Sequenc
     return {"cost": float(np.mean(arr["cost"])), "metrics": _metrics(arr, names)}
 
 
+def check_checkpoint_path(path: str | os.PathLike) -> None:
+    """Refuse a checkpoint path that cannot be written (a folder, a folder that is a file, a
+    read-only folder) with a ValueError naming it, before the tuning runs: the first save comes
+    only after the first iterations' episodes."""
+    import tempfile
+
+    p = Path(path)
+    if p.is_dir():
+        raise ValueError(f"checkpoint {path}: is a folder; give a file name")
+    anc = p.parent
+    while not anc.exists() and anc != anc.parent:
+        anc = anc.parent
+    if not anc.is_dir():
+        raise ValueError(f"checkpoint {path}: {anc} is a file, not a folder")
+    try:
+        p.parent.mkdir(parents=True, exist_ok=True)  # as the save would
+        with tempfile.TemporaryFile(dir=p.parent):
+            pass
+        if p.exists() and not os.access(p, os.W_OK):
+            raise PermissionError(f"{p} is read-only")
+    except OSError as exc:
+        raise ValueError(f"checkpoint {path}: cannot be written ({exc.strerror or exc})") from None
+
+
 def _tune_once(controller: Any, maps: Any, config: TuneConfig, *, run_key: int, progress: bool,
                checkpoint: str | os.PathLike | None,
                callback: Callable[[dict[str, Any]], Any] | None, desc: str | None = None) -> TuneResult:
@@ -202,6 +236,8 @@ def _tune_once(controller: Any, maps: Any, config: TuneConfig, *, run_key: int, 
 
     t0 = time.perf_counter()
     c = config
+    if checkpoint is not None:  # before any episode: a checkpoint that cannot be written
+        check_checkpoint_path(checkpoint)
     space = ParameterSpace(controller, tune=c.params, freeze=c.freeze, split_lag=c.split_lag,
                            radius=c.radius)
     maps_n, names = _inputs.resolve_maps(maps)
@@ -352,6 +388,10 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
             return str(checkpoint)
         p = Path(checkpoint)
         return str(p.with_name(f"{p.stem}.run{r}{p.suffix}"))
+
+    if checkpoint is not None:  # here too, before any run is sent to an executor
+        for r in range(int(repeats)):
+            check_checkpoint_path(ck(r))  # type: ignore[arg-type]
 
     if repeats == 1 and executor is None:
         return _tune_once(controller, maps, config, run_key=0, progress=progress, checkpoint=ck(0),
