@@ -103,10 +103,10 @@ def main() -> None:
     rows = [list(x) for x in X[: args.single]]
     t_single = best_of(lambda: [fis.evaluate(r) for r in rows], 3) / len(rows)
     fis.evaluate(X[:1000])  # warm up the thread pool
-    t_b1 = best_of(lambda: fis.evaluate(X, num_threads=1), 3) / len(X)
+    t_b1 = best_of(lambda: fis.evaluate(X, threads=1), 3) / len(X)
     # CPU time of the one-thread batch: what the evaluation costs when the core is not shared
     # (on a loaded machine wall time also counts other processes' time slices).
-    t_b1_cpu = best_of(lambda: fis.evaluate(X, num_threads=1), 3, time.process_time) / len(X)
+    t_b1_cpu = best_of(lambda: fis.evaluate(X, threads=1), 3, time.process_time) / len(X)
     t_bn = best_of(lambda: fis.evaluate(X), 3) / len(X)
     with open("/proc/loadavg") as f:
         load = f.read().split()[0]
