@@ -144,7 +144,7 @@ def main() -> None:
     axes[4].set_xticks(x, ["Table 1", "Table 7", "linear"], fontsize=9)
     axes[4].set(ylabel="mean cost (lower is better; failures >= 10)", title="evaluation (run_batch)")
     axes[4].set_ylim(0, 1.08 * max(float(np.max(builtin.mean_cost())), float(np.max(unseen.mean_cost()))))
-    axes[4].legend(fontsize=8)
+    axes[4].legend(fontsize=8, loc="upper left")  # over Table 1's lower bars, not Table 7's
     if barn_results:
         met = [float(b.summary["Avg Metric"]) for b in barn_results]
         suc = [float(b.summary["Avg Success"]) for b in barn_results]

@@ -118,7 +118,7 @@ def _markdown(result: Any, montage: list[tuple[int, str]] | None) -> str:
     o = result["options"]
     opts = ", ".join(f"{k}={v!r}" for k, v in sorted(o.items()))
     if montage is None:
-        figures = (f"The figures (`per_world.png`, `montage.png`) were not written: {FIGURES_NEED}.")
+        figures = f"no figures (`per_world.png`, `montage.png` were not written: {FIGURES_NEED})."
     else:
         figures = ("`per_world.png` (success, collision and timeout fractions and the metric against "
                    "world index), `montage.png` (paths on the easiest and hardest worlds: "
