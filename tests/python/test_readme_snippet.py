@@ -45,7 +45,7 @@ def test_every_readme_snippet_says_which_extra_it_needs():
     blocks = snip.blocks(README.read_text())
     assert len(blocks) >= 3
     extras = tomllib.loads((README.parent / "pyproject.toml").read_text())["project"]["optional-dependencies"]
-    for line, code, extra in blocks:
+    for line, _code, extra in blocks:
         if extra is not None:
             assert extra in extras and extra in snip.EXTRA_MODULES, (line, extra)
     needs = {extra for _, _, extra in blocks}
