@@ -93,14 +93,18 @@ def test_reproduce_replaces_its_earlier_report(tmp_path, monkeypatch):
     out = tmp_path / "res"
     out.mkdir()
     (out / "report.md").write_text("old index")
-    (out / "static").mkdir()
-    (out / "static" / "table8.csv").write_text("old")
+    for part in ("static", "benchmarks"):
+        (out / part).mkdir()
+        (out / part / "old.csv").write_text("old")
     monkeypatch.setattr(runner, "run_part", lambda name, sub, *a: (sub.mkdir(parents=True),
                                                                    (sub / "x.txt").write_text(name)))
     path = runner.reproduce("benchmarks", out, progress=False)
-    assert path == out / "report.md" and "old index" not in path.read_text()
-    assert sorted(p.name for p in out.iterdir()) == ["benchmarks", "report.md"]
-    assert "benchmarks/x.txt" in path.read_text()
+    text = path.read_text()
+    assert path == out / "report.md" and "old index" not in text
+    # the re-run part is replaced whole; a part not re-run is carried over, and indexed
+    assert sorted(p.name for p in (out / "benchmarks").iterdir()) == ["x.txt"]
+    assert (out / "static" / "old.csv").read_text() == "old"
+    assert "benchmarks/x.txt" in text and "static/old.csv" in text and "From an earlier run" in text
     assert _no_temporaries(tmp_path)
 
 

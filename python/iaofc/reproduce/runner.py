@@ -11,6 +11,8 @@ from __future__ import annotations
 import importlib
 import inspect
 import json
+import os
+import shutil
 import time
 from pathlib import Path
 from typing import Any, Callable
@@ -193,6 +195,14 @@ def summary_section(out: Path, names: Any, profile: str) -> str:
 REPORT_ENTRIES = ("report.md", *DESCRIPTIONS)
 
 
+def _link_or_copy(src: str, dst: str) -> None:
+    """A hard link (the folders are siblings on one file system), else a copy."""
+    try:
+        os.link(src, dst)
+    except OSError:
+        shutil.copy2(src, dst)
+
+
 def check_out(part: str, out_dir: str | Path) -> Path:
     """Refuse ``out_dir`` before any work if the report cannot be written there
     (:func:`iaofc._io.check_report_dir`)."""
@@ -227,8 +237,10 @@ def reproduce(part: str, out_dir: str | Path, profile: str = "quick", executor: 
     ``out_dir/report.md``.
 
     The report is written as one set (:class:`iaofc._io.ReportSet`): into a temporary sibling
-    folder that then replaces ``out_dir`` whole, so an earlier report there is never mixed with
-    the new one. Ctrl-C keeps the parts finished so far, indexed, and raises KeyboardInterrupt."""
+    folder that then replaces ``out_dir`` whole, so an earlier report's files are never mixed
+    with the new one's (the parts an earlier run wrote there and this one does not re-run are
+    carried over whole and indexed). Ctrl-C keeps the parts finished so far, indexed, and
+    raises KeyboardInterrupt."""
     if part not in PART_ORDER:
         raise ValueError(f"unknown part {part!r}; choose from {', '.join(PART_ORDER)}")
     if profile not in ("quick", "paper"):
@@ -243,6 +255,11 @@ def reproduce(part: str, out_dir: str | Path, profile: str = "quick", executor: 
     t0 = time.perf_counter()
     report_set = ReportSet(final, REPORT_ENTRIES, option="--out", keep_interrupted=True)
     with report_set as out:
+        # Parts an earlier run wrote into this folder and this one does not re-run stay (and are
+        # indexed): `reproduce static` then `reproduce dynamic` into one folder keeps both.
+        carried = [n for n in DESCRIPTIONS if n not in PART_ORDER[part] and (final / n).is_dir()]
+        for name in carried:
+            shutil.copytree(final / name, out / name, copy_function=_link_or_copy)
         for name in PART_ORDER[part]:
             sub = out / name
             t = time.perf_counter()
@@ -263,6 +280,9 @@ def reproduce(part: str, out_dir: str | Path, profile: str = "quick", executor: 
                 interrupted = True
                 break
             parts.append((name, desc, sub))
+        parts += [(name, DESCRIPTIONS[name] + " **From an earlier run into this folder (not re-run "
+                   f"by `iaofc reproduce {part}`; its own report says its profile).**", out / name)
+                  for name in carried]
         if not interrupted:
             notes.append(f"Total wall time {time.perf_counter() - t0:.0f} s.")
             notes.insert(0, summary_section(out, PART_ORDER[part], profile))
