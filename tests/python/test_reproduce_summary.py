@@ -42,8 +42,8 @@ def test_quick_summary_has_numbers_beside_the_papers_and_says_it_cannot_rank(tmp
     assert "+15.6%" in static and "-15.2%" in static and "851.67" in static and "700.0" in static
     # The signs say what they mean where they stand: ours is the opposite of the claim.
     assert "reduction +15.6% (from its table: IAOFC cheaper)" in static
-    assert "reduction -15.2% (IAOFC dearer here" in static
-    assert static.endswith("(IAOFC dearer here, by chance) |")
+    assert "reduction -15.2% (IAOFC costlier here" in static
+    assert static.endswith("(IAOFC costlier here, by chance) |")
     dynamic = next(ln for ln in lines if ln.startswith("| Section V.B, dynamic"))
     assert "+3.1%" in dynamic and "IAOFC cheaper here" in dynamic
     # At the quick budget nothing is a "yes": a claim that came out right by chance is not tested.

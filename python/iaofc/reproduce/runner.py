@@ -154,7 +154,7 @@ def summary_section(out: Path, names: Any, profile: str) -> str:
             elif red["ours"] > 0:
                 here = "IAOFC cheaper here"
             else:
-                here = "IAOFC dearer here"
+                here = "IAOFC costlier here"
             rows.append([f"Section V.B, {name} (Table {8 if name == 'static' else 9}; "
                          f"{s['pop_size']} × {s['max_iter']}, {s['repeats']} run(s) per algorithm)",
                          f"IAOFC's normalised total cost is about {red['paper_stated']:.0%} below the "
