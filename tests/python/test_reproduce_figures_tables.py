@@ -189,3 +189,20 @@ def test_membership_panels_have_x_labels_and_legends_beside_the_curves():
         assert ax.get_xlabel().startswith(ax.get_title().split(") ", 1)[1])
         leg = ax.get_legend()
         assert leg.get_window_extent(r).x0 >= ax.get_window_extent(r).x1 - 1  # right of the panel
+
+
+def test_caption_says_the_failures_as_one_sentence():
+    from iaofc.reproduce.figures import _caption_note
+
+    eps = {"A": SimpleNamespace(outcome="collision", time=22.0), "B": SimpleNamespace(outcome="timeout", time=200.0)}
+    assert _caption_note(failure_note(eps)) == " (did not reach the goal: A: collision after 22 s; B: timeout after 200 s)"
+    assert _caption_note("") == ""
+
+
+def test_convergence_curves_that_coincide_stay_visible():
+    from iaofc.reproduce.figures import plot_convergence_runs
+
+    flat = [[3.87] * 8]
+    fig = plot_convergence_runs({"IAO": flat, "AO": flat, "PSOGWO": [[3.8, 3.0, 2.7] + [2.7] * 5]})
+    lines = fig.axes[0].lines
+    assert len({(ln.get_linestyle(), ln.get_linewidth()) for ln in lines}) == 3

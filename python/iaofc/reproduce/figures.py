@@ -43,10 +43,13 @@ def plot_convergence_runs(histories: Mapping[str, Sequence[Sequence[float]]],
     """Best cost after each iteration, mean over repeats, one line per algorithm."""
     fig = _figure((6.5, 4))
     ax = fig.add_subplot()
-    for name, hs in histories.items():
+    styles = ("-", "--", "-.", ":", (0, (5, 1.5, 1, 1.5, 1, 1.5)), (0, (1, 2)))
+    for k, (name, hs) in enumerate(histories.items()):
         L = min(len(h) for h in hs)
         H = np.array([np.asarray(h[:L], dtype=float) for h in hs])
-        ax.plot(np.arange(1, L + 1), H.mean(axis=0), label=name, lw=1.5)
+        # Later curves thinner and dashed: two algorithms stuck at the start cost share one line.
+        ax.plot(np.arange(1, L + 1), H.mean(axis=0), label=name, lw=max(1.0, 2.6 - 0.3 * k),
+                linestyle=styles[k % len(styles)])
     ax.set_xlabel("iteration")
     ax.set_ylabel("best cost (mean over repeats)")
     ax.grid(alpha=0.3)
@@ -54,6 +57,14 @@ def plot_convergence_runs(histories: Mapping[str, Sequence[Sequence[float]]],
     if title:
         ax.set_title(title)
     return fig
+
+
+def _caption_note(note: str) -> str:
+    """A figure title's failure note (one failure per line) as one caption sentence."""
+    if not note.strip():
+        return ""
+    head, _, rest = note.strip().partition("\n")
+    return f" ({head} {'; '.join(rest.splitlines())})"
 
 
 def add_environment_figures(rep: Any, env: str, spec: Mapping[str, Any], best: Mapping[str, Any],
@@ -88,7 +99,7 @@ def add_environment_figures(rep: Any, env: str, spec: Mapping[str, Any], best: M
     rep.figure(plot_paths(table_map, traces, title=f"All tuned controllers on {table_map}"),
                f"fig{spec['figure_all']}_all_{env}",
                f"Figure {spec['figure_all']}: every algorithm's tuned controller on {table_map}, "
-               "and the paper's untuned Table 1 controller" + note.replace("\n", " "))
+               "and the paper's untuned Table 1 controller" + _caption_note(note))
     rep.figure(plot_convergence_runs({a: [r.history for r in rs] for a, rs in results.items()},
                                      title=f"Tuning convergence ({env})"),
                f"convergence_{env}", "Tuning convergence: best cost per iteration, mean over repeats")
