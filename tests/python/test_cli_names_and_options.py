@@ -101,3 +101,9 @@ def test_the_shipped_tuned_controller_is_named_by_what_it_is(tmp_path, capsys):
     rows = list(csv.DictReader(io.StringIO((out / "runs.csv").read_text())))
     assert rows  # the figures carry the same label: the result's controller name
     assert barn.evaluate(barn.controller("tuned"), [1], runs=1, progress=False)["controller"] == tuned
+
+
+def test_reproduce_barn_saves_its_tuned_controller_under_the_shipped_name():
+    from iaofc.reproduce import barn as rb
+
+    assert barn.controller("tuned").system.name == rb.TUNED_NAME
