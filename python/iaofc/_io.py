@@ -96,6 +96,8 @@ def check_report_dir(out: str | os.PathLike, names: Iterable[str], option: str =
 
     Raises ValueError (naming the path and what is wrong) or OSError (with its filename)."""
     p = Path(os.path.abspath(out))
+    if p.is_symlink():  # a link to the report folder: replace the folder it points to
+        p = Path(os.path.realpath(p))
     shown = os.fspath(out)
     if p.exists() and not p.is_dir():
         raise ValueError(f"{option} {shown} exists and is not a folder")
@@ -105,8 +107,8 @@ def check_report_dir(out: str | os.PathLike, names: Iterable[str], option: str =
     if anc != p and not anc.is_dir():
         raise ValueError(f"{option} {shown}: {anc} is a file, not a folder")
     if p.exists():
-        cwd = Path(os.getcwd())
-        if p == cwd or p in cwd.parents:
+        cwd, real = Path(os.path.realpath(os.getcwd())), Path(os.path.realpath(p))
+        if real == cwd or real in cwd.parents:
             raise ValueError(f"{option} {shown} holds the current folder; give a folder of its own")
         allowed = set(names)
         foreign = sorted(e.name for e in p.iterdir() if e.name not in allowed and not e.name.startswith("."))

@@ -55,7 +55,8 @@ def _check_controller(spec: str, command: str) -> None:
     """Refuse a --controller that is neither one of ``command``'s names nor an existing file,
     with the names it accepts (before any work)."""
     names = controller_names(command)
-    if spec.lower() in names or Path(spec).exists():
+    # run and tune read presets in any case (iaofc._controllers); barn's names are exact.
+    if (spec if command == "barn" else spec.lower()) in names or Path(spec).exists():
         return
     msg = (f"--controller {spec!r}: no such file; `iaofc {command}` accepts "
            f"{', '.join(names)} or a .fis file")

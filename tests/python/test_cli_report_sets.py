@@ -235,3 +235,15 @@ def test_ctrl_c_during_the_cli_report_exits_130(tmp_path):
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=300)
     assert r.returncode == 130, r.stderr
     assert "Traceback" not in r.stderr and not (tmp_path / "rep").exists()
+
+
+def test_a_link_to_the_report_folder_is_written_through(tmp_path):
+    real = tmp_path / "real"
+    real.mkdir()
+    (real / "a.txt").write_text("old")
+    link = tmp_path / "link"
+    link.symlink_to(real)
+    with _io.ReportSet(link, ["a.txt"]) as tmp:
+        (tmp / "a.txt").write_text("new")
+    assert link.is_symlink() and (real / "a.txt").read_text() == "new"
+    assert _no_temporaries(tmp_path)
