@@ -288,7 +288,7 @@ def _check_writable(path: str, option: str) -> None:
     while not anc.exists() and anc != anc.parent:
         anc = anc.parent
     if not anc.is_dir():
-        raise UserError(f"{option} {path}: {anc} is a file, not a folder")
+        raise UserError(f"cannot write {option} {path}: {anc} is a file, not a folder")
     try:
         p.parent.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryFile(dir=p.parent):
