@@ -14,6 +14,8 @@
 #include <chrono>
 #include <functional>
 
+#include "iaofc/core/interrupt.hpp"
+
 namespace iaofc::bind {
 namespace nb = nanobind;
 void init_fuzzy(nb::module_ m);
@@ -33,5 +35,24 @@ inline std::function<void()> signal_check() {
     nb::gil_scoped_acquire gil;
     if (PyErr_CheckSignals() != 0) throw nb::python_error();
   };
+}
+
+// Runs f() with a core::Interrupt installed that checks Python's signals about every 0.1 s, so
+// that the native loops f runs (batches, episodes, tuning steps) stop within a fraction of a
+// second of Ctrl-C, on every thread, and the KeyboardInterrupt is raised. Call it with the GIL
+// released, on the thread that released it.
+template <class F>
+decltype(auto) interruptible(F&& f) {
+  core::Interrupt interrupt([] {
+    nb::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw nb::python_error();
+  });
+  const core::Interrupt::Scope scope(interrupt);
+  try {
+    return f();
+  } catch (const core::Interrupted&) {
+    interrupt.rethrow_cause();
+    throw;
+  }
 }
 }  // namespace iaofc::bind

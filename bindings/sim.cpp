@@ -451,8 +451,10 @@ void init_sim(nb::module_ m) {
           std::vector<EpisodeResult> res;
           {
             nb::gil_scoped_release release;
-            res = run_batch(maps, ctrls, batch_jobs(ctrls.size(), maps.size(), seeds), o, threads,
-                            want_traces ? &traces : nullptr);
+            res = interruptible([&] {
+              return run_batch(maps, ctrls, batch_jobs(ctrls.size(), maps.size(), seeds), o, threads,
+                               want_traces ? &traces : nullptr);
+            });
           }
           nb::list tl;
           for (const Trace& t : traces) tl.append(trace_dict(t));
@@ -479,7 +481,7 @@ void init_sim(nb::module_ m) {
           std::vector<EpisodeResult> res;
           {
             nb::gil_scoped_release release;
-            res = run_batch(maps, ctrls, jobs, o, threads, want_traces ? &traces : nullptr);
+            res = interruptible([&] { return run_batch(maps, ctrls, jobs, o, threads, want_traces ? &traces : nullptr); });
           }
           nb::list tl;
           for (const Trace& t : traces) tl.append(trace_dict(t));

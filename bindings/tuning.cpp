@@ -145,17 +145,20 @@ void init_tuning(nb::module_ m) {
       .def("evaluate",
            [](const NavigationProblem& p, CMatrix X) {
              optim::Vector f(X.rows());
-             p.evaluate_batch(X, f);
+             {
+               nb::gil_scoped_release release;
+               interruptible([&] { p.evaluate_batch(X, f); });
+             }
              return f;
            },
-           nb::arg("X"), nb::call_guard<nb::gil_scoped_release>(),
+           nb::arg("X"),
            "Mean episode cost of every row of X (N x dim).")
       .def("episodes",
            [](const NavigationProblem& p, CMatrix X) {
              std::vector<sim::EpisodeResult> r;
              {
                nb::gil_scoped_release release;
-               r = p.episodes(X);
+               r = interruptible([&] { return p.episodes(X); });
              }
              return episode_arrays(r, X.rows(), p.maps().size(), p.options().seeds.size());
            },
@@ -183,7 +186,7 @@ void init_tuning(nb::module_ m) {
            [](TuningRun& r, int iterations) {
              const optim::BusyFlag::Hold hold(r.busy(), "TuningRun");  // taken before the GIL is released
              nb::gil_scoped_release release;
-             return r.step(iterations);
+             return interruptible([&] { return r.step(iterations); });
            },
            nb::arg("iterations"))
       .def_prop_ro("done", [](const TuningRun& r) { return idle(r).done(); })

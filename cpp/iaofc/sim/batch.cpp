@@ -3,10 +3,13 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
 #include "iaofc/core/first_error.hpp"
+#include "iaofc/core/interrupt.hpp"
 #include "iaofc/core/threads.hpp"
 
 namespace iaofc::sim {
@@ -50,15 +53,22 @@ std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::ve
   const int n_threads = static_cast<int>(
       std::min<std::size_t>(threads > 0 ? threads : omp_get_max_threads(), std::max<std::size_t>(1, jobs.size())));
   core::FirstError errors;  // nothing may leave the parallel region (std::terminate)
+  // Episodes poll the caller's interrupt (if any) every few steps; the calling thread, out of
+  // jobs, keeps polling it while the others finish theirs.
+  core::Interrupt* const interrupt = core::Interrupt::current();
+  const std::function<void()> poll =
+      interrupt ? std::function<void()>([interrupt] { interrupt->poll(); }) : std::function<void()>();
+  std::atomic<long> finished{0};
+  const long n_jobs = static_cast<long>(jobs.size());
 #pragma omp parallel num_threads(n_threads)
   {
     // Per thread: a World per map (built on first use, reset per episode) and a clone
     // of every controller.
     std::vector<std::unique_ptr<World>> worlds;
     std::vector<std::unique_ptr<Controller>> mine;
-#pragma omp for schedule(dynamic, 1)
-    for (long k = 0; k < static_cast<long>(jobs.size()); ++k) {
-      errors.run([&] {
+#pragma omp for schedule(dynamic, 1) nowait
+    for (long k = 0; k < n_jobs; ++k) {
+      if (!errors.failed()) errors.run([&] {
         if (worlds.empty()) {
           worlds.resize(maps.size());
           mine.resize(controllers.size());
@@ -68,10 +78,14 @@ std::vector<EpisodeResult> run_batch(const std::vector<Map>& maps, const std::ve
         if (!mine[j.controller]) mine[j.controller] = controllers[j.controller]->clone();
         EpisodeOptions o = options;
         o.seed = j.seed;
-        results[static_cast<std::size_t>(k)] = run_episode(*worlds[j.map], *mine[j.controller], o,
-                                                           traces ? &(*traces)[static_cast<std::size_t>(k)] : nullptr);
+        results[static_cast<std::size_t>(k)] =
+            run_episode(*worlds[j.map], *mine[j.controller], o,
+                        traces ? &(*traces)[static_cast<std::size_t>(k)] : nullptr, poll);
       });
+      finished.fetch_add(1);
     }
+    if (interrupt && interrupt->on_owner())
+      errors.run([&] { interrupt->poll_until([&] { return finished.load() == n_jobs || errors.failed(); }); });
   }
   errors.rethrow();
   return results;

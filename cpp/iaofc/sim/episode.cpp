@@ -380,8 +380,9 @@ EpisodeResult run_episode(World& world, Controller& controller, const EpisodeOpt
   stepper.reset(world, o, trace);
   controller.reset(stepper.context());
   while (!stepper.done()) {
-    // may throw (Ctrl-C)
-    if ((stepper.steps() & 1023) == 1023 && interrupt_check) interrupt_check();
+    // may throw (Ctrl-C); every 8 steps, so that a step as slow as a 100000-beam scan is
+    // still seen within a fraction of a second
+    if ((stepper.steps() & 7) == 7 && interrupt_check) interrupt_check();
     stepper.step(controller.command(stepper.observe()));
   }
   return stepper.result();

@@ -152,8 +152,8 @@ class EpisodeStepper {
 
 // Runs one episode from the map's start; resets the world and the controller first.
 // Allocates nothing per step (a trace, if given, is reserved up front for up to 20000 steps).
-// interrupt_check, if set, is called every 1024 steps and may throw to abandon the episode
-// (the Python binding checks for Ctrl-C there).
+// interrupt_check, if set, is called every 8 steps and may throw to abandon the episode
+// (the Python binding checks for Ctrl-C there: core/interrupt.hpp).
 EpisodeResult run_episode(World& world, Controller& controller, const EpisodeOptions& options,
                           Trace* trace = nullptr, const std::function<void()>& interrupt_check = {});
 

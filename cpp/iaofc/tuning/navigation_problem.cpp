@@ -3,9 +3,12 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
+#include <functional>
 #include <stdexcept>
 
 #include "iaofc/core/first_error.hpp"
+#include "iaofc/core/interrupt.hpp"
 #include "iaofc/core/threads.hpp"
 #include "iaofc/sim/world.hpp"
 
@@ -74,13 +77,19 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
   // joined, which on a busy machine costs a scheduler time slice (the 1-candidate batches
   // of IAO's perturbation step would otherwise wait ~10 ms each).
   const int team = static_cast<int>(std::min<long>(threads_, jobs));
+  // Episodes poll the caller's interrupt (if any) every few steps; the calling thread, out of
+  // jobs, keeps polling it while the others finish theirs.
+  core::Interrupt* const interrupt = core::Interrupt::current();
+  const std::function<void()> poll =
+      interrupt ? std::function<void()>([interrupt] { interrupt->poll(); }) : std::function<void()>();
+  std::atomic<long> finished{0};
 #pragma omp parallel num_threads(team) if (team > 1)
   {
     Workspace& w = *workspaces_[omp_get_thread_num()];
     sim::EpisodeOptions eo = options_.episode;
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(dynamic, 1) nowait
     for (long j = 0; j < jobs; ++j) {
-      errors.run([&] {
+      if (!errors.failed()) errors.run([&] {
         const long row = j / per, e = j % per;
         if (w.candidate != row) {
           w.candidate = -1;  // a decode that throws leaves the controller half-changed
@@ -90,9 +99,12 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
         }
         const long map = e / n_seeds, seed = e % n_seeds;
         eo.seed = options_.seeds[seed];
-        out[j] = sim::run_episode(*w.worlds[map], *w.controller, eo);
+        out[j] = sim::run_episode(*w.worlds[map], *w.controller, eo, nullptr, poll);
       });
+      finished.fetch_add(1);
     }
+    if (interrupt && interrupt->on_owner())
+      errors.run([&] { interrupt->poll_until([&] { return finished.load() == jobs || errors.failed(); }); });
   }
   errors.rethrow();
 }
