@@ -4,6 +4,7 @@
 #include <nanobind/stl/unique_ptr.h>
 
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -106,6 +107,12 @@ nb::dict trace_dict(const Trace& t) {
 
 template <typename T> using Arr1 = nb::ndarray<T, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
 template <typename T> using Arr2 = nb::ndarray<T, nb::ndim<2>, nb::c_contig, nb::device::cpu>;
+
+// e, once no other thread is stepping or resetting it (RuntimeError otherwise).
+const VectorEnv& idle(const VectorEnv& e) {
+  e.busy().check_idle("VectorEnv");
+  return e;
+}
 
 template <typename A>
 void need_shape(const A& a, const char* name, std::size_t rows, std::size_t cols = 0) {
@@ -249,6 +256,10 @@ void init_sim(nb::module_ m) {
              Pts pts;
              {
                nb::gil_scoped_release release;
+               // A world caches its plans: two threads planning on one world at once would race on
+               // the cache, so plans from Python are made one at a time (they are rare and slow).
+               static std::mutex planning;
+               const std::lock_guard<std::mutex> lock(planning);
                pts = from_polygon(w.guidance_path(clearance, resolution, inflation, inflation_weight).points);
              }
              return pts;
@@ -524,6 +535,7 @@ void init_sim(nb::module_ m) {
              if (seeds) need_shape(*seeds, "seeds", n);
              if (maps) need_shape(*maps, "maps", n);
              need_shape(obs, "obs", N, static_cast<std::size_t>(env.obs_dim()));
+             const optim::BusyFlag::Hold hold(env.busy(), "VectorEnv");  // taken before the GIL is released
              nb::gil_scoped_release release;
              env.reset(ids.data(), n, seeds ? seeds->data() : nullptr, maps ? maps->data() : nullptr, obs.data());
            },
@@ -542,6 +554,7 @@ void init_sim(nb::module_ m) {
              need_shape(metrics, "metrics", N, kNumMetrics);
              need_shape(distance, "distance", N);
              need_shape(prev_distance, "prev_distance", N);
+             const optim::BusyFlag::Hold hold(env.busy(), "VectorEnv");
              env.bind_outputs(StepOutput{obs.data(), reward.data(), terminated.data(), truncated.data(), ended.data(),
                                          reset.data(), metrics.data(), distance.data(), prev_distance.data()});
            },
@@ -556,28 +569,34 @@ void init_sim(nb::module_ m) {
            [](VectorEnv& env, Arr2<const float> actions) {
              if (!env.outputs_bound()) throw nb::value_error("step: call bind_outputs(...) first");
              need_shape(actions, "actions", static_cast<std::size_t>(env.num_envs()), 2);
+             const optim::BusyFlag::Hold hold(env.busy(), "VectorEnv");  // taken before the GIL is released
              nb::gil_scoped_release release;
              env.step(actions.data());
            },
            "actions"_a, "One step of every environment into the bound arrays (GIL released).")
-      .def("done", [](const VectorEnv& e, int i) { return e.done(i); }, "index"_a)
-      .def("map_index", [](const VectorEnv& e, int i) { return e.map_index(i); }, "index"_a)
-      .def("episode_seed", [](const VectorEnv& e, int i) { return e.episode_seed(i); }, "index"_a)
+      .def("done", [](const VectorEnv& e, int i) { return idle(e).done(i); }, "index"_a)
+      .def("map_index", [](const VectorEnv& e, int i) { return idle(e).map_index(i); }, "index"_a)
+      .def("episode_seed", [](const VectorEnv& e, int i) { return idle(e).episode_seed(i); }, "index"_a)
       .def("pose", [](const VectorEnv& e, int i) {
-             const Pose p = e.pose(i);
+             const Pose p = idle(e).pose(i);
              return std::array<double, 3>{p.x, p.y, p.theta};
            }, "index"_a)
-      .def("result", [](const VectorEnv& e, int i) { return e.result(i); }, "index"_a)
+      .def("result", [](const VectorEnv& e, int i) { return idle(e).result(i); }, "index"_a)
       .def("episodes",
            [](const VectorEnv& e, Arr1<std::int64_t> maps, Arr1<std::uint64_t> seeds) {
              need_shape(maps, "maps", static_cast<std::size_t>(e.num_envs()));
              need_shape(seeds, "seeds", static_cast<std::size_t>(e.num_envs()));
-             e.episodes(maps.data(), seeds.data());
+             idle(e).episodes(maps.data(), seeds.data());
            },
            "maps"_a, "seeds"_a, "Writes every environment's map index and episode seed.")
-      .def("set_tracing", &VectorEnv::set_tracing, "on"_a)
+      .def("set_tracing",
+           [](VectorEnv& e, bool on) {
+             const optim::BusyFlag::Hold hold(e.busy(), "VectorEnv");
+             e.set_tracing(on);
+           },
+           "on"_a)
       .def("trace", [](const VectorEnv& e, int i) -> nb::object {
-             const Trace* t = e.trace(i);
+             const Trace* t = idle(e).trace(i);
              return t ? nb::object(trace_dict(*t)) : nb::none();
            }, "index"_a);
 }

@@ -355,6 +355,36 @@ def test_actions_outside_the_box_are_clipped_and_nan_reads_zero():
 
     assert np.array_equal(first_step([5, -9]), first_step([1, -1]))
     assert np.array_equal(first_step([np.nan, np.nan]), first_step([0, 0]))
+    # +-inf are out of range like any other value (issue 20.6): clipped, not read as NaN
+    assert np.array_equal(first_step([np.inf, -np.inf]), first_step([1, -1]))
+    assert np.array_equal(first_step([-np.inf, np.inf]), first_step([-1, 1]))
+    assert not np.array_equal(first_step([np.inf, 0]), first_step([0, 0]))
+
+
+def test_vector_actions_of_inf_are_clipped():
+    v = igym.NavigationVectorEnv(3, empty_map())
+    v.reset(seed=0)
+    inf = np.float32(np.inf)
+    obs = v.step(np.array([[inf, -inf], [1, -1], [0, 0]], np.float32))[0]
+    w = igym.NavigationVectorEnv(3, empty_map())
+    w.reset(seed=0)
+    ref = w.step(np.array([[1, -1], [1, -1], [0, 0]], np.float32))[0]
+    assert np.array_equal(obs, ref)
+
+
+def test_vector_step_before_reset_raises_like_the_single_env():
+    env = igym.NavigationEnv(empty_map())
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step(np.zeros(2, np.float32))
+    v = igym.NavigationVectorEnv(3, empty_map())
+    with pytest.raises(RuntimeError, match=r"NavigationVectorEnv.step: call reset\(\) first"):
+        v.step(np.zeros((3, 2), np.float32))
+    # a partial reset leaves the others unstarted: still refused, naming them
+    v.reset(seed=0, options={"reset_mask": np.array([True, False, True])})
+    with pytest.raises(RuntimeError, match=r"\[1\] never reset"):
+        v.step(np.zeros((3, 2), np.float32))
+    v.reset(seed=0)
+    v.step(np.zeros((3, 2), np.float32))
 
 
 def test_laser_sensor_and_raw_scan():

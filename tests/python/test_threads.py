@@ -225,3 +225,130 @@ def test_tune_from_threads_gives_the_serial_result():
     want = iaofc.tune(paper_controller(1), ["static-simple"], **kw).cost
     got = _in_threads(lambda k: iaofc.tune(paper_controller(1), ["static-simple"], **kw).cost, n=3)
     assert got == [want] * 3
+
+
+# Issue 20.9: one environment used by two threads at once crashed (a step's native state reset
+# under it). Every environment call now refuses while another is running on the same object.
+_BUSY = "is in use by another thread"
+
+
+@pytest.mark.parametrize("vector", [False, True], ids=["NavigationEnv", "NavigationVectorEnv"])
+def test_an_environment_refuses_a_reset_during_a_step(vector):
+    # Deterministic overlap: the reward callable runs inside step() and waits there until the
+    # other thread has tried its reset.
+    from iaofc import gym as igym
+
+    tried, results = threading.Event(), []
+    name = "NavigationVectorEnv" if vector else "NavigationEnv"
+
+    def reward(batch):
+        tried.wait(10)
+        return np.zeros(len(batch["reward"]))
+
+    env = igym.NavigationVectorEnv(2, reward=reward) if vector else igym.NavigationEnv(reward=reward)
+    env.reset(seed=0)
+    action = np.zeros((2, 2) if vector else 2, np.float32)
+
+    def other():
+        for call in (lambda: env.reset(seed=1), lambda: env.step(action), env.close):
+            try:
+                call()
+                results.append("ran")
+            except RuntimeError as e:
+                results.append(str(e))
+        tried.set()
+
+    t = threading.Thread(target=other)
+    stepping = threading.Thread(target=lambda: env.step(action))
+    stepping.start()
+    while not env._in_use.locked():  # the step has begun
+        pass
+    t.start()
+    t.join(20)
+    stepping.join(20)
+    assert len(results) == 3 and all(r.startswith(f"{name} {_BUSY}") for r in results), results
+    env.reset(seed=2)  # usable again once the step is over
+    env.step(action)
+
+
+# Fresh environments over several worlds: a reset to a world not yet built while a step ran
+# crashed within the first few calls (the step used the world slot the reset had just switched to).
+_HAMMER = """
+import sys, threading
+import numpy as np
+from iaofc import gym as igym
+from iaofc.sim import barn
+
+sys.setswitchinterval(1e-5)  # many switches between the threads' Python parts
+vector = sys.argv[1] == "vector"
+worlds = [barn.world(i) for i in (0, 6, 12, 18)]
+counts = {"ran": 0, "refused": 0}
+bad = []
+
+def body(env, action, k):
+    for i in range(100):
+        try:
+            env.step(action) if k == 0 else env.reset(seed=i)
+            counts["ran"] += 1
+        except RuntimeError as e:
+            if "is in use by another thread" in str(e):
+                counts["refused"] += 1
+            elif "call reset() first" in str(e):  # the single env after an episode's end
+                counts["ran"] += 1
+            else:
+                bad.append(repr(e))
+
+for _ in range(15):
+    env = (igym.NavigationVectorEnv(4, worlds, robot="jackal") if vector
+           else igym.NavigationEnv(worlds, robot="jackal"))
+    env.reset(seed=0)
+    action = np.full((4, 2) if vector else 2, 0.3, np.float32)
+    threads = [threading.Thread(target=body, args=(env, action, k)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+print(counts["ran"] + counts["refused"], bad)
+"""
+
+
+@pytest.mark.parametrize("vector", [False, True], ids=["NavigationEnv", "NavigationVectorEnv"])
+def test_stepping_and_resetting_from_two_threads_never_crashes(vector):
+    # In a child process, so that a crash (it was a segfault) fails this test alone.
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
+    r = subprocess.run([sys.executable, "-c", _HAMMER, "vector" if vector else "single"], capture_output=True,
+                       text=True, timeout=300, env=env)
+    assert r.returncode == 0, (r.returncode, r.stderr[-2000:])
+    assert r.stdout.split(maxsplit=1) == ["3000", "[]\n"]  # every call ran or was refused
+
+
+def test_native_vector_env_refuses_a_second_thread():
+    # The native object behind both environments (and iaofc.sim.PolicyController's episodes):
+    # while a step runs natively (GIL released), reset, step and the readers are refused.
+    from iaofc.sim.vector_env import VectorStepper, resolve_maps
+
+    s = VectorStepper(resolve_maps("static-complex"), 64, sensor="laser", beams=20000, threads=1)
+    s.reset(seeds=np.arange(64))
+    actions = np.zeros((64, 2), np.float32)
+    done, refused, other = threading.Event(), [], []
+
+    def step():
+        for _ in range(3):
+            s.step(actions)
+        done.set()
+
+    t = threading.Thread(target=step)
+    t.start()
+    while not done.is_set():
+        for call in (lambda: s.reset([0]), lambda: s.step(actions), lambda: s.pose(0), s.episodes):
+            try:
+                call()
+            except RuntimeError as e:
+                (refused if "VectorEnv: in use by another thread" in str(e) else other).append(e)
+    t.join()
+    assert refused and not other
+    s.step(actions)  # free again

@@ -28,8 +28,9 @@ std::uint64_t philox64(std::uint64_t key, std::uint64_t counter, std::uint32_t p
   return (static_cast<std::uint64_t>(s.bits()) << 32) | lo;
 }
 
+// Out-of-range actions are clipped (+-inf too); NaN reads 0.
 double clip_unit(float a) {
-  return std::isfinite(a) ? std::clamp(static_cast<double>(a), -1.0, 1.0) : 0.0;
+  return std::isnan(a) ? 0.0 : std::clamp(static_cast<double>(a), -1.0, 1.0);
 }
 
 void write_obs(const Observation& o, float* row, bool include_scan, double scan_range) {

@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "iaofc/optim/busy.hpp"
 #include "iaofc/sim/episode.hpp"
 #include "iaofc/sim/map.hpp"
 
@@ -100,8 +101,8 @@ class VectorEnv {
   void reset(const std::int64_t* ids, std::size_t n, const std::uint64_t* seeds,
              const std::int64_t* maps, float* obs);
   // Advances every environment one control period with actions (N x 2, normalised: v =
-  // (a0 + 1) / 2 * v_max, omega = a1 * omega_max, each clipped to [-1, 1]; NaN reads 0 of the
-  // clipped range's midpoint, i.e. a = 0). Allocates nothing; throws only on an internal error
+  // (a0 + 1) / 2 * v_max, omega = a1 * omega_max, each clipped to [-1, 1], +-inf too; NaN
+  // reads 0, the clipped range's midpoint). Allocates nothing; throws only on an internal error
   // (after every block has finished its step).
   void step(const float* actions, const StepOutput& out);
   // The same into the arrays given once to bind_outputs (every pointer non-null; they must
@@ -122,6 +123,9 @@ class VectorEnv {
   // reset on).
   void set_tracing(bool on);
   const Trace* trace(int i) const;
+  // Held by the Python binding while reset/step run with the GIL released: another thread's
+  // use meanwhile is refused with RuntimeError instead of racing (C++: one thread at a time).
+  const optim::BusyFlag& busy() const { return busy_; }
 
  private:
   struct Env;
@@ -144,6 +148,7 @@ class VectorEnv {
   std::unique_ptr<core::WorkerPool> pool_;
   bool tracing_ = false;
   StepOutput bound_;
+  optim::BusyFlag busy_;
   int block_of(int i) const;
   int block_begin(int b) const;  // first environment of block b (b = threads_: N)
 };

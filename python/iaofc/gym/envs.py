@@ -3,6 +3,8 @@
 ``gymnasium.vector.VectorEnv`` stepping all N robots in one native call)."""
 from __future__ import annotations
 
+import functools
+import threading
 from typing import Any, Callable
 
 import gymnasium as gym
@@ -90,6 +92,22 @@ class _Config:
 
     def action_space(self) -> spaces.Box:
         return spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+
+
+def _exclusive(method: Callable) -> Callable:
+    """Refuses a call while another thread is inside one of the environment's calls
+    (docs/threads.md): an environment's native state is stepped by one thread at a time."""
+    @functools.wraps(method)
+    def call(self: Any, *args: Any, **kwargs: Any) -> Any:
+        lock = self._in_use
+        if not lock.acquire(blocking=False):
+            raise RuntimeError(f"{type(self).__name__} is in use by another thread (its {method.__name__}() "
+                               "cannot run during another call on it); use one environment per thread")
+        try:
+            return method(self, *args, **kwargs)
+        finally:
+            lock.release()
+    return call
 
 
 def _seed_value(name: str, seed: Any) -> int:
@@ -193,11 +211,13 @@ class NavigationEnv(gym.Env):
         self._base_seed: int | None = None
         self._needs_reset = True
         self._path: list[tuple[float, float]] = []
+        self._in_use = threading.Lock()
 
     @property
     def maps(self) -> list:
         return self._cfg.maps
 
+    @_exclusive
     def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
         super().reset(seed=None if seed is None else _seed_value("seed", seed))
         m = _map_option(options, self._s)
@@ -219,6 +239,7 @@ class NavigationEnv(gym.Env):
         return self._s.obs[0].copy(), {"map": self._s.map_names[self._s.map_index(0)],
                                        "episode_seed": np.uint64(self._s.episode_seed(0))}
 
+    @_exclusive
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict]:
         if self._needs_reset:
             raise RuntimeError("NavigationEnv.step: call reset() first (after the end of an episode too)")
@@ -236,6 +257,7 @@ class NavigationEnv(gym.Env):
             self._path.append(s.pose(0)[:2])
         return s.obs[0].copy(), float(r[0]), bool(s.terminated[0]), bool(s.truncated[0]), info
 
+    @_exclusive
     def render(self) -> np.ndarray | None:
         if self.render_mode != "rgb_array":
             return None
@@ -262,6 +284,7 @@ class NavigationEnv(gym.Env):
         plt.close(fig)
         return frame
 
+    @_exclusive
     def close(self) -> None:
         pass
 
@@ -300,11 +323,14 @@ class NavigationVectorEnv(VectorEnv):
         self._copy = copy
         self._seeded = False
         self._ids = np.arange(self.num_envs, dtype=np.int64)
+        self._started = np.zeros(self.num_envs, bool)  # reset at least once
+        self._in_use = threading.Lock()
 
     @property
     def maps(self) -> list:
         return self._cfg.maps
 
+    @_exclusive
     def reset(self, *, seed: int | list | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
         n = self.num_envs
         if isinstance(seed, (list, tuple, np.ndarray)):
@@ -336,12 +362,18 @@ class NavigationVectorEnv(VectorEnv):
         if seeds is not None:
             self._seeded = self._seeded or ids.size == n
         self._s.reset(ids, seeds, m)
+        self._started[ids] = True
         obs = self._s.obs.copy() if self._copy else self._s.obs
         maps, seeds = self._s.episodes()
         info = {"map": maps, "_map": np.ones(n, bool), "episode_seed": seeds, "_episode_seed": np.ones(n, bool)}
         return obs, info
 
+    @_exclusive
     def step(self, actions: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
+        if not self._started.all():
+            never = np.flatnonzero(~self._started)
+            raise RuntimeError(f"NavigationVectorEnv.step: call reset() first (environment(s) "
+                               f"{never[:8].tolist()}{' ...' if never.size > 8 else ''} never reset)")
         s = self._s
         a = np.asarray(actions, dtype=np.float32)
         s.step(a)
@@ -350,6 +382,7 @@ class NavigationVectorEnv(VectorEnv):
         obs = s.obs.copy() if self._copy else s.obs
         return obs, rew, s.terminated.copy(), s.truncated.copy(), infos
 
+    @_exclusive
     def close_extras(self, **kwargs: Any) -> None:
         pass
 
