@@ -2,7 +2,15 @@
 from __future__ import annotations
 
 import math
+import numbers
 from typing import Any
+
+
+def is_int(value: Any) -> bool:
+    """True for an integer a native int parameter can take: a Python int or a numpy integer
+    (``np.int64(2)`` as ``range`` or an array gives it), not a bool. The one check every
+    validating layer uses, so that every int parameter takes the same values."""
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
 
 
 def to_float(value: Any) -> float:

@@ -13,6 +13,7 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
+from .._checks import is_int
 from ..sim.episode import DEFAULT_MAX_STEPS
 from ..sim.vector_env import METRIC_NAMES, OBS_NAMES, OUTCOMES, VectorStepper, resolve_maps
 
@@ -111,7 +112,7 @@ def _exclusive(method: Callable) -> Callable:
 
 
 def _seed_value(name: str, seed: Any) -> int:
-    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or not 0 <= int(seed) < 2**64:
+    if not is_int(seed) or not 0 <= int(seed) < 2**64:
         raise ValueError(f"{name}: expected an integer in [0, 2**64), got {seed!r}")
     return int(seed)
 
@@ -134,7 +135,7 @@ def _map_option(options: dict | None, stepper: VectorStepper, per_env: bool = Fa
         if m not in names:
             raise ValueError(f"options['map']: {m!r} is not one of this environment's maps {names}")
         return names.index(m)
-    if not isinstance(m, (int, np.integer)) or isinstance(m, bool) or not 0 <= int(m) < len(names):
+    if not is_int(m) or not 0 <= int(m) < len(names):
         raise ValueError(f"options['map']: expected a map name or an index in [0, {len(names)}), got {m!r}")
     return int(m)
 

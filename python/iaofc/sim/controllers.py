@@ -6,7 +6,7 @@ from __future__ import annotations
 import numbers
 from typing import Any
 
-from .._checks import to_float
+from .._checks import is_int, to_float
 from .._controllers import native_controller, native_system
 from .._core import sim as _sim
 
@@ -21,9 +21,9 @@ def _params(native_cls: Any, owner: str, kwargs: dict) -> Any:
             raise TypeError(f"{owner}: unknown parameter {k!r} (parameters: {names})")
         cur = getattr(p, k)
         if isinstance(cur, int):
-            ok = isinstance(v, int) and not isinstance(v, bool)
+            ok = is_int(v)
         else:
-            ok = isinstance(v, (int, float)) and not isinstance(v, bool)
+            ok = is_int(v) or isinstance(v, float)  # (np.float64 is a float)
         if not ok:
             raise TypeError(f"{owner}: parameter {k!r} expects {type(cur).__name__}, got {v!r}")
         if isinstance(cur, int) and not -2**31 <= v < 2**31:  # the native range check names it

@@ -7,7 +7,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from .._checks import to_float
+from .._checks import is_int, to_float
 from .._core import sim as _sim
 from .._core.fuzzy import MAX_BATCH_THREADS as _MAX_THREADS
 from .controllers import as_controller
@@ -100,12 +100,12 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
             if not isinstance(v, bool):
                 raise TypeError(f"option {k!r} expects a bool, got {v!r}")
         elif k == "beams":
-            if not isinstance(v, (int, np.integer)) or isinstance(v, bool):
+            if not is_int(v):
                 raise TypeError(f"option 'beams' expects an int, got {v!r}")
             if not 1 <= v <= 100000:
                 raise ValueError(f"beams: must be in [1, 100000], got {v}")
         elif k == "max_steps":
-            if not isinstance(v, (int, np.integer)) or isinstance(v, bool):
+            if not is_int(v):
                 raise TypeError(f"option 'max_steps' expects an int, got {v!r}")
         elif not isinstance(v, (int, float, np.integer, np.floating)) or isinstance(v, bool):
             raise TypeError(f"option {k!r} expects a number, got {v!r}")
@@ -131,7 +131,7 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
             setattr(o, k, v if k in ("clearance", "trace_scan") else (int(v) if k == "max_steps" else to_float(v)))
     o.guidance = guidance
     o.cost = cost
-    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or not 0 <= int(seed) < 2**64:
+    if not is_int(seed) or not 0 <= int(seed) < 2**64:
         raise ValueError(f"seed: expected an integer in [0, 2**64), got {seed!r}")
     o.seed = int(seed)
     o.validate()
@@ -255,10 +255,10 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
     if not ms or not natives or not seeds:
         raise ValueError("run_batch: need at least one map, one controller and one seed")
     for k, s in enumerate(seeds):
-        if not isinstance(s, (int, np.integer)) or isinstance(s, bool) or not 0 <= s < 2**64:
+        if not is_int(s) or not 0 <= s < 2**64:
             raise ValueError(f"seeds[{k}]: expected an integer in [0, 2**64), got {s!r}")
     seeds = [int(s) for s in seeds]
-    if threads is not None and (not isinstance(threads, int) or isinstance(threads, bool)
+    if threads is not None and (not is_int(threads)
                                 or not 1 <= threads <= _MAX_THREADS):
         raise ValueError(f"threads: expected an int in [1, {_MAX_THREADS}], got {threads!r}")
     o = episode_options(0, **robot_options)

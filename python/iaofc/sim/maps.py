@@ -11,7 +11,7 @@ from typing import Any, Iterable
 
 import numpy as np
 
-from .._checks import text as text_arg, to_float
+from .._checks import is_int, text as text_arg, to_float
 from .._core import sim as _sim
 
 __all__ = ["Map", "load_map", "builtin_maps", "random_map", "path_exists", "free_space_path",
@@ -358,7 +358,7 @@ def random_map(seed: int, *, num_obstacles: int = 15, min_size: float = 20.0, ma
     failed draws, ValueError names the options to change. Moving obstacles are not considered
     (a car may still block the path at some moment).
     """
-    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0 or seed >= 2**64:
+    if not is_int(seed) or seed < 0 or seed >= 2**64:
         raise ValueError(f"seed: expected an integer in [0, 2**64), got {seed!r}")
     o = _sim.RandomMapOptions()
     o.size = _pair(size, "size")

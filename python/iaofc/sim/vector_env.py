@@ -12,7 +12,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from .._checks import to_float
+from .._checks import is_int, to_float
 from .._core import sim as _sim
 from .._core.fuzzy import MAX_BATCH_THREADS as _MAX_THREADS
 from .episode import OPTION_NAMES, episode_options
@@ -90,7 +90,7 @@ def resolve_maps(map_or_maps: Any) -> list[Map]:
 
 
 def _check_int(name: str, value: Any, lo: int, hi: int) -> int:
-    if not isinstance(value, (int, np.integer)) or isinstance(value, bool):
+    if not is_int(value):
         raise TypeError(f"{name}: expected an int, got {value!r}")
     if not lo <= int(value) <= hi:
         raise ValueError(f"{name}: must be in [{lo}, {hi}], got {value}")
