@@ -70,6 +70,7 @@ def test_long_native_calls_stop_on_ctrl_c(setup, call, caller):
     assert float(seconds) < 0.5 + 5.0
 
 
+@pytest.mark.slow
 def test_tune_interrupted_inside_an_iteration_keeps_the_best_so_far():
     # SIGINT 0.2 s into the second iteration, whose episodes run for seconds: the native step stops
     # and tune returns the best of the iterations that completed, as the callback saw it.
@@ -92,3 +93,43 @@ def test_tune_interrupted_inside_an_iteration_keeps_the_best_so_far():
     assert interrupted == "True"
     assert calls == "1"  # stopped inside the second iteration
     assert (nit, nfev, fun) == (it, it_nfev, it_cost)
+
+
+@pytest.mark.slow
+def test_a_tuning_run_continued_after_an_interrupt_is_bit_identical():
+    # The interrupted batch is not logged nor told; ask() gives it again, so stepping on after the
+    # KeyboardInterrupt ends exactly where an uninterrupted run does.
+    code = f"""
+        import os, signal, threading
+        import numpy as np, iaofc.sim as s
+        from iaofc._core import tuning as t
+        from iaofc.fuzzy import paper_controller
+        from iaofc.sim.episode import episode_options
+        from iaofc.tuning import ParameterSpace
+        sp = ParameterSpace(paper_controller(1))
+        o = t.NavigationOptions()
+        o.episode = episode_options(0, max_steps=60000, {_SLOW})
+        o.seeds = [0]
+        p = t.NavigationProblem(sp.native, [s.load_map('static-simple').native], o)
+        def run(interrupt):
+            r = t.TuningRun(p, "IAO", 3, 2, 7)
+            stops = 0
+            if interrupt:
+                threading.Timer(0.15, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+            while True:
+                try:
+                    if r.done:
+                        break
+                    r.step(1)
+                except KeyboardInterrupt:
+                    stops += 1
+            return r.get_log(), r.best_f, list(r.history), stops
+        a, b = run(False), run(True)
+        same = all(np.array_equal(x, y) for x, y in zip(a[0][:3], b[0][:3])) and a[1:3] == b[1:3]
+        print(same, b[3], a[0][3], b[0][3])
+    """
+    r = _child(code, timeout=300)
+    assert r.returncode == 0, r.stderr
+    same, stops, it_a, it_b = r.stdout.split()
+    assert stops == "1"  # the interrupt landed in a step
+    assert same == "True" and it_a == it_b
