@@ -243,7 +243,8 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
     through the native vector stepper, calling its fn once per step with all their observations.
 
     Results do not depend on ``threads`` (default: OpenMP's, i.e. OMP_NUM_THREADS or all cores).
-    Native work runs in calls of a few hundred episodes so that Ctrl-C is honoured between them.
+    Native work runs in calls of a few hundred episodes; Ctrl-C stops one within about 0.1 s,
+    inside its running episodes (docs/threads.md, "Interrupting").
     """
     if isinstance(maps, (str, Map, dict)):
         maps = [maps]
@@ -264,7 +265,7 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
     o = episode_options(0, **robot_options)
     native_maps = [m.native for m in ms]
     # Every (controller, map, seed) job, controller-major, run in native calls of at most
-    # _CHUNK episodes so that Ctrl-C is seen between them.
+    # _CHUNK episodes (each stops within a few steps of Ctrl-C).
     # A PolicyController's episodes run in lockstep through the vector stepper (one call of
     # its fn per step); the native controllers' as before.
     policies = {c for c, n in enumerate(natives) if isinstance(n, PolicyController)}
