@@ -19,6 +19,7 @@
 #include "iaofc/sim/geometry.hpp"
 #include "iaofc/sim/map.hpp"
 #include "iaofc/sim/random_map.hpp"
+#include "iaofc/sim/robot_presets.hpp"
 #include "iaofc/sim/vector_env.hpp"
 #include "iaofc/sim/world.hpp"
 
@@ -265,6 +266,26 @@ void init_sim(nb::module_ m) {
            }, "pose"_a, "robot"_a)
       .def("disc_collides", [](const World& w, Pt c, double r) { return w.disc_collides({c[0], c[1]}, r); },
            "center"_a, "radius"_a)
+      .def("body_collides",
+           [](const World& w, std::array<double, 3> q, const RobotConfig& r) {
+             return w.body_collides({q[0], q[1], q[2]}, r);
+           },
+           "pose"_a, "robot"_a, "Does robot's body (its footprint) at pose (x, y, theta) overlap an obstacle or leave the map?")
+      .def("sweep_collides",
+           [](const World& w, std::array<double, 3> q, double v, double omega, const RobotConfig& r,
+              double substep_fraction) {
+             if (!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]) || !std::isfinite(v) ||
+                 !std::isfinite(omega))
+               throw std::invalid_argument("sweep_collides: pose, v and omega must be finite");
+             if (!(substep_fraction > 0 && substep_fraction <= 1))
+               throw std::invalid_argument("substep_fraction: must be in (0, 1]");
+             Pose end;
+             const double hit = w.sweep_collides({q[0], q[1], q[2]}, v, omega, r, substep_fraction, &end);
+             return std::make_pair(hit, std::array<double, 3>{end.x, end.y, end.theta});
+           },
+           "pose"_a, "v"_a, "omega"_a, "robot"_a, "substep_fraction"_a = 0.25,
+           "The collision sweep of one control period (robot.dt) from pose with (v, omega) at the current time: "
+           "(fraction of dt of the first colliding sub-step or -1, the pose there or at the end).")
       .def("clearance", [](const World& w, Pt c, double r) { return w.clearance({c[0], c[1]}, r); },
            "center"_a, "radius"_a)
       .def("scan",
@@ -299,7 +320,32 @@ void init_sim(nb::module_ m) {
       .def_rw("omega_accel", &RobotConfig::omega_accel)
       .def_rw("slow_distance", &RobotConfig::slow_distance)
       .def_rw("min_fraction", &RobotConfig::min_fraction)
-      .def_rw("laser", &RobotConfig::laser);
+      .def_rw("laser", &RobotConfig::laser)
+      .def_prop_rw("footprint", [](const RobotConfig& r) { return std::string(footprint_name(r.footprint)); },
+                   [](RobotConfig& r, const std::string& name) { r.footprint = footprint_named(name.c_str()); },
+                   "The body that collides: 'disc' (the disc of radius) or 'jackal' (its chassis and four wheels).")
+      .def_prop_ro("footprint_boxes",
+                   [](const RobotConfig& r) {
+                     std::vector<std::array<double, 4>> out;
+                     for (int k = 0; k < r.footprint.count; ++k) {
+                       const BodyBox& b = r.footprint.boxes[static_cast<std::size_t>(k)];
+                       out.push_back({b.x, b.y, b.half_x, b.half_y});
+                     }
+                     return out;
+                   },
+                   "The footprint's boxes (x, y, half_x, half_y) in the robot frame (x ahead); empty for the disc.")
+      .def_prop_ro("circumradius", [](const RobotConfig& r) { return r.footprint.is_disc() ? r.radius : r.footprint.circumradius(); },
+                   "The farthest point of the body from the centre.")
+      .def_prop_rw("reverse", [](const RobotConfig& r) { return r.drive.reverse; },
+                   [](RobotConfig& r, bool v) { r.drive.reverse = v; })
+      .def_prop_rw("tau_v", [](const RobotConfig& r) { return r.drive.tau_v; },
+                   [](RobotConfig& r, double v) { r.drive.tau_v = v; })
+      .def_prop_rw("tau_omega", [](const RobotConfig& r) { return r.drive.tau_omega; },
+                   [](RobotConfig& r, double v) { r.drive.tau_omega = v; })
+      .def_prop_rw("latency", [](const RobotConfig& r) { return r.drive.latency; },
+                   [](RobotConfig& r, int v) { r.drive.latency = v; })
+      .def_prop_rw("slip", [](const RobotConfig& r) { return r.drive.slip; },
+                   [](RobotConfig& r, double v) { r.drive.slip = v; });
   nb::class_<LaserConfig>(m, "LaserConfig")
       .def(nb::init<>())
       .def_rw("beams", &LaserConfig::beams)
@@ -336,6 +382,7 @@ void init_sim(nb::module_ m) {
       .def_rw("clearance", &EpisodeOptions::clearance)
       .def_rw("substep_fraction", &EpisodeOptions::substep_fraction)
       .def_rw("trace_scan", &EpisodeOptions::trace_scan)
+      .def_rw("clock_distance", &EpisodeOptions::clock_distance)
       .def_prop_rw("guidance", [](const EpisodeOptions& o) { return std::string(o.guidance.mode == GuidanceMode::Path ? "path" : "goal"); },
                    [](EpisodeOptions& o, const std::string& g) {
                      if (g != "goal" && g != "path")
@@ -359,6 +406,14 @@ void init_sim(nb::module_ m) {
                      o.cost = c == "barn" ? CostMode::Barn : CostMode::Paper;
                    })
       .def("validate", [](const EpisodeOptions& o) { validate_options(o); });
+
+  m.def("robot_presets",
+        []() {
+          std::vector<std::tuple<std::string, std::string, EpisodeOptions>> out;
+          for (const RobotPreset& p : robot_presets()) out.emplace_back(p.name, p.description, p.options);
+          return out;
+        },
+        "The named robots (robot_presets.hpp): (name, description, EpisodeOptions with the preset's values).");
 
   nb::class_<EpisodeResult>(m, "EpisodeResult")
       .def_prop_ro("outcome", [](const EpisodeResult& r) { return std::string(outcome_name(r.outcome)); })

@@ -36,7 +36,7 @@ void APF::reset(const EpisodeContext& ctx) {
 
 Command APF::command(const Observation& obs) {
   const APFParams& p_ = e_;  // the effective parameters
-  // With the laser the current scan's hit points replace the remembered ray hits.
+  // With a scan sensor the current scan's hit points replace the remembered hits of the three readings.
   if (!obs.scan) memory_.add(obs, robot_);
   const Vec2 pos{obs.pose.x, obs.pose.y};
   const Vec2 g = obs.goal - pos;
@@ -47,7 +47,7 @@ Command APF::command(const Observation& obs) {
   // A scan has far more points than the ray memory: each counts for the memory's capacity
   // over the beams, so the total repulsion stays on the scale the gains were set for.
   const double weight = obs.scan ? static_cast<double>(p_.memory_steps * kNumRays) /
-                                       std::max(1, robot_.laser.beams)
+                                       std::max(1, static_cast<int>(obs.scan->range.size()))
                                  : 1.0;
   for (std::size_t m = 0; m < count; ++m) {
     const Vec2 away = pos - (obs.scan ? obs.scan->points[m] : memory_[m]);

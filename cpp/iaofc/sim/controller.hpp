@@ -20,6 +20,7 @@ struct EpisodeContext {
   RobotConfig robot;
   Vec2 start, goal;
   double start_heading = 0.0;
+  int scan_beams = 0;  // beams of the scan each observation will carry (0: none)
 };
 
 // What a controller sees at each step (the paper's controller inputs, plus the pose and
@@ -34,14 +35,14 @@ struct Observation {
   double distance_goal = 1.0;  // distance / initial distance, clipped to [0, 1]
   double turn = 0.0;           // -1 left, +1 right, 0 (see docs/sim.md, Turn)
   double v = 0.0, omega = 0.0; // the previous command (0 at step 0)
-  const LaserScan* scan = nullptr;  // the whole scan when the laser is on (else null)
+  const LaserScan* scan = nullptr;  // the whole scan of a scan sensor (the laser), else null (sensor.hpp)
   double dfront() const { return rays.range[kRayFront]; }
   double dleft() const { return rays.range[kRayLeft]; }
   double dright() const { return rays.range[kRayRight]; }
 };
 
 struct Command {
-  double v = 0.0;      // units/s (clamped to [0, v_max] by the loop)
+  double v = 0.0;      // units/s (clamped to [0, v_max] by the loop; [-v_max, v_max] with reverse)
   double omega = 0.0;  // rad/s, counter-clockwise (clamped to [-omega_max, omega_max])
   double steer = std::numeric_limits<double>::quiet_NaN();  // fuzzy controllers' Steer
 };

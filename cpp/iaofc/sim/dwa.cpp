@@ -65,7 +65,7 @@ void DWA::reset(const EpisodeContext& ctx) {
   memory_.clear();
   near_.clear();
   const std::size_t points = static_cast<std::size_t>(p_.memory_steps) * kNumRays +
-                             static_cast<std::size_t>(std::max(0, r.laser.beams));
+                             static_cast<std::size_t>(std::max(0, ctx.scan_beams));
   near_.reserve(points);
   nearest_.reserve(points);
   const std::size_t steps = static_cast<std::size_t>(rollout_steps(e_.horizon, r.dt));
@@ -75,7 +75,7 @@ void DWA::reset(const EpisodeContext& ctx) {
 
 Command DWA::command(const Observation& obs) {
   const DWAParams& p_ = e_;  // the effective parameters
-  // With the laser the current scan's hit points replace the remembered ray hits.
+  // With a scan sensor the current scan's hit points replace the remembered hits of the three readings.
   if (!obs.scan) memory_.add(obs, robot_);
   const double dt = robot_.dt;
   const double v_lo = std::max(0.0, obs.v - p_.v_accel * dt), v_hi = std::min(robot_.v_max, obs.v + p_.v_accel * dt);

@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <cstring>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
@@ -58,6 +61,24 @@ void validate_options(const EpisodeOptions& o) {
           r.min_fraction, "in [0, 1]");
   require(r.omega_accel > 0, "omega_accel", r.omega_accel, "> 0 (inf: no limit)");
   if (r.laser.beams != 0) (void)LaserScanner(r);  // names a bad laser option
+  const Footprint& f = r.footprint;
+  if (!f.is_disc()) {
+    require(f.count >= 1 && f.count <= kMaxBodyBoxes, "footprint", f.count, "a count of boxes in [1, 8]");
+    for (int k = 0; k < f.count; ++k) {
+      const BodyBox& b = f.boxes[static_cast<std::size_t>(k)];
+      const std::string name = "footprint.boxes[" + std::to_string(k) + "]";
+      require(std::isfinite(b.x) && std::isfinite(b.y), name, std::isfinite(b.x) ? b.y : b.x, "finite");
+      require(std::isfinite(b.half_x) && b.half_x > 0, name + ".half_x", b.half_x, "> 0");
+      require(std::isfinite(b.half_y) && b.half_y > 0, name + ".half_y", b.half_y, "> 0");
+    }
+    require(f.circumradius() < 1e6, "footprint", f.circumradius(), "within 1e6 of the centre");
+  }
+  const DriveModel& d = r.drive;
+  require(std::isfinite(d.tau_v) && d.tau_v >= 0, "tau_v", d.tau_v, ">= 0");
+  require(std::isfinite(d.tau_omega) && d.tau_omega >= 0, "tau_omega", d.tau_omega, ">= 0");
+  require(d.latency >= 0 && d.latency <= kMaxLatency, "latency", d.latency, "in [0, 16] control periods");
+  require(std::isfinite(d.slip) && d.slip > 0, "slip", d.slip, "> 0");
+  require(std::isfinite(o.clock_distance) && o.clock_distance >= 0, "clock_distance", o.clock_distance, ">= 0");
   const GuidanceOptions& g = o.guidance;
   require(std::isnan(g.lookahead) || (std::isfinite(g.lookahead) && g.lookahead > 0), "lookahead", g.lookahead, "> 0");
   require(std::isnan(g.margin) || (std::isfinite(g.margin) && g.margin >= 0), "path_margin", g.margin, ">= 0");
@@ -88,6 +109,9 @@ double substeps_per_step(const EpisodeOptions& o, const Map& map) {
     fastest = std::max(fastest, d.mode == MotionMode::Velocity ? norm(d.velocity) : d.speed);
   // As in World::sweep_collides.
   const double step_len = std::max(1e-6, o.substep_fraction * o.robot.radius);
+  if (!o.robot.footprint.is_disc())  // any body point: |v| + |omega| * circumradius
+    return std::ceil((o.robot.v_max + o.robot.omega_max * o.robot.footprint.circumradius() + fastest) * o.robot.dt /
+                     step_len);
   return std::ceil((o.robot.v_max + fastest) * o.robot.dt / step_len);
 }
 
@@ -174,6 +198,10 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
   ctx_.start = map.start;
   ctx_.goal = map.goal;
   ctx_.start_heading = q_.theta;
+  // The sensor: made again only when its kind changes, reconfigured for every episode.
+  if (!sensor_ || std::strcmp(sensor_->kind(), sensor_kind(o.robot)) != 0) sensor_ = make_sensor(o.robot);
+  else sensor_->configure(o.robot);
+  ctx_.scan_beams = sensor_->scan_beams();
 
   const std::size_t nd = world.num_dynamic();
   if (trace) {
@@ -182,25 +210,9 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
     // timeouts grow the vectors past the cap instead of reserving gigabytes).
     trace->reserve(static_cast<std::size_t>(std::min(o.max_steps, 20000)), nd);
     trace->num_dynamic = nd;
-    if (o.trace_scan && o.robot.laser.enabled()) {
-      trace->scan_beams = static_cast<std::size_t>(o.robot.laser.beams);
+    if (o.trace_scan && sensor_->scan_beams() > 0) {
+      trace->scan_beams = static_cast<std::size_t>(sensor_->scan_beams());
       trace->scan.reserve(static_cast<std::size_t>(std::min(o.max_steps, 2000)) * trace->scan_beams);
-    }
-  }
-  if (o.robot.laser.enabled()) {
-    const RobotConfig& a = scanner_robot_;
-    const RobotConfig& b = o.robot;
-    const bool same = have_scanner_ && a.radius == b.radius && a.ray_angle_deg == b.ray_angle_deg &&
-                      a.laser.beams == b.laser.beams && a.laser.fov_deg == b.laser.fov_deg &&
-                      a.laser.range == b.laser.range && a.laser.offset == b.laser.offset &&
-                      a.laser.sector_deg == b.laser.sector_deg;
-    if (!same) {
-      scanner_ = LaserScanner(b);
-      scanner_robot_ = b;
-      have_scanner_ = true;
-      scan_.range.reserve(static_cast<std::size_t>(b.laser.beams));
-      scan_.obstacle.reserve(static_cast<std::size_t>(b.laser.beams));
-      scan_.points.reserve(static_cast<std::size_t>(b.laser.beams));
     }
   }
   path_ = nullptr;
@@ -218,6 +230,17 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
   d0_ = norm(map.goal - map.start);
   prev_turn_ = prev_v_ = prev_omega_ = 0.0;
   prev_front_ = kNoObstacle;
+  for (Command& c : pending_) c = Command{0.0, 0.0};
+  pending_head_ = 0;
+  exec_v_ = exec_omega_ = 0.0;
+  // First-order lag over a period of constant input u from x0: x(dt) = x0 + (u - x0) a, with
+  // a = 1 - exp(-dt / tau), and the period's mean x0 + (u - x0) m, with m = 1 - (tau / dt) a.
+  const DriveModel& dm = o.robot.drive;
+  lag_v_ = dm.tau_v > 0 ? -std::expm1(-o.robot.dt / dm.tau_v) : 1.0;
+  lag_omega_ = dm.tau_omega > 0 ? -std::expm1(-o.robot.dt / dm.tau_omega) : 1.0;
+  mean_v_ = dm.tau_v > 0 ? 1.0 - dm.tau_v / o.robot.dt * lag_v_ : 1.0;
+  mean_omega_ = dm.tau_omega > 0 ? 1.0 - dm.tau_omega / o.robot.dt * lag_omega_ : 1.0;
+  clock_step_ = o.clock_distance > 0 ? -1 : 0;
   clearance_hint_ = ClearanceHint{};
   trig_ = HeadingTrig{};
   min_clear_ = std::numeric_limits<double>::infinity();
@@ -225,7 +248,7 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
   step_ = 0;
   done_ = observed_ = finished_ = false;
   t_start_ = std::chrono::steady_clock::now();
-  if (world.disc_collides({q_.x, q_.y}, o.robot.radius)) {
+  if (world.body_collides(q_, o.robot)) {
     res_.outcome = Outcome::Collision;
     done_ = true;
   }
@@ -245,19 +268,13 @@ const Observation& EpisodeStepper::observe() {
   obs.pose = q_;
   obs.goal = map.goal;
   if (path_) obs.goal = follower_.update({q_.x, q_.y}, lookahead_);
-  if (robot.laser.enabled()) {
-    // The scan's noise is noise_sigma in units of ray_range (what the controller's readings
-    // are normalised by), so the three inputs see the same noise as the rays would.
-    scanner_.scan(world_->laser_scene(), *world_, q_, scan_);
-    scanner_.apply_noise(scan_, o_.noise.sigma * robot.ray_range, o_.noise.dropout, o_.seed,
-                         static_cast<std::uint64_t>(step_));
-    scanner_.hit_points(scan_);
-    obs.rays = scanner_.sectors(scan_, robot.ray_range);
-    obs.scan = &scan_;
-  } else {
-    obs.rays = world_->sense(q_, robot, &trig_);
-    apply_sensor_noise(obs.rays, o_.noise, o_.seed, static_cast<std::uint64_t>(step_));
-  }
+  SenseStep sense;
+  sense.noise = &o_.noise;
+  sense.seed = o_.seed;
+  sense.step = static_cast<std::uint64_t>(step_);
+  sense.ray_range = robot.ray_range;
+  sense.trig = &trig_;
+  sensor_->sense(*world_, q_, sense, obs);
   const Vec2 to_goal = obs.goal - Vec2{q_.x, q_.y};
   obs.angle_goal = -wrap_angle(std::atan2(to_goal.y, to_goal.x) - q_.theta) / kPi;
   // With a path: the share of the path still ahead of the robot's progress.
@@ -278,25 +295,42 @@ bool EpisodeStepper::step(const Command& cmd) {
   const double t = step_ * robot.dt;
   record_pose(t);
   const Observation& obs = observe();
-  double v = std::isfinite(cmd.v) ? std::clamp(cmd.v, 0.0, robot.v_max) : 0.0;
+  const DriveModel& drive = robot.drive;
+  const double v_lo = drive.reverse ? -robot.v_max : 0.0;
+  double v = std::isfinite(cmd.v) ? std::clamp(cmd.v, v_lo, robot.v_max) : 0.0;
   double w = std::isfinite(cmd.omega) ? std::clamp(cmd.omega, -robot.omega_max, robot.omega_max) : 0.0;
   // Acceleration limits: the command moves at most accel * dt from the previous one (the
   // robot starts at rest). Infinite (the default) leaves the command as it is.
   if (std::isfinite(robot.v_accel)) {
     const double dv = robot.v_accel * robot.dt;
-    v = std::clamp(v, std::max(0.0, prev_v_ - dv), std::min(robot.v_max, prev_v_ + dv));
+    v = std::clamp(v, std::max(v_lo, prev_v_ - dv), std::min(robot.v_max, prev_v_ + dv));
   }
   if (std::isfinite(robot.omega_accel)) {
     const double dw = robot.omega_accel * robot.dt;
     w = std::clamp(w, std::max(-robot.omega_max, prev_omega_ - dw), std::min(robot.omega_max, prev_omega_ + dw));
   }
-  // The sweep's pose at the fraction it stopped at is integrate_unicycle(q_, v, w, frac * dt).
+  // What the robot executes this period (DriveModel): the ideal drive, the command itself; else
+  // the command of `latency` periods ago, tracked by each axis's lag (the period's mean velocity,
+  // held over the period so that the motion stays an arc), its turn divided by the slip.
+  double v_run = v, w_run = w;
+  if (!drive.ideal()) {
+    Command applied{v, w};
+    if (drive.latency > 0) {
+      std::swap(applied, pending_[pending_head_]);
+      pending_head_ = (pending_head_ + 1) % drive.latency;
+    }
+    v_run = exec_v_ + (applied.v - exec_v_) * mean_v_;
+    w_run = (exec_omega_ + (applied.omega - exec_omega_) * mean_omega_) / drive.slip;
+    exec_v_ += (applied.v - exec_v_) * lag_v_;
+    exec_omega_ += (applied.omega - exec_omega_) * lag_omega_;
+  }
+  // The sweep's pose at the fraction it stopped at is integrate_unicycle(q_, v_run, w_run, frac * dt).
   Pose end;
-  const double hit = world.sweep_collides(q_, v, w, robot, o_.substep_fraction, &end, &trig_);
+  const double hit = world.sweep_collides(q_, v_run, w_run, robot, o_.substep_fraction, &end, &trig_);
   const double frac = hit < 0 ? 1.0 : hit;
   q_ = end;
-  res_.path_length += v * frac * robot.dt;
-  sum_heading_ += std::abs(w) * frac * robot.dt;
+  res_.path_length += std::abs(v_run) * frac * robot.dt;
+  sum_heading_ += std::abs(w_run) * frac * robot.dt;
   if (step_ > 0) sum_domega_ += std::abs(w - prev_omega_);
   world.set_time(t + frac * robot.dt);
 
@@ -321,7 +355,7 @@ bool EpisodeStepper::step(const Command& cmd) {
       trace_->lookahead_x.push_back(obs.goal.x);
       trace_->lookahead_y.push_back(obs.goal.y);
     }
-    if (trace_->scan_beams) trace_->scan.insert(trace_->scan.end(), scan_.range.begin(), scan_.range.end());
+    if (trace_->scan_beams) trace_->scan.insert(trace_->scan.end(), obs.scan->range.begin(), obs.scan->range.end());
   }
   prev_turn_ = obs.turn;
   prev_front_ = obs.rays.obstacle[kRayFront];
@@ -330,6 +364,7 @@ bool EpisodeStepper::step(const Command& cmd) {
   ++step_;
   observed_ = false;
   goal_distance_ = norm(map.goal - Vec2{q_.x, q_.y});
+  if (clock_step_ < 0 && norm(Vec2{q_.x, q_.y} - map.start) >= o_.clock_distance) clock_step_ = step_;
   if (hit >= 0) {
     res_.outcome = Outcome::Collision;
     done_ = true;
@@ -337,7 +372,9 @@ bool EpisodeStepper::step(const Command& cmd) {
     res_.outcome = Outcome::Goal;
     done_ = true;
   }
-  if (done_ || step_ >= o_.max_steps) finish();
+  // The time limit counts from the clock's start (and bounds the wait for it).
+  const int elapsed = clock_step_ >= 0 ? step_ - clock_step_ : step_;
+  if (done_ || elapsed >= o_.max_steps) finish();
   return done_;
 }
 
@@ -353,7 +390,8 @@ void EpisodeStepper::finish() {
   res_.steps = step;
   if (!done_) res_.outcome = Outcome::Timeout;
   done_ = true;
-  res_.time = step * robot.dt;
+  // The clock's time (all of it without clock_distance; 0 if it never started).
+  res_.time = (step - (clock_step_ >= 0 ? clock_step_ : step)) * robot.dt;
   res_.final_pose = q_;
   res_.final_distance = goal_distance_;
   res_.heading_smoothness = res_.path_length > 0 ? sum_heading_ / res_.path_length : 0.0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "iaofc/sim/controller.hpp"
+#include "iaofc/sim/sensor.hpp"
 #include "iaofc/sim/world.hpp"
 
 namespace iaofc::sim {
@@ -30,6 +31,10 @@ struct EpisodeOptions {
   GuidanceOptions guidance;      // goal (the paper) or a look-ahead point on a planned path
   double substep_fraction = 0.25;  // collision sub-step length / robot radius
   CostMode cost = CostMode::Paper;
+  // The episode's clock starts once the robot's centre is this far from its start (the BARN
+  // challenge's run.py: 0.1 m); time, the time limit (max_steps) and the cost count from then.
+  // 0: from the first step (the paper). Before it starts, max_steps periods also end the episode.
+  double clock_distance = 0.0;
 };
 // Throws std::invalid_argument naming the first bad option.
 void validate_options(const EpisodeOptions& o);
@@ -49,7 +54,7 @@ double substeps_per_step(const EpisodeOptions& o, const Map& map);
 struct EpisodeResult {
   Outcome outcome = Outcome::Timeout;
   int steps = 0;
-  double time = 0.0;           // steps * dt
+  double time = 0.0;           // steps * dt (with clock_distance: the steps since the clock started)
   double path_length = 0.0;
   double min_clearance = 0.0;  // after each step, 0 at a collision; NaN if options.clearance is off
   double mean_clearance = 0.0;
@@ -113,6 +118,8 @@ class EpisodeStepper {
   bool done() const { return done_; }
   int steps() const { return step_; }
   const Pose& pose() const { return q_; }
+  // The episode's sensor (after reset()).
+  const Sensor& sensor() const { return *sensor_; }
   // Distance from the robot's centre to the map's goal (not the look-ahead point) now.
   double goal_distance() const { return goal_distance_; }
   // The episode's metrics; complete once done() (before that: the metrics so far).
@@ -125,10 +132,7 @@ class EpisodeStepper {
   EpisodeOptions o_;
   Trace* trace_ = nullptr;
   EpisodeContext ctx_;
-  LaserScanner scanner_;        // rebuilt only when the robot's laser geometry changes
-  RobotConfig scanner_robot_;
-  bool have_scanner_ = false;
-  LaserScan scan_;
+  std::unique_ptr<Sensor> sensor_;  // made when the robot's sensor kind changes, configured at reset
   const GuidancePath* path_ = nullptr;  // owned by the World (planned once per clearance)
   PathFollower follower_;
   double lookahead_ = 0.0;
@@ -141,6 +145,14 @@ class EpisodeStepper {
   ClearanceHint clearance_hint_;  // the last step's static clearance (World is shared: kept here)
   double prev_turn_ = 0.0, prev_v_ = 0.0, prev_omega_ = 0.0;
   int prev_front_ = kNoObstacle;
+  // The drive model's state (DriveModel): the commands not yet executed (a ring of `latency`),
+  // and the executed velocities the lag tracks from.
+  Command pending_[kMaxLatency];
+  int pending_head_ = 0;
+  double exec_v_ = 0.0, exec_omega_ = 0.0;
+  double lag_v_ = 0.0, lag_omega_ = 0.0;  // the lags' per-period factors (1 - exp(-dt / tau))
+  double mean_v_ = 1.0, mean_omega_ = 1.0;  // and their means' over the period
+  int clock_step_ = -1;                     // the step the clock started at (-1: not yet)
   double min_clear_ = 0.0, sum_clear_ = 0.0, sum_heading_ = 0.0, sum_domega_ = 0.0;
   int step_ = 0;
   bool done_ = true, observed_ = false, finished_ = false;

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "iaofc/core/pi.hpp"
+#include "iaofc/sim/body.hpp"
 #include "iaofc/sim/sensors.hpp"
 
 namespace iaofc::sim {
@@ -13,6 +14,20 @@ namespace iaofc::sim {
 struct Pose {
   double x = 0.0, y = 0.0, theta = 0.0;  // map units, radians (counter-clockwise from +x)
 };
+
+// How the robot follows its (clamped, rate-limited) commands (docs/sim.md, "Drive"). The
+// defaults are the paper's ideal drive: a command is executed exactly for its period.
+struct DriveModel {
+  bool reverse = false;    // v in [-v_max, v_max]; else [0, v_max]
+  double tau_v = 0.0;      // first-order lag of the executed v behind the command, s (0: none)
+  double tau_omega = 0.0;  // the same for omega
+  int latency = 0;         // control periods between a command and the start of its execution
+  // The skid's effective wheel separation over the one the drive controller assumes: the
+  // executed omega is the tracked omega / slip (1: turns as commanded).
+  double slip = 1.0;
+  bool ideal() const { return !reverse && tau_v == 0.0 && tau_omega == 0.0 && latency == 0 && slip == 1.0; }
+};
+constexpr int kMaxLatency = 16;  // control periods
 
 // Physical robot and sensor geometry; defaults from docs/sim.md.
 struct RobotConfig {
@@ -27,6 +42,8 @@ struct RobotConfig {
   double v_accel = HUGE_VAL;     // units/s^2
   double omega_accel = HUGE_VAL; // rad/s^2
   LaserConfig laser;             // off by default: the three rays
+  Footprint footprint;           // the body that collides: the disc of `radius` by default
+  DriveModel drive;              // the ideal drive by default
   // The fuzzy controllers' speed law for this episode (FuzzyController's SpeedLaw), so a
   // robot preset or a tuning run can set it for controllers read from .fis files (which do
   // not carry it); NaN = each controller's own. Other controllers ignore them.

@@ -110,9 +110,10 @@ VectorEnv::VectorEnv(std::vector<Map> maps, const EpisodeOptions& options, const
                                 std::to_string(threads));
   validate_options(options_);
   validate_reward(reward_);
-  if (include_scan_ && !options_.robot.laser.enabled())
+  const int scan_beams = make_sensor(options_.robot)->scan_beams();
+  if (include_scan_ && scan_beams == 0)
     throw std::invalid_argument("include_scan: needs the laser (robot.laser.beams > 0)");
-  if (include_scan_) obs_dim_ = kObsDim + options_.robot.laser.beams;
+  if (include_scan_) obs_dim_ = kObsDim + scan_beams;
   for (std::size_t m = 0; m < maps_.size(); ++m) {
     try {
       validate_map(maps_[m]);
@@ -165,7 +166,7 @@ void VectorEnv::reset_one(int i, std::uint64_t seed, int map, float* obs_row) {
   e.pending_reset = e.reported = false;
   const Observation& obs = e.stepper.observe();
   e.remaining = obs.distance_goal;
-  write_obs(obs, obs_row, include_scan_, options_.robot.laser.range);
+  write_obs(obs, obs_row, include_scan_, e.stepper.sensor().scan_range());
 }
 
 void VectorEnv::reset(const std::int64_t* ids, std::size_t n, const std::uint64_t* seeds, const std::int64_t* maps,
@@ -252,7 +253,8 @@ void VectorEnv::step_block(int block, const float* actions, const StepOutput& ou
     world.set_time(e.time);
     const float* a = actions + static_cast<std::size_t>(i) * 2;
     Command cmd;
-    cmd.v = 0.5 * (clip_unit(a[0]) + 1.0) * robot.v_max;
+    // With reverse the whole [-1, 1] spans [-v_max, v_max]; else [0, v_max].
+    cmd.v = robot.drive.reverse ? clip_unit(a[0]) * robot.v_max : 0.5 * (clip_unit(a[0]) + 1.0) * robot.v_max;
     cmd.omega = clip_unit(a[1]) * robot.omega_max;
     const double before = e.distance;
     // An episode over at its reset (the disc overlaps an obstacle at the start) is
@@ -267,7 +269,7 @@ void VectorEnv::step_block(int block, const float* actions, const StepOutput& ou
     else if (e.d_start > 0)
       r += reward_.progress * (before - e.distance) / e.d_start;
     e.remaining = obs.distance_goal;
-    write_obs(obs, obs_row, include_scan_, options_.robot.laser.range);
+    write_obs(obs, obs_row, include_scan_, e.stepper.sensor().scan_range());
     if (e.stepper.done()) {
       const EpisodeResult& res = e.stepper.result();
       out.terminated[i] = res.outcome != Outcome::Timeout;

@@ -100,7 +100,8 @@ class VectorEnv {
   void reset(const std::int64_t* ids, std::size_t n, const std::uint64_t* seeds,
              const std::int64_t* maps, float* obs);
   // Advances every environment one control period with actions (N x 2, normalised: v =
-  // (a0 + 1) / 2 * v_max, omega = a1 * omega_max, each clipped to [-1, 1]; NaN reads 0 of the
+  // (a0 + 1) / 2 * v_max (a0 * v_max with the drive's reverse), omega = a1 * omega_max, each
+  // clipped to [-1, 1]; NaN reads 0 of the
   // clipped range's midpoint, i.e. a = 0). Allocates nothing; throws only on an internal error
   // (after every block has finished its step).
   void step(const float* actions, const StepOutput& out);

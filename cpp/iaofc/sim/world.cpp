@@ -434,6 +434,47 @@ struct World::Impl {
     return false;
   }
 
+  // Is any of the placed boxes overlapping a static candidate or a moving obstacle?
+  bool boxes_overlap(const PlacedBox* boxes, int n, const Pose& q, double sin_t, double cos_t,
+                     const Footprint& fp) const {
+    for (b2Fixture* f : candidates) {
+      const Piece& p = piece_of(f);
+      for (int k = 0; k < n; ++k)
+        if (p.is_circle ? box_overlaps_circle(boxes[k], p.center, p.radius)
+                        : box_overlaps_convex(boxes[k], p.poly.data(), p.normals.data(), static_cast<int>(p.poly.size())))
+          return true;
+    }
+    for (const Moving& m : moving) {
+      for (int k = 0; k < n; ++k) {
+        // The box in the obstacle's frame (its pieces are relative to its reference point).
+        const PlacedBox b = place_box(fp.boxes[static_cast<std::size_t>(k)], q.x - m.pos.x, q.y - m.pos.y, sin_t, cos_t);
+        for (const Piece& p : m.pieces)
+          if (p.is_circle ? box_overlaps_circle(b, p.center, p.radius)
+                          : box_overlaps_convex(b, p.poly.data(), p.normals.data(), static_cast<int>(p.poly.size())))
+            return true;
+      }
+    }
+    return false;
+  }
+
+  // The footprint's boxes at q; true if one leaves the map, else whether one overlaps.
+  bool body_hits(const Pose& q, double sin_t, double cos_t, const Footprint& fp) const {
+    PlacedBox boxes[kMaxBodyBoxes];
+    for (int k = 0; k < fp.count; ++k) {
+      boxes[k] = place_box(fp.boxes[static_cast<std::size_t>(k)], q.x, q.y, sin_t, cos_t);
+      if (box_leaves(boxes[k], map.width, map.height)) return true;
+    }
+    return boxes_overlap(boxes, fp.count, q, sin_t, cos_t, fp);
+  }
+
+  // The static candidates a body of circumradius r can touch within `reach` of c.
+  void query_around(Vec2 c, double reach) const {
+    b2AABB box;
+    box.lowerBound = to_b2({c.x - reach, c.y - reach});
+    box.upperBound = to_b2({c.x + reach, c.y + reach});
+    query(box);
+  }
+
   void place_moving(double t) {
     for (std::size_t j = 0; j < moving.size(); ++j) {
       Moving& m = moving[j];
@@ -658,9 +699,17 @@ bool World::disc_collides(Vec2 c, double r) const {
   return w.overlaps(c, r, true);
 }
 
+bool World::body_collides(const Pose& q, const RobotConfig& robot) const {
+  if (robot.footprint.is_disc()) return disc_collides({q.x, q.y}, robot.radius);
+  const Impl& w = *impl_;
+  w.query_around({q.x, q.y}, robot.footprint.circumradius());
+  return w.body_hits(q, std::sin(q.theta), std::cos(q.theta), robot.footprint);
+}
+
 double World::sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
                              double substep_fraction, Pose* end, HeadingTrig* trig) const {
   Impl& w = *impl_;
+  if (!robot.footprint.is_disc()) return sweep_boxes(q, v, omega, robot, substep_fraction, end, trig);
   const double r = robot.radius, dt = robot.dt;
   const double travel = std::abs(v) * dt;
   double obstacle_travel = 0.0;
@@ -699,6 +748,38 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   }
   if (!w.moving.empty()) w.place_moving(t0);
   // The loop ends at its last sub-step (s = n / n = 1 exactly) when nothing is hit.
+  if (end) *end = p;
+  if (trig) *trig = last;
+  return hit;
+}
+
+// A footprint of boxes: the disc's sweep with the heading and the body's farthest point.
+double World::sweep_boxes(const Pose& q, double v, double omega, const RobotConfig& robot, double substep_fraction,
+                          Pose* end, HeadingTrig* trig) const {
+  Impl& w = *impl_;
+  const Footprint& fp = robot.footprint;
+  const double dt = robot.dt, rc = fp.circumradius();
+  const double travel = std::abs(v) * dt;
+  double obstacle_travel = 0.0;
+  for (const Impl::Moving& m : w.moving) obstacle_travel = std::max(obstacle_travel, m.max_speed * dt);
+  // Any body point moves at most |v| + |omega| rc per second (rotation about the centre).
+  const double point_travel = travel + std::abs(omega) * dt * rc;
+  const double step_len = std::max(1e-6, substep_fraction * robot.radius);
+  const int n = static_cast<int>(std::clamp(std::ceil((point_travel + obstacle_travel) / step_len), 1.0, 1e9));
+  w.query_around({q.x, q.y}, rc + travel);
+  const double t0 = w.time;
+  const double sin_q = std::sin(q.theta), cos_q = std::cos(q.theta);
+  HeadingTrig last;
+  double hit = -1.0;
+  Pose p = q;
+  for (int k = 1; k <= n && hit < 0; ++k) {
+    const double s = static_cast<double>(k) / n;
+    p = integrate_unicycle(q, sin_q, cos_q, v, omega, s * dt, &last);
+    if (!w.moving.empty()) w.place_moving(t0 + s * dt);
+    const double sn = last.valid ? last.sin : std::sin(p.theta), cs = last.valid ? last.cos : std::cos(p.theta);
+    if (w.body_hits(p, sn, cs, fp)) hit = s;
+  }
+  if (!w.moving.empty()) w.place_moving(t0);
   if (end) *end = p;
   if (trig) *trig = last;
   return hit;

@@ -75,6 +75,9 @@ class World {
 
   // Does a disc of radius r at c overlap an obstacle or leave the map (current time)?
   bool disc_collides(Vec2 c, double r) const;
+  // Does the robot's body at q (robot.footprint; the disc of robot.radius for the disc) overlap
+  // an obstacle or leave the map (current time)?
+  bool body_collides(const Pose& q, const RobotConfig& robot) const;
   // Swept test over one control period starting at the current time: the disc moving
   // along the arc (v, omega) for robot.dt while the dynamic obstacles move too, checked at
   // sub-steps no longer than substep_fraction * radius of relative motion. Returns the
@@ -83,6 +86,9 @@ class World {
   // the pose the sweep computed there (the same bits), so the caller need not integrate again.
   // trig: in, sin and cos of q.theta if trig->of(q.theta); out, those of end->theta when the
   // sweep computed them (else not valid).
+  // A footprint of boxes is swept the same way with its heading: sub-steps no longer than
+  // substep_fraction * radius of any body point's motion (|v| + |omega| * circumradius) plus the
+  // obstacles' (so a body point moves at most that far between two tests).
   double sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
                         double substep_fraction = 0.25, Pose* end = nullptr, HeadingTrig* trig = nullptr) const;
   // Distance from the disc's rim to the nearest obstacle or map edge (current time);
@@ -106,6 +112,8 @@ class World {
                                     double inflation_weight = 0.0) const;
 
  private:
+  double sweep_boxes(const Pose& q, double v, double omega, const RobotConfig& robot, double substep_fraction,
+                     Pose* end, HeadingTrig* trig) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -12,6 +12,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from ..sim.episode import DEFAULT_MAX_STEPS
+from ..sim.episode import ROBOT_PRESETS
 from ..sim.vector_env import METRIC_NAMES, OBS_NAMES, OUTCOMES, VectorStepper, resolve_maps
 
 __all__ = ["NavigationEnv", "NavigationVectorEnv", "make_barn_env", "make_barn_vector_env",
@@ -19,7 +20,7 @@ __all__ = ["NavigationEnv", "NavigationVectorEnv", "make_barn_env", "make_barn_v
 
 SENSORS = ("rays", "laser")
 GUIDANCES = ("goal", "path")
-ROBOTS = ("paper", "jackal")  # iaofc.sim.ROBOT_PRESETS
+ROBOTS = tuple(ROBOT_PRESETS)  # their one definition: robot_presets.cpp
 _PENDING: dict[str, set[str]] = {"sensor": set(), "guidance": set(), "robot": set()}
 
 _OBS_LOW = np.array([0, 0, 0, -1, 0, -1], np.float32)
@@ -45,7 +46,6 @@ class _Config:
                  include_scan: Any, laser: Any, options: dict):
         self.robot = _choice("robot", robot, ROBOTS)
         if sensor is None:  # the robot's own: the paper's three rays, the Jackal's laser
-            from ..sim.episode import ROBOT_PRESETS
             sensor = ROBOT_PRESETS[self.robot].get("sensor", "rays")
         self.sensor = _choice("sensor", sensor, SENSORS)
         self.guidance = _choice("guidance", guidance, GUIDANCES)

@@ -18,33 +18,44 @@ __all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_option
            "ROBOT_PRESETS"]
 
 _ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v_accel", "omega_accel",
-          "slow_distance", "min_fraction")
+          "slow_distance", "min_fraction", "tau_v", "tau_omega", "slip")
+_DRIVE_FLAGS = ("reverse", "latency")  # RobotConfig's bool and int drive options
+_EPISODE_NUMBERS = ("clock_distance",)
 _NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}
 _EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction", "trace_scan")
 _LASER = {"beams": "beams", "fov_deg": "fov_deg", "laser_range": "range", "laser_offset": "offset",
           "sector_deg": "sector_deg"}
 _GUIDANCE = ("lookahead", "path_margin", "path_resolution", "path_inflation", "path_inflation_weight")
-_CHOICES = {"robot": None, "sensor": ("rays", "laser"), "guidance": ("goal", "path"), "cost": ("paper", "barn")}
-OPTION_NAMES = (*_CHOICES, *_ROBOT, *_NOISE, *_EPISODE, *_LASER, *_GUIDANCE)
+_CHOICES = {"robot": None, "sensor": ("rays", "laser"), "guidance": ("goal", "path"), "cost": ("paper", "barn"),
+            "footprint": ("disc", "jackal")}
+OPTION_NAMES = (*_CHOICES, *_ROBOT, *_DRIVE_FLAGS, *_NOISE, *_EPISODE, *_EPISODE_NUMBERS, *_LASER, *_GUIDANCE)
 
-# Robot presets (docs/sim.md, "The Jackal preset"): keyword options that other keywords
-# override. "paper" is the paper's robot (every default). "jackal" is BARN's Clearpath
-# Jackal as a disc: the circumscribed disc of its 0.42 x 0.33 m footprint (safe: it never
-# under-reports a contact), 2 m/s, the Hokuyo UST-10LX at its front mount (270 deg, 1081
-# beams, 30 m), 20 Hz control, the BARN baseline's acceleration limits, BARN's 1 m success
-# radius and 100 s timeout.
-ROBOT_PRESETS: dict[str, dict[str, Any]] = {
-    "paper": {},
-    "jackal": {
-        "radius": 0.267, "v_max": 2.0, "omega_max": 2.0, "dt": 0.05,
-        "v_accel": 10.0, "omega_accel": 20.0,
-        "ray_range": 2.5, "ray_angle_deg": 45.0,
-        "sensor": "laser", "beams": 1081, "fov_deg": 270.0, "laser_range": 30.0, "laser_offset": 0.12,
-        "noise_sigma": 0.008,
-        "goal_tolerance": 1.0, "max_steps": round(100.0 / 0.05),  # BARN's 100 s at 20 Hz
-        "lookahead": 1.5, "path_margin": 0.05, "path_resolution": 0.05,
-    },
-}
+
+
+def _same(a: Any, b: Any) -> bool:
+    return a == b or (isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b))
+
+
+def _preset_keywords(native: Any) -> dict[str, Any]:
+    """The keyword options that differ from the defaults in a native preset's EpisodeOptions."""
+    d = _sim.EpisodeOptions()
+    pairs = [(k, getattr(native.robot, k), getattr(d.robot, k)) for k in (*_ROBOT, *_DRIVE_FLAGS, "footprint")]
+    pairs += [(k, getattr(native.robot.laser, a), getattr(d.robot.laser, a)) for k, a in _LASER.items()]
+    pairs += [(k, getattr(native.noise, a), getattr(d.noise, a)) for k, a in _NOISE.items()]
+    pairs += [(k, getattr(native, k), getattr(d, k)) for k in (*_EPISODE, *_EPISODE_NUMBERS, *_GUIDANCE)]
+    out: dict[str, Any] = {k: v for k, v, dv in pairs if not _same(v, dv)}
+    if native.robot.laser.beams > 0:
+        out["sensor"] = "laser"
+    return out
+
+
+# Robot presets (docs/sim.md, "Robot presets"): keyword options that other keywords override,
+# read from their one definition in C++ (robot_presets.cpp): "paper" (every default), "jackal"
+# (BARN's Jackal as a disc with an ideal drive, as the BARN protocol runs it), "jackal_challenge"
+# (the Jackal as the challenge runs it: its chassis and wheels, drive, UST-10 and clock).
+ROBOT_PRESETS: dict[str, dict[str, Any]] = {name: _preset_keywords(o) for name, _, o in _sim.robot_presets()}
+#: One line on each preset.
+ROBOT_DESCRIPTIONS: dict[str, str] = {name: text for name, text, _ in _sim.robot_presets()}
 #: The simulator's timeout (steps), from its one definition in C++ (EpisodeOptions).
 DEFAULT_MAX_STEPS: int = int(_sim.EpisodeOptions().max_steps)
 _DEFAULT_BEAMS = 1081  # sensor="laser" without beams: the UST-10's count
@@ -62,7 +73,7 @@ def _resolve(options: dict) -> dict:
     if not isinstance(robot, str) or robot not in ROBOT_PRESETS:
         raise ValueError(f"robot: expected one of {', '.join(ROBOT_PRESETS)}, got {robot!r}")
     merged = {**ROBOT_PRESETS[robot], **{k: v for k, v in options.items() if k != "robot"}}
-    for k in ("sensor", "guidance", "cost"):
+    for k in ("sensor", "guidance", "cost", "footprint"):
         if k in merged and (not isinstance(merged[k], str) or merged[k] not in (_CHOICES[k] or ())):
             raise ValueError(f"{k}: expected one of {', '.join(_CHOICES[k])}, got {merged[k]!r}")
     if merged.get("sensor", "rays") == "rays":
@@ -83,8 +94,11 @@ def _resolve(options: dict) -> dict:
 def episode_options(seed: int = 0, **options: Any) -> Any:
     """Native EpisodeOptions from keyword options (names in OPTION_NAMES; TypeError otherwise).
 
-    ``robot`` ("paper" or "jackal", see ROBOT_PRESETS) sets a preset that the other keywords
-    override; ``sensor`` is "rays" (the paper's three rays) or "laser" (beams, fov_deg,
+    ``robot`` ("paper", "jackal" or "jackal_challenge", see ROBOT_PRESETS) sets a preset that the
+    other keywords override; ``footprint`` is "disc" (the disc of ``radius``) or "jackal" (its
+    chassis and wheels, swept with the heading); the drive: ``reverse``, ``tau_v``, ``tau_omega``,
+    ``latency`` (control periods), ``slip``; ``clock_distance`` starts the clock (and the time
+    limit) once the robot is that far from its start; ``sensor`` is "rays" (the paper's three rays) or "laser" (beams, fov_deg,
     laser_range, laser_offset, sector_deg); ``guidance`` is "goal" or "path" (lookahead,
     path_margin, path_resolution, path_inflation, path_inflation_weight); ``cost`` is "paper" (the paper's cost) or "barn" (BARN's
     metric as a cost, docs/barn.md). docs/sim.md has them all."""
@@ -96,7 +110,7 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     if sensor == "laser":
         options.setdefault("beams", _DEFAULT_BEAMS)
     for k, v in options.items():
-        if k in ("clearance", "trace_scan"):
+        if k in ("clearance", "trace_scan", "reverse"):
             if not isinstance(v, bool):
                 raise TypeError(f"option {k!r} expects a bool, got {v!r}")
         elif k == "beams":
@@ -104,15 +118,25 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
                 raise TypeError(f"option 'beams' expects an int, got {v!r}")
             if not 1 <= v <= 100000:
                 raise ValueError(f"beams: must be in [1, 100000], got {v}")
-        elif k == "max_steps":
+        elif k in ("max_steps", "latency"):
             if not isinstance(v, (int, np.integer)) or isinstance(v, bool):
-                raise TypeError(f"option 'max_steps' expects an int, got {v!r}")
+                raise TypeError(f"option {k!r} expects an int, got {v!r}")
+        elif k == "footprint":
+            pass  # a choice, checked by name above
         elif not isinstance(v, (int, float, np.integer, np.floating)) or isinstance(v, bool):
             raise TypeError(f"option {k!r} expects a number, got {v!r}")
         if k in _ROBOT:
             r = o.robot
             setattr(r, k, to_float(v))
             o.robot = r
+        elif k in _DRIVE_FLAGS or k == "footprint":
+            if k == "latency" and not 0 <= v <= 16:
+                raise ValueError(f"latency: must be in [0, 16] control periods, got {v}")
+            r = o.robot
+            setattr(r, k, v if k != "latency" else int(v))
+            o.robot = r
+        elif k in _EPISODE_NUMBERS:
+            setattr(o, k, to_float(v))
         elif k in _LASER:
             r = o.robot
             las = r.laser
@@ -184,7 +208,8 @@ def _map(m: Any) -> Map:
 def run_episode(map: Any, controller: Any, seed: int = 0, trace: bool = False, **robot_options: Any) -> Episode:
     """Run one episode of ``controller`` (a FuzzySystem, FuzzyController, DWA, APF or PolicyController) on ``map``
     (a Map, built-in name, path or dict). ``seed`` keys the sensor noise. Options: robot
-    ("paper", "jackal"), sensor ("rays", "laser"), guidance ("goal", "path"), radius, v_max,
+    ("paper", "jackal", "jackal_challenge"), sensor ("rays", "laser"), guidance ("goal", "path"),
+    footprint ("disc", "jackal"), reverse, tau_v, tau_omega, latency, slip, clock_distance, radius, v_max,
     omega_max, dt, v_accel, omega_accel, ray_range, ray_angle_deg, beams, fov_deg, laser_range,
     laser_offset, sector_deg, noise_sigma, dropout, goal_tolerance, max_steps, clearance,
     substep_fraction, lookahead, path_margin, path_resolution, trace_scan, cost ("paper",

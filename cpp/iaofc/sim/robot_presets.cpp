@@ -1,0 +1,84 @@
+#include "iaofc/sim/robot_presets.hpp"
+
+#include <stdexcept>
+
+namespace iaofc::sim {
+namespace {
+
+// What both Jackals share: 20 Hz control, the fuzzy inputs' 2.5 m reading range, BARN's 1 m
+// success radius and 100 s limit, the path guidance's lengths in metres.
+EpisodeOptions jackal_common() {
+  EpisodeOptions o;
+  RobotConfig& r = o.robot;
+  r.radius = 0.267;
+  r.v_max = 2.0;
+  r.dt = 0.05;
+  r.ray_range = 2.5;
+  r.ray_angle_deg = 45.0;
+  r.laser.fov_deg = 270.0;
+  r.laser.range = 30.0;
+  o.goal_tolerance = 1.0;
+  o.max_steps = 2000;  // 100 s at 20 Hz
+  o.guidance.lookahead = 1.5;
+  o.guidance.margin = 0.05;
+  o.guidance.resolution = 0.05;
+  return o;
+}
+
+std::vector<RobotPreset> make_presets() {
+  std::vector<RobotPreset> out;
+  out.push_back({"paper", "the paper's robot: a disc of radius 5, 30 units/s, 2 rad/s, three rays", EpisodeOptions{}});
+
+  EpisodeOptions j = jackal_common();
+  // The circumscribed disc of a 0.42 x 0.33 m footprint, the move_base baseline's speed
+  // limits (omega 2 rad/s, 10 m/s^2, 20 rad/s^2), a 1081-beam laser 0.12 m ahead, 2 cm noise.
+  j.robot.omega_max = 2.0;
+  j.robot.v_accel = 10.0;
+  j.robot.omega_accel = 20.0;
+  j.robot.laser.beams = 1081;
+  j.robot.laser.offset = 0.12;
+  j.noise.sigma = 0.008;  // 2 cm over ray_range 2.5
+  out.push_back({"jackal", "BARN's Jackal as a 0.267 m disc with an ideal drive and 1081 beams (iaofc's BARN protocol)", j});
+
+  EpisodeOptions c = jackal_common();
+  RobotConfig& r = c.robot;
+  r.footprint = jackal_footprint();  // the URDF's chassis and wheels
+  // control.yaml's diff-drive limits; reverse allowed.
+  r.omega_max = 4.0;
+  r.v_accel = 20.0;
+  r.omega_accel = 25.0;
+  r.drive.reverse = true;
+  // Velocity tracking (docs/sim.md, "Drive": the defaults' reasons): 0.1 s lags, one period of
+  // latency, turns as commanded (the controller's wheel_separation_multiplier compensates the skid).
+  r.drive.tau_v = 0.1;
+  r.drive.tau_omega = 0.1;
+  r.drive.latency = 1;
+  r.drive.slip = 1.0;
+  // The simulated Hokuyo UST-10: 720 beams over 270 degrees, 30 m, sigma 1 mm, 0.055 m ahead.
+  r.laser.beams = 720;
+  r.laser.offset = 0.055;
+  c.noise.sigma = 0.001 / 2.5;  // 1 mm over ray_range
+  c.clock_distance = 0.1;       // run.py
+  out.push_back({"jackal_challenge",
+                 "BARN's Jackal as the challenge runs it: chassis and wheels, control.yaml's drive limits with "
+                 "lag and latency, the UST-10 (720 beams, 1 mm), the clock from 0.1 m", c});
+  return out;
+}
+
+}  // namespace
+
+const std::vector<RobotPreset>& robot_presets() {
+  static const std::vector<RobotPreset> presets = make_presets();
+  return presets;
+}
+
+const RobotPreset& robot_preset(const std::string& name) {
+  std::string names;
+  for (const RobotPreset& p : robot_presets()) {
+    if (p.name == name) return p;
+    names += (names.empty() ? "" : ", ") + p.name;
+  }
+  throw std::invalid_argument("robot: expected one of " + names + ", got '" + name + "'");
+}
+
+}  // namespace iaofc::sim
