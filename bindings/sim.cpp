@@ -345,7 +345,9 @@ void init_sim(nb::module_ m) {
       .def_prop_rw("latency", [](const RobotConfig& r) { return r.drive.latency; },
                    [](RobotConfig& r, int v) { r.drive.latency = v; })
       .def_prop_rw("slip", [](const RobotConfig& r) { return r.drive.slip; },
-                   [](RobotConfig& r, double v) { r.drive.slip = v; });
+                   [](RobotConfig& r, double v) { r.drive.slip = v; })
+      .def_rw("sensor_hz", &RobotConfig::sensor_hz,
+              "The sensor's rate (readings at k / sensor_hz, the controller seeing the latest); 0: every control step.");
   nb::class_<LaserConfig>(m, "LaserConfig")
       .def(nb::init<>())
       .def_rw("beams", &LaserConfig::beams)

@@ -163,11 +163,13 @@ def _arc(q, v, w, t):
 def test_box_sweeps_against_densely_sampled_poses():
     rng = np.random.default_rng(11)
     size = (6.0, 6.0)
-    step = 0.25 * 0.267  # the sweep's sub-step length (substep_fraction * radius)
+    frac = 0.05  # sub-steps of 0.05 * radius = 1.3 cm: shorter than the wheels' half-width (2 cm)
+    step = frac * 0.267  # the sweep's sub-step length (substep_fraction * radius)
     boxes = _robot("jackal").footprint_boxes
-    eroded = [(x, y, hx - step, hy - step) for x, y, hx, hy in boxes if hx > step and hy > step]
+    eroded = [(x, y, hx - step, hy - step) for x, y, hx, hy in boxes]
+    assert min(min(b[2], b[3]) for b in eroded) > 0  # every box, the wheels too
     checked_hits = checked_free = 0
-    for trial in range(8):
+    for _ in range(8):
         circles = [(rng.uniform(0.5, 5.5, 2), rng.uniform(0.05, 0.3)) for _ in range(10)]
         polys = []
         for _ in range(4):  # convex quadrilaterals (rotated rectangles)
@@ -187,7 +189,7 @@ def test_box_sweeps_against_densely_sampled_poses():
                 continue
             assert not w.body_collides(q, robot)
             v, om = rng.uniform(-2, 2), rng.uniform(-4, 4)
-            hit, end = w.sweep_collides(q, v, om, robot)
+            hit, end = w.sweep_collides(q, v, om, robot, frac)
             dense = [_arc(q, v, om, t) for t in np.linspace(0, robot.dt, 200)]
             if hit >= 0:  # the reference agrees at the sub-step the sweep stopped at
                 assert _ref_overlaps(boxes, end, circles, polys, size)
@@ -273,3 +275,40 @@ def test_laser_preset_episode_runs_with_every_controller():
     for c in (sim.DWA(), sim.APF(), sim.FuzzyController(__import__("iaofc.fuzzy", fromlist=["x"]).paper_controller(1))):
         e = sim.run_episode(m, c, robot="jackal_challenge", max_steps=200)
         assert e.outcome in ("goal", "collision", "timeout") and e.steps >= 1
+
+
+# ---------------------------------------------------------------- sensor rate
+
+
+def _laser_trace(sensor_hz, steps=12):
+    m = _gap_map(0.6)
+    pol = sim.PolicyController(lambda obs: np.tile(np.float32([0.2, 0.6]), (obs.shape[0], 1)), name="const")
+    e = sim.run_episode(m, pol, trace=True, max_steps=steps, sensor="laser", beams=90, laser_range=5.0,
+                        laser_offset=0.055, radius=0.267, v_max=1.0, omega_max=2.0, dt=0.05, ray_range=2.5,
+                        goal_tolerance=0.5, trace_scan=True, sensor_hz=sensor_hz)
+    return m, e
+
+
+def test_a_50hz_scan_at_20hz_control_is_taken_on_the_arc_where_the_robot_was():
+    m, e = _laser_trace(50.0)
+    w = _sim.World(m.native)
+    r = episode_options(0, sensor="laser", beams=90, laser_range=5.0, laser_offset=0.055, radius=0.267,
+                        ray_range=2.5).robot
+    tr, dt = e.trace, 0.05
+    scans = np.asarray(tr["scan"]).reshape(e.steps, 90)
+    for k in range(1, e.steps):
+        ts = math.floor(k * dt * 50 + 1e-9) / 50  # the latest tick at or before k dt
+        q0 = (tr["x"][k - 1], tr["y"][k - 1], tr["theta"][k - 1])
+        q = _arc(q0, tr["v"][k - 1], tr["omega"][k - 1], ts - (k - 1) * dt)
+        want = np.asarray(w.scan(q, r)[0])
+        np.testing.assert_allclose(scans[k], want, rtol=0, atol=1e-9)
+    # Some of those scans were taken before the control step (0.04 s for the step at 0.05 s).
+    assert not np.allclose(scans[1], np.asarray(w.scan((tr["x"][1], tr["y"][1], tr["theta"][1]), r)[0]))
+
+
+def test_a_slower_sensor_repeats_its_reading():
+    _, e = _laser_trace(10.0)  # a scan every other control step
+    scans = np.asarray(e.trace["scan"]).reshape(e.steps, 90)
+    for k in range(0, e.steps - 1, 2):
+        assert np.array_equal(scans[k], scans[k + 1])
+    assert not np.array_equal(scans[0], scans[2])

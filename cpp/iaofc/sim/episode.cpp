@@ -79,6 +79,8 @@ void validate_options(const EpisodeOptions& o) {
   require(d.latency >= 0 && d.latency <= kMaxLatency, "latency", d.latency, "in [0, 16] control periods");
   require(std::isfinite(d.slip) && d.slip > 0, "slip", d.slip, "> 0");
   require(std::isfinite(o.clock_distance) && o.clock_distance >= 0, "clock_distance", o.clock_distance, ">= 0");
+  require(std::isfinite(r.sensor_hz) && r.sensor_hz >= 0 && r.sensor_hz <= 1e6, "sensor_hz", r.sensor_hz,
+          "in [0, 1e6] (0: a reading every control step)");
   const GuidanceOptions& g = o.guidance;
   require(std::isnan(g.lookahead) || (std::isfinite(g.lookahead) && g.lookahead > 0), "lookahead", g.lookahead, "> 0");
   require(std::isnan(g.margin) || (std::isfinite(g.margin) && g.margin >= 0), "path_margin", g.margin, ">= 0");
@@ -241,6 +243,8 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
   mean_v_ = dm.tau_v > 0 ? 1.0 - dm.tau_v / o.robot.dt * lag_v_ : 1.0;
   mean_omega_ = dm.tau_omega > 0 ? 1.0 - dm.tau_omega / o.robot.dt * lag_omega_ : 1.0;
   clock_step_ = o.clock_distance > 0 ? -1 : 0;
+  last_tick_ = -1;
+  last_scan_ = nullptr;
   clearance_hint_ = ClearanceHint{};
   trig_ = HeadingTrig{};
   min_clear_ = std::numeric_limits<double>::infinity();
@@ -274,7 +278,35 @@ const Observation& EpisodeStepper::observe() {
   sense.step = static_cast<std::uint64_t>(step_);
   sense.ray_range = robot.ray_range;
   sense.trig = &trig_;
-  sensor_->sense(*world_, q_, sense, obs);
+  if (robot.sensor_hz > 0) {
+    // The latest reading at or before t, at tick k = floor(t * sensor_hz); a new one lies in
+    // (t - dt, t], on the last period's arc (the noise keyed by the tick).
+    const long long tick = static_cast<long long>(std::floor(t * robot.sensor_hz + 1e-9));
+    if (tick == last_tick_) {
+      obs.rays = last_rays_;
+      obs.scan = last_scan_;
+    } else {
+      sense.step = static_cast<std::uint64_t>(tick);
+      const double ts = static_cast<double>(tick) / robot.sensor_hz;
+      const double into = ts - (t - robot.dt);
+      if (step_ == 0 || !(into < robot.dt)) {
+        sensor_->sense(*world_, q_, sense, obs);
+      } else {
+        const Pose qs = integrate_unicycle(period_q_, period_v_, period_w_, std::max(0.0, into));
+        HeadingTrig trig;
+        sense.trig = &trig;
+        const double now = world_->time();
+        world_->set_time(std::max(0.0, ts));
+        sensor_->sense(*world_, qs, sense, obs);
+        world_->set_time(now);
+      }
+      last_tick_ = tick;
+      last_rays_ = obs.rays;
+      last_scan_ = obs.scan;
+    }
+  } else {
+    sensor_->sense(*world_, q_, sense, obs);
+  }
   const Vec2 to_goal = obs.goal - Vec2{q_.x, q_.y};
   obs.angle_goal = -wrap_angle(std::atan2(to_goal.y, to_goal.x) - q_.theta) / kPi;
   // With a path: the share of the path still ahead of the robot's progress.
@@ -328,6 +360,9 @@ bool EpisodeStepper::step(const Command& cmd) {
   Pose end;
   const double hit = world.sweep_collides(q_, v_run, w_run, robot, o_.substep_fraction, &end, &trig_);
   const double frac = hit < 0 ? 1.0 : hit;
+  period_q_ = q_;
+  period_v_ = v_run;
+  period_w_ = w_run;
   q_ = end;
   res_.path_length += std::abs(v_run) * frac * robot.dt;
   sum_heading_ += std::abs(w_run) * frac * robot.dt;

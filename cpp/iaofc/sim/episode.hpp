@@ -153,6 +153,13 @@ class EpisodeStepper {
   double lag_v_ = 0.0, lag_omega_ = 0.0;  // the lags' per-period factors (1 - exp(-dt / tau))
   double mean_v_ = 1.0, mean_omega_ = 1.0;  // and their means' over the period
   int clock_step_ = -1;                     // the step the clock started at (-1: not yet)
+  // With sensor_hz: the last reading's tick, and the last period's start pose and executed motion
+  // (the poses of readings taken during it).
+  long long last_tick_ = -1;
+  RayReadings last_rays_;
+  const LaserScan* last_scan_ = nullptr;
+  Pose period_q_;
+  double period_v_ = 0.0, period_w_ = 0.0;
   double min_clear_ = 0.0, sum_clear_ = 0.0, sum_heading_ = 0.0, sum_domega_ = 0.0;
   int step_ = 0;
   bool done_ = true, observed_ = false, finished_ = false;

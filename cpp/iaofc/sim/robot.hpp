@@ -44,6 +44,9 @@ struct RobotConfig {
   LaserConfig laser;             // off by default: the three rays
   Footprint footprint;           // the body that collides: the disc of `radius` by default
   DriveModel drive;              // the ideal drive by default
+  // The sensor's rate: a reading every 1 / sensor_hz s (at k / sensor_hz), the controller seeing
+  // the latest one, taken from the pose the robot had then; 0 = a reading at every control step.
+  double sensor_hz = 0.0;
   // The fuzzy controllers' speed law for this episode (FuzzyController's SpeedLaw), so a
   // robot preset or a tuning run can set it for controllers read from .fis files (which do
   // not carry it); NaN = each controller's own. Other controllers ignore them.

@@ -57,6 +57,7 @@ std::vector<RobotPreset> make_presets() {
   // The simulated Hokuyo UST-10: 720 beams over 270 degrees, 30 m, sigma 1 mm, 0.055 m ahead.
   r.laser.beams = 720;
   r.laser.offset = 0.055;
+  r.sensor_hz = 50.0;  // the UST-10's update rate; control stays at 20 Hz
   c.noise.sigma = 0.001 / 2.5;  // 1 mm over ray_range
   c.clock_distance = 0.1;       // run.py
   out.push_back({"jackal_challenge",

@@ -18,7 +18,7 @@ __all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_option
            "ROBOT_PRESETS"]
 
 _ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v_accel", "omega_accel",
-          "slow_distance", "min_fraction", "tau_v", "tau_omega", "slip")
+          "slow_distance", "min_fraction", "tau_v", "tau_omega", "slip", "sensor_hz")
 _DRIVE_FLAGS = ("reverse", "latency")  # RobotConfig's bool and int drive options
 _EPISODE_NUMBERS = ("clock_distance",)
 _NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}

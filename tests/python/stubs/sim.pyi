@@ -241,6 +241,16 @@ class World:
 
     def disc_collides(self, center: Sequence[float], radius: float) -> bool: ...
 
+    def body_collides(self, pose: Sequence[float], robot: RobotConfig) -> bool:
+        """
+        Does robot's body (its footprint) at pose (x, y, theta) overlap an obstacle or leave the map?
+        """
+
+    def sweep_collides(self, pose: Sequence[float], v: float, omega: float, robot: RobotConfig, substep_fraction: float = 0.25) -> tuple[float, list[float]]:
+        """
+        The collision sweep of one control period (robot.dt) from pose with (v, omega) at the current time: (fraction of dt of the first colliding sub-step or -1, the pose there or at the end).
+        """
+
     def clearance(self, center: Sequence[float], radius: float) -> float: ...
 
     def scan(self, pose: Sequence[float], robot: RobotConfig) -> tuple[NDArray[numpy.float64], NDArray[numpy.float64]]:
@@ -318,6 +328,64 @@ class RobotConfig:
 
     @laser.setter
     def laser(self, arg: LaserConfig, /) -> None: ...
+
+    @property
+    def footprint(self) -> str:
+        """
+        The body that collides: 'disc' (the disc of radius) or 'jackal' (its chassis and four wheels).
+        """
+
+    @footprint.setter
+    def footprint(self, arg: str, /) -> None: ...
+
+    @property
+    def footprint_boxes(self) -> list[list[float]]:
+        """
+        The footprint's boxes (x, y, half_x, half_y) in the robot frame (x ahead); empty for the disc.
+        """
+
+    @property
+    def circumradius(self) -> float:
+        """The farthest point of the body from the centre."""
+
+    @property
+    def reverse(self) -> bool: ...
+
+    @reverse.setter
+    def reverse(self, arg: bool, /) -> None: ...
+
+    @property
+    def tau_v(self) -> float: ...
+
+    @tau_v.setter
+    def tau_v(self, arg: float, /) -> None: ...
+
+    @property
+    def tau_omega(self) -> float: ...
+
+    @tau_omega.setter
+    def tau_omega(self, arg: float, /) -> None: ...
+
+    @property
+    def latency(self) -> int: ...
+
+    @latency.setter
+    def latency(self, arg: int, /) -> None: ...
+
+    @property
+    def slip(self) -> float: ...
+
+    @slip.setter
+    def slip(self, arg: float, /) -> None: ...
+
+    @property
+    def sensor_hz(self) -> float:
+        """
+        The sensor's rate (readings at k / sensor_hz, the controller seeing the latest); 0: every control step.
+        """
+
+    @sensor_hz.setter
+    def sensor_hz(self, arg: float, /) -> None: ...
 
 class LaserConfig:
     def __init__(self) -> None: ...
@@ -434,6 +502,12 @@ class EpisodeOptions:
     def trace_scan(self, arg: bool, /) -> None: ...
 
     @property
+    def clock_distance(self) -> float: ...
+
+    @clock_distance.setter
+    def clock_distance(self, arg: float, /) -> None: ...
+
+    @property
     def guidance(self) -> str: ...
 
     @guidance.setter
@@ -476,6 +550,11 @@ class EpisodeOptions:
     def cost(self, arg: str, /) -> None: ...
 
     def validate(self) -> None: ...
+
+def robot_presets() -> list[tuple[str, str, EpisodeOptions]]:
+    """
+    The named robots (robot_presets.hpp): (name, description, EpisodeOptions with the preset's values).
+    """
 
 class EpisodeResult:
     @property
