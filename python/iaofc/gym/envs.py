@@ -166,8 +166,8 @@ class NavigationEnv(gym.Env):
     controller's inputs (with ``sensor="laser"`` the readings are the scan's three sectors;
     ``include_scan=True`` appends every beam's reading / laser range). ``laser``: a dict of
     laser options (beams=1081, fov_deg=270, range=ray_range, offset=0, sector_deg).
-    Action: Box(2,) in [-1, 1]: v = (a0 + 1) / 2 * v_max, omega =
-    a1 * omega_max (counter-clockwise). terminated on goal or collision, truncated after
+    Action: Box(2,) in [-1, 1]: v = (a0 + 1) / 2 * v_max (a0 * v_max when the robot may reverse,
+    e.g. robot="jackal_challenge"), omega = a1 * omega_max (counter-clockwise). terminated on goal or collision, truncated after
     max_steps steps; the info of the last step holds the episode's metrics (outcome, steps,
     time, path_length, cost, min/mean clearance, smoothness, final_distance, map, episode_seed).
 
