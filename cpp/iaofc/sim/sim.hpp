@@ -2,6 +2,7 @@
 #pragma once
 #include "iaofc/sim/apf.hpp"
 #include "iaofc/sim/batch.hpp"
+#include "iaofc/sim/body.hpp"
 #include "iaofc/sim/controller.hpp"
 #include "iaofc/sim/dwa.hpp"
 #include "iaofc/sim/episode.hpp"
@@ -11,5 +12,7 @@
 #include "iaofc/sim/obstacle_memory.hpp"
 #include "iaofc/sim/random_map.hpp"
 #include "iaofc/sim/robot.hpp"
+#include "iaofc/sim/robot_presets.hpp"
+#include "iaofc/sim/sensor.hpp"
 #include "iaofc/sim/sensors.hpp"
 #include "iaofc/sim/world.hpp"
