@@ -105,6 +105,24 @@ def test_jackal_collides_turning_in_place_028_from_a_wall():
     assert 0 < hit < 1 and 0.3 < end[2] < 1.6  # before the corner would point straight at the wall
 
 
+def _const_episode(m, action, **opts):
+    pol = sim.PolicyController(lambda obs: np.tile(np.float32(action), (obs.shape[0], 1)), name="const")
+    return sim.run_episode(m, pol, max_steps=100, radius=0.267, v_max=1.0, omega_max=2.0, dt=0.05,
+                           goal_tolerance=0.3, **opts)
+
+
+def test_episodes_through_the_gap_and_turning_by_the_wall():
+    gap = _gap_map(0.45)  # start (0.5, 2) heading to the goal (3.7, 2): straight through the gap
+    assert _const_episode(gap, (1.0, 0.0), footprint="jackal").outcome == "goal"
+    assert _const_episode(gap, (1.0, 0.0)).outcome == "collision"
+    wall = load_map({"name": "wall", "size": [4.0, 4.0], "start": [2.0, 2.0, 0.0], "goal": [3.5, 0.5],
+                     "start_goal_clearance": 0.0,
+                     "obstacles": [{"type": "rect", "center": [2.0, 2.33], "size": [3.0, 0.1]}]})
+    spin = (-1.0, 1.0)  # v = 0, omega = omega_max
+    assert _const_episode(wall, spin, footprint="jackal").outcome == "collision"
+    assert _const_episode(wall, spin).outcome == "timeout"
+
+
 # A plain numpy reference: is any body box at pose (x, y, th) overlapping a circle or a convex polygon?
 def _boxes_at(boxes, x, y, th):
     c, s = math.cos(th), math.sin(th)
