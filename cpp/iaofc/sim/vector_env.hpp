@@ -101,8 +101,9 @@ class VectorEnv {
   void reset(const std::int64_t* ids, std::size_t n, const std::uint64_t* seeds,
              const std::int64_t* maps, float* obs);
   // Advances every environment one control period with actions (N x 2, normalised: v =
-  // (a0 + 1) / 2 * v_max, omega = a1 * omega_max, each clipped to [-1, 1], +-inf too; NaN
-  // reads 0, the clipped range's midpoint). Allocates nothing; throws only on an internal error
+  // (a0 + 1) / 2 * v_max (a0 * v_max with the drive's reverse), omega = a1 * omega_max, each
+  // clipped to [-1, 1], +-inf too; NaN reads 0, the clipped range's midpoint, i.e. a = 0).
+  // Allocates nothing; throws only on an internal error
   // (after every block has finished its step).
   void step(const float* actions, const StepOutput& out);
   // The same into the arrays given once to bind_outputs (every pointer non-null; they must

@@ -15,6 +15,7 @@ from gymnasium.vector.utils import batch_space
 
 from .._checks import is_int
 from ..sim.episode import DEFAULT_MAX_STEPS
+from ..sim.episode import ROBOT_PRESETS
 from ..sim.vector_env import METRIC_NAMES, OBS_NAMES, OUTCOMES, VectorStepper, resolve_maps
 
 __all__ = ["NavigationEnv", "NavigationVectorEnv", "make_barn_env", "make_barn_vector_env",
@@ -22,7 +23,7 @@ __all__ = ["NavigationEnv", "NavigationVectorEnv", "make_barn_env", "make_barn_v
 
 SENSORS = ("rays", "laser")
 GUIDANCES = ("goal", "path")
-ROBOTS = ("paper", "jackal")  # iaofc.sim.ROBOT_PRESETS
+ROBOTS = tuple(ROBOT_PRESETS)  # their one definition: robot_presets.cpp
 _PENDING: dict[str, set[str]] = {"sensor": set(), "guidance": set(), "robot": set()}
 
 _OBS_LOW = np.array([0, 0, 0, -1, 0, -1], np.float32)
@@ -48,7 +49,6 @@ class _Config:
                  include_scan: Any, laser: Any, options: dict):
         self.robot = _choice("robot", robot, ROBOTS)
         if sensor is None:  # the robot's own: the paper's three rays, the Jackal's laser
-            from ..sim.episode import ROBOT_PRESETS
             sensor = ROBOT_PRESETS[self.robot].get("sensor", "rays")
         self.sensor = _choice("sensor", sensor, SENSORS)
         self.guidance = _choice("guidance", guidance, GUIDANCES)
@@ -185,8 +185,8 @@ class NavigationEnv(gym.Env):
     controller's inputs (with ``sensor="laser"`` the readings are the scan's three sectors;
     ``include_scan=True`` appends every beam's reading / laser range). ``laser``: a dict of
     laser options (beams=1081, fov_deg=270, range=ray_range, offset=0, sector_deg).
-    Action: Box(2,) in [-1, 1]: v = (a0 + 1) / 2 * v_max, omega =
-    a1 * omega_max (counter-clockwise). terminated on goal or collision, truncated after
+    Action: Box(2,) in [-1, 1]: v = (a0 + 1) / 2 * v_max (a0 * v_max when the robot may reverse,
+    e.g. robot="jackal_challenge"), omega = a1 * omega_max (counter-clockwise). terminated on goal or collision, truncated after
     max_steps steps; the info of the last step holds the episode's metrics (outcome, steps,
     time, path_length, cost, min/mean clearance, smoothness, final_distance, map, episode_seed).
 
