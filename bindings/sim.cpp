@@ -2,6 +2,7 @@
 // [x, y] pairs, traces as numpy arrays) and releases the GIL around episodes; the logic
 // lives in cpp/iaofc/sim and python/iaofc/sim.
 #include <nanobind/stl/unique_ptr.h>
+#include <nanobind/trampoline.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -113,6 +114,164 @@ void need_shape(const A& a, const char* name, std::size_t rows, std::size_t cols
   if (!ok)
     throw std::invalid_argument(std::string(name) + ": expected shape (" + std::to_string(rows) +
                                 (a.ndim() == 2 ? ", " + std::to_string(cols) : std::string()) + ")");
+}
+
+// ---------------------------------------------------------------- controllers written in Python
+// A Python subclass of Controller (iaofc.sim.Controller) drives episodes through this
+// trampoline like a native controller (docs/sim.md, "A controller in Python"; threads:
+// docs/threads.md). Every call into Python takes the GIL (the trampoline's ticket or
+// gil_scoped_acquire), so run_batch's OpenMP threads take turns in the Python parts and run the
+// native parts at once.
+
+// What command() receives: a copy of the step's Observation that owns its scan (a Python
+// controller may keep it after the call).
+struct PyObservation {
+  Observation obs;
+  std::vector<double> scan;
+};
+
+Command to_command(nb::handle r, const std::string& who) {
+  Command c;
+  if (nb::try_cast(r, c)) return c;
+  if (nb::isinstance<nb::sequence>(r) && !nb::isinstance<nb::str>(r)) {
+    const nb::sequence seq = nb::borrow<nb::sequence>(r);
+    const std::size_t n = nb::len(seq);
+    double v = 0.0, w = 0.0;
+    if ((n == 2 || n == 3) && nb::try_cast(seq[0], v) && nb::try_cast(seq[1], w)) {
+      c.v = v;
+      c.omega = w;
+      if (n == 3 && !nb::try_cast(seq[2], c.steer)) c.steer = std::nan("");
+      return c;
+    }
+  }
+  throw nb::type_error(("controller " + who + ": command() must return a Command or (v, omega), got " +
+                        nb::cast<std::string>(nb::repr(r)).substr(0, 80)).c_str());
+}
+
+// Owns one Python controller (a clone) for the C++ side; its calls go to the Python object.
+class PyControllerRef final : public Controller {
+ public:
+  PyControllerRef(nb::object obj, Controller* target) : obj_(std::move(obj)), target_(target) {}
+  ~PyControllerRef() override {
+    nb::gil_scoped_acquire gil;  // destroyed where the GIL is released (a batch's threads)
+    obj_.reset();
+  }
+  void reset(const EpisodeContext& ctx) override { target_->reset(ctx); }
+  Command command(const Observation& obs) override { return target_->command(obs); }
+  std::unique_ptr<Controller> clone() const override { return target_->clone(); }
+  std::string name() const override { return target_->name(); }
+
+ private:
+  nb::object obj_;
+  Controller* target_;
+};
+
+struct PyController : Controller {
+  NB_TRAMPOLINE(Controller);
+  // Not pure in Python: a controller without state needs no reset().
+  void reset(const EpisodeContext& ctx) override {
+    nb::detail::ticket t(nb_trampoline, "reset", nb::detail::str_hash("reset"), false);
+    if (t.key.is_valid()) nb_trampoline.base().attr(t.key)(ctx);
+  }
+  Command command(const Observation& obs) override {
+    nb::detail::ticket t(nb_trampoline, "command", nb::detail::str_hash("command"), true);
+    PyObservation copy{obs, obs.scan ? obs.scan->range : std::vector<double>{}};
+    copy.obs.scan = nullptr;
+    nb::object r = nb_trampoline.base().attr(t.key)(nb::cast(std::move(copy)));
+    return to_command(r, type_name());
+  }
+  // A Python controller's clone is what its clone() method returns (iaofc.sim.Controller's:
+  // a deep copy), a distinct Controller: each episode (each thread of a batch) drives its own.
+  std::unique_ptr<Controller> clone() const override {
+    nb::gil_scoped_acquire gil;
+    const nb::handle self = nb_trampoline.base();
+    if (!nb::hasattr(self, "clone"))
+      throw nb::type_error(("controller " + type_name() +
+                            ": a Python controller needs clone() (iaofc.sim.Controller's deep-copies it)").c_str());
+    nb::object c = self.attr("clone")();
+    Controller* target = nullptr;
+    if (!nb::try_cast(c, target) || !target)
+      throw nb::type_error(("controller " + type_name() + ": clone() must return a Controller").c_str());
+    if (c.is(self))
+      throw nb::value_error(("controller " + type_name() +
+                             ": clone() returned the controller itself; each episode needs its own copy").c_str());
+    return std::make_unique<PyControllerRef>(std::move(c), target);
+  }
+  // The Python attribute `name` (iaofc.sim.Controller's: the class name). A subclass of the
+  // native class that defines none reaches this again through the base property: its type's name.
+  std::string name() const override {
+    nb::gil_scoped_acquire gil;
+    thread_local bool inside = false;
+    if (inside) return type_name();
+    inside = true;
+    try {
+      std::string n = nb::cast<std::string>(nb::str(nb_trampoline.base().attr("name")));
+      inside = false;
+      return n;
+    } catch (...) {
+      inside = false;
+      throw;
+    }
+  }
+
+ private:
+  std::string type_name() const {
+    nb::gil_scoped_acquire gil;
+    return nb::cast<std::string>(nb::handle((PyObject*)Py_TYPE(nb_trampoline.base().ptr())).attr("__name__"));
+  }
+};
+
+void bind_python_controllers(nb::module_& m) {
+  nb::class_<Command>(m, "Command", "What a controller returns each step: v (units/s), omega (rad/s, "
+                                    "counter-clockwise), steer (the fuzzy controllers' Steer; NaN otherwise).")
+      .def(nb::init<>())
+      .def("__init__", [](Command* self, double v, double omega, double steer) {
+             new (self) Command{v, omega, steer};
+           }, "v"_a, "omega"_a, "steer"_a = std::nan(""))
+      .def_rw("v", &Command::v)
+      .def_rw("omega", &Command::omega)
+      .def_rw("steer", &Command::steer);
+  nb::class_<EpisodeContext>(m, "EpisodeContext", "What a controller knows at an episode's start.")
+      .def_ro("robot", &EpisodeContext::robot)
+      .def_prop_ro("start", [](const EpisodeContext& c) { return pt(c.start); })
+      .def_prop_ro("goal", [](const EpisodeContext& c) { return pt(c.goal); })
+      .def_ro("start_heading", &EpisodeContext::start_heading);
+  nb::class_<PyObservation>(m, "Observation", "What a controller sees at a step (a copy it may keep).")
+      .def_prop_ro("step", [](const PyObservation& o) { return o.obs.step; })
+      .def_prop_ro("time", [](const PyObservation& o) { return o.obs.time; })
+      .def_prop_ro("pose", [](const PyObservation& o) {
+             return std::array<double, 3>{o.obs.pose.x, o.obs.pose.y, o.obs.pose.theta};
+           })
+      .def_prop_ro("goal", [](const PyObservation& o) { return pt(o.obs.goal); })
+      .def_prop_ro("dleft", [](const PyObservation& o) { return o.obs.dleft(); }, "DistanceFrontLeft.")
+      .def_prop_ro("dfront", [](const PyObservation& o) { return o.obs.dfront(); }, "DistanceFront.")
+      .def_prop_ro("dright", [](const PyObservation& o) { return o.obs.dright(); }, "DistanceFrontRight.")
+      .def_prop_ro("angle_goal", [](const PyObservation& o) { return o.obs.angle_goal; })
+      .def_prop_ro("distance_goal", [](const PyObservation& o) { return o.obs.distance_goal; })
+      .def_prop_ro("turn", [](const PyObservation& o) { return o.obs.turn; })
+      .def_prop_ro("v", [](const PyObservation& o) { return o.obs.v; }, "The previous command's v.")
+      .def_prop_ro("omega", [](const PyObservation& o) { return o.obs.omega; }, "The previous command's omega.")
+      .def_prop_ro("scan", [](const PyObservation& o) -> nb::object {
+             if (o.scan.empty()) return nb::none();
+             return nb::cast(to_numpy(o.scan));
+           }, "The laser's ranges from the sensor (None without the laser).")
+      .def("row", [](const PyObservation& o) {
+             auto* data = new std::vector<float>(kObsDim);
+             observation_row(o.obs, data->data());
+             nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<float>*>(p); });
+             const std::size_t shape[2] = {1, static_cast<std::size_t>(kObsDim)};
+             return nb::ndarray<nb::numpy, float>(data->data(), 2, shape, owner);
+           }, "The observation as the vector env's 1 x 6 float32 row (VECTOR_OBS_NAMES).");
+  nb::class_<Controller, PyController>(m, "Controller",
+                                       "Controller interface: the native controllers, and Python subclasses "
+                                       "(iaofc.sim.Controller) through a trampoline.")
+      .def(nb::init<>())
+      .def_prop_ro("name", &Controller::name);
+  m.def("action_command",
+        [](const std::array<float, 2>& a, const RobotConfig& robot) { return action_command(a.data(), robot); },
+        "action"_a, "robot"_a,
+        "The command a normalised action (a0, a1) asks for (the vector env's scaling, docs/gym.md).");
+  m.attr("VECTOR_OBS_NAMES") = nb::cast(std::vector<std::string>(std::begin(kObsNames), std::end(kObsNames)));
 }
 }  // namespace
 
@@ -376,8 +535,7 @@ void init_sim(nb::module_ m) {
         return std::array<double, 3>{r.final_pose.x, r.final_pose.y, r.final_pose.theta};
       });
 
-  nb::class_<Controller>(m, "Controller", "Native controller interface.")
-      .def_prop_ro("name", &Controller::name);
+  bind_python_controllers(m);
   nb::class_<SpeedLaw>(m, "SpeedLaw", "The fuzzy controller's speed: v_max * clamp(min reading / "
                                        "slow_distance, min_fraction, 1).")
       .def(nb::init<>())

@@ -1,21 +1,53 @@
-"""The one way a controller argument becomes a native object.
+"""The one way a controller argument becomes a native object, and the fuzzy systems known by name.
 
 Every function that takes a controller (``iaofc.tune``, ``evaluate_controller``,
 ``iaofc.sim.run_episode`` / ``run_batch``, the reproduction, the CLI) accepts the same things:
-a preset name (``table1``, ``table7``: the paper's controllers), a MATLAB ``.fis`` path, an
-:class:`iaofc.fuzzy.FuzzySystem` (or the native one), and, where a robot is driven, a simulator
-controller (:class:`iaofc.sim.FuzzyController`, ``DWA``, ``APF`` or a native one). Objects are
+a preset name, a MATLAB ``.fis`` path, an :class:`iaofc.fuzzy.FuzzySystem` (or the native one),
+and, where a robot is driven, a simulator controller (:class:`iaofc.sim.FuzzyController`,
+``DWA``, ``APF``, a Python :class:`iaofc.sim.Controller` or a native one). Objects are
 recognised by type and by their public ``native`` property, never by private attributes.
+
+:data:`SYSTEM_PRESETS` names the fuzzy systems; :data:`iaofc.sim.controllers.CONTROLLERS`, the
+registry of every controller name (the CLI, ``barn.controller`` and ``as_controller`` read it),
+drives each of them and adds the ones that are not a fuzzy system (``type1``, ``dwa``, ``apf``).
+This module sits just above :mod:`iaofc.fuzzy` and imports nothing of the simulator's Python
+layer, so both the simulator and the tuning layer build on it.
 """
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
-__all__ = ["PRESETS", "ControllerNotFoundError", "load_system", "as_system", "native_system",
-           "native_controller"]
+from ._core import fuzzy as _cf
+from ._core import sim as _sim
+from .fuzzy import FuzzySystem, paper_controller, read_fis
 
+__all__ = ["SYSTEM_PRESETS", "PRESETS", "SystemPreset", "ControllerNotFoundError", "load_system", "as_system",
+           "native_system", "native_controller", "TUNED_FIS"]
+
+#: The shipped IAO-tuned controller for BARN (docs/barn.md), with its options beside it (.json).
+TUNED_FIS = Path(__file__).resolve().parent / "data" / "barn" / "iaofc_barn.fis"
+
+
+@dataclass(frozen=True)
+class SystemPreset:
+    """A fuzzy system known by name: what it is, and how to build it."""
+
+    name: str
+    description: str
+    build: Callable[[], FuzzySystem]
+
+
+SYSTEM_PRESETS: dict[str, SystemPreset] = {p.name: p for p in (
+    SystemPreset("table1", "the paper's IT2 controller with Table 1's MFs (untuned)", lambda: paper_controller(1)),
+    SystemPreset("table7", "the paper's IT2 controller with Table 7's MFs (tuned in the paper)",
+                 lambda: paper_controller(7)),
+    SystemPreset("tuned", "the shipped IAO-tuned Table 1 for BARN (docs/barn.md; run it with "
+                          "iaofc.sim.barn.tuned_options())", lambda: read_fis(TUNED_FIS)),
+)}
+#: The paper's two tables by preset name (tuning reads the table number).
 PRESETS = {"table1": 1, "table7": 7}
 
 
@@ -25,18 +57,20 @@ class ControllerNotFoundError(FileNotFoundError, TypeError):
     controllers raises for an argument that is not one)."""
 
 
-def load_system(spec: str | os.PathLike) -> Any:
-    """``table1`` / ``table7`` (the paper's presets) or a MATLAB ``.fis`` file, as an
-    :class:`iaofc.fuzzy.FuzzySystem`."""
-    from ._core import fuzzy as _cf
-    from .fuzzy import FuzzySystem
+def _preset_names() -> str:
+    return ", ".join(repr(n) for n in SYSTEM_PRESETS)
 
+
+def load_system(spec: str | os.PathLike) -> FuzzySystem:
+    """A preset name (:data:`SYSTEM_PRESETS`) or a MATLAB ``.fis`` file, as an
+    :class:`iaofc.fuzzy.FuzzySystem`."""
     s = str(spec)
-    if s.lower() in PRESETS:
-        return FuzzySystem.from_native(_cf.paper_controller(PRESETS[s.lower()]))
+    preset = SYSTEM_PRESETS.get(s.lower()) if isinstance(spec, str) else None
+    if preset is not None:
+        return preset.build()
     p = Path(s)
     if not p.exists():
-        raise ControllerNotFoundError(f"controller {s!r}: no such file (or use 'table1' / 'table7')")
+        raise ControllerNotFoundError(f"controller {s!r}: no such file (or use a preset: {_preset_names()})")
     if p.is_dir():
         raise IsADirectoryError(f"controller {s!r} is a folder, expected a .fis file")
     try:
@@ -56,8 +90,6 @@ def _native_of(obj: Any) -> Any:
 def native_system(obj: Any) -> Any:
     """The native ``iaofc._core.fuzzy.FuzzySystem`` for a FuzzySystem (native or not), a preset
     name or a ``.fis`` path. TypeError for anything else."""
-    from ._core import fuzzy as _cf
-
     if isinstance(obj, _cf.FuzzySystem):
         return obj
     if isinstance(obj, (str, os.PathLike)):
@@ -79,10 +111,10 @@ def as_system(obj: Any) -> Any:
 
 def native_controller(obj: Any) -> Any:
     """The native ``iaofc._core.sim.Controller`` that drives the robot for ``obj``: a simulator
-    controller (its native object), or a fuzzy system / preset / ``.fis`` path driven by a
-    FuzzyController with the default speed law."""
-    from ._core import sim as _sim
-
+    controller (native, a Python subclass, or a wrapper's ``native``), or a fuzzy system /
+    system preset / ``.fis`` path driven by a FuzzyController with the default speed law.
+    Names of controllers that are not fuzzy systems (``dwa``, ...) are
+    :func:`iaofc.sim.as_controller`'s."""
     if isinstance(obj, _sim.Controller):
         return obj
     inner = _native_of(obj)
@@ -93,8 +125,6 @@ def native_controller(obj: Any) -> Any:
     except ControllerNotFoundError:
         raise
     except TypeError:
-        raise TypeError("controller: expected a FuzzySystem, iaofc.sim.FuzzyController, DWA or APF, "
-                        f"got {type(obj).__name__}") from None
-    from .sim.controllers import FuzzyController
-
-    return FuzzyController(system).native
+        raise TypeError("controller: expected a FuzzySystem, iaofc.sim.FuzzyController, DWA, APF or "
+                        f"iaofc.sim.Controller, got {type(obj).__name__}") from None
+    return _sim.FuzzyController(system)

@@ -1,4 +1,5 @@
-"""iaofc.sim.PolicyController: a Python policy scored by run_batch / run_episode equals the same
+"""iaofc.sim.PolicyController (a Python Controller, driven through the native trampoline): a policy
+scored by run_batch / run_episode equals the same
 policy driven through NavigationEnv, episode by episode; bad policies are refused by name."""
 import numpy as np
 import pytest
@@ -40,8 +41,9 @@ def test_policy_controller_in_run_batch_equals_the_env_rollout():
     pc = sim.PolicyController(policy, name="steer")
     b = sim.run_batch(maps, [fuzzy.paper_controller(1), pc], seeds=seeds, **opts)
     assert b.shape == (2, 2, 3) and b[1, 0, 0].controller == "steer"
-    # One call per step with every running episode: 6 at first, fewer as they end.
-    assert calls[0] == 6 and calls == sorted(calls, reverse=True) and len(calls) == b.steps[1].max()
+    # A PolicyController is a Controller like any other: one call per step of each episode, with
+    # that episode's row.
+    assert set(calls) == {1} and len(calls) == b.steps[1].sum()
     for mi, m in enumerate(maps):
         for si, s in enumerate(seeds):
             info, ep = env_rollout(m, s, **opts), b[1, mi, si]

@@ -32,20 +32,6 @@ double clip_unit(float a) {
   return std::isfinite(a) ? std::clamp(static_cast<double>(a), -1.0, 1.0) : 0.0;
 }
 
-void write_obs(const Observation& o, float* row, bool include_scan, double scan_range) {
-  row[0] = static_cast<float>(o.rays.range[kRayLeft]);
-  row[1] = static_cast<float>(o.rays.range[kRayFront]);
-  row[2] = static_cast<float>(o.rays.range[kRayRight]);
-  row[3] = static_cast<float>(o.angle_goal);
-  row[4] = static_cast<float>(o.distance_goal);
-  row[5] = static_cast<float>(o.turn);
-  if (include_scan && o.scan) {
-    const std::vector<double>& r = o.scan->range;
-    for (std::size_t k = 0; k < r.size(); ++k)
-      row[kObsDim + k] = static_cast<float>(std::clamp(r[k] / scan_range, 0.0, 1.0));
-  }
-}
-
 void write_metrics(const EpisodeResult& r, double* row) {
   row[kMetricOutcome] = static_cast<double>(static_cast<int>(r.outcome));
   row[kMetricSteps] = r.steps;
@@ -59,6 +45,27 @@ void write_metrics(const EpisodeResult& r, double* row) {
   row[kMetricFinalDistance] = r.final_distance;
 }
 }  // namespace
+
+void observation_row(const Observation& o, float* row, bool include_scan, double scan_range) {
+  row[0] = static_cast<float>(o.rays.range[kRayLeft]);
+  row[1] = static_cast<float>(o.rays.range[kRayFront]);
+  row[2] = static_cast<float>(o.rays.range[kRayRight]);
+  row[3] = static_cast<float>(o.angle_goal);
+  row[4] = static_cast<float>(o.distance_goal);
+  row[5] = static_cast<float>(o.turn);
+  if (include_scan && o.scan) {
+    const std::vector<double>& r = o.scan->range;
+    for (std::size_t k = 0; k < r.size(); ++k)
+      row[kObsDim + k] = static_cast<float>(std::clamp(r[k] / scan_range, 0.0, 1.0));
+  }
+}
+
+Command action_command(const float* a, const RobotConfig& robot) {
+  Command cmd;
+  cmd.v = 0.5 * (clip_unit(a[0]) + 1.0) * robot.v_max;
+  cmd.omega = clip_unit(a[1]) * robot.omega_max;
+  return cmd;
+}
 
 static_assert(static_cast<int>(Outcome::Goal) == 0 && static_cast<int>(Outcome::Collision) == 1 &&
               static_cast<int>(Outcome::Timeout) == 2, "metric outcome codes follow Outcome");
@@ -165,7 +172,7 @@ void VectorEnv::reset_one(int i, std::uint64_t seed, int map, float* obs_row) {
   e.pending_reset = e.reported = false;
   const Observation& obs = e.stepper.observe();
   e.remaining = obs.distance_goal;
-  write_obs(obs, obs_row, include_scan_, options_.robot.laser.range);
+  observation_row(obs, obs_row, include_scan_, options_.robot.laser.range);
 }
 
 void VectorEnv::reset(const std::int64_t* ids, std::size_t n, const std::uint64_t* seeds, const std::int64_t* maps,
@@ -251,9 +258,7 @@ void VectorEnv::step_block(int block, const float* actions, const StepOutput& ou
     World& world = *worlds_[static_cast<std::size_t>(block)][static_cast<std::size_t>(e.map)];
     world.set_time(e.time);
     const float* a = actions + static_cast<std::size_t>(i) * 2;
-    Command cmd;
-    cmd.v = 0.5 * (clip_unit(a[0]) + 1.0) * robot.v_max;
-    cmd.omega = clip_unit(a[1]) * robot.omega_max;
+    const Command cmd = action_command(a, robot);
     const double before = e.distance;
     // An episode over at its reset (the disc overlaps an obstacle at the start) is
     // reported as a collision by its first step, which does not move.
@@ -267,7 +272,7 @@ void VectorEnv::step_block(int block, const float* actions, const StepOutput& ou
     else if (e.d_start > 0)
       r += reward_.progress * (before - e.distance) / e.d_start;
     e.remaining = obs.distance_goal;
-    write_obs(obs, obs_row, include_scan_, options_.robot.laser.range);
+    observation_row(obs, obs_row, include_scan_, options_.robot.laser.range);
     if (e.stepper.done()) {
       const EpisodeResult& res = e.stepper.result();
       out.terminated[i] = res.outcome != Outcome::Timeout;

@@ -44,6 +44,15 @@ enum class AutoReset { Disabled, NextStep };
 // (kRayLeft, kRayFront, kRayRight; with the laser, its sectors), AngleGoal, DistanceGoal,
 // Turn; then, with include_scan and the laser, every beam's reading / laser range in [0, 1].
 constexpr int kObsDim = kNumRays + 3;
+// The names of those kObsDim columns, in order (the one definition Python reads).
+constexpr const char* kObsNames[kObsDim] = {"DistanceFrontLeft", "DistanceFront", "DistanceFrontRight",
+                                            "AngleGoal", "DistanceGoal", "Turn"};
+// Writes an observation's row in that layout (row: kObsDim floats; with include_scan and a
+// scan, then its beams / scan_range, clipped to [0, 1]).
+void observation_row(const Observation& o, float* row, bool include_scan = false, double scan_range = 1.0);
+// The command a normalised action (a[0], a[1]) asks for: v = (a0 + 1) / 2 v_max,
+// omega = a1 omega_max, each of a0, a1 clipped to [-1, 1] (not finite: 0, docs/gym.md).
+Command action_command(const float* a, const RobotConfig& robot);
 
 // Metric columns written for an environment whose episode ended this step.
 enum MetricColumn : int {

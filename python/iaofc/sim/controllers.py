@@ -1,16 +1,22 @@
-"""Controllers the simulator drives: the fuzzy controllers (IT2 or type-1, from a FuzzySystem)
-and the DWA / APF baselines. Each wraps a native controller; parameters are documented in
-docs/sim.md."""
+"""Controllers the simulator drives: the fuzzy controllers (IT2 or type-1, from a FuzzySystem),
+the DWA / APF baselines, controllers written in Python (:class:`Controller`), and
+:data:`CONTROLLERS`, the registry of controller names. The first three wrap a native controller;
+parameters are documented in docs/sim.md."""
 from __future__ import annotations
 
+import copy
+import math
 import numbers
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, Callable
 
 from .._checks import to_float
-from .._controllers import native_controller, native_system
+from .._controllers import SYSTEM_PRESETS, ControllerNotFoundError, native_controller, native_system
 from .._core import sim as _sim
+from ..fuzzy import paper_controller
 
-__all__ = ["FuzzyController", "DWA", "APF", "as_controller"]
+__all__ = ["Controller", "FuzzyController", "DWA", "APF", "as_controller", "ControllerPreset", "CONTROLLERS",
+           "controller"]
 
 
 def _params(native_cls: Any, owner: str, kwargs: dict) -> Any:
@@ -97,13 +103,128 @@ class APF(_Wrapped):
         self._native = _sim.APF(self.params)
 
 
-def as_controller(controller: Any) -> Any:
-    """The native controller for a simulator controller (FuzzyController, DWA, APF or a native
-    one), a FuzzySystem, a preset name (``table1``, ``table7``) or a ``.fis`` path (see
-    ``iaofc._controllers``); a PolicyController is returned as it is (run_batch drives it through
-    the vector stepper)."""
-    from .policy import PolicyController
+class Controller(_sim.Controller):
+    """Base of a controller written in Python: subclass it and define ``command(obs)``.
 
-    if isinstance(controller, PolicyController):  # a Python policy: run_batch steps it in lockstep
-        return controller
-    return native_controller(controller)
+    The simulator drives it through the native controller interface (a nanobind trampoline), so
+    it goes wherever a native controller goes: :func:`iaofc.sim.run_episode`, ``run_batch``,
+    ``barn.evaluate``. ``command(obs)`` gets an :class:`iaofc._core.sim.Observation` (the
+    readings ``dleft``, ``dfront``, ``dright``, ``angle_goal``, ``distance_goal``, ``turn``, the
+    ``pose``, ``goal``, the previous ``v`` / ``omega``, the laser's ``scan`` or None, and
+    ``row()``: the vector env's observation row) and returns ``(v, omega)`` (or an
+    ``iaofc._core.sim.Command``); the episode clamps them to the robot's limits. ``reset(context)``
+    (optional) starts an episode (``context.robot``, ``start``, ``goal``, ``start_heading``).
+
+    Each episode drives its own copy, made by :meth:`clone` (by default ``copy.deepcopy``), so
+    one object may be given to many episodes and threads; see docs/threads.md. ``name``
+    (default: the class name) labels the episodes.
+    """
+
+    def __init__(self, *, name: str | None = None) -> None:
+        super().__init__()
+        if name is not None and not isinstance(name, str):
+            raise TypeError(f"{type(self).__name__}: name must be a str, got {name!r}")
+        self._name = name
+
+    @property  # type: ignore[override]
+    def name(self) -> str:
+        return self._name or type(self).__name__
+
+    @name.setter
+    def name(self, value: str) -> None:
+        if not isinstance(value, str):
+            raise TypeError(f"{type(self).__name__}: name must be a str, got {value!r}")
+        self._name = value
+
+    @property
+    def native(self) -> "Controller":
+        """The object the simulator drives: this one (it is a native Controller)."""
+        return self
+
+    def reset(self, context: Any) -> None:
+        """Starts an episode (context: iaofc._core.sim.EpisodeContext)."""
+
+    def command(self, obs: Any) -> Any:
+        raise NotImplementedError(f"{type(self).__name__} must define command(obs) -> (v, omega)")
+
+    def clone(self) -> "Controller":
+        """The copy one episode drives (default: a deep copy)."""
+        return copy.deepcopy(self)
+
+    def __deepcopy__(self, memo: dict) -> "Controller":
+        cls = type(self)
+        new = cls.__new__(cls)
+        _sim.Controller.__init__(new)  # the native part (copy.deepcopy's default would skip it)
+        memo[id(self)] = new
+        for k, v in self.__dict__.items():
+            new.__dict__[k] = copy.deepcopy(v, memo)
+        return new
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.name!r})"
+
+
+# ------------------------------------------------------------------ the registry of names
+
+@dataclass(frozen=True)
+class ControllerPreset:
+    """A controller known by name: what it is, and how to build it. ``build(length_scale)``
+    returns a new controller; ``length_scale`` multiplies the baselines' length defaults where the
+    simulator does not derive them from the robot (BARN's metres from map units: 0.267 / 5)."""
+
+    name: str
+    description: str
+    build: Callable[..., Any]
+
+
+def _fuzzy(name: str) -> Callable[..., Any]:
+    return lambda length_scale=1.0: FuzzyController(SYSTEM_PRESETS[name].build())
+
+
+def _dwa(length_scale: float = 1.0) -> "DWA":
+    d = DWA().params
+    # A simulator whose DWA derives its length defaults from the robot leaves them NaN until an
+    # episode fills them in: then its defaults are already right for any robot.
+    if length_scale == 1.0 or math.isnan(d.clearance_cap):
+        return DWA()
+    k = length_scale
+    return DWA(v_accel=d.v_accel * k, clearance_cap=d.clearance_cap * k, safety_margin=d.safety_margin * k)
+
+
+def _apf(length_scale: float = 1.0) -> "APF":
+    a = APF().params
+    if length_scale == 1.0 or math.isnan(a.influence):
+        return APF()
+    k = length_scale
+    return APF(influence=a.influence * k, repulsive_gain=a.repulsive_gain * k**3)
+
+
+#: Every controller name the package knows (docs/sim.md, "Controllers by name"): the CLI,
+#: :func:`iaofc.sim.barn.controller` and :func:`as_controller` read it.
+CONTROLLERS: dict[str, ControllerPreset] = {p.name: p for p in (
+    *(ControllerPreset(n, p.description, _fuzzy(n)) for n, p in SYSTEM_PRESETS.items()),
+    ControllerPreset("type1", "the type-1 version of table1 (every MF with lag 0, scale 1)",
+                     lambda length_scale=1.0: FuzzyController(paper_controller(1), type1=True)),
+    ControllerPreset("dwa", "the Dynamic Window Approach baseline (defaults of docs/sim.md)", _dwa),
+    ControllerPreset("apf", "the Artificial Potential Field baseline (defaults of docs/sim.md)", _apf),
+)}
+
+
+def controller(name: str, *, length_scale: float = 1.0) -> Any:
+    """A new controller by its :data:`CONTROLLERS` name (ValueError listing the names)."""
+    preset = CONTROLLERS.get(name.lower()) if isinstance(name, str) else None
+    if preset is None:
+        raise ValueError(f"controller: expected one of {', '.join(CONTROLLERS)}, got {name!r}")
+    return preset.build(length_scale=length_scale)
+
+
+def as_controller(controller: Any) -> Any:
+    """The native controller for a simulator controller (FuzzyController, DWA, APF, a Python
+    :class:`Controller` or a native one), a FuzzySystem, a :data:`CONTROLLERS` name or a ``.fis``
+    path (see ``iaofc._controllers``)."""
+    if isinstance(controller, str) and controller.lower() in CONTROLLERS:
+        return CONTROLLERS[controller.lower()].build().native
+    try:
+        return native_controller(controller)
+    except ControllerNotFoundError as e:
+        raise ControllerNotFoundError(f"{e} (controllers by name: {', '.join(CONTROLLERS)})") from None

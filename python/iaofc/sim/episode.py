@@ -12,7 +12,6 @@ from .._core import sim as _sim
 from .._core.fuzzy import MAX_BATCH_THREADS as _MAX_THREADS
 from .controllers import as_controller
 from .maps import Map, load_map
-from .policy import PolicyController, run_policy_episodes
 
 __all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_options", "OPTION_NAMES",
            "ROBOT_PRESETS"]
@@ -182,7 +181,9 @@ def _map(m: Any) -> Map:
 
 
 def run_episode(map: Any, controller: Any, seed: int = 0, trace: bool = False, **robot_options: Any) -> Episode:
-    """Run one episode of ``controller`` (a FuzzySystem, FuzzyController, DWA, APF or PolicyController) on ``map``
+    """Run one episode of ``controller`` (a FuzzySystem, FuzzyController, DWA, APF, a Python
+    :class:`iaofc.sim.Controller` such as a PolicyController, or a name of
+    :data:`iaofc.sim.controllers.CONTROLLERS`) on ``map``
     (a Map, built-in name, path or dict). ``seed`` keys the sensor noise. Options: robot
     ("paper", "jackal"), sensor ("rays", "laser"), guidance ("goal", "path"), radius, v_max,
     omega_max, dt, v_accel, omega_accel, ray_range, ray_angle_deg, beams, fov_deg, laser_range,
@@ -190,10 +191,6 @@ def run_episode(map: Any, controller: Any, seed: int = 0, trace: bool = False, *
     substep_fraction, lookahead, path_margin, path_resolution, trace_scan, cost ("paper",
     "barn") (docs/sim.md)."""
     m = _map(map)
-    if isinstance(controller, PolicyController):
-        o = episode_options(seed, **robot_options)  # validates seed and options by name
-        ((r, t),) = run_policy_episodes(controller, [m], [(0, int(seed))], threads=1, trace=trace, **robot_options)
-        return Episode(r, t, m.name, controller.name, int(seed))
     native = as_controller(controller)
     o = episode_options(seed, **robot_options)
     r, t = _sim.run_episode(m.native, native, o, bool(trace))
@@ -239,8 +236,8 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
               threads: int | None = None, trace: bool = False, **robot_options: Any) -> BatchResult:
     """Run every (controller, map, seed) episode natively in parallel (OpenMP, GIL released).
 
-    A :class:`PolicyController` (a Python policy) runs its maps x seeds episodes in lockstep
-    through the native vector stepper, calling its fn once per step with all their observations.
+    A controller written in Python (:class:`iaofc.sim.Controller`, e.g. a PolicyController) runs
+    like the native ones, a clone per thread; its Python calls take turns holding the GIL.
 
     Results do not depend on ``threads`` (default: OpenMP's, i.e. OMP_NUM_THREADS or all cores).
     Native work runs in calls of a few hundred episodes so that Ctrl-C is honoured between them.
@@ -250,7 +247,7 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
     if not isinstance(controllers, (list, tuple)):
         controllers = [controllers]
     ms = [_map(m) for m in maps]
-    natives = [c if isinstance(c, PolicyController) else as_controller(c) for c in controllers]
+    natives = [as_controller(c) for c in controllers]
     seeds = list(seeds)
     if not ms or not natives or not seeds:
         raise ValueError("run_batch: need at least one map, one controller and one seed")
@@ -265,24 +262,13 @@ def run_batch(maps: Sequence[Any], controllers: Sequence[Any], seeds: Sequence[i
     native_maps = [m.native for m in ms]
     # Every (controller, map, seed) job, controller-major, run in native calls of at most
     # _CHUNK episodes so that Ctrl-C is seen between them.
-    # A PolicyController's episodes run in lockstep through the vector stepper (one call of
-    # its fn per step); the native controllers' as before.
-    policies = {c for c, n in enumerate(natives) if isinstance(n, PolicyController)}
-    native_idx = [c for c in range(len(natives)) if c not in policies]
-    jobs = [(c, mi, s) for c in native_idx for mi in range(len(ms)) for s in seeds]
+    jobs = [(c, mi, s) for c in range(len(natives)) for mi in range(len(ms)) for s in seeds]
     by_controller: dict[int, list] = {c: [] for c in range(len(natives))}
     for lo in range(0, len(jobs), _CHUNK):
         chunk = jobs[lo:lo + _CHUNK]
-        res, traces = _sim.run_jobs(native_maps, [natives[c] for c in native_idx],
-                                    [(native_idx.index(c), mi, s) for c, mi, s in chunk], o, threads or 0,
-                                    bool(trace))
+        res, traces = _sim.run_jobs(native_maps, natives, chunk, o, threads or 0, bool(trace))
         for k, (c, mi, s) in enumerate(chunk):
             by_controller[c].append(Episode(res[k], traces[k] if trace else None, ms[mi].name, natives[c].name, s))
-    for c in sorted(policies):
-        pjobs = [(mi, s) for mi in range(len(ms)) for s in seeds]
-        for (mi, s), (r, t) in zip(pjobs, run_policy_episodes(natives[c], ms, pjobs, threads=threads,
-                                                              trace=trace, **robot_options)):
-            by_controller[c].append(Episode(r, t, ms[mi].name, natives[c].name, s))
     flat = [e for c in range(len(natives)) for e in by_controller[c]]
     it = iter(flat)
     episodes = [[[next(it) for _ in seeds] for _ in ms] for _ in natives]

@@ -1,8 +1,7 @@
 """The native vector stepper from Python: N navigation episodes advanced together, one native
 call per step (OpenMP, GIL released), into arrays allocated once (cpp/iaofc/sim/vector_env.hpp).
 
-Used by :class:`iaofc.gym.NavigationVectorEnv` / :class:`iaofc.gym.NavigationEnv` and by
-:class:`iaofc.sim.PolicyController` in :func:`iaofc.sim.run_batch`. docs/gym.md describes the
+Used by :class:`iaofc.gym.NavigationVectorEnv` / :class:`iaofc.gym.NavigationEnv`. docs/gym.md describes the
 observation, the action scaling, the default reward, the seeding and the autoreset.
 """
 from __future__ import annotations
@@ -21,7 +20,7 @@ from .maps import Map, builtin_maps, load_map
 __all__ = ["VectorStepper", "OBS_NAMES", "METRIC_NAMES", "OUTCOMES", "REWARD_NAMES", "LASER_NAMES",
            "reward_weights", "laser_config", "resolve_maps"]
 
-OBS_NAMES = ("DistanceFrontLeft", "DistanceFront", "DistanceFrontRight", "AngleGoal", "DistanceGoal", "Turn")
+OBS_NAMES = tuple(_sim.VECTOR_OBS_NAMES)  # the row's columns, defined once in vector_env.hpp
 METRIC_NAMES = ("outcome", "steps", "time", "path_length", "cost", "min_clearance", "mean_clearance",
                 "heading_smoothness", "omega_smoothness", "final_distance")
 OUTCOMES = ("goal", "collision", "timeout")

@@ -1,7 +1,7 @@
 """Navigation simulator"""
 
 from collections.abc import Sequence
-from typing import Annotated
+from typing import Annotated, overload
 
 import numpy
 from numpy.typing import NDArray
@@ -514,11 +514,119 @@ class EpisodeResult:
     @property
     def final_pose(self) -> list[float]: ...
 
+class Command:
+    """
+    What a controller returns each step: v (units/s), omega (rad/s, counter-clockwise), steer (the fuzzy controllers' Steer; NaN otherwise).
+    """
+
+    @overload
+    def __init__(self) -> None: ...
+
+    @overload
+    def __init__(self, v: float, omega: float, steer: float = float('nan')) -> None: ...
+
+    @property
+    def v(self) -> float: ...
+
+    @v.setter
+    def v(self, arg: float, /) -> None: ...
+
+    @property
+    def omega(self) -> float: ...
+
+    @omega.setter
+    def omega(self, arg: float, /) -> None: ...
+
+    @property
+    def steer(self) -> float: ...
+
+    @steer.setter
+    def steer(self, arg: float, /) -> None: ...
+
+class EpisodeContext:
+    """What a controller knows at an episode's start."""
+
+    @property
+    def robot(self) -> RobotConfig: ...
+
+    @property
+    def start(self) -> list[float]: ...
+
+    @property
+    def goal(self) -> list[float]: ...
+
+    @property
+    def start_heading(self) -> float: ...
+
+class Observation:
+    """What a controller sees at a step (a copy it may keep)."""
+
+    @property
+    def step(self) -> int: ...
+
+    @property
+    def time(self) -> float: ...
+
+    @property
+    def pose(self) -> list[float]: ...
+
+    @property
+    def goal(self) -> list[float]: ...
+
+    @property
+    def dleft(self) -> float:
+        """DistanceFrontLeft."""
+
+    @property
+    def dfront(self) -> float:
+        """DistanceFront."""
+
+    @property
+    def dright(self) -> float:
+        """DistanceFrontRight."""
+
+    @property
+    def angle_goal(self) -> float: ...
+
+    @property
+    def distance_goal(self) -> float: ...
+
+    @property
+    def turn(self) -> float: ...
+
+    @property
+    def v(self) -> float:
+        """The previous command's v."""
+
+    @property
+    def omega(self) -> float:
+        """The previous command's omega."""
+
+    @property
+    def scan(self) -> object:
+        """The laser's ranges from the sensor (None without the laser)."""
+
+    def row(self) -> NDArray[numpy.float32]:
+        """
+        The observation as the vector env's 1 x 6 float32 row (VECTOR_OBS_NAMES).
+        """
+
 class Controller:
-    """Native controller interface."""
+    """
+    Controller interface: the native controllers, and Python subclasses (iaofc.sim.Controller) through a trampoline.
+    """
+
+    def __init__(self) -> None: ...
 
     @property
     def name(self) -> str: ...
+
+def action_command(action: Sequence[float], robot: RobotConfig) -> Command:
+    """
+    The command a normalised action (a0, a1) asks for (the vector env's scaling, docs/gym.md).
+    """
+
+VECTOR_OBS_NAMES: list = ...
 
 class SpeedLaw:
     """
