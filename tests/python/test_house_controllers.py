@@ -69,7 +69,7 @@ def test_the_callers_object_is_never_changed_and_each_episode_gets_its_clone():
     # The context handed to reset() is the episode's (a clone returned to us by clone()).
     twin = c.clone()
     assert twin is not c and isinstance(twin, Constant) and twin.v == c.v
-    ep = sim.run_episode("static-simple", twin)
+    sim.run_episode("static-simple", twin)
     assert twin.resets == 0  # run_episode clones too
 
 
