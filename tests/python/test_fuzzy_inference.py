@@ -257,12 +257,12 @@ def test_sugeno_type2():
 
 
 def test_large_batches_are_chunked_without_changing_results(monkeypatch):
-    import iaofc.fuzzy.system as system
+    import iaofc.fuzzy.inference as inference  # where evaluate() lives
 
     fis = paper_controller(7)
     X = random_inputs(100, 8)
     ref = fis.evaluate(X, interval=True)
-    monkeypatch.setattr(system, "_CHUNK", 7)
+    monkeypatch.setattr(inference, "_CHUNK", 7)
     got = fis.evaluate(X, interval=True)
     for a, b in zip(ref, got):
         np.testing.assert_array_equal(a, b)

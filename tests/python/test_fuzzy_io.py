@@ -115,3 +115,46 @@ def test_native_handle_round_trip():
     assert b == a and b.native is not a.native
     with pytest.raises(TypeError, match="expected iaofc._core.fuzzy.FuzzySystem"):
         FuzzySystem.from_native(object())
+
+
+# ------------------------------------------------------------------ the JSON module (issue 21 item 5, issue 20 item 13)
+
+@pytest.mark.parametrize("opener", ["[", '{"a": '])
+def test_deeply_nested_json_is_a_value_error(opener):
+    text = opener * 200_000  # json.loads raises RecursionError on this
+    with pytest.raises(RecursionError):
+        json.loads(text)
+    with pytest.raises(ValueError, match="nested too deeply"):
+        FuzzySystem.from_json(text)
+    with pytest.raises(ValueError, match="nested too deeply"):
+        iaofc.fuzzy.from_json(text)
+    # nested, but inside a valid JSON value where a system is expected: a named error, not a crash
+    with pytest.raises(ValueError, match="nested too deeply"):
+        FuzzySystem.from_json('{"format": "iaofc.fuzzy", "name": ' + "[" * 200_000)
+
+
+def test_the_formats_module_is_the_system_s_json_and_fis():
+    from iaofc.fuzzy import formats
+
+    fis = custom_system()
+    d = formats.to_dict(fis)
+    assert d == fis.to_dict() and d["format"] == formats.FORMAT == "iaofc.fuzzy"
+    assert formats.to_json(fis) == fis.to_json() and json.loads(formats.to_json(fis, indent=None)) == d
+    back = formats.from_dict(json.loads(fis.to_json()), FuzzySystem)
+    assert isinstance(back, FuzzySystem) and back == fis
+    X = inputs(50)[:, :fis.num_inputs]
+    np.testing.assert_array_equal(back.evaluate(X), fis.evaluate(X))
+    native = formats.parse_fis(paper_controller(1).to_fis())
+    assert FuzzySystem.from_native(native) == paper_controller(1)
+    assert FuzzySystem.from_native(formats.read_fis(DATA / "paper_table7.fis")) == paper_controller(7)
+
+
+def test_the_public_api_is_unchanged_by_the_split():
+    import iaofc.fuzzy.system as system
+    from iaofc.fuzzy import inference, values
+
+    for name in system.__all__:  # every name is still importable from iaofc.fuzzy.system
+        assert hasattr(system, name), name
+    assert system.Variable is values.Variable and system.SHAPES is values.SHAPES
+    assert issubclass(FuzzySystem, inference.Inference) and FuzzySystem.__call__ is FuzzySystem.evaluate
+    assert set(system.__all__) <= set(iaofc.fuzzy.__all__) | {"SHAPE_INFO"}

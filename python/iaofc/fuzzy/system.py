@@ -2,23 +2,25 @@
 
 A thin, validating wrapper around ``iaofc._core.fuzzy.FuzzySystem``. Inputs, outputs and MFs
 are addressed by name (or index); numpy arrays go in and out; batches are evaluated natively
-in parallel with the GIL released.
+in parallel with the GIL released. The class is built here (variables, MFs, rules, methods);
+its evaluation is :mod:`iaofc.fuzzy.inference`, its files (.fis and JSON)
+:mod:`iaofc.fuzzy.formats`, the values it hands out :mod:`iaofc.fuzzy.values`.
 """
 from __future__ import annotations
 
-import json
 import math
 import os
-import warnings
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence, Union
+from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from .._checks import lone_surrogate, to_float
 from .._core import fuzzy as _native
 from .._io import atomic_write_text
+from . import formats
+from .inference import Inference
+from .values import (DEFUZZ_METHODS, SHAPE_INFO, SHAPES, TYPE_REDUCTIONS, MembershipFunction, Rule, Trace,
+                     Variable, VarRef, _lag_pair, _real, _text, _utf8)
 
 __all__ = [
     "FuzzySystem",
@@ -35,116 +37,8 @@ __all__ = [
     "DEFUZZ_METHODS",
 ]
 
-#: Every MF shape (MATLAB's name) as the native engine describes it: parameter names and roles,
-#: ordered feet, whether it is a Sugeno consequent, MATLAB's default lag (``_core.fuzzy.ShapeInfo``).
-SHAPE_INFO: dict[str, _native.ShapeInfo] = {s.name: s for s in _native.shapes()}
-#: Every MF shape name (MATLAB's), with its parameter count (``linear``: num_inputs + 1).
-SHAPES: dict[str, int | None] = {name: s.num_params for name, s in SHAPE_INFO.items()}
-#: Type-reduction methods: MATLAB's four, plus ``exact`` and the closed-form ``nietan``.
-TYPE_REDUCTIONS = ("karnikmendel", "ekm", "iasc", "eiasc", "exact", "nietan")
-#: MATLAB's defuzzification methods: Mamdani (type-2: centroid only), then Sugeno (type-2: wtaver).
-DEFUZZ_METHODS = ("centroid", "bisector", "mom", "som", "lom", "wtaver", "wtsum")
 
-_CHUNK = 1 << 18    # rows per native batch call (about 0.3 s of work on one core)
-
-VarRef = Union[str, int]
-
-
-def _utf8(s: str) -> bool:
-    try:
-        s.encode("utf-8")
-        return True
-    except UnicodeEncodeError:
-        return False
-
-
-@dataclass(frozen=True)
-class MembershipFunction:
-    """One MF: shape, upper parameters (MATLAB order), lower scale and lag."""
-
-    name: str
-    shape: str
-    params: tuple[float, ...]
-    scale: float = 1.0
-    lag: tuple[float, float] = (0.0, 0.0)
-
-
-@dataclass(frozen=True)
-class Variable:
-    """An input or output: name, range and its MFs (in index order, 1-based in rules)."""
-
-    name: str
-    range: tuple[float, float]
-    mfs: tuple[MembershipFunction, ...]
-
-    def index(self, term: str) -> int:
-        for i, mf in enumerate(self.mfs):
-            if mf.name == term:
-                return i
-        raise ValueError(f"variable '{self.name}' has no MF '{term}' "
-                         f"(has {', '.join(m.name for m in self.mfs) or 'none'})")
-
-
-@dataclass(frozen=True)
-class Rule:
-    """MATLAB's rule row: 1-based MF index per input/output, 0 = don't care, < 0 = NOT."""
-
-    antecedents: tuple[int, ...]
-    consequents: tuple[int, ...]
-    weight: float = 1.0
-    connective: str = "and"
-
-
-@dataclass
-class Trace:
-    """Everything one evaluation computed (see :meth:`FuzzySystem.trace`)."""
-
-    x: np.ndarray
-    firing_lower: np.ndarray       #: per rule, after the rule weight
-    firing_upper: np.ndarray
-    grid: list[np.ndarray]         #: per output: the sample points (Mamdani)
-    aggregate_lower: list[np.ndarray]  #: per output: aggregated lower curve on the grid
-    aggregate_upper: list[np.ndarray]
-    y_lower: np.ndarray            #: per output: y_l
-    y_upper: np.ndarray            #: per output: y_r
-    no_rule_fired: np.ndarray      #: per output: True if the output fell back to mid-range
-    y: np.ndarray = field(init=False)  #: per output: (y_l + y_r) / 2
-
-    def __post_init__(self) -> None:
-        self.y = 0.5 * (self.y_lower + self.y_upper)
-
-
-def _text(value: Any, what: str) -> str:
-    """A str that converts to UTF-8 (no lone surrogates), else TypeError/ValueError naming it."""
-    if not isinstance(value, str):
-        raise TypeError(f"{what} must be a string, got {type(value).__name__} {value!r:.80}")
-    k = lone_surrogate(value)
-    if k is not None:
-        raise ValueError(f"{what} {value!r:.80} is not valid Unicode text (a lone surrogate "
-                         f"{value[k]!r} at position {k})")
-    return value
-
-
-def _real(value: Any, what: str) -> float:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{what} must be a real number, got {type(value).__name__} {value!r:.80}")
-    v = to_float(value)
-    if not math.isfinite(v):
-        raise ValueError(f"{what} must be finite, got {v}")
-    return v
-
-
-def _lag_pair(lag: Any, what: str) -> tuple[float, float]:
-    if np.ndim(lag) == 0:
-        v = _real(lag, what)
-        return v, v
-    seq = list(np.asarray(lag, dtype=object).ravel())
-    if len(seq) != 2:
-        raise ValueError(f"{what} must be one number or [left, right], got {lag!r}")
-    return _real(seq[0], what), _real(seq[1], what)
-
-
-class FuzzySystem:
+class FuzzySystem(Inference):
     """A Mamdani (default) or Sugeno fuzzy inference system, interval type-2 (default) or type-1.
 
     >>> fis = FuzzySystem("demo")
@@ -448,170 +342,6 @@ class FuzzySystem:
         return [Rule(tuple(r.antecedents), tuple(r.consequents), r.weight, "and" if r.connective == 1 else "or")
                 for r in self._sys.rules()]
 
-    # ------------------------------------------------------------------ evaluation
-    def _method(self, method: str | None) -> str:
-        if method is None:
-            return self.type_reduction
-        if not isinstance(method, str) or method not in TYPE_REDUCTIONS:
-            raise ValueError(f"unknown type-reduction method {method!r} (expected one of {TYPE_REDUCTIONS})")
-        return method
-
-    def _as_inputs(self, x: Any) -> np.ndarray:
-        if isinstance(x, np.ndarray):
-            arr = x
-        else:
-            try:
-                arr = np.asarray(x)
-            except (ValueError, TypeError) as e:
-                raise TypeError(f"x must be an array of real numbers: {e}") from None
-        if arr.dtype.kind not in "iuf":
-            raise TypeError(f"x must hold real numbers (int or float), got dtype {arr.dtype}")
-        n = self.num_inputs
-        if arr.ndim == 1:
-            if arr.shape[0] != n:
-                raise ValueError(f"x must have {n} values (inputs {self.input_names}), got {arr.shape[0]}")
-        elif arr.ndim == 2:
-            if arr.shape[1] != n:
-                raise ValueError(f"x must have shape (N, {n}) (inputs {self.input_names}), got {arr.shape}")
-        else:
-            raise ValueError(f"x must be 1-D (one input vector) or 2-D (N x {n}), got shape {arr.shape}")
-        arr = np.ascontiguousarray(arr, dtype=np.float64)
-        bad = ~np.isfinite(arr)
-        if bad.any():
-            idx = np.argwhere(bad)[0]
-            col = idx[-1]
-            row = f" in row {idx[0]}" if arr.ndim == 2 else ""
-            raise ValueError(f"input '{self.input_names[col]}' must be finite, got {arr[tuple(idx)]}{row}")
-        return arr
-
-    def evaluate(self, x: Any, *, interval: bool = False, method: str | None = None,
-                 threads: int | None = None, num_threads: int | None = None) -> Any:
-        """Evaluate for one input vector (1-D -> float) or a batch (N x num_inputs -> N values).
-
-        With several outputs the values carry a last axis of length num_outputs. With
-        ``interval=True`` returns ``(y, y_l, y_r)``. ``method`` overrides :attr:`type_reduction`
-        for this call. Batches run natively, in parallel (``threads``: default all;
-        ``num_threads`` is its deprecated spelling).
-        """
-        threads_name = "threads"
-        if num_threads is not None:
-            warnings.warn("the keyword num_threads is deprecated; use threads", DeprecationWarning, stacklevel=2)
-            if threads is not None:
-                raise TypeError("give threads or num_threads (deprecated), not both")
-            threads, threads_name = num_threads, "num_threads"
-        # Fast path for the common single call: one vector, one output. Finiteness is
-        # checked natively (ValueError naming the input).
-        if type(x) is not np.ndarray or x.dtype != np.float64 or x.ndim != 1:
-            x = np.asarray(x) if not isinstance(x, np.ndarray) else x
-            if x.ndim == 1 and x.dtype.kind in "iuf":
-                x = np.ascontiguousarray(x, dtype=np.float64)
-        ws = self._ws  # once: another thread may reset it (the native call refits a stale one)
-        if (x.ndim == 1 and x.dtype == np.float64 and x.flags.c_contiguous and ws is not None
-                and method is None and self._single_output):
-            yl, yr = self._sys.evaluate_first(x, ws, "")
-            y = 0.5 * (yl + yr)
-            if y - y != 0.0:  # inf or NaN: a Sugeno consequent overflowed
-                self._not_finite(x, np.array([y]))
-            return (y, yl, yr) if interval else y
-        arr = self._as_inputs(x)
-        m = self._method(method)
-        no = self.num_outputs
-        if no == 0:
-            raise ValueError("the system has no outputs")
-        if arr.ndim == 1:
-            if ws is None:
-                ws = self._ws = self._sys.make_workspace()
-                self._single_output = no == 1
-            yl = np.empty(no)
-            yr = np.empty(no)
-            self._sys.evaluate_row(arr, ws, m, yl, yr)
-            y = 0.5 * (yl + yr)
-            if not np.isfinite(y).all():
-                self._not_finite(arr, y)
-            if no == 1:
-                return (float(y[0]), float(yl[0]), float(yr[0])) if interval else float(y[0])
-            return (y, yl, yr) if interval else y
-        n_given = threads
-        threads = 0 if n_given is None else int(n_given)
-        if not 0 <= threads <= _native.MAX_BATCH_THREADS:
-            raise ValueError(f"{threads_name} must be in [0, {_native.MAX_BATCH_THREADS}], got {n_given}")
-        yl = np.empty((arr.shape[0], no))
-        yr = np.empty((arr.shape[0], no))
-        # Chunks, so that Ctrl-C is seen between them on very large batches.
-        for a in range(0, arr.shape[0], _CHUNK):
-            b = min(a + _CHUNK, arr.shape[0])
-            self._sys.evaluate_batch(arr[a:b], yl[a:b], yr[a:b], m, threads)
-        y = 0.5 * (yl + yr)
-        if not np.isfinite(y).all():
-            self._not_finite(arr, y)
-        if no == 1:
-            y, yl, yr = y[:, 0], yl[:, 0], yr[:, 0]
-        return (y, yl, yr) if interval else y
-
-    __call__ = evaluate
-
-    def _not_finite(self, x: np.ndarray, y: np.ndarray) -> None:
-        """Raise ValueError for the first non-finite output. Mamdani outputs always lie in their
-        range; a Sugeno ``linear`` consequent a.x + c can overflow for huge finite inputs."""
-        y = y.reshape(-1, self.num_outputs)
-        row, o = (int(v) for v in np.argwhere(~np.isfinite(y))[0])
-        xs = np.asarray(x, dtype=float).reshape(-1, self.num_inputs)[row]
-        where = f" in row {row}" if np.ndim(x) == 2 else ""
-        raise ValueError(f"output '{self.output_names[o]}' is not finite ({y[row, o]}){where} for inputs "
-                         f"{xs.tolist()}: a consequent overflowed (inputs too large)")
-
-    def trace(self, x: Any, *, method: str | None = None) -> Trace:
-        """Evaluate one input vector and return every intermediate result: each rule's firing
-        interval, the aggregated lower/upper output curves on the grid, [y_l, y_r] and whether
-        no rule fired."""
-        arr = self._as_inputs(x)
-        if arr.ndim != 1:
-            raise ValueError("trace takes one input vector (1-D)")
-        fl, fu, outs = self._sys.trace(arr, self._method(method))
-        ys = np.array([0.5 * (o[0] + o[1]) for o in outs])
-        if not np.isfinite(ys).all():
-            self._not_finite(arr, ys)
-        mamdani = self.type == "mamdani"
-        return Trace(
-            x=arr.copy(), firing_lower=np.array(fl), firing_upper=np.array(fu),
-            grid=[np.array(self._sys.grid(o)) if mamdani else np.empty(0) for o in range(self.num_outputs)],
-            aggregate_lower=[np.array(o[3]) for o in outs],
-            aggregate_upper=[np.array(o[4]) for o in outs],
-            y_lower=np.array([o[0] for o in outs]), y_upper=np.array([o[1] for o in outs]),
-            no_rule_fired=np.array([o[2] for o in outs], dtype=bool))
-
-    def no_rule_fired(self, x: Any) -> bool:
-        """True if no rule fires for this input vector (first output)."""
-        return bool(self.trace(x).no_rule_fired[0])
-
-    def membership(self, variable: VarRef, mf: str | int, x: Any) -> tuple[np.ndarray, np.ndarray]:
-        """(upper, lower) membership of ``x`` (array) in one MF, computed natively."""
-        kind, i = self._locate(variable)
-        var = self._variable(kind, i)
-        t = var.index(mf) if isinstance(mf, str) else int(mf)
-        arr = np.asarray(x)
-        if arr.dtype.kind not in "iuf":
-            raise TypeError(f"x must hold real numbers (int or float), got dtype {arr.dtype}")
-        xs = np.ascontiguousarray(arr, dtype=np.float64).ravel()
-        if not np.isfinite(xs).all():
-            raise ValueError(f"x must be finite, got {xs[~np.isfinite(xs)][0]}")
-        up, lo = np.empty_like(xs), np.empty_like(xs)
-        self._sys.membership(kind, i, t, xs, up, lo)
-        shape = np.shape(x)
-        return up.reshape(shape), lo.reshape(shape)
-
-    def grid(self, output: VarRef = 0) -> np.ndarray:
-        """The output's sample points linspace(min, max, num_points)."""
-        if isinstance(output, str):
-            o = self._sys.find("output", output)
-            if o < 0:
-                raise ValueError(f"no output named '{output}'")
-        else:
-            o = int(output)
-        if not 0 <= o < self.num_outputs:
-            raise ValueError(f"output index {o} out of range")
-        return np.array(self._sys.grid(o))
-
     # ------------------------------------------------------------------ conversions
     def copy(self) -> "FuzzySystem":
         return FuzzySystem._wrap(self._sys.copy())
@@ -642,89 +372,23 @@ class FuzzySystem:
         return atomic_write_text(path, self.to_fis())
 
     def to_dict(self) -> dict:
-        """A plain JSON-ready description (floats round-trip exactly)."""
-        def var(v: Variable) -> dict:
-            return {"name": v.name, "range": list(v.range),
-                    "mfs": [{"name": m.name, "shape": m.shape, "params": list(m.params),
-                             "scale": m.scale, "lag": list(m.lag)} for m in v.mfs]}
-        return {
-            "format": "iaofc.fuzzy", "version": 1, "name": self.name, "type": self.type,
-            "type2": self.is_type2, "and_method": self.and_method, "or_method": self.or_method,
-            "imp_method": self.imp_method, "agg_method": self.agg_method,
-            "type_reduction": self.type_reduction, "defuzz_method": self.defuzz_method,
-            "num_points": self.num_points,
-            "inputs": [var(v) for v in self.inputs], "outputs": [var(v) for v in self.outputs],
-            "rules": [{"antecedents": list(r.antecedents), "consequents": list(r.consequents),
-                       "weight": r.weight, "connective": r.connective} for r in self.rules],
-        }
+        """A plain JSON-ready description (floats round-trip exactly; :mod:`iaofc.fuzzy.formats`)."""
+        return formats.to_dict(self)
 
     def to_json(self, **kwargs: Any) -> str:
-        kwargs.setdefault("indent", 2)
-        return json.dumps(self.to_dict(), **kwargs)
+        return formats.to_json(self, **kwargs)
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> "FuzzySystem":
         """Build from :meth:`to_dict`'s form. A missing key or a bad value raises ValueError, a
         value of the wrong JSON type TypeError; both name the item (``rules[3]: ...``)."""
-        if not isinstance(d, Mapping):
-            raise TypeError(f"expected a dict describing a fuzzy system, got {type(d).__name__}")
-        if d.get("format") != "iaofc.fuzzy":
-            raise ValueError("not an iaofc.fuzzy description (missing \"format\": \"iaofc.fuzzy\")")
-
-        def need(m: Mapping, key: str, where: str, types: tuple = (), what: str = "") -> Any:
-            if key not in m:
-                raise ValueError(f"{where}: missing key '{key}'")
-            v = m[key]
-            if types and (not isinstance(v, types) or (isinstance(v, bool) and bool not in types)):
-                raise TypeError(f"{where}: '{key}' must be {what}, got {type(v).__name__} {v!r:.80}")
-            return v
-
-        def obj(m: Any, where: str) -> Mapping:
-            if not isinstance(m, Mapping):
-                raise TypeError(f"{where}: expected an object, got {type(m).__name__} {m!r:.80}")
-            return m
-
-        seq, text = (list, tuple), "a string"
-        sysw = "system"
-        fis = cls(need(d, "name", sysw), need(d, "type", sysw, (str,), text),
-                  need(d, "type2", sysw, (bool,), "a bool"),
-                  and_method=need(d, "and_method", sysw, (str,), text),
-                  or_method=need(d, "or_method", sysw, (str,), text),
-                  imp_method=need(d, "imp_method", sysw, (str,), text),
-                  agg_method=need(d, "agg_method", sysw, (str,), text),
-                  type_reduction=need(d, "type_reduction", sysw, (str,), text),
-                  num_points=need(d, "num_points", sysw),
-                  # optional: descriptions written before it existed use the type's default
-                  defuzz_method=need(d, "defuzz_method", sysw, (str,), text)
-                  if "defuzz_method" in d else None)
-        for kind in ("inputs", "outputs"):
-            for k, v in enumerate(need(d, kind, sysw, seq, "a list")):
-                where = f"{kind}[{k}]"
-                v = obj(v, where)
-                name = need(v, "name", where, (str,), text)
-                (fis.add_input if kind == "inputs" else fis.add_output)(name, need(v, "range", where))
-                for j, m in enumerate(need(v, "mfs", f"{where} '{name}'", seq, "a list")):
-                    w = f"{where} '{name}', mfs[{j}]"
-                    m = obj(m, w)
-                    fis.add_mf(name, need(m, "name", w, (str,), text), need(m, "shape", w, (str,), text),
-                               need(m, "params", w, seq, "a list"),
-                               scale=need(m, "scale", w), lag=need(m, "lag", w),
-                               allow_duplicate_name=True)
-        for k, r in enumerate(need(d, "rules", sysw, seq, "a list")):
-            w = f"rules[{k}]"
-            r = obj(r, w)
-            fis.add_rule(list(need(r, "antecedents", w, seq, "a list")),
-                         list(need(r, "consequents", w, seq, "a list")),
-                         weight=need(r, "weight", w), connective=need(r, "connective", w))
-        return fis
+        return formats.from_dict(d, cls)
 
     @classmethod
     def from_json(cls, text: str) -> "FuzzySystem":
-        try:
-            d = json.loads(text)
-        except json.JSONDecodeError as e:
-            raise ValueError(f"invalid JSON: {e}") from None
-        return cls.from_dict(d)
+        """Build from :meth:`to_json` text; ValueError for text that is not JSON (or nested too
+        deeply to parse) and for a bad description."""
+        return cls.from_dict(formats.loads(text))
 
     def __repr__(self) -> str:
         kind = ("IT2 " if self.is_type2 else "type-1 ") + self.type
@@ -740,34 +404,12 @@ class FuzzySystem:
 def read_fis(path: str | os.PathLike) -> FuzzySystem:
     """Read a MATLAB .fis file (type-1 or type-2). ValueError names the file and the line on
     bad input (including text that is not UTF-8, e.g. a UTF-16 file)."""
-    p = os.fspath(path)
-    if isinstance(p, bytes):
-        p = os.fsdecode(p)
-    if not isinstance(p, str):
-        raise TypeError(f"read_fis: path must be str or os.PathLike, got {type(path).__name__}")
-    # The name used in messages; a non-UTF-8 file name (surrogate escapes) is shown escaped.
-    shown = p.encode("utf-8", "backslashreplace").decode("utf-8")
-    if "\0" in p:
-        raise ValueError(f"cannot open .fis file {shown!r}: the path contains a NUL character")
-    try:
-        with open(p, "rb") as f:
-            data = f.read()
-    except OSError as e:
-        raise ValueError(f"cannot open .fis file '{shown}': {e.strerror or e}") from None
-    return FuzzySystem._wrap(_native.parse_fis_bytes(data, shown))
+    return FuzzySystem._wrap(formats.read_fis(path))
 
 
 def parse_fis(text: str) -> FuzzySystem:
     """Parse MATLAB .fis text."""
-    if not isinstance(text, str):
-        raise TypeError(f"parse_fis takes the file's text (str), got {type(text).__name__}")
-    try:
-        text.encode("utf-8")
-    except UnicodeEncodeError as e:
-        line = text.count("\n", 0, e.start) + 1
-        raise ValueError(f"line {line}: the text is not valid Unicode (a lone surrogate "
-                         f"{text[e.start]!r})") from None
-    return FuzzySystem._wrap(_native.parse_fis(text))
+    return FuzzySystem._wrap(formats.parse_fis(text))
 
 
 def paper_controller(table: int = 1) -> FuzzySystem:
