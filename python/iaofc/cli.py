@@ -208,7 +208,7 @@ def _cmd_tune(a: argparse.Namespace) -> int:
     noise = {"noise_sigma": a.noise} if a.noise else {}
     res = tuning.tune(controller, maps, method=a.method, pop_size=a.pop_size, max_iter=a.max_iter,
                       seed=a.seed, progress=not a.no_progress, checkpoint=a.checkpoint,
-                      params=a.tune, freeze=a.freeze, radius=a.radius, episode_seeds=a.episode_seeds,
+                      params=a.tune, freeze=a.freeze, search_radius=a.radius, episode_seeds=a.episode_seeds,
                       threads=a.threads, **noise)
     print(res.summary())
     written = [_save_or_keep(res.save_controller, a.out, "--out")]

@@ -27,7 +27,7 @@ SMALL = dict(pop_size=4, max_iter=2, progress=False)
 def test_config_defaults_are_the_simulator_s_and_tune_s():
     c = TuneConfig()
     assert c.max_steps == _cs.EpisodeOptions().max_steps == 2000
-    assert (c.method, c.pop_size, c.max_iter, c.radius, c.seed_start, c.episode_seeds) == \
+    assert (c.method, c.pop_size, c.max_iter, c.search_radius, c.seed_start, c.episode_seeds) == \
         ("IAO", 50, 100, 0.1, True, (0,))
     with pytest.raises(dataclasses.FrozenInstanceError):
         c.pop_size = 3  # type: ignore[misc]
@@ -222,3 +222,25 @@ def test_reproduce_imports_no_private_tuning_module():
         text = f.read_text(encoding="utf-8")
         for private in ("tuning._tune", "tuning._inputs", "tuning._space", "tuning._executor", "tuning._config"):
             assert private not in text, f"{f.name} imports {private}"
+
+
+def test_tune_radius_is_the_deprecated_spelling_of_search_radius():
+    with pytest.warns(DeprecationWarning, match="radius is deprecated for the search radius; use search_radius"):
+        old = tune("table1", "static-simple", seed=1, radius=0.2, **SMALL)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        new = tune("table1", "static-simple", seed=1, search_radius=0.2, **SMALL)
+    assert old.cost == new.cost and np.array_equal(old.x, new.x)
+    c = TuneConfig.from_keywords(search_radius=0.3)
+    assert c.search_radius == 0.3 and "radius" not in c.episode
+    with pytest.warns(DeprecationWarning, match="search_radius"):
+        assert c.radius == 0.3
+    with pytest.warns(DeprecationWarning), pytest.raises(TypeError, match="not both"):
+        TuneConfig.from_keywords(radius=0.1, search_radius=0.2)
+    # Where nothing is searched, radius is the robot's, as in run_episode.
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        e = TuneConfig.from_keywords(search=False, radius=4.0)
+    assert e.episode == {"radius": 4.0} and e.search_radius == 0.1
+    small = evaluate_controller("table1", "static-simple", 1, radius=4.0)
+    assert small["cost"] == sim.run_episode("static-simple", "table1", radius=4.0).cost

@@ -102,9 +102,9 @@ def test_checkpoint_resume_equals_uninterrupted(tmp_path):
 
 
 def test_start_controller_seeds_the_population_so_the_result_is_never_worse(tmp_path):
-    # The full box (radius=0): random controllers rarely reach the goal, so without the seed
+    # The full box (search_radius=0): random controllers rarely reach the goal, so without the seed
     # a small budget ends worse than the start; with it the result can only be as good or better.
-    kw = dict(radius=0.0, pop_size=6, max_iter=2, seed=0, progress=False)
+    kw = dict(search_radius=0.0, pop_size=6, max_iter=2, seed=0, progress=False)
     ck = tmp_path / "seeded.ckpt"
     seeded = tune(paper_controller(1), "static-complex", checkpoint=ck, **kw)
     start = evaluate_controller(paper_controller(1), "static-complex")["cost"]

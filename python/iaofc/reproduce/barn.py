@@ -82,7 +82,7 @@ def tune_on_barn(method: str, profile: BarnProfile, progress: bool = True) -> li
     for stage in range(profile.stages):
         r = iaofc.tune(start, tuning_worlds(profile.tune_worlds, stage), method=method,
                        pop_size=profile.pop_size, max_iter=profile.max_iter, seed=stage,
-                       progress=progress, episode_seeds=profile.tune_runs, radius=profile.radius,
+                       progress=progress, episode_seeds=profile.tune_runs, search_radius=profile.radius,
                        cost="barn", **kw)
         out.append(r)
         start = r.controller

@@ -21,7 +21,7 @@ from ..sim.episode import DEFAULT_MAX_STEPS  # the simulator's timeout, from C++
 __all__ = ["TuneConfig", "DEFAULT_MAX_STEPS"]
 
 # Old spellings kept for one release: old name -> new name.
-DEPRECATED_NAMES = {"n_threads": "threads", "noise": "noise_sigma"}
+DEPRECATED_NAMES = {"n_threads": "threads", "noise": "noise_sigma", "radius": "search_radius"}
 
 
 def _seeds(episode_seeds: int | Sequence[int]) -> tuple[int, ...]:
@@ -57,7 +57,7 @@ class TuneConfig:
 
     The optimizer: ``method``, ``pop_size``, ``max_iter``, ``seed``, ``max_evals``, ``options``
     (the algorithm's own options). The parameter space: ``params``, ``freeze``, ``split_lag``,
-    ``radius``, ``seed_start``. The episodes: ``episode_seeds``, ``dropout``, ``max_steps``,
+    ``search_radius``, ``seed_start``. The episodes: ``episode_seeds``, ``dropout``, ``max_steps``,
     ``type1``, ``episode`` (the simulator's keywords, ``iaofc.sim.episode.OPTION_NAMES``,
     ``noise_sigma`` among them). ``threads`` (None or 0: OpenMP's default) does not change
     results. ``checkpoint_every``: iterations between checkpoint writes.
@@ -74,7 +74,7 @@ class TuneConfig:
     params: str = "all"
     freeze: tuple[str, ...] = ()
     split_lag: bool = False
-    radius: float = 0.1
+    search_radius: float = 0.1
     seed_start: bool = True
     episode_seeds: tuple[int, ...] = (0,)
     dropout: float = 0.0
@@ -91,14 +91,23 @@ class TuneConfig:
     EPISODE_FIELDS: ClassVar[tuple[str, ...]] = ("episode_seeds", "dropout", "max_steps", "type1", "threads")
 
     @classmethod
-    def from_keywords(cls, *, warn_stacklevel: int = 3, **keywords: Any) -> "TuneConfig":
+    def from_keywords(cls, *, warn_stacklevel: int = 3, search: bool = True, **keywords: Any) -> "TuneConfig":
         """Split keywords into this config's fields, the simulator's episode keywords
         (``iaofc.sim.episode.OPTION_NAMES``) and the optimizer's options (the rest), normalising
         each. ``n_threads`` and ``noise`` are the deprecated spellings of ``threads`` and
-        ``noise_sigma`` (DeprecationWarning)."""
+        ``noise_sigma``, and ``radius`` (for a search) of ``search_radius`` (DeprecationWarning):
+        ``radius`` is the robot's radius everywhere else, as it is here when ``search`` is False
+        (``evaluate_controller``, which searches nothing)."""
         from ..sim.episode import OPTION_NAMES
 
         kw = dict(keywords)
+        if search and "radius" in kw:
+            warnings.warn("the keyword radius is deprecated for the search radius; use search_radius (radius is "
+                          "the robot's radius, as in iaofc.sim.run_episode)", DeprecationWarning,
+                          stacklevel=warn_stacklevel)
+            if "search_radius" in kw:
+                raise TypeError("give search_radius or radius (deprecated), not both")
+            kw["search_radius"] = kw.pop("radius")
         if "n_threads" in kw:
             warnings.warn("the keyword n_threads is deprecated; use threads", DeprecationWarning,
                           stacklevel=warn_stacklevel)
@@ -121,7 +130,7 @@ class TuneConfig:
             mine["episode_seeds"] = _seeds(mine["episode_seeds"])
         conv: dict[str, Callable[[Any], Any]] = {
                 "method": lambda v: text(v, "method"), "pop_size": int, "max_iter": int, "seed": int,
-                "params": str, "split_lag": bool, "radius": float, "seed_start": bool,
+                "params": str, "split_lag": bool, "search_radius": float, "seed_start": bool,
                 "dropout": float, "max_steps": int, "type1": bool, "checkpoint_every": int,
                 "legacy_noise": float}
         for k, f in conv.items():
@@ -145,6 +154,12 @@ class TuneConfig:
             raise ValueError(f"threads must be in [0, {MAX_BATCH_THREADS}] (0: OpenMP's default), "
                              f"got {self.threads}")
         return self
+
+    @property
+    def radius(self) -> float:
+        """Deprecated: :attr:`search_radius`."""
+        warnings.warn("TuneConfig.radius is deprecated; use search_radius", DeprecationWarning, stacklevel=2)
+        return self.search_radius
 
     def replace(self, **changes: Any) -> "TuneConfig":
         return dataclasses.replace(self, **changes)
@@ -178,7 +193,7 @@ class TuneConfig:
         cfg: dict[str, Any] = {
             "method": self.method, "pop_size": self.pop_size, "max_iter": self.max_iter,
             "seed": self.seed, "run": int(run_key), "options": dict(self.options), "names": list(names),
-            "radius": self.radius, "bounds": hashlib.sha256(bounds.tobytes()).hexdigest(),
+            "radius": self.search_radius, "bounds": hashlib.sha256(bounds.tobytes()).hexdigest(),
             "controller": hashlib.sha256(controller_fis.encode()).hexdigest(),
             "maps": list(map_fingerprints), "seeds": list(self.episode_seeds),
             "noise": self.legacy_noise, "dropout": self.dropout, "max_steps": self.max_steps,

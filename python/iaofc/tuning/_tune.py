@@ -185,7 +185,7 @@ def evaluate_controller(controller: Any, maps: Any, episode_seeds: int | Sequenc
     unknown = set(options) - allowed
     if unknown:
         raise TypeError(f"unknown option(s) {sorted(unknown)} (episode options: iaofc.sim.episode.OPTION_NAMES)")
-    config = TuneConfig.from_keywords(episode_seeds=episode_seeds, **options)
+    config = TuneConfig.from_keywords(episode_seeds=episode_seeds, search=False, **options)
     maps_n, names = _inputs.resolve_maps(maps)
     space = ParameterSpace(controller)
     prob = _problem(space, maps_n, config, True)
@@ -203,7 +203,7 @@ def _tune_once(controller: Any, maps: Any, config: TuneConfig, *, run_key: int, 
     t0 = time.perf_counter()
     c = config
     space = ParameterSpace(controller, tune=c.params, freeze=c.freeze, split_lag=c.split_lag,
-                           radius=c.radius)
+                           radius=c.search_radius)
     maps_n, names = _inputs.resolve_maps(maps)
     prob = _problem(space, maps_n, c, False)
     # The start controller is individual 0 of the initial population, so the result can
@@ -316,7 +316,7 @@ def tune(controller: Any, maps: Any, method: str = "IAO", pop_size: int = 50,
     The other keywords are the settings of :class:`TuneConfig` (defaults there):
 
     params, freeze, split_lag   which parameters are tuned (see :class:`ParameterSpace`)
-    radius       the search box: the start controller's values +/- radius x each parameter's full
+    search_radius the search box: the start controller's values +/- search_radius x each parameter's full
                  range (default 0.1: tuning refines the designed controller, as the paper does;
                  random controllers from the full box rarely reach the goal); 0 = the full box
     seed_start   put the start controller into the initial population (default True): the
