@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.18...3.31)
-project(iaofc VERSION 0.1.0 LANGUAGES CXX)
+include(${CMAKE_CURRENT_LIST_DIR}/cmake/iaofc_version.cmake)  # IAOFC_VERSION, from pyproject.toml
+project(iaofc VERSION ${IAOFC_VERSION} LANGUAGES CXX)
 
 # Layers (see docs/development.md): fuzzy <- sim <- tuning, optim <- tuning.
 # iaofc::fuzzy is the embeddable engine: standard library and Eigen only.
@@ -123,6 +124,7 @@ if(IAOFC_PYTHON)
   file(GLOB _bind_src CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/bindings/*.cpp")
   nanobind_add_module(_core NB_STATIC ${_bind_src})
   target_link_libraries(_core PRIVATE iaofc_fuzzy iaofc_optim iaofc_sim iaofc_tuning)
+  target_compile_definitions(_core PRIVATE IAOFC_VERSION_STRING="${PROJECT_VERSION}")
   # The component python is the wheel's (EXCLUDE_FROM_ALL: a plain `cmake --install` installs
   # the C++ package only). Outside scikit-build the module lands in <build>/iaofc/ so that
   # PYTHONPATH=python:<build> imports it (python/iaofc extends its __path__).

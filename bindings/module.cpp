@@ -3,6 +3,7 @@
 
 NB_MODULE(_core, m) {
   m.doc() = "iaofc native core (fuzzy engine, optimizers, simulator, tuning)";
+  m.attr("__version__") = IAOFC_VERSION_STRING;  // pyproject.toml's, read by CMake
   // C++ exceptions need no translation: std::invalid_argument / std::domain_error (and
   // iaofc::ParseError, whose message names the line) become ValueError by nanobind's default.
   iaofc::bind::init_fuzzy(m.def_submodule("fuzzy", "Interval type-2 fuzzy engine"));

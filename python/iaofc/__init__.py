@@ -30,7 +30,6 @@ if "OMP_WAIT_POLICY" not in os.environ and "GOMP_SPINCOUNT" not in os.environ:
 # PYTHONPATH=python:<build> (how the sanitizer run and developers test a build).
 __path__ = extend_path(__path__, __name__)
 
-__version__ = "0.1.0"
 
 _SUBMODULES = ("fuzzy", "optim", "benchmarks", "sim", "tuning", "reproduce", "cli")
 _FROM_TUNING = ("tune", "TuneResult")
@@ -44,6 +43,8 @@ def __getattr__(name: str) -> Any:
         return importlib.import_module(f"{__name__}.{name}")
     if name in _FROM_TUNING:
         return getattr(importlib.import_module(f"{__name__}.tuning"), name)
+    if name == "__version__":  # pyproject.toml's, as the build compiled it into the native module
+        return importlib.import_module(f"{__name__}._core").__version__
     raise AttributeError(f"module 'iaofc' has no attribute {name!r}")
 
 
