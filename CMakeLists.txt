@@ -47,7 +47,9 @@ if(NOT IAOFC_FUZZY_ONLY)
   find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
   iaofc_layer(optim)
-  target_include_directories(iaofc_optim SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
+  # Random123 (header-only, no CMake package) by its path here; the package config finds it again
+  # on the consumer's machine (cmake/iaofcConfig.cmake.in).
+  target_include_directories(iaofc_optim SYSTEM PUBLIC $<BUILD_INTERFACE:${RANDOM123_INCLUDE_DIR}>)
   target_link_libraries(iaofc_optim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
   iaofc_layer(sim)
@@ -64,7 +66,7 @@ if(NOT IAOFC_FUZZY_ONLY)
       ${PROJECT_SOURCE_DIR}/cpp/iaofc/sim/dwa.cpp PROPERTIES
       COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off;-Wno-psabi")
   endif()
-  target_include_directories(iaofc_sim SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
+  target_include_directories(iaofc_sim SYSTEM PUBLIC $<BUILD_INTERFACE:${RANDOM123_INCLUDE_DIR}>)
 
   iaofc_layer(tuning)
   target_link_libraries(iaofc_tuning PUBLIC iaofc_fuzzy iaofc_optim iaofc_sim)

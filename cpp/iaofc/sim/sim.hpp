@@ -1,15 +1,21 @@
-// Everything of the navigation simulator in one include.
+// Everything of the navigation simulator in one include (every public header of sim/; a test
+// checks that each is reachable from here).
 #pragma once
 #include "iaofc/sim/apf.hpp"
 #include "iaofc/sim/batch.hpp"
 #include "iaofc/sim/controller.hpp"
 #include "iaofc/sim/dwa.hpp"
 #include "iaofc/sim/episode.hpp"
+#include "iaofc/sim/free_space.hpp"
 #include "iaofc/sim/fuzzy_controller.hpp"
 #include "iaofc/sim/geometry.hpp"
+#include "iaofc/sim/guidance.hpp"
+#include "iaofc/sim/laser.hpp"
 #include "iaofc/sim/map.hpp"
+#include "iaofc/sim/nearest_points.hpp"
 #include "iaofc/sim/obstacle_memory.hpp"
 #include "iaofc/sim/random_map.hpp"
 #include "iaofc/sim/robot.hpp"
 #include "iaofc/sim/sensors.hpp"
+#include "iaofc/sim/vector_env.hpp"
 #include "iaofc/sim/world.hpp"

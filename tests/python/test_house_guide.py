@@ -1,0 +1,86 @@
+"""The guide to extending (docs/development.md, "Extending iaofc"; issue 21 item 7), enforced where a
+test can: every registered optimizer and controller is documented and tested, and the docs' claims
+about the build (one include for the simulator, ruff's line length) hold."""
+from __future__ import annotations
+
+import pathlib
+import re
+
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+DOCS = REPO / "docs"
+
+
+def _test_sources() -> str:
+    files = [*(REPO / "tests" / "python").glob("test_*.py"), *(REPO / "tests" / "cpp").glob("test_*.cpp")]
+    return "\n".join(f.read_text(encoding="utf-8") for f in files)
+
+
+TESTS = _test_sources()
+
+
+def test_the_guide_has_a_checklist_per_kind():
+    text = (DOCS / "development.md").read_text(encoding="utf-8")
+    guide = text[text.index("## Extending iaofc"):]
+    for kind in ("**An optimizer**", "**A controller**", "**A sensor**", "**A robot preset**"):
+        assert kind in guide
+        body = guide[guide.index(kind):]
+        assert re.search(r"^1\. ", body, re.M)
+
+
+def test_every_registered_optimizer_is_documented_and_tested():
+    optim = pytest.importorskip("iaofc.optim")
+    table = (DOCS / "optim.md").read_text(encoding="utf-8")
+    table = table[table.index("## Algorithms"):table.index("### AO")]
+    names = list(optim.methods())
+    assert len(names) >= 10
+    for name in names:
+        assert f"`{name}`" in table, f"{name}: no row in docs/optim.md's table of algorithms"
+        assert f'"{name}"' in TESTS, f"{name}: no test names it"
+
+
+def test_every_registered_controller_is_documented_and_tested():
+    from iaofc.sim.controllers import CONTROLLERS
+
+    text = (DOCS / "sim.md").read_text(encoding="utf-8")
+    table = text[text.index("**Controllers by name**"):text.index("## World")]
+    rows = re.findall(r"^\| `([a-z0-9_]+)` \|", table, re.M)
+    assert rows == list(CONTROLLERS)  # every name, in the registry's order, and no other
+    for name in CONTROLLERS:
+        assert f'"{name}"' in TESTS, f"{name}: no test names it"
+
+
+def _includes(path: pathlib.Path) -> list[pathlib.Path]:
+    out = []
+    for inc in re.findall(r'^#include "(iaofc/[^"]+)"', path.read_text(encoding="utf-8"), re.M):
+        out.append(REPO / "cpp" / inc)
+    return out
+
+
+def test_sim_hpp_reaches_every_header_of_the_simulator():
+    top = REPO / "cpp" / "iaofc" / "sim" / "sim.hpp"
+    seen, todo = set(), [top]
+    while todo:
+        h = todo.pop()
+        if h in seen or not h.exists():
+            continue
+        seen.add(h)
+        todo.extend(_includes(h))
+    missing = sorted(p.name for p in top.parent.glob("*.hpp") if p not in seen)
+    assert missing == []
+
+
+def test_the_documented_ruff_line_length_is_the_configured_one():
+    cfg = re.search(r"^line-length = (\d+)", (REPO / "pyproject.toml").read_text(encoding="utf-8"), re.M)
+    doc = re.search(r"line length (\d+)\)", (DOCS / "development.md").read_text(encoding="utf-8"))
+    assert cfg and doc and cfg.group(1) == doc.group(1)
+
+
+def test_the_documented_internal_headers_are_the_cmake_list():
+    cmake = (REPO / "CMakeLists.txt").read_text(encoding="utf-8")
+    listed = re.search(r"set\(IAOFC_INTERNAL_HEADERS ([^)]*)\)", cmake).group(1).split()
+    doc = (DOCS / "development.md").read_text(encoding="utf-8")
+    for h in listed:
+        assert f"`{h}`" in doc, h
+    assert "iaofc::core," not in doc  # there is no such target
