@@ -46,7 +46,7 @@ class PolicyController(Controller):
         self._robot = context.robot
 
     def command(self, obs: Any) -> Any:
-        return _sim.action_command(self(obs.row())[0], self._robot)
+        return _sim.action_command(self(obs.row())[0].tolist(), self._robot)
 
     def clone(self) -> "PolicyController":
         return PolicyController(self.fn, name=self.name)
