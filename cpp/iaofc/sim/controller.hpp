@@ -47,12 +47,14 @@ struct Command {
 };
 
 // Thread-safety: one instance per thread. clone() gives an independent copy (the batch
-// runner clones a prototype per thread); reset() starts a new episode.
+// runner clones a prototype per thread); reset() starts a new episode. Python subclasses
+// (iaofc.sim.Controller) are reached through bindings/sim.cpp's trampoline, which takes the GIL.
 class Controller {
  public:
   virtual ~Controller() = default;
   virtual void reset(const EpisodeContext& ctx) = 0;
-  // Must not allocate or throw (hot path).
+  // Must not allocate or throw (hot path). A Python controller (the trampoline of
+  // bindings/sim.cpp) may throw: run_episode lets it propagate, run_batch rethrows it after its region.
   virtual Command command(const Observation& obs) = 0;
   virtual std::unique_ptr<Controller> clone() const = 0;
   virtual std::string name() const = 0;
