@@ -11,6 +11,8 @@
 #include "common.hpp"
 #include "iaofc/fuzzy/fuzzy_system.hpp"
 #include "iaofc/sim/apf.hpp"
+#include "iaofc/sim/costmap.hpp"
+#include "iaofc/sim/grid_planner.hpp"
 #include "iaofc/sim/batch.hpp"
 #include "iaofc/sim/dwa.hpp"
 #include "iaofc/sim/episode.hpp"
@@ -336,12 +338,29 @@ void init_sim(nb::module_ m) {
       .def_rw("clearance", &EpisodeOptions::clearance)
       .def_rw("substep_fraction", &EpisodeOptions::substep_fraction)
       .def_rw("trace_scan", &EpisodeOptions::trace_scan)
-      .def_prop_rw("guidance", [](const EpisodeOptions& o) { return std::string(o.guidance.mode == GuidanceMode::Path ? "path" : "goal"); },
+      .def_rw("profile", &EpisodeOptions::profile)
+      .def_prop_rw("guidance",
+                   [](const EpisodeOptions& o) {
+                     const GuidanceMode g = o.guidance.mode;
+                     return std::string(g == GuidanceMode::Path ? "path" : g == GuidanceMode::Costmap ? "costmap" : "goal");
+                   },
                    [](EpisodeOptions& o, const std::string& g) {
-                     if (g != "goal" && g != "path")
-                       throw std::invalid_argument("guidance: expected 'goal' or 'path', got '" + g + "'");
-                     o.guidance.mode = g == "path" ? GuidanceMode::Path : GuidanceMode::Goal;
+                     if (g != "goal" && g != "path" && g != "costmap")
+                       throw std::invalid_argument("guidance: expected 'goal', 'path' or 'costmap', got '" + g + "'");
+                     o.guidance.mode = g == "path" ? GuidanceMode::Path : g == "costmap" ? GuidanceMode::Costmap : GuidanceMode::Goal;
                    })
+      .def_prop_rw("obstacle_range", [](const EpisodeOptions& o) { return o.guidance.obstacle_range; },
+                   [](EpisodeOptions& o, double v) { o.guidance.obstacle_range = v; })
+      .def_prop_rw("raytrace_range", [](const EpisodeOptions& o) { return o.guidance.raytrace_range; },
+                   [](EpisodeOptions& o, double v) { o.guidance.raytrace_range = v; })
+      .def_prop_rw("inscribed_radius", [](const EpisodeOptions& o) { return o.guidance.inscribed_radius; },
+                   [](EpisodeOptions& o, double v) { o.guidance.inscribed_radius = v; })
+      .def_prop_rw("inflation_radius", [](const EpisodeOptions& o) { return o.guidance.inflation_radius; },
+                   [](EpisodeOptions& o, double v) { o.guidance.inflation_radius = v; })
+      .def_prop_rw("cost_scaling_factor", [](const EpisodeOptions& o) { return o.guidance.cost_scaling_factor; },
+                   [](EpisodeOptions& o, double v) { o.guidance.cost_scaling_factor = v; })
+      .def_prop_rw("replan_hz", [](const EpisodeOptions& o) { return o.guidance.replan_hz; },
+                   [](EpisodeOptions& o, double v) { o.guidance.replan_hz = v; })
       .def_prop_rw("lookahead", [](const EpisodeOptions& o) { return o.guidance.lookahead; },
                    [](EpisodeOptions& o, double v) { o.guidance.lookahead = v; })
       .def_prop_rw("path_margin", [](const EpisodeOptions& o) { return o.guidance.margin; },
@@ -374,7 +393,68 @@ void init_sim(nb::module_ m) {
       .def_ro("cost", &EpisodeResult::cost)
       .def_prop_ro("final_pose", [](const EpisodeResult& r) {
         return std::array<double, 3>{r.final_pose.x, r.final_pose.y, r.final_pose.theta};
-      });
+      })
+      .def_prop_ro("plans", [](const EpisodeResult& r) { return r.guidance.plans; },
+                   "guidance='costmap': plans made (scheduled and triggered)")
+      .def_prop_ro("triggered_plans", [](const EpisodeResult& r) { return r.guidance.triggered_plans; },
+                   "guidance='costmap': plans triggered by a newly marked cell on the path")
+      .def_prop_ro("failed_plans", [](const EpisodeResult& r) { return r.guidance.failed_plans; },
+                   "guidance='costmap': plans that found no path")
+      .def_prop_ro("expanded_cells", [](const EpisodeResult& r) { return r.guidance.expanded; },
+                   "guidance='costmap': cells expanded by all plans")
+      .def_prop_ro("profile", [](const EpisodeResult& r) {
+        const StepProfile& p = r.profile;
+        return std::array<double, 5>{p.scan, p.costmap, p.planning, p.control, p.collision};
+      }, "with profile=True: thread CPU seconds (scan, costmap, planning, control, collision)");
+
+  nb::class_<Costmap>(m, "Costmap",
+                      "The sensed occupancy grid with inflation (docs/sim.md, Sensed costmap). Not shared "
+                      "between threads.")
+      .def("__init__",
+           [](Costmap* c, double width, double height, double resolution, double obstacle_range,
+              double raytrace_range, double inscribed_radius, double inflation_radius, double cost_scaling_factor) {
+             new (c) Costmap();
+             CostmapOptions o{resolution, obstacle_range, raytrace_range, inscribed_radius, inflation_radius,
+                              cost_scaling_factor};
+             c->reset(width, height, o);
+           },
+           "width"_a, "height"_a, "resolution"_a = 0.05, "obstacle_range"_a = 2.5, "raytrace_range"_a = 3.0,
+           "inscribed_radius"_a = 0.267, "inflation_radius"_a = 0.30, "cost_scaling_factor"_a = 10.0)
+      .def("update",
+           [](Costmap& c, Pt origin, Arr2<const double> hits) {
+             if (hits.shape(1) != 2) throw std::invalid_argument("hits: expected shape (n, 2)");
+             std::vector<Vec2> h(hits.shape(0));
+             for (std::size_t k = 0; k < h.size(); ++k) h[k] = {hits(k, 0), hits(k, 1)};
+             c.update({origin[0], origin[1]}, h.data(), h.size());
+           },
+           "origin"_a, "hits"_a, "Clears along the beams from origin to each hit, then marks the hits.")
+      .def_prop_ro("shape", [](const Costmap& c) { return std::array<int, 2>{c.ny(), c.nx()}; })
+      .def("marked", [](const Costmap& c) {
+        auto* v = new std::vector<std::uint8_t>(c.marked(), c.marked() + static_cast<std::size_t>(c.nx()) * c.ny());
+        nb::capsule owner(v, [](void* p) noexcept { delete static_cast<std::vector<std::uint8_t>*>(p); });
+        const std::size_t shape[2] = {static_cast<std::size_t>(c.ny()), static_cast<std::size_t>(c.nx())};
+        return nb::ndarray<nb::numpy, std::uint8_t>(v->data(), 2, shape, owner);
+      }, "(ny, nx) uint8: 1 where marked")
+      .def("costs", [](const Costmap& c) {
+        auto* v = new std::vector<std::uint8_t>(c.costs(), c.costs() + static_cast<std::size_t>(c.nx()) * c.ny());
+        nb::capsule owner(v, [](void* p) noexcept { delete static_cast<std::vector<std::uint8_t>*>(p); });
+        const std::size_t shape[2] = {static_cast<std::size_t>(c.ny()), static_cast<std::size_t>(c.nx())};
+        return nb::ndarray<nb::numpy, std::uint8_t>(v->data(), 2, shape, owner);
+      }, "(ny, nx) uint8: costmap_2d's costs (254 lethal, 253 inscribed, 0 free)");
+  m.def("plan_on_costs",
+        [](Arr2<const std::uint8_t> costs, int start, int goal) {
+          const int ny = static_cast<int>(costs.shape(0)), nx = static_cast<int>(costs.shape(1));
+          const long n = static_cast<long>(nx) * ny;
+          if (start < 0 || start >= n) throw std::invalid_argument("start: not a cell of the grid");
+          if (goal < 0 || goal >= n) throw std::invalid_argument("goal: not a cell of the grid");
+          GridPlanner p;
+          p.reset(nx, ny);
+          const bool ok = p.plan(costs.data(), start, goal);
+          return std::make_tuple(ok, p.cells(), p.cost(), p.expanded());
+        },
+        "costs"_a, "start"_a, "goal"_a,
+        "The global planner on a (ny, nx) uint8 cost grid from cell start to cell goal (j * nx + i): "
+        "(found, cells, cost, expanded).");
 
   nb::class_<Controller>(m, "Controller", "Native controller interface.")
       .def_prop_ro("name", &Controller::name);

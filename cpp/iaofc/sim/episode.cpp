@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
@@ -66,6 +67,16 @@ void validate_options(const EpisodeOptions& o) {
   require(std::isfinite(g.inflation) && g.inflation >= 0, "path_inflation", g.inflation, ">= 0");
   require(std::isnan(g.inflation_weight) || (std::isfinite(g.inflation_weight) && g.inflation_weight >= 0),
           "path_inflation_weight", g.inflation_weight, ">= 0");
+  for (const auto& [name, v] : {std::pair<const char*, double>{"obstacle_range", g.obstacle_range},
+                                {"raytrace_range", g.raytrace_range}, {"inflation_radius", g.inflation_radius}})
+    require(std::isnan(v) || (std::isfinite(v) && v > 0), name, v, "> 0");
+  require(std::isnan(g.inscribed_radius) || (std::isfinite(g.inscribed_radius) && g.inscribed_radius >= 0),
+          "inscribed_radius", g.inscribed_radius, ">= 0");
+  require(std::isnan(g.cost_scaling_factor) || (std::isfinite(g.cost_scaling_factor) && g.cost_scaling_factor >= 0),
+          "cost_scaling_factor", g.cost_scaling_factor, ">= 0");
+  require(std::isnan(g.replan_hz) || g.replan_hz > 0, "replan_hz", g.replan_hz, "> 0 (inf: every control step)");
+  if (g.mode == GuidanceMode::Costmap && !r.laser.enabled())
+    throw std::invalid_argument("guidance: 'costmap' is built from the laser's scans: it needs sensor='laser'");
   require(std::isfinite(o.goal_tolerance) && o.goal_tolerance > 0, "goal_tolerance", o.goal_tolerance, "> 0");
   require(o.max_steps >= 1 && o.max_steps <= 100000000, "max_steps", o.max_steps, "in [1, 1e8]");
   require(std::isfinite(o.substep_fraction) && o.substep_fraction > 0 && o.substep_fraction <= 1,
@@ -79,6 +90,14 @@ GuidanceOptions effective_guidance(const EpisodeOptions& o) {
   if (std::isnan(g.margin)) g.margin = 0.25 * r;
   if (std::isnan(g.resolution)) g.resolution = 0.25 * (r + g.margin);
   if (std::isnan(g.inflation_weight)) g.inflation_weight = kDefaultInflationWeight;
+  // The costmap's: move_base's values for the Jackal, scaled by the radius.
+  const double k = r / kCostmapReferenceRadius;
+  if (std::isnan(g.obstacle_range)) g.obstacle_range = 2.5 * k;
+  if (std::isnan(g.raytrace_range)) g.raytrace_range = 3.0 * k;
+  if (std::isnan(g.inscribed_radius)) g.inscribed_radius = r;
+  if (std::isnan(g.inflation_radius)) g.inflation_radius = 0.30 * k;
+  if (std::isnan(g.cost_scaling_factor)) g.cost_scaling_factor = 10.0;
+  if (std::isnan(g.replan_hz)) g.replan_hz = kDefaultReplanHz;
   return g;
 }
 
@@ -204,11 +223,18 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
     }
   }
   path_ = nullptr;
+  use_sensed_ = o.guidance.mode == GuidanceMode::Costmap;
+  if (use_sensed_) {
+    const GuidanceOptions g = effective_guidance(o);
+    sensed_.reset(map.width, map.height, map.goal, g, o.robot.dt, o.profile);
+  }
   if (o.guidance.mode == GuidanceMode::Path) {
     const GuidanceOptions g = effective_guidance(o);
     path_ = &world.guidance_path(o.robot.radius + g.margin, g.resolution, g.inflation, g.inflation_weight);
     follower_.reset(path_);
     lookahead_ = g.lookahead;
+  }
+  if (path_ || use_sensed_) {
     if (trace) {
       trace->lookahead_x.reserve(static_cast<std::size_t>(std::min(o.max_steps, 20000)));
       trace->lookahead_y.reserve(static_cast<std::size_t>(std::min(o.max_steps, 20000)));
@@ -245,6 +271,7 @@ const Observation& EpisodeStepper::observe() {
   obs.pose = q_;
   obs.goal = map.goal;
   if (path_) obs.goal = follower_.update({q_.x, q_.y}, lookahead_);
+  const double t0 = o_.profile ? profile_clock() : 0.0;
   if (robot.laser.enabled()) {
     // The scan's noise is noise_sigma in units of ray_range (what the controller's readings
     // are normalised by), so the three inputs see the same noise as the rays would.
@@ -258,11 +285,17 @@ const Observation& EpisodeStepper::observe() {
     obs.rays = world_->sense(q_, robot, &trig_);
     apply_sensor_noise(obs.rays, o_.noise, o_.seed, static_cast<std::uint64_t>(step_));
   }
+  if (o_.profile) res_.profile.scan += profile_clock() - t0;
+  // The sensed costmap's guidance: the scan updates the map, the planner the look-ahead point.
+  if (use_sensed_)
+    obs.goal = sensed_.update(scan_.origin, scan_.points.data(), scan_.points.size(), {q_.x, q_.y}, step_);
   const Vec2 to_goal = obs.goal - Vec2{q_.x, q_.y};
   obs.angle_goal = -wrap_angle(std::atan2(to_goal.y, to_goal.x) - q_.theta) / kPi;
   // With a path: the share of the path still ahead of the robot's progress.
   // Without a path obs.goal is the goal, so norm(to_goal) is goal_distance_.
-  obs.distance_goal = path_ ? follower_.remaining_fraction() : d0_ > 0 ? std::min(1.0, goal_distance_ / d0_) : 0.0;
+  obs.distance_goal = path_        ? follower_.remaining_fraction()
+                      : use_sensed_ ? sensed_.remaining_fraction()
+                      : d0_ > 0 ? std::min(1.0, goal_distance_ / d0_) : 0.0;
   obs.v = prev_v_;
   obs.omega = prev_omega_;
   obs.turn = next_turn(obs, prev_turn_, prev_front_);
@@ -292,7 +325,9 @@ bool EpisodeStepper::step(const Command& cmd) {
   }
   // The sweep's pose at the fraction it stopped at is integrate_unicycle(q_, v, w, frac * dt).
   Pose end;
+  const double t0 = o_.profile ? profile_clock() : 0.0;
   const double hit = world.sweep_collides(q_, v, w, robot, o_.substep_fraction, &end, &trig_);
+  if (o_.profile) res_.profile.collision += profile_clock() - t0;
   const double frac = hit < 0 ? 1.0 : hit;
   q_ = end;
   res_.path_length += v * frac * robot.dt;
@@ -317,7 +352,7 @@ bool EpisodeStepper::step(const Command& cmd) {
     trace_->turn.push_back(obs.turn);
     trace_->distance_goal.push_back(obs.distance_goal);
     trace_->clearance.push_back(clear);
-    if (path_) {
+    if (path_ || use_sensed_) {
       trace_->lookahead_x.push_back(obs.goal.x);
       trace_->lookahead_y.push_back(obs.goal.y);
     }
@@ -372,6 +407,11 @@ void EpisodeStepper::finish() {
   res_.compute_time_per_step =
       step > 0 ? std::chrono::duration<double>(t_end - t_start_).count() / step : 0.0;
   res_.cost = episode_cost(res_, map, robot, o_.cost);
+  if (use_sensed_) {
+    res_.guidance = sensed_.stats();
+    res_.profile.costmap = res_.guidance.costmap_time;
+    res_.profile.planning = res_.guidance.planning_time;
+  }
 }
 
 EpisodeResult run_episode(World& world, Controller& controller, const EpisodeOptions& o, Trace* trace,
@@ -382,7 +422,15 @@ EpisodeResult run_episode(World& world, Controller& controller, const EpisodeOpt
   while (!stepper.done()) {
     // may throw (Ctrl-C)
     if ((stepper.steps() & 1023) == 1023 && interrupt_check) interrupt_check();
-    stepper.step(controller.command(stepper.observe()));
+    if (o.profile) {
+      const Observation& obs = stepper.observe();
+      const double t0 = profile_clock();
+      const Command cmd = controller.command(obs);
+      stepper.add_control_time(profile_clock() - t0);
+      stepper.step(cmd);
+    } else {
+      stepper.step(controller.command(stepper.observe()));
+    }
   }
   return stepper.result();
 }

@@ -28,6 +28,7 @@ struct EpisodeOptions {
   bool clearance = true;         // compute min / mean clearance (a b2Distance query per step)
   bool trace_scan = false;       // with a trace and the laser: record every scan
   GuidanceOptions guidance;      // goal (the paper) or a look-ahead point on a planned path
+  bool profile = false;          // time the step's phases (EpisodeResult::profile; not deterministic)
   double substep_fraction = 0.25;  // collision sub-step length / robot radius
   CostMode cost = CostMode::Paper;
 };
@@ -46,6 +47,16 @@ void validate_options(const EpisodeOptions& o, const Map& map);
 // Collision sub-steps of one control step at full speed (what the bound above limits).
 double substeps_per_step(const EpisodeOptions& o, const Map& map);
 
+// With EpisodeOptions::profile: CPU seconds of the thread per phase over the episode
+// (profile_clock; not deterministic).
+struct StepProfile {
+  double scan = 0.0;       // the sensor (laser scan, noise, hit points; or the three rays)
+  double costmap = 0.0;    // guidance = costmap: marking, clearing, inflation
+  double planning = 0.0;   // guidance = costmap: replanning
+  double control = 0.0;    // the controller's command (run_episode only)
+  double collision = 0.0;  // the swept collision test and the move
+};
+
 struct EpisodeResult {
   Outcome outcome = Outcome::Timeout;
   int steps = 0;
@@ -59,6 +70,8 @@ struct EpisodeResult {
   double final_distance = 0.0;  // to the goal
   double cost = 0.0;            // episode_cost
   Pose final_pose;
+  GuidanceStats guidance;       // guidance = costmap: plans made (times with profile only)
+  StepProfile profile;          // with options.profile
 };
 
 // Per-step record. Pose arrays (x, y, theta, time, dynamic_*) have steps + 1 entries (the
@@ -72,7 +85,7 @@ struct Trace {
   // With EpisodeOptions::trace_scan and the laser: steps x beams, row-major (sensor ranges).
   std::vector<double> scan;
   std::size_t scan_beams = 0;
-  // With guidance = path: the look-ahead point the controller steered to, per step.
+  // With guidance = path or costmap: the look-ahead point the controller steered to, per step.
   std::vector<double> lookahead_x, lookahead_y;
   // (steps + 1) x num_dynamic, row-major: reference point x, y and angle.
   std::vector<double> dynamic_x, dynamic_y, dynamic_angle;
@@ -117,6 +130,10 @@ class EpisodeStepper {
   double goal_distance() const { return goal_distance_; }
   // The episode's metrics; complete once done() (before that: the metrics so far).
   const EpisodeResult& result() const { return res_; }
+  // With guidance = costmap: the sensed costmap and the current path (else unused).
+  const CostmapGuidance& sensed_guidance() const { return sensed_; }
+  // run_episode's controller time, added to result().profile.control with profile on.
+  void add_control_time(double seconds) { res_.profile.control += seconds; }
 
  private:
   void finish();
@@ -132,6 +149,8 @@ class EpisodeStepper {
   const GuidancePath* path_ = nullptr;  // owned by the World (planned once per clearance)
   PathFollower follower_;
   double lookahead_ = 0.0;
+  CostmapGuidance sensed_;      // guidance = costmap (its grid kept across resets)
+  bool use_sensed_ = false;
   Observation obs_;
   EpisodeResult res_;
   Pose q_;

@@ -20,12 +20,17 @@ __all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_option
 _ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v_accel", "omega_accel",
           "slow_distance", "min_fraction")
 _NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}
-_EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction", "trace_scan")
+_EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction", "trace_scan", "profile")
 _LASER = {"beams": "beams", "fov_deg": "fov_deg", "laser_range": "range", "laser_offset": "offset",
           "sector_deg": "sector_deg"}
 _GUIDANCE = ("lookahead", "path_margin", "path_resolution", "path_inflation", "path_inflation_weight")
-_CHOICES = {"robot": None, "sensor": ("rays", "laser"), "guidance": ("goal", "path"), "cost": ("paper", "barn")}
-OPTION_NAMES = (*_CHOICES, *_ROBOT, *_NOISE, *_EPISODE, *_LASER, *_GUIDANCE)
+# guidance="path" only (the known map's planner) and guidance="costmap" only (the sensed costmap).
+_PATH_ONLY = ("path_margin", "path_inflation", "path_inflation_weight")
+_COSTMAP = ("obstacle_range", "raytrace_range", "inscribed_radius", "inflation_radius", "cost_scaling_factor",
+            "replan_hz")
+_CHOICES = {"robot": None, "sensor": ("rays", "laser"), "guidance": ("goal", "path", "costmap"),
+            "cost": ("paper", "barn")}
+OPTION_NAMES = (*_CHOICES, *_ROBOT, *_NOISE, *_EPISODE, *_LASER, *_GUIDANCE, *_COSTMAP)
 
 # Robot presets (docs/sim.md, "The Jackal preset"): keyword options that other keywords
 # override. "paper" is the paper's robot (every default). "jackal" is BARN's Clearpath
@@ -50,7 +55,10 @@ DEFAULT_MAX_STEPS: int = int(_sim.EpisodeOptions().max_steps)
 _DEFAULT_BEAMS = 1081  # sensor="laser" without beams: the UST-10's count
 
 _METRICS = ("outcome", "steps", "time", "path_length", "cost", "min_clearance", "mean_clearance",
-            "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance")
+            "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance",
+            "plans", "triggered_plans", "failed_plans", "expanded_cells")
+#: The phases of EpisodeResult.profile (with profile=True), CPU seconds of the thread each.
+PROFILE_PHASES = ("scan", "costmap", "planning", "control", "collision")
 
 
 def _resolve(options: dict) -> dict:
@@ -71,11 +79,25 @@ def _resolve(options: dict) -> dict:
             raise ValueError(f"{laser_given[0]}: a laser option needs sensor='laser'")
         for k in _LASER:
             merged.pop(k, None)
-    if merged.get("guidance", "goal") == "goal":
-        given = [k for k in _GUIDANCE if k in options]
+    guidance = merged.get("guidance", "goal")
+    if guidance == "goal":
+        given = [k for k in (*_GUIDANCE, *_COSTMAP) if k in options]
         if given:
-            raise ValueError(f"{given[0]}: a guidance option needs guidance='path'")
-        for k in _GUIDANCE:
+            need = "guidance='costmap'" if given[0] in _COSTMAP else "guidance='path' or 'costmap'"
+            raise ValueError(f"{given[0]}: a guidance option needs {need}")
+        for k in (*_GUIDANCE, *_COSTMAP):
+            merged.pop(k, None)
+    elif guidance == "path":
+        given = [k for k in _COSTMAP if k in options]
+        if given:
+            raise ValueError(f"{given[0]}: an option of the sensed costmap, needs guidance='costmap'")
+    else:  # costmap: the known map's planner options do not apply
+        given = [k for k in _PATH_ONLY if k in options]
+        if given:
+            raise ValueError(f"{given[0]}: an option of the known map's planner (guidance='path'); the sensed "
+                             "costmap's are obstacle_range, raytrace_range, inscribed_radius, inflation_radius, "
+                             "cost_scaling_factor, replan_hz")
+        for k in _PATH_ONLY:
             merged.pop(k, None)
     return merged
 
@@ -85,8 +107,11 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
 
     ``robot`` ("paper" or "jackal", see ROBOT_PRESETS) sets a preset that the other keywords
     override; ``sensor`` is "rays" (the paper's three rays) or "laser" (beams, fov_deg,
-    laser_range, laser_offset, sector_deg); ``guidance`` is "goal" or "path" (lookahead,
-    path_margin, path_resolution, path_inflation, path_inflation_weight); ``cost`` is "paper" (the paper's cost) or "barn" (BARN's
+    laser_range, laser_offset, sector_deg); ``guidance`` is "goal", "path" (the known map's
+    path: lookahead, path_margin, path_resolution, path_inflation, path_inflation_weight) or
+    "costmap" (replanned on a costmap sensed from the laser: lookahead, path_resolution as the
+    cell size, obstacle_range, raytrace_range, inscribed_radius, inflation_radius,
+    cost_scaling_factor, replan_hz); ``profile`` times the step's phases; ``cost`` is "paper" (the paper's cost) or "barn" (BARN's
     metric as a cost, docs/barn.md). docs/sim.md has them all."""
     o = _sim.EpisodeOptions()
     options = _resolve(options)
@@ -96,7 +121,7 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     if sensor == "laser":
         options.setdefault("beams", _DEFAULT_BEAMS)
     for k, v in options.items():
-        if k in ("clearance", "trace_scan"):
+        if k in ("clearance", "trace_scan", "profile"):
             if not isinstance(v, bool):
                 raise TypeError(f"option {k!r} expects a bool, got {v!r}")
         elif k == "beams":
@@ -119,7 +144,7 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
             setattr(las, _LASER[k], int(v) if k == "beams" else to_float(v))
             r.laser = las
             o.robot = r
-        elif k in _GUIDANCE:
+        elif k in _GUIDANCE or k in _COSTMAP:
             setattr(o, k, to_float(v))
         elif k in _NOISE:
             n = o.noise
@@ -128,7 +153,7 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
         else:
             if k == "max_steps" and not -2**31 <= v < 2**31:
                 raise ValueError(f"max_steps: must be in [1, 1e8], got {v}")
-            setattr(o, k, v if k in ("clearance", "trace_scan") else (int(v) if k == "max_steps" else to_float(v)))
+            setattr(o, k, v if k in ("clearance", "trace_scan", "profile") else (int(v) if k == "max_steps" else to_float(v)))
     o.guidance = guidance
     o.cost = cost
     if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or not 0 <= int(seed) < 2**64:
@@ -151,6 +176,7 @@ class Episode:
         for k in _METRICS:
             setattr(self, k, getattr(native, k))
         self.final_pose = tuple(native.final_pose)
+        self.profile = dict(zip(PROFILE_PHASES, native.profile))
         self.trace = trace
         self.map = map_name
         self.controller = controller
@@ -184,7 +210,7 @@ def _map(m: Any) -> Map:
 def run_episode(map: Any, controller: Any, seed: int = 0, trace: bool = False, **robot_options: Any) -> Episode:
     """Run one episode of ``controller`` (a FuzzySystem, FuzzyController, DWA, APF or PolicyController) on ``map``
     (a Map, built-in name, path or dict). ``seed`` keys the sensor noise. Options: robot
-    ("paper", "jackal"), sensor ("rays", "laser"), guidance ("goal", "path"), radius, v_max,
+    ("paper", "jackal"), sensor ("rays", "laser"), guidance ("goal", "path", "costmap"), radius, v_max,
     omega_max, dt, v_accel, omega_accel, ray_range, ray_angle_deg, beams, fov_deg, laser_range,
     laser_offset, sector_deg, noise_sigma, dropout, goal_tolerance, max_steps, clearance,
     substep_fraction, lookahead, path_margin, path_resolution, trace_scan, cost ("paper",
