@@ -154,6 +154,10 @@ void Costmap::update(Vec2 origin, const Vec2* hits, std::size_t n) {
   const double rt2 = o_.raytrace_range * o_.raytrace_range, ob2 = o_.obstacle_range * o_.obstacle_range;
   // Clearing: only needed where something is marked.
   if (num_marked_ > 0) {
+    // A line depends only on its end cell: consecutive beams ending in the same cell (several
+    // per cell at 1081 beams) trace it once.
+    int prev_ex = -1, prev_ey = -1;
+    bool have_prev = false;
     for (std::size_t k = 0; k < n; ++k) {
       Vec2 e = hits[k];
       const Vec2 d = e - origin;
@@ -164,6 +168,10 @@ void Costmap::update(Vec2 origin, const Vec2* hits, std::size_t n) {
       constexpr double kFar = 1 << 30;
       const int ex = static_cast<int>(std::clamp(fx, -kFar, kFar));
       const int ey = static_cast<int>(std::clamp(fy, -kFar, kFar));
+      if (have_prev && ex == prev_ex && ey == prev_ey) continue;
+      have_prev = true;
+      prev_ex = ex;
+      prev_ey = ey;
       // Bresenham from (ox, oy) to (ex, ey).
       const int adx = std::abs(ex - ox), ady = std::abs(ey - oy);
       const int sx = ex > ox ? 1 : -1, sy = ey > oy ? 1 : -1;

@@ -10,9 +10,9 @@ namespace iaofc::sim {
 namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
 
-// Octile distance in cells, times the cheapest cell cost.
-double heuristic(int a, int b, int nx) {
-  const int dx = std::abs(a % nx - b % nx), dy = std::abs(a / nx - b / nx);
+// Octile distance in cells from (i, j) to (gi, gj), times the cheapest cell cost.
+double heuristic(int i, int j, int gi, int gj) {
+  const int dx = std::abs(i - gi), dy = std::abs(j - gj);
   const int lo = std::min(dx, dy), hi = std::max(dx, dy);
   return 50.0 * ((hi - lo) + kSqrt2 * lo);
 }
@@ -27,48 +27,39 @@ void GridPlanner::reset(int nx, int ny) {
   seen_.assign(n, 0);
   closed_.assign(n, 0);
   g_.assign(n, 0.0);
-  f_.assign(n, 0.0);
   parent_.assign(n, -1);
-  heap_.assign(n, 0);
+  heap_.assign(n, Open{0.0, 0.0, 0});
   pos_.assign(n, -1);
   path_.clear();
   path_.reserve(n);
 }
 
-// Lower f first; on ties the deeper cell (larger g), then the lower index: a total order,
-// so the search is deterministic.
-bool GridPlanner::less(int a, int b) const {
-  if (f_[a] != f_[b]) return f_[a] < f_[b];
-  if (g_[a] != g_[b]) return g_[a] > g_[b];
-  return a < b;
-}
-
 void GridPlanner::sift_up(int k) {
-  const int c = heap_[k];
+  const Open e = heap_[k];
   while (k > 0) {
     const int p = (k - 1) / 2;
-    if (!less(c, heap_[p])) break;
+    if (!less(e, heap_[p])) break;
     heap_[k] = heap_[p];
-    pos_[heap_[k]] = k;
+    pos_[heap_[k].cell] = k;
     k = p;
   }
-  heap_[k] = c;
-  pos_[c] = k;
+  heap_[k] = e;
+  pos_[e.cell] = k;
 }
 
 void GridPlanner::sift_down(int k) {
-  const int c = heap_[k];
+  const Open e = heap_[k];
   for (;;) {
     int m = 2 * k + 1;
     if (m >= heap_size_) break;
     if (m + 1 < heap_size_ && less(heap_[m + 1], heap_[m])) ++m;
-    if (!less(heap_[m], c)) break;
+    if (!less(heap_[m], e)) break;
     heap_[k] = heap_[m];
-    pos_[heap_[k]] = k;
+    pos_[heap_[k].cell] = k;
     k = m;
   }
-  heap_[k] = c;
-  pos_[c] = k;
+  heap_[k] = e;
+  pos_[e.cell] = k;
 }
 
 bool GridPlanner::plan(const std::uint8_t* cost, int start, int goal) {
@@ -79,23 +70,22 @@ bool GridPlanner::plan(const std::uint8_t* cost, int start, int goal) {
     std::fill(seen_.begin(), seen_.end(), 0u);
     stamp_ = 1;
   }
-  // The goal must be enterable from free space (an inscribed goal is reachable only from an
-  // inscribed start region, which the rule below allows).
+  // A lethal goal cannot be entered (an inscribed one only from an inscribed start region,
+  // which the rule below allows).
   if (cost[goal] >= kCostLethal) return false;
-  heap_size_ = 0;
+  const int gi = goal % nx_, gj = goal / nx_;
   seen_[start] = stamp_;
   closed_[start] = 0;
   g_[start] = 0.0;
-  f_[start] = heuristic(start, goal, nx_);
   parent_[start] = -1;
-  heap_[0] = start;
+  heap_[0] = Open{heuristic(start % nx_, start / nx_, gi, gj), 0.0, start};
   pos_[start] = 0;
   heap_size_ = 1;
   static constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
   static constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
   bool found = false;
   while (heap_size_ > 0) {
-    const int u = heap_[0];
+    const int u = heap_[0].cell;
     pos_[u] = -1;
     --heap_size_;
     if (heap_size_ > 0) {
@@ -115,34 +105,38 @@ bool GridPlanner::plan(const std::uint8_t* cost, int start, int goal) {
       const std::uint8_t c = cost[j * nx_ + i];
       return c < kCostInscribed || (inside && c == kCostInscribed);
     };
+    bool side[4];  // the four orthogonal neighbours first: the diagonals need two of them
     for (int k = 0; k < 8; ++k) {
       const int i = ui + kDx[k], j = uj + kDy[k];
-      if (!enterable(i, j)) continue;
-      if (k >= 4 && !(enterable(ui + kDx[k], uj) && enterable(ui, uj + kDy[k]))) continue;
+      if (k < 4) {
+        side[k] = enterable(i, j);
+        if (!side[k]) continue;
+      } else if (!(side[kDx[k] > 0 ? 0 : 1] && side[kDy[k] > 0 ? 2 : 3] && enterable(i, j))) {
+        continue;
+      }
       const int v = j * nx_ + i;
       const bool fresh = seen_[v] != stamp_;
       if (!fresh && closed_[v]) continue;
       const int c = cost[v];
-      const double step = (k >= 4 ? kSqrt2 : 1.0) * navfn_cell_cost(c);
-      const double g = g_[u] + step;
+      const double g = g_[u] + (k >= 4 ? kSqrt2 : 1.0) * navfn_cell_cost(c);
       if (!fresh && !(g < g_[v])) continue;
       g_[v] = g;
-      f_[v] = g + heuristic(v, goal, nx_);
       parent_[v] = u;
+      const Open e{g + heuristic(i, j, gi, gj), g, v};
       if (fresh) {
         seen_[v] = stamp_;
         closed_[v] = 0;
-        heap_[heap_size_] = v;
+        heap_[heap_size_] = e;
         pos_[v] = heap_size_;
         ++heap_size_;
-        sift_up(pos_[v]);
       } else {
-        sift_up(pos_[v]);
+        heap_[pos_[v]] = e;
       }
+      sift_up(pos_[v]);
     }
   }
   // Leave no cell marked open for the next plan's freshness test.
-  for (int k = 0; k < heap_size_; ++k) pos_[heap_[k]] = -1;
+  for (int k = 0; k < heap_size_; ++k) pos_[heap_[k].cell] = -1;
   heap_size_ = 0;
   if (!found) return false;
   for (int c = goal; c != -1; c = parent_[c]) path_.push_back(c);

@@ -38,15 +38,27 @@ class GridPlanner {
   int expanded() const { return expanded_; }  // cells expanded by the last plan
 
  private:
-  bool less(int a, int b) const;
+  // An open cell with its keys (kept in the heap entry: no indirection when comparing).
+  struct Open {
+    double f, g;
+    int cell;
+  };
+  // Lower f first; on ties the deeper cell (larger g), then the lower index: a total order,
+  // so the search is deterministic.
+  static bool less(const Open& a, const Open& b) {
+    if (a.f != b.f) return a.f < b.f;
+    if (a.g != b.g) return a.g > b.g;
+    return a.cell < b.cell;
+  }
   void sift_up(int k);
   void sift_down(int k);
   int nx_ = 0, ny_ = 0;
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> seen_;  // == stamp_: g_ and parent_ valid this plan
   std::vector<std::uint8_t> closed_;
-  std::vector<double> g_, f_;
-  std::vector<int> parent_, heap_, pos_;
+  std::vector<double> g_;
+  std::vector<int> parent_, pos_;
+  std::vector<Open> heap_;
   int heap_size_ = 0;
   std::vector<int> path_;
   double cost_ = 0.0;
