@@ -434,10 +434,52 @@ class EpisodeOptions:
     def trace_scan(self, arg: bool, /) -> None: ...
 
     @property
+    def profile(self) -> bool: ...
+
+    @profile.setter
+    def profile(self, arg: bool, /) -> None: ...
+
+    @property
     def guidance(self) -> str: ...
 
     @guidance.setter
     def guidance(self, arg: str, /) -> None: ...
+
+    @property
+    def obstacle_range(self) -> float: ...
+
+    @obstacle_range.setter
+    def obstacle_range(self, arg: float, /) -> None: ...
+
+    @property
+    def raytrace_range(self) -> float: ...
+
+    @raytrace_range.setter
+    def raytrace_range(self, arg: float, /) -> None: ...
+
+    @property
+    def inscribed_radius(self) -> float: ...
+
+    @inscribed_radius.setter
+    def inscribed_radius(self, arg: float, /) -> None: ...
+
+    @property
+    def inflation_radius(self) -> float: ...
+
+    @inflation_radius.setter
+    def inflation_radius(self, arg: float, /) -> None: ...
+
+    @property
+    def cost_scaling_factor(self) -> float: ...
+
+    @cost_scaling_factor.setter
+    def cost_scaling_factor(self, arg: float, /) -> None: ...
+
+    @property
+    def replan_hz(self) -> float: ...
+
+    @replan_hz.setter
+    def replan_hz(self, arg: float, /) -> None: ...
 
     @property
     def lookahead(self) -> float: ...
@@ -513,6 +555,52 @@ class EpisodeResult:
 
     @property
     def final_pose(self) -> list[float]: ...
+
+    @property
+    def plans(self) -> int:
+        """guidance='costmap': plans made (scheduled and triggered)"""
+
+    @property
+    def triggered_plans(self) -> int:
+        """guidance='costmap': plans triggered by a newly marked cell on the path"""
+
+    @property
+    def failed_plans(self) -> int:
+        """guidance='costmap': plans that found no path"""
+
+    @property
+    def expanded_cells(self) -> int:
+        """guidance='costmap': cells expanded by all plans"""
+
+    @property
+    def profile(self) -> list[float]:
+        """
+        with profile=True: thread CPU seconds (scan, costmap, planning, control, collision)
+        """
+
+class Costmap:
+    """
+    The sensed occupancy grid with inflation (docs/sim.md, Sensed costmap). Not shared between threads.
+    """
+
+    def __init__(self, width: float, height: float, resolution: float = 0.05, obstacle_range: float = 2.5, raytrace_range: float = 3.0, inscribed_radius: float = 0.267, inflation_radius: float = 0.3, cost_scaling_factor: float = 10.0) -> None: ...
+
+    def update(self, origin: Sequence[float], hits: Annotated[NDArray[numpy.float64], dict(shape=(None, None), order='C', device='cpu', writable=False)]) -> None:
+        """Clears along the beams from origin to each hit, then marks the hits."""
+
+    @property
+    def shape(self) -> list[int]: ...
+
+    def marked(self) -> NDArray[numpy.uint8]:
+        """(ny, nx) uint8: 1 where marked"""
+
+    def costs(self) -> NDArray[numpy.uint8]:
+        """(ny, nx) uint8: costmap_2d's costs (254 lethal, 253 inscribed, 0 free)"""
+
+def plan_on_costs(costs: Annotated[NDArray[numpy.uint8], dict(shape=(None, None), order='C', device='cpu', writable=False)], start: int, goal: int) -> tuple[bool, list[int], float, int]:
+    """
+    The global planner on a (ny, nx) uint8 cost grid from cell start to cell goal (j * nx + i): (found, cells, cost, expanded).
+    """
 
 class Controller:
     """Native controller interface."""
