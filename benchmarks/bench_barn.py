@@ -14,10 +14,16 @@
    controller on --threads threads (target: <= 30 s per controller
    on 2 cores), with the CPU time of the process, the steps simulated and the summary; the
    worlds are parsed first and timed apart.
+4. With --protocol --costmap: the same with guidance="costmap" (the costmap sensed from the
+   laser, replanned at replan_hz; the known map's planner options path_* are dropped from the
+   options), and the per-step breakdown of CPU time (scan, costmap update, planning, control,
+   collision; EpisodeResult.profile, thread CPU seconds) over the first --profile-runs runs of
+   every test world, with the plans per episode and cells expanded per plan (target: the full
+   protocol <= 60 s wall on 2 cores, goal 30 s).
 
     python benchmarks/bench_barn.py [--worlds 0 150 299] [--poses 200]
     python benchmarks/bench_barn.py --protocol [--runs 10] [--threads 2] [--controllers table1,type1,apf,dwa]
-        [--options reported|defaults]
+        [--options reported|defaults] [--costmap [--replan-hz 5] [--profile-runs 2]]
 """
 from __future__ import annotations
 
@@ -71,13 +77,20 @@ def step_rate(maps, ctrl, threads, seeds=8, guidance="path"):
     return steps / dt, steps / dc, steps, r.success_rate()[0]
 
 
-def protocol_times(runs: int, threads: int, controllers: str, n_worlds: int = 50, options: str = "reported") -> None:
-    """Part 3: barn.evaluate on the test worlds per controller, wall and CPU seconds."""
+def protocol_times(runs: int, threads: int, controllers: str, n_worlds: int = 50, options: str = "reported",
+                   costmap: bool = False, replan_hz: float | None = None, profile_runs: int = 2) -> None:
+    """Part 3: barn.evaluate on the test worlds per controller, wall and CPU seconds (part 4
+    with costmap: guidance="costmap" and the per-step breakdown)."""
     import os
 
     from iaofc.reproduce.barn import OPTIONS
 
     extra = dict(OPTIONS) if options == "reported" else {}
+    if costmap:
+        extra = {k: v for k, v in extra.items() if not k.startswith("path_")}
+        extra["guidance"] = "costmap"
+        if replan_hz is not None:
+            extra["replan_hz"] = replan_hz
     print(f"options: {extra or 'barn.evaluate defaults'}")
 
     ws = barn.worlds("test")[:n_worlds]
@@ -95,6 +108,34 @@ def protocol_times(runs: int, threads: int, controllers: str, n_worlds: int = 50
         steps = sum(x["steps"] for x in r.runs)
         print(f"| {name} | {len(ws)} x {runs} | {wall:.1f} | {cpu:.1f} | {steps} | "
               f"{r.summary['Avg Success']:.3f} | {r.summary['Avg Metric']:.4f} |", flush=True)
+        if costmap:
+            first3 = [x for x in r.runs if x["run"] < 3]
+            ok = [x["outcome"] == "goal" for x in first3]
+            per_world: dict[int, list[float]] = {}
+            for x in first3:
+                per_world.setdefault(x["world"], []).append(x["metric"])
+            print(f"  runs 0-{min(3, runs) - 1} only ({len(ws)} x {min(3, runs)}): Avg Success {np.mean(ok):.3f}, "
+                  f"Avg Metric {np.mean([np.mean(v) for v in per_world.values()]):.4f}")
+            costmap_breakdown(c, ws, r, min(profile_runs, runs), threads)
+
+
+def costmap_breakdown(ctrl, ws, result, runs: int, threads: int) -> None:
+    """The protocol's first `runs` runs of every world again with profile=True: CPU
+    microseconds per step in each phase (thread CPU time, so other load counts less)."""
+    kw = dict(result.options, profile=True)
+    t0 = time.perf_counter()
+    b = sim.run_batch(list(ws), [ctrl], result.run_seeds[:runs], threads=threads, **kw)
+    eps = [e for per_m in b.episodes[0] for e in per_m]
+    steps = sum(e.steps for e in eps)
+    phases = {k: sum(e.profile[k] for e in eps) / steps * 1e6 for k in sim.episode.PROFILE_PHASES}
+    plans = sum(e.plans for e in eps)
+    print(f"  per-step CPU breakdown ({len(eps)} episodes, {steps} steps, {time.perf_counter() - t0:.1f} s wall): "
+          + ", ".join(f"{k} {v:.1f} us" for k, v in phases.items())
+          + f"; total {sum(phases.values()):.1f} us")
+    print(f"  plans per episode {plans / len(eps):.1f} ({sum(e.triggered_plans for e in eps) / len(eps):.1f} "
+          f"triggered, {sum(e.failed_plans for e in eps)} failed in all), "
+          f"{sum(e.expanded_cells for e in eps) / max(1, plans):.0f} cells expanded per plan, "
+          f"{phases['planning'] * steps / max(1, plans):.0f} us per plan", flush=True)
 
 
 def main() -> None:
@@ -109,9 +150,14 @@ def main() -> None:
                     help="--protocol: docs/barn.md's OPTIONS (reported) or barn.evaluate's defaults alone")
     ap.add_argument("--controllers", default="table1,type1,apf,dwa",
                     help="--protocol: names for barn.controller or .fis paths, comma-separated")
+    ap.add_argument("--costmap", action="store_true",
+                    help="--protocol: guidance='costmap' (sensed costmap, replanning) with the per-step breakdown")
+    ap.add_argument("--replan-hz", type=float, default=None, help="--costmap: replan_hz (default: the simulator's)")
+    ap.add_argument("--profile-runs", type=int, default=2, help="--costmap: runs per world timed per phase")
     args = ap.parse_args()
     if args.protocol:
-        protocol_times(args.runs, args.threads, args.controllers, args.test_worlds, args.options)
+        protocol_times(args.runs, args.threads, args.controllers, args.test_worlds, args.options,
+                       args.costmap, args.replan_hz, args.profile_runs)
         return
     robot = jackal_robot()
     rng = np.random.default_rng(0)
