@@ -21,13 +21,18 @@ _ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v
 _DRIVE_FLAGS = ("reverse", "latency")  # RobotConfig's bool and int drive options
 _EPISODE_NUMBERS = ("clock_distance",)
 _NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}
-_EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction", "trace_scan")
+_EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction", "trace_scan", "profile")
 _LASER = {"beams": "beams", "fov_deg": "fov_deg", "laser_range": "range", "laser_offset": "offset",
           "sector_deg": "sector_deg"}
 _GUIDANCE = ("lookahead", "path_margin", "path_resolution", "path_inflation", "path_inflation_weight")
-_CHOICES = {"robot": None, "sensor": ("rays", "laser"), "guidance": ("goal", "path"), "cost": ("paper", "barn"),
-            "footprint": ("disc", "jackal")}
-OPTION_NAMES = (*_CHOICES, *_ROBOT, *_DRIVE_FLAGS, *_NOISE, *_EPISODE, *_EPISODE_NUMBERS, *_LASER, *_GUIDANCE)
+# guidance="path" only (the known map's planner) and guidance="costmap" only (the sensed costmap).
+_PATH_ONLY = ("path_margin", "path_inflation", "path_inflation_weight")
+_COSTMAP = ("obstacle_range", "raytrace_range", "inscribed_radius", "inflation_radius", "cost_scaling_factor",
+            "replan_hz")
+_CHOICES = {"robot": None, "sensor": ("rays", "laser"), "guidance": ("goal", "path", "costmap"),
+            "cost": ("paper", "barn"), "footprint": ("disc", "jackal")}
+OPTION_NAMES = (*_CHOICES, *_ROBOT, *_DRIVE_FLAGS, *_NOISE, *_EPISODE, *_EPISODE_NUMBERS, *_LASER, *_GUIDANCE,
+                *_COSTMAP)
 
 
 
@@ -60,7 +65,10 @@ DEFAULT_MAX_STEPS: int = int(_sim.EpisodeOptions().max_steps)
 _DEFAULT_BEAMS = 1081  # sensor="laser" without beams: the UST-10's count
 
 _METRICS = ("outcome", "steps", "time", "path_length", "cost", "min_clearance", "mean_clearance",
-            "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance")
+            "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance",
+            "plans", "triggered_plans", "failed_plans", "expanded_cells")
+#: The phases of EpisodeResult.profile (with profile=True), CPU seconds of the thread each.
+PROFILE_PHASES = ("scan", "costmap", "planning", "control", "collision")
 
 
 def _resolve(options: dict) -> dict:
@@ -81,11 +89,25 @@ def _resolve(options: dict) -> dict:
             raise ValueError(f"{laser_given[0]}: a laser option needs sensor='laser'")
         for k in _LASER:
             merged.pop(k, None)
-    if merged.get("guidance", "goal") == "goal":
-        given = [k for k in _GUIDANCE if k in options]
+    guidance = merged.get("guidance", "goal")
+    if guidance == "goal":
+        given = [k for k in (*_GUIDANCE, *_COSTMAP) if k in options]
         if given:
-            raise ValueError(f"{given[0]}: a guidance option needs guidance='path'")
-        for k in _GUIDANCE:
+            need = "guidance='costmap'" if given[0] in _COSTMAP else "guidance='path' or 'costmap'"
+            raise ValueError(f"{given[0]}: a guidance option needs {need}")
+        for k in (*_GUIDANCE, *_COSTMAP):
+            merged.pop(k, None)
+    elif guidance == "path":
+        given = [k for k in _COSTMAP if k in options]
+        if given:
+            raise ValueError(f"{given[0]}: an option of the sensed costmap, needs guidance='costmap'")
+    else:  # costmap: the known map's planner options do not apply
+        given = [k for k in _PATH_ONLY if k in options]
+        if given:
+            raise ValueError(f"{given[0]}: an option of the known map's planner (guidance='path'); the sensed "
+                             "costmap's are obstacle_range, raytrace_range, inscribed_radius, inflation_radius, "
+                             "cost_scaling_factor, replan_hz")
+        for k in _PATH_ONLY:
             merged.pop(k, None)
     return merged
 
@@ -98,8 +120,11 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     chassis and wheels, swept with the heading); the drive: ``reverse``, ``tau_v``, ``tau_omega``,
     ``latency`` (control periods), ``slip``; ``clock_distance`` starts the clock (and the time
     limit) once the robot is that far from its start; ``sensor`` is "rays" (the paper's three rays) or "laser" (beams, fov_deg,
-    laser_range, laser_offset, sector_deg); ``guidance`` is "goal" or "path" (lookahead,
-    path_margin, path_resolution, path_inflation, path_inflation_weight); ``cost`` is "paper" (the paper's cost) or "barn" (BARN's
+    laser_range, laser_offset, sector_deg); ``guidance`` is "goal", "path" (the known map's
+    path: lookahead, path_margin, path_resolution, path_inflation, path_inflation_weight) or
+    "costmap" (replanned on a costmap sensed from the laser: lookahead, path_resolution as the
+    cell size, obstacle_range, raytrace_range, inscribed_radius, inflation_radius,
+    cost_scaling_factor, replan_hz); ``profile`` times the step's phases; ``cost`` is "paper" (the paper's cost) or "barn" (BARN's
     metric as a cost, docs/barn.md). docs/sim.md has them all."""
     o = _sim.EpisodeOptions()
     options = _resolve(options)
@@ -109,7 +134,7 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     if sensor == "laser":
         options.setdefault("beams", _DEFAULT_BEAMS)
     for k, v in options.items():
-        if k in ("clearance", "trace_scan", "reverse"):
+        if k in ("clearance", "trace_scan", "reverse", "profile"):
             if not isinstance(v, bool):
                 raise TypeError(f"option {k!r} expects a bool, got {v!r}")
         elif k == "beams":
@@ -142,7 +167,7 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
             setattr(las, _LASER[k], int(v) if k == "beams" else to_float(v))
             r.laser = las
             o.robot = r
-        elif k in _GUIDANCE:
+        elif k in _GUIDANCE or k in _COSTMAP:
             setattr(o, k, to_float(v))
         elif k in _NOISE:
             n = o.noise
@@ -151,7 +176,7 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
         else:
             if k == "max_steps" and not -2**31 <= v < 2**31:
                 raise ValueError(f"max_steps: must be in [1, 1e8], got {v}")
-            setattr(o, k, v if k in ("clearance", "trace_scan") else (int(v) if k == "max_steps" else to_float(v)))
+            setattr(o, k, v if k in ("clearance", "trace_scan", "profile") else (int(v) if k == "max_steps" else to_float(v)))
     o.guidance = guidance
     o.cost = cost
     if not is_int(seed) or not 0 <= int(seed) < 2**64:
@@ -174,6 +199,7 @@ class Episode:
         for k in _METRICS:
             setattr(self, k, getattr(native, k))
         self.final_pose = tuple(native.final_pose)
+        self.profile = dict(zip(PROFILE_PHASES, native.profile))
         self.trace = trace
         self.map = map_name
         self.controller = controller
@@ -209,7 +235,7 @@ def run_episode(map: Any, controller: Any, seed: int = 0, trace: bool = False, *
     :class:`iaofc.sim.Controller` such as a PolicyController, or a name of
     :data:`iaofc.sim.controllers.CONTROLLERS`) on ``map``
     (a Map, built-in name, path or dict). ``seed`` keys the sensor noise. Options: robot
-    ("paper", "jackal", "jackal_challenge"), sensor ("rays", "laser"), guidance ("goal", "path"),
+    ("paper", "jackal", "jackal_challenge"), sensor ("rays", "laser"), guidance ("goal", "path", "costmap"),
     footprint ("disc", "jackal"), reverse, tau_v, tau_omega, latency, slip, clock_distance, radius, v_max,
     omega_max, dt, v_accel, omega_accel, ray_range, ray_angle_deg, beams, fov_deg, laser_range,
     laser_offset, sector_deg, noise_sigma, dropout, goal_tolerance, max_steps, clearance,

@@ -1,7 +1,7 @@
 """Navigation simulator"""
 
 from collections.abc import Sequence
-from typing import Annotated, overload
+from typing import Annotated
 
 import numpy
 from numpy.typing import NDArray
@@ -241,16 +241,6 @@ class World:
 
     def disc_collides(self, center: Sequence[float], radius: float) -> bool: ...
 
-    def body_collides(self, pose: Sequence[float], robot: RobotConfig) -> bool:
-        """
-        Does robot's body (its footprint) at pose (x, y, theta) overlap an obstacle or leave the map?
-        """
-
-    def sweep_collides(self, pose: Sequence[float], v: float, omega: float, robot: RobotConfig, substep_fraction: float = 0.25) -> tuple[float, list[float]]:
-        """
-        The collision sweep of one control period (robot.dt) from pose with (v, omega) at the current time: (fraction of dt of the first colliding sub-step or -1, the pose there or at the end).
-        """
-
     def clearance(self, center: Sequence[float], radius: float) -> float: ...
 
     def scan(self, pose: Sequence[float], robot: RobotConfig) -> tuple[NDArray[numpy.float64], NDArray[numpy.float64]]:
@@ -328,64 +318,6 @@ class RobotConfig:
 
     @laser.setter
     def laser(self, arg: LaserConfig, /) -> None: ...
-
-    @property
-    def footprint(self) -> str:
-        """
-        The body that collides: 'disc' (the disc of radius) or 'jackal' (its chassis and four wheels).
-        """
-
-    @footprint.setter
-    def footprint(self, arg: str, /) -> None: ...
-
-    @property
-    def footprint_boxes(self) -> list[list[float]]:
-        """
-        The footprint's boxes (x, y, half_x, half_y) in the robot frame (x ahead); empty for the disc.
-        """
-
-    @property
-    def circumradius(self) -> float:
-        """The farthest point of the body from the centre."""
-
-    @property
-    def reverse(self) -> bool: ...
-
-    @reverse.setter
-    def reverse(self, arg: bool, /) -> None: ...
-
-    @property
-    def tau_v(self) -> float: ...
-
-    @tau_v.setter
-    def tau_v(self, arg: float, /) -> None: ...
-
-    @property
-    def tau_omega(self) -> float: ...
-
-    @tau_omega.setter
-    def tau_omega(self, arg: float, /) -> None: ...
-
-    @property
-    def latency(self) -> int: ...
-
-    @latency.setter
-    def latency(self, arg: int, /) -> None: ...
-
-    @property
-    def slip(self) -> float: ...
-
-    @slip.setter
-    def slip(self, arg: float, /) -> None: ...
-
-    @property
-    def sensor_hz(self) -> float:
-        """
-        The sensor's rate (readings at k / sensor_hz, the controller seeing the latest); 0: every control step.
-        """
-
-    @sensor_hz.setter
-    def sensor_hz(self, arg: float, /) -> None: ...
 
 class LaserConfig:
     def __init__(self) -> None: ...
@@ -502,16 +434,52 @@ class EpisodeOptions:
     def trace_scan(self, arg: bool, /) -> None: ...
 
     @property
-    def clock_distance(self) -> float: ...
+    def profile(self) -> bool: ...
 
-    @clock_distance.setter
-    def clock_distance(self, arg: float, /) -> None: ...
+    @profile.setter
+    def profile(self, arg: bool, /) -> None: ...
 
     @property
     def guidance(self) -> str: ...
 
     @guidance.setter
     def guidance(self, arg: str, /) -> None: ...
+
+    @property
+    def obstacle_range(self) -> float: ...
+
+    @obstacle_range.setter
+    def obstacle_range(self, arg: float, /) -> None: ...
+
+    @property
+    def raytrace_range(self) -> float: ...
+
+    @raytrace_range.setter
+    def raytrace_range(self, arg: float, /) -> None: ...
+
+    @property
+    def inscribed_radius(self) -> float: ...
+
+    @inscribed_radius.setter
+    def inscribed_radius(self, arg: float, /) -> None: ...
+
+    @property
+    def inflation_radius(self) -> float: ...
+
+    @inflation_radius.setter
+    def inflation_radius(self, arg: float, /) -> None: ...
+
+    @property
+    def cost_scaling_factor(self) -> float: ...
+
+    @cost_scaling_factor.setter
+    def cost_scaling_factor(self, arg: float, /) -> None: ...
+
+    @property
+    def replan_hz(self) -> float: ...
+
+    @replan_hz.setter
+    def replan_hz(self, arg: float, /) -> None: ...
 
     @property
     def lookahead(self) -> float: ...
@@ -551,11 +519,6 @@ class EpisodeOptions:
 
     def validate(self) -> None: ...
 
-def robot_presets() -> list[tuple[str, str, EpisodeOptions]]:
-    """
-    The named robots (robot_presets.hpp): (name, description, EpisodeOptions with the preset's values).
-    """
-
 class EpisodeResult:
     @property
     def outcome(self) -> str: ...
@@ -593,119 +556,57 @@ class EpisodeResult:
     @property
     def final_pose(self) -> list[float]: ...
 
-class Command:
-    """
-    What a controller returns each step: v (units/s), omega (rad/s, counter-clockwise), steer (the fuzzy controllers' Steer; NaN otherwise).
-    """
-
-    @overload
-    def __init__(self) -> None: ...
-
-    @overload
-    def __init__(self, v: float, omega: float, steer: float = float('nan')) -> None: ...
+    @property
+    def plans(self) -> int:
+        """guidance='costmap': plans made (scheduled and triggered)"""
 
     @property
-    def v(self) -> float: ...
-
-    @v.setter
-    def v(self, arg: float, /) -> None: ...
+    def triggered_plans(self) -> int:
+        """guidance='costmap': plans triggered by a newly marked cell on the path"""
 
     @property
-    def omega(self) -> float: ...
-
-    @omega.setter
-    def omega(self, arg: float, /) -> None: ...
+    def failed_plans(self) -> int:
+        """guidance='costmap': plans that found no path"""
 
     @property
-    def steer(self) -> float: ...
-
-    @steer.setter
-    def steer(self, arg: float, /) -> None: ...
-
-class EpisodeContext:
-    """What a controller knows at an episode's start."""
+    def expanded_cells(self) -> int:
+        """guidance='costmap': cells expanded by all plans"""
 
     @property
-    def robot(self) -> RobotConfig: ...
-
-    @property
-    def start(self) -> list[float]: ...
-
-    @property
-    def goal(self) -> list[float]: ...
-
-    @property
-    def start_heading(self) -> float: ...
-
-class Observation:
-    """What a controller sees at a step (a copy it may keep)."""
-
-    @property
-    def step(self) -> int: ...
-
-    @property
-    def time(self) -> float: ...
-
-    @property
-    def pose(self) -> list[float]: ...
-
-    @property
-    def goal(self) -> list[float]: ...
-
-    @property
-    def dleft(self) -> float:
-        """DistanceFrontLeft."""
-
-    @property
-    def dfront(self) -> float:
-        """DistanceFront."""
-
-    @property
-    def dright(self) -> float:
-        """DistanceFrontRight."""
-
-    @property
-    def angle_goal(self) -> float: ...
-
-    @property
-    def distance_goal(self) -> float: ...
-
-    @property
-    def turn(self) -> float: ...
-
-    @property
-    def v(self) -> float:
-        """The previous command's v."""
-
-    @property
-    def omega(self) -> float:
-        """The previous command's omega."""
-
-    @property
-    def scan(self) -> object:
-        """The laser's ranges from the sensor (None without the laser)."""
-
-    def row(self) -> NDArray[numpy.float32]:
+    def profile(self) -> list[float]:
         """
-        The observation as the vector env's 1 x 6 float32 row (VECTOR_OBS_NAMES).
+        with profile=True: thread CPU seconds (scan, costmap, planning, control, collision)
         """
+
+class Costmap:
+    """
+    The sensed occupancy grid with inflation (docs/sim.md, Sensed costmap). Not shared between threads.
+    """
+
+    def __init__(self, width: float, height: float, resolution: float = 0.05, obstacle_range: float = 2.5, raytrace_range: float = 3.0, inscribed_radius: float = 0.267, inflation_radius: float = 0.3, cost_scaling_factor: float = 10.0) -> None: ...
+
+    def update(self, origin: Sequence[float], hits: Annotated[NDArray[numpy.float64], dict(shape=(None, None), order='C', device='cpu', writable=False)]) -> None:
+        """Clears along the beams from origin to each hit, then marks the hits."""
+
+    @property
+    def shape(self) -> list[int]: ...
+
+    def marked(self) -> NDArray[numpy.uint8]:
+        """(ny, nx) uint8: 1 where marked"""
+
+    def costs(self) -> NDArray[numpy.uint8]:
+        """(ny, nx) uint8: costmap_2d's costs (254 lethal, 253 inscribed, 0 free)"""
+
+def plan_on_costs(costs: Annotated[NDArray[numpy.uint8], dict(shape=(None, None), order='C', device='cpu', writable=False)], start: int, goal: int) -> tuple[bool, list[int], float, int]:
+    """
+    The global planner on a (ny, nx) uint8 cost grid from cell start to cell goal (j * nx + i): (found, cells, cost, expanded).
+    """
 
 class Controller:
-    """
-    Controller interface: the native controllers, and Python subclasses (iaofc.sim.Controller) through a trampoline.
-    """
-
-    def __init__(self) -> None: ...
+    """Native controller interface."""
 
     @property
     def name(self) -> str: ...
-
-def action_command(action: Sequence[float], robot: RobotConfig) -> Command:
-    """
-    The command a normalised action (a0, a1) asks for (the vector env's scaling, docs/gym.md).
-    """
-
-VECTOR_OBS_NAMES: list = ...
 
 class SpeedLaw:
     """
