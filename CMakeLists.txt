@@ -77,7 +77,7 @@ if(NOT IAOFC_FUZZY_ONLY)
   list(APPEND _layers optim sim tuning)
 endif()
 # Headers that only the library's own sources include (no installed header needs them).
-set(IAOFC_INTERNAL_HEADERS fuzzy/aggregate.hpp core/number_text.hpp core/cpu.hpp)
+set(IAOFC_INTERNAL_HEADERS fuzzy/aggregate.hpp fuzzy/defuzz_type1.hpp core/number_text.hpp core/cpu.hpp)
 if(IAOFC_FUZZY_ONLY)
   list(APPEND IAOFC_INTERNAL_HEADERS core/counter_stream.hpp)  # needs Random123; for optim and sim
 endif()
