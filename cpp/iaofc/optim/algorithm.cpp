@@ -124,6 +124,7 @@ void Algorithm::tell(const Eigen::Ref<const Vector>& f) {
     if (std::isnan(f[i]))
       throw std::domain_error("objective returned NaN for candidate " + std::to_string(i));
   asked_ = false;
+  ++tells_;
   const Eigen::Index n = cand_->rows();
   fbuf_->setConstant(n, std::numeric_limits<double>::infinity());
   fbuf_->head(asked_rows_) = f;
@@ -158,6 +159,16 @@ void Algorithm::tell(const Eigen::Ref<const Vector>& f) {
     finish_iteration();
     if (budget_hit_) done_ = true;
   }
+}
+
+bool Algorithm::guess_next(RowMatrix& next) {
+  if (!asked_ || done_ || t_ == 0 || t_ >= T_) return false;
+  if (!propose_if_unchanged(step_, next) || next.rows() == 0 || next.cols() != D_) return false;
+  // A next batch the budget would cut is not worth guessing.
+  if (max_evals_ > 0 && nfev_ + asked_rows_ + next.rows() > max_evals_) return false;
+  for (Eigen::Index i = 0; i < next.rows(); ++i)
+    for (int j = 0; j < D_; ++j) next(i, j) = clip(j, next(i, j));
+  return true;
 }
 
 void Algorithm::finish_iteration() {

@@ -18,6 +18,7 @@
 
 #include "iaofc/optim/busy.hpp"
 #include "iaofc/optim/population.hpp"
+#include "iaofc/optim/speculation.hpp"
 #include "iaofc/optim/stream.hpp"
 
 namespace iaofc::optim {
@@ -66,6 +67,18 @@ class Algorithm {
   const Population& population() const { return pop_; }
   const Vector& lower() const { return lb_; }
   const Vector& upper() const { return ub_; }
+  // Right after ask(): the candidates the next step will ask for if the values of the rows
+  // just asked replace nothing (clipped, as ask() would return them), when the algorithm
+  // can tell them and they are likely to be right (IAO: its perturbation of the best, which
+  // seldom succeeds). A driver with idle threads evaluates them together with the asked
+  // rows and keeps their values for the next ask() if it returns exactly these rows
+  // (optim/speculation.hpp); results never change. False: no guess. Changes nothing.
+  bool guess_next(RowMatrix& next);
+  // Number of tell() calls so far.
+  long long tells() const { return tells_; }
+  // The native driver's guessed batch and its values, kept across its calls (run_iterations
+  // is called for a few iterations at a time).
+  Speculation& speculation() { return speculation_; }
   // Held by the Python binding while Algorithm.run drives it with the GIL released.
   const BusyFlag& busy() const { return busy_; }
 
@@ -79,6 +92,10 @@ class Algorithm {
   virtual bool accept(int step, const RowMatrix& cand, const Vector& f) = 0;
   // Called once the initial population is evaluated (pop_ is set).
   virtual void start() {}
+  // For guess_next: fill next with the unclipped candidates the step after `step` would
+  // propose if `step`'s candidates replace nothing; false (the default) if there is no
+  // good guess. Must not change anything that propose/accept read later.
+  virtual bool propose_if_unchanged(int /*step*/, RowMatrix& /*next*/) { return false; }
 
   // The random stream of `individual` for `purpose` at the current iteration.
   Stream stream(std::uint64_t individual, std::uint64_t purpose) const {
@@ -106,6 +123,8 @@ class Algorithm {
   int step_ = 0;
   bool asked_ = false, done_ = false, budget_hit_ = false;
   long long asked_rows_ = 0;
+  long long tells_ = 0;
+  Speculation speculation_;
   std::deque<RowMatrix> cands_;  // deque: growing keeps references valid
   std::deque<Vector> fbufs_;
   RowMatrix* cand_ = nullptr;

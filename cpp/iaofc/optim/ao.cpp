@@ -113,8 +113,22 @@ bool AquilaFamily::accept(int step, const RowMatrix& cand, const Vector& f) {
       pop_.greedy(scouts_[k], cand.row(static_cast<Eigen::Index>(k)), f[static_cast<Eigen::Index>(k)]);
     return parts_.perturb;
   }
-  if (cand.rows() == 1) pop_.greedy(perturb_target_, cand.row(0), f[0]);
+  if (cand.rows() == 1 && pop_.greedy(perturb_target_, cand.row(0), f[0])) last_perturb_success_ = t_;
   return false;
+}
+
+bool AquilaFamily::propose_if_unchanged(int step, RowMatrix& next) {
+  // The perturbation (one candidate, so one thread) is followed by the next iteration's
+  // main step, which reads the population and the best only: if the perturbation fails,
+  // that step is known now. Guess so while the perturbation keeps failing (each success
+  // wastes the guessed batch's evaluations; the values are otherwise used as they are).
+  constexpr int kQuietIterations = 10;
+  if (stage(step) != Stage::Perturb || t_ - last_perturb_success_ <= kQuietIterations) return false;
+  const int t = t_;
+  t_ = t + 1;  // propose_main reads the iteration (its streams, the schedule) and nothing else
+  propose_main(next);
+  t_ = t;
+  return true;
 }
 
 void AquilaFamily::propose_main(RowMatrix& cand) {

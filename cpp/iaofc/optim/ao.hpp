@@ -43,6 +43,7 @@ class AquilaFamily : public Algorithm {
  protected:
   void propose(int step, RowMatrix& cand) override;
   bool accept(int step, const RowMatrix& cand, const Vector& f) override;
+  bool propose_if_unchanged(int step, RowMatrix& next) override;
 
  private:
   enum class Stage { Main, Danger, Perturb };
@@ -59,6 +60,7 @@ class AquilaFamily : public Algorithm {
   std::vector<int> scouts_;
   Vector mean_, spiral_x_, spiral_y_, levy_;
   int perturb_target_ = 0;
+  int last_perturb_success_ = -1000000;  // iteration; only steers guess_next
 };
 
 }  // namespace iaofc::optim

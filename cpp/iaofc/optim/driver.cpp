@@ -10,6 +10,7 @@
 #include "iaofc/core/first_error.hpp"
 #include "iaofc/optim/evaluator.hpp"
 #include "iaofc/optim/registry.hpp"
+#include "iaofc/optim/speculation.hpp"
 
 namespace iaofc::optim {
 
@@ -27,7 +28,9 @@ int run_iterations(Algorithm& algo, const Problem& problem, int iterations,
     if (algo.done()) break;
     if (f.size() < X.rows()) f.resize(X.rows());  // grows once, then reused
     auto fx = f.head(X.rows());
-    evaluate(X, fx);
+    // A batch too small to share the threads: evaluate the guessed next one beside it.
+    const bool guess = X.rows() < 2 && evaluate.parallel(X.rows() + algo.pop_size());
+    algo.speculation().evaluate(algo, &problem, X, fx, guess, evaluate);
     algo.tell(fx);
   }
   return algo.iterations() - start;

@@ -19,6 +19,12 @@ void set_num_threads(int n) {
 
 int num_threads() { return omp_get_max_threads(); }
 
+bool BatchEvaluator::parallel(Eigen::Index n) const {
+  if (p_.parallelises_batch()) return p_.batch_threads() > 1 && n > 1;
+  const int threads = omp_in_parallel() ? 1 : omp_get_max_threads();
+  return p_.thread_safe() && threads > 1 && n >= 2 && n >= p_.min_parallel_batch();
+}
+
 void BatchEvaluator::operator()(const MatrixRef& X, VectorRef f) const {
   const Eigen::Index n = X.rows();
   const int threads = omp_in_parallel() ? 1 : omp_get_max_threads();

@@ -15,6 +15,9 @@ class BatchEvaluator {
  public:
   explicit BatchEvaluator(const Problem& p) : p_(p) {}
   void operator()(const MatrixRef& X, VectorRef f) const;
+  // Whether a batch of n rows runs on more than one thread (then idle threads can evaluate
+  // a guessed next batch, optim/speculation.hpp).
+  bool parallel(Eigen::Index n) const;
 
  private:
   const Problem& p_;

@@ -52,6 +52,8 @@ class Problem {
   // large number so small populations are evaluated serially (opening a parallel
   // region costs more than evaluating them). Never changes results, only speed.
   virtual long long min_parallel_batch() const { return 2; }
+  // A problem that parallelises its own batch: the threads it uses (1: it runs serially).
+  virtual int batch_threads() const { return 1; }
   virtual std::string name() const { return "problem"; }
 };
 

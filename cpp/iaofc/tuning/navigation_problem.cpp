@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 #include "iaofc/core/first_error.hpp"
@@ -56,6 +57,7 @@ NavigationProblem::NavigationProblem(std::shared_ptr<const ParameterSpace> space
       w->controller.emplace(space_->base(), options_.speed);
     for (const auto& m : maps_) w->worlds.push_back(std::make_unique<sim::World>(m));
   }
+  if (threads_ > 1) pool_ = std::make_unique<core::WorkerPool>(threads_ - 1);
 }
 
 NavigationProblem::~NavigationProblem() = default;
@@ -69,17 +71,17 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
   const long jobs = static_cast<long>(X.rows()) * per;
   out.resize(jobs);
   for (auto& w : workspaces_) w->candidate = -1;
-  core::FirstError errors;  // nothing may leave the parallel region (std::terminate)
-  // No more threads than jobs: a thread with nothing to do still has to be woken up and
-  // joined, which on a busy machine costs a scheduler time slice (the 1-candidate batches
-  // of IAO's perturbation step would otherwise wait ~10 ms each).
-  const int team = static_cast<int>(std::min<long>(threads_, jobs));
-#pragma omp parallel num_threads(team) if (team > 1)
-  {
-    Workspace& w = *workspaces_[omp_get_thread_num()];
+  core::FirstError errors;  // nothing may leave a worker's task
+  // Lane k runs with workspace k and takes the next job until none is left (dynamic
+  // schedule: episodes differ in length by up to 60x). The pool's caller runs lanes too, so
+  // a batch never waits for a sleeping worker to wake, and no region is forked and joined per
+  // batch (IAO asks for three batches an iteration).
+  std::atomic<long> next{0};
+  auto lane = [&](int k) {
+    Workspace& w = *workspaces_[k];
     sim::EpisodeOptions eo = options_.episode;
-#pragma omp for schedule(dynamic, 1)
-    for (long j = 0; j < jobs; ++j) {
+    for (long j; (j = next.fetch_add(1)) < jobs;) {
+      if (errors.failed()) continue;
       errors.run([&] {
         const long row = j / per, e = j % per;
         if (w.candidate != row) {
@@ -93,7 +95,13 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
         out[j] = sim::run_episode(*w.worlds[map], *w.controller, eo);
       });
     }
-  }
+  };
+  // No more lanes than jobs: the one-candidate batches run on the caller alone.
+  const int lanes = static_cast<int>(std::min<long>(threads_, jobs));
+  if (lanes > 1 && pool_)
+    pool_->run(lanes, lane);
+  else
+    lane(0);
   errors.rethrow();
 }
 

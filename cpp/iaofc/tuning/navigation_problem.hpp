@@ -3,8 +3,8 @@
 // robot through every (map, seed) episode; the objective is the mean episode cost
 // (docs/sim.md#cost) over those episodes.
 //
-// evaluate_batch parallelises itself (OpenMP over the candidates' episodes, dynamic
-// schedule for balance); each thread owns a workspace made once in the constructor:
+// evaluate_batch parallelises itself (a WorkerPool over the candidates' episodes, dynamic
+// schedule for balance); each lane of the pool owns a workspace made once in the constructor:
 // the FuzzySystem it decodes into, and one World per map. Each episode's cost depends only
 // on its candidate row, map and seed, and the per-candidate mean is summed in a fixed
 // order, so values are bit-identical for any number of threads.
@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+#include "iaofc/core/worker_pool.hpp"
 #include "iaofc/optim/problem.hpp"
 #include "iaofc/sim/episode.hpp"
 #include "iaofc/sim/fuzzy_controller.hpp"
@@ -44,6 +45,7 @@ class NavigationProblem : public optim::Problem {
   const optim::Vector& upper() const override { return space_->upper(); }
   void evaluate_batch(const optim::MatrixRef& X, optim::VectorRef f) const override;
   bool parallelises_batch() const override { return true; }
+  int batch_threads() const override { return threads_; }
   std::string name() const override { return "navigation"; }
 
   // Every episode of every row: results[row * episodes_per_candidate() + map * seeds + seed].
@@ -62,7 +64,8 @@ class NavigationProblem : public optim::Problem {
   std::vector<sim::Map> maps_;
   NavigationOptions options_;
   int threads_ = 1;
-  mutable std::vector<std::unique_ptr<Workspace>> workspaces_;  // one per thread
+  mutable std::vector<std::unique_ptr<Workspace>> workspaces_;  // one per thread (lane)
+  mutable std::unique_ptr<core::WorkerPool> pool_;                // threads_ - 1 workers
   mutable std::vector<sim::EpisodeResult> results_;             // reused across batches
   mutable std::mutex mutex_;  // one batch at a time (workspaces are shared by batches)
 };

@@ -67,7 +67,9 @@ int TuningRun::step(int iterations) {
       replay_value_ += X.rows();
       ++replay_batch_;
     } else {
-      evaluate(X, f_);
+      // IAO's one-candidate perturbation: evaluate the guessed next batch beside it.
+      const bool guess = X.rows() < 2 && evaluate.parallel(X.rows() + algo_->pop_size());
+      algo_->speculation().evaluate(*algo_, problem_.get(), X, f_, guess, evaluate);
       evaluated_ += X.rows();
     }
     log_.batch_sizes.push_back(X.rows());
