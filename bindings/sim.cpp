@@ -52,6 +52,7 @@ const char* mode_name(MotionMode m) {
     case MotionMode::Once: return "once";
     case MotionMode::Bounce: return "bounce";
     case MotionMode::Loop: return "loop";
+    case MotionMode::Keyframes: return "keyframes";
   }
   return "?";
 }
@@ -143,7 +144,33 @@ void init_sim(nb::module_ m) {
       .def_prop_ro("velocity", [](const DynamicObstacle& d) { return pt(d.velocity); })
       .def_prop_ro("waypoints", [](const DynamicObstacle& d) { return from_polygon(d.waypoints); })
       .def_prop_ro("speed", [](const DynamicObstacle& d) { return d.speed; })
-      .def("displacement", [](const DynamicObstacle& d, double t) { return pt(d.displacement(t)); }, "t"_a);
+      .def_prop_ro("keyframes",
+                   [](const DynamicObstacle& d) {
+                     std::vector<std::array<double, 3>> k;
+                     for (const Keyframe& f : d.keyframes) k.push_back({f.t, f.p.x, f.p.y});
+                     return k;
+                   })
+      .def_prop_ro("duration", [](const DynamicObstacle& d) { return d.duration; })
+      .def("displacement", [](const DynamicObstacle& d, double t) { return pt(d.displacement(t)); }, "t"_a)
+      .def(
+          "positions",
+          [](const DynamicObstacle& d, nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu> t) {
+            const Motion motion(d);
+            const Vec2 ref = d.shape.reference_point();
+            const std::size_t n = t.shape(0);
+            auto* out = new std::vector<double>(2 * n);
+            {
+              nb::gil_scoped_release release;
+              for (std::size_t k = 0; k < n; ++k) {
+                const Vec2 p = ref + motion.displacement(t.data()[k]);
+                (*out)[2 * k] = p.x;
+                (*out)[2 * k + 1] = p.y;
+              }
+            }
+            nb::capsule owner(out, [](void* p) noexcept { delete static_cast<std::vector<double>*>(p); });
+            return nb::ndarray<nb::numpy, double, nb::ndim<2>>(out->data(), {n, 2}, owner);
+          },
+          "t"_a, "The reference point's positions at the world times t (s), one row each.");
 
   nb::class_<Map>(m, "Map", "A navigation map (native). Build with add_*; validate() names the JSON path.")
       .def("__init__",
@@ -177,6 +204,16 @@ void init_sim(nb::module_ m) {
              mp.dynamic.push_back(d);
            },
            "shape"_a, "waypoints"_a, "speed"_a, "mode"_a)
+      .def("add_keyframed",
+           [](Map& mp, const Shape& s, const std::vector<std::array<double, 3>>& keys, double duration) {
+             DynamicObstacle d;
+             d.shape = s;
+             d.mode = MotionMode::Keyframes;
+             for (const auto& k : keys) d.keyframes.push_back({k[0], {k[1], k[2]}});
+             d.duration = duration;
+             mp.dynamic.push_back(d);
+           },
+           "shape"_a, "keyframes"_a, "duration"_a)
       .def("validate", [](const Map& mp) { validate_map(mp); })
       .def_prop_ro("name", [](const Map& mp) { return mp.name; })
       .def_prop_ro("size", [](const Map& mp) { return Pt{mp.width, mp.height}; })
@@ -335,6 +372,7 @@ void init_sim(nb::module_ m) {
       .def_rw("seed", &EpisodeOptions::seed)
       .def_rw("clearance", &EpisodeOptions::clearance)
       .def_rw("substep_fraction", &EpisodeOptions::substep_fraction)
+      .def_rw("phase", &EpisodeOptions::phase)
       .def_rw("trace_scan", &EpisodeOptions::trace_scan)
       .def_prop_rw("guidance", [](const EpisodeOptions& o) { return std::string(o.guidance.mode == GuidanceMode::Path ? "path" : "goal"); },
                    [](EpisodeOptions& o, const std::string& g) {
@@ -372,6 +410,7 @@ void init_sim(nb::module_ m) {
       .def_ro("compute_time_per_step", &EpisodeResult::compute_time_per_step)
       .def_ro("final_distance", &EpisodeResult::final_distance)
       .def_ro("cost", &EpisodeResult::cost)
+      .def_ro("phase", &EpisodeResult::phase)
       .def_prop_ro("final_pose", [](const EpisodeResult& r) {
         return std::array<double, 3>{r.final_pose.x, r.final_pose.y, r.final_pose.theta};
       });

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "iaofc/core/counter_stream.hpp"
 #include "iaofc/core/number_text.hpp"
 #include "iaofc/core/pi.hpp"
 
@@ -51,6 +52,8 @@ void validate_options(const EpisodeOptions& o) {
           r.ray_angle_deg, "in (0, 180)");
   require(std::isfinite(o.noise.sigma) && o.noise.sigma >= 0, "noise_sigma", o.noise.sigma, ">= 0");
   require(o.noise.dropout >= 0 && o.noise.dropout <= 1, "dropout", o.noise.dropout, "in [0, 1]");
+  require(std::isnan(o.phase) || (std::isfinite(o.phase) && o.phase >= 0 && o.phase <= 1e9), "phase", o.phase,
+          "in [0, 1e9] s (NaN: drawn from the seed)");
   require(r.v_accel > 0, "v_accel", r.v_accel, "> 0 (inf: no limit)");
   require(std::isnan(r.slow_distance) || (std::isfinite(r.slow_distance) && r.slow_distance > 0), "slow_distance",
           r.slow_distance, "> 0");
@@ -82,10 +85,21 @@ GuidanceOptions effective_guidance(const EpisodeOptions& o) {
   return g;
 }
 
+double episode_phase(const EpisodeOptions& o, const Map& map) {
+  if (!std::isnan(o.phase)) return o.phase;
+  bool periodic = false;
+  for (const DynamicObstacle& d : map.dynamic) periodic = periodic || d.mode == MotionMode::Keyframes;
+  if (!periodic) return 0.0;
+  // One block of the seed's stream under its own purpose word; 53 bits of two words.
+  core::Philox32Stream u(core::seed_key(o.seed), {{0, 0, 0, 0x50484153u /* "PHAS" */}}, 0);
+  const std::uint64_t hi = u.bits(), lo = u.bits();
+  return static_cast<double>(((hi << 32) | lo) >> 11) * 0x1.0p-53 * kPhaseRange;
+}
+
 double substeps_per_step(const EpisodeOptions& o, const Map& map) {
   double fastest = 0.0;
   for (const DynamicObstacle& d : map.dynamic)
-    fastest = std::max(fastest, d.mode == MotionMode::Velocity ? norm(d.velocity) : d.speed);
+    fastest = std::max(fastest, Motion(d).max_speed());
   // As in World::sweep_collides.
   const double step_len = std::max(1e-6, o.substep_fraction * o.robot.radius);
   return std::ceil((o.robot.v_max + fastest) * o.robot.dt / step_len);
@@ -165,6 +179,7 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
   map_ = &map;
   o_ = o;
   trace_ = trace;
+  world.set_time_offset(episode_phase(o, map));
   world.reset();
   q_ = Pose{map.start.x, map.start.y, map.start_heading()};
   goal_distance_ = norm(map.goal - Vec2{q_.x, q_.y});
@@ -215,6 +230,7 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
     }
   }
   res_ = EpisodeResult{};
+  res_.phase = world.time_offset();
   d0_ = norm(map.goal - map.start);
   prev_turn_ = prev_v_ = prev_omega_ = 0.0;
   prev_front_ = kNoObstacle;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,18 @@ struct EpisodeOptions {
   GuidanceOptions guidance;      // goal (the paper) or a look-ahead point on a planned path
   double substep_fraction = 0.25;  // collision sub-step length / robot radius
   CostMode cost = CostMode::Paper;
+  // The world's time (s) at the robot's start: where the moving obstacles are on their paths
+  // (Gazebo's animations run from the world's load, not from the robot's start). NaN: drawn
+  // from `seed` (episode_phase) for a map with keyframed obstacles, 0 otherwise.
+  double phase = std::numeric_limits<double>::quiet_NaN();
 };
+// Range of the drawn phase: uniform in [0, kPhaseRange) s, an hour, far longer than any
+// animation, so that every obstacle's own phase is spread over its whole loop.
+constexpr double kPhaseRange = 3600.0;
+// The phase an episode with these options starts at on this map: options.phase if given;
+// else, for a map with keyframed obstacles, a uniform draw in [0, kPhaseRange) from its own
+// sub-stream of options.seed (the sensor noise's draws are unchanged); else 0.
+double episode_phase(const EpisodeOptions& o, const Map& map);
 // Throws std::invalid_argument naming the first bad option.
 void validate_options(const EpisodeOptions& o);
 // The guidance options with the robot's derived values filled in (NaN -> lookahead 6 radius,
@@ -58,6 +70,7 @@ struct EpisodeResult {
   double compute_time_per_step = 0.0;  // wall-clock seconds (not deterministic)
   double final_distance = 0.0;  // to the goal
   double cost = 0.0;            // episode_cost
+  double phase = 0.0;           // the world's time at the start (episode_phase)
   Pose final_pose;
 };
 

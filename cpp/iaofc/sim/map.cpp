@@ -62,6 +62,11 @@ double Shape::distance_to(Vec2 p) const {
 Vec2 DynamicObstacle::displacement(double t) const { return Motion(*this).displacement(t); }
 
 Motion::Motion(const DynamicObstacle& d) : mode_(d.mode), velocity_(d.velocity), speed_(d.speed) {
+  if (mode_ == MotionMode::Keyframes) {
+    ref_ = d.shape.reference_point();
+    path_ = KeyframePath(d.keyframes, d.duration);
+    return;
+  }
   if (mode_ == MotionMode::Velocity || d.waypoints.empty()) return;
   // Path: the reference point, then the waypoints (and back to the start for Loop).
   ref_ = d.shape.reference_point();
@@ -77,8 +82,15 @@ Motion::Motion(const DynamicObstacle& d) : mode_(d.mode), velocity_(d.velocity),
   for (std::size_t k = 0; k + 1 < n; ++k) open_len_ += length_[k + 1];
 }
 
+double Motion::max_speed() const {
+  if (mode_ == MotionMode::Velocity) return norm(velocity_);
+  if (mode_ == MotionMode::Keyframes) return path_.max_speed();
+  return speed_;
+}
+
 Vec2 Motion::displacement(double t) const {
   if (mode_ == MotionMode::Velocity) return t * velocity_;
+  if (mode_ == MotionMode::Keyframes) return path_.position(t) - ref_;
   const std::size_t n = points_.size();
   if (n == 0) return {};
   const double closing = length_[n];
@@ -180,7 +192,21 @@ void validate_map(const Map& m) {
     const std::string path = "dynamic[" + std::to_string(j) + "]";
     const std::string p = shape_problem(d.shape, m);
     if (!p.empty()) fail(path + ".shape." + p);
-    if (d.mode == MotionMode::Velocity) {
+    if (d.mode == MotionMode::Keyframes) {
+      try {
+        (void)KeyframePath(d.keyframes, d.duration);
+      } catch (const std::invalid_argument& e) {
+        fail(path + "." + e.what());
+      }
+      const Vec2 ref = d.shape.reference_point(), k0 = d.keyframes[0].p;
+      if (std::abs(ref.x - k0.x) > 1e-9 * std::max(1.0, std::abs(k0.x)) ||
+          std::abs(ref.y - k0.y) > 1e-9 * std::max(1.0, std::abs(k0.y)))
+        fail(path + ".keyframes[0]: must be the shape's reference point (" + number_text(ref.x) + ", " +
+             number_text(ref.y) + "), got (" + number_text(k0.x) + ", " + number_text(k0.y) + ")");
+      for (std::size_t k = 0; k < d.keyframes.size(); ++k)
+        if (!inside_map(d.keyframes[k].p, m))
+          fail(path + ".keyframes[" + std::to_string(k) + "]: outside the map");
+    } else if (d.mode == MotionMode::Velocity) {
       if (!finite(d.velocity)) fail(path + ".velocity: not finite");
       if (norm(d.velocity) > 1e4) fail(path + ".velocity: faster than 10000 units/s");
     } else {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "iaofc/sim/geometry.hpp"
+#include "iaofc/sim/keyframe_path.hpp"
 
 namespace iaofc::sim {
 
@@ -34,11 +35,14 @@ struct Shape {
   double distance_to(Vec2 p) const;
 };
 
-enum class MotionMode { Velocity, Once, Bounce, Loop };
+enum class MotionMode { Velocity, Once, Bounce, Loop, Keyframes };
 
 // A shape translating without rotating: at constant `velocity` (mode Velocity), or with its
 // reference point travelling from where it starts through `waypoints` at `speed`
-// (Once: stop at the last; Bounce: back and forth; Loop: back to the start and again).
+// (Once: stop at the last; Bounce: back and forth; Loop: back to the start and again), or
+// (Keyframes) with its reference point on a looping keyframed path played back as Gazebo does
+// (keyframe_path.hpp; the keyframes are absolute positions, the first is the shape's
+// reference point, and the path's time is the world's: the episode's plus its phase).
 // Most waypoints a moving obstacle may have: its pose lookup walks the path, so a bound
 // keeps one control step from taking seconds (as kMaxPolygonPoints does for shapes).
 constexpr std::size_t kMaxWaypoints = 1000;
@@ -49,6 +53,8 @@ struct DynamicObstacle {
   Vec2 velocity;            // map units per second
   Polygon waypoints;        // map units
   double speed = 0.0;       // map units per second
+  std::vector<Keyframe> keyframes;  // Keyframes: (t, position) with t from 0, map units
+  double duration = 0.0;            // Keyframes: the animation's length (s)
   // Displacement from the initial pose at time t (seconds); closed form, deterministic.
   Vec2 displacement(double t) const;
 };
@@ -61,9 +67,14 @@ class Motion {
   Motion() = default;
   explicit Motion(const DynamicObstacle& d);
   Vec2 displacement(double t) const;
+  // Bound of the reference point's speed (units/s), for the collision sweep's sub-steps.
+  double max_speed() const;
+  // Keyframes: the path repeats (its time is the world's, so an episode's phase moves it).
+  bool periodic() const { return mode_ == MotionMode::Keyframes; }
 
  private:
   MotionMode mode_ = MotionMode::Velocity;
+  KeyframePath path_;            // Keyframes
   Vec2 velocity_;
   double speed_ = 0.0;
   Vec2 ref_;                     // the shape's reference point

@@ -357,6 +357,7 @@ struct World::Impl {
   Map map;
   double scale = 0.1;
   double time = 0.0;
+  double time_offset = 0.0;  // the world's time at t = 0 (an episode's phase)
   std::unique_ptr<b2World> world;
   // Moving obstacles: shapes relative to their reference point, plus the current transform.
   struct Moving {
@@ -437,7 +438,7 @@ struct World::Impl {
   void place_moving(double t) {
     for (std::size_t j = 0; j < moving.size(); ++j) {
       Moving& m = moving[j];
-      m.pos = m.ref + m.motion.displacement(t);
+      m.pos = m.ref + m.motion.displacement(time_offset + t);
       m.xf.Set(to_b2(m.pos), 0.0f);
     }
   }
@@ -482,8 +483,8 @@ World::World(const Map& map, double scale) : impl_(std::make_unique<Impl>()) {
     const int id = kDynamicIdBase + static_cast<int>(j);
     Impl::Moving m;
     m.ref = d.shape.reference_point();
-    m.max_speed = d.mode == MotionMode::Velocity ? norm(d.velocity) : d.speed;
     m.motion = Motion(d);
+    m.max_speed = m.motion.max_speed();
     if (d.shape.kind == ShapeKind::Circle) {
       m.is_circle = true;
       m.circle.m_p.SetZero();
@@ -531,6 +532,13 @@ const GuidancePath& World::guidance_path(double clearance, double resolution, do
 }
 double World::time() const { return impl_->time; }
 std::size_t World::num_dynamic() const { return impl_->moving.size(); }
+
+void World::set_time_offset(double offset) {
+  if (!std::isfinite(offset)) throw std::invalid_argument("phase: not finite");
+  impl_->time_offset = offset;
+  impl_->place_moving(impl_->time);
+}
+double World::time_offset() const { return impl_->time_offset; }
 
 void World::set_time(double t) {
   impl_->time = t;

@@ -55,6 +55,10 @@ class World {
 
   // Moves the dynamic obstacles to their poses at time t (s). set_time(0) = reset.
   void set_time(double t);
+  // The world's time at t = 0 (the moving obstacles are placed at offset + t): an episode's
+  // phase. 0 by default; kept by set_time and reset.
+  void set_time_offset(double offset);
+  double time_offset() const;
   void reset() { set_time(0.0); }
   double time() const;
 

@@ -20,8 +20,8 @@ __all__ = ["Map", "load_map", "load_gazebo_world", "builtin_maps", "random_map",
 
 
 def __getattr__(name: str):
-    # iaofc.sim.plotting / .report / .barn on first use (keeps matplotlib out of `import iaofc.sim`).
-    if name in ("plotting", "report", "barn"):
+    # iaofc.sim.plotting / .report / .barn / .dynabarn on first use (keeps matplotlib out of `import iaofc.sim`).
+    if name in ("plotting", "report", "barn", "dynabarn"):
         import importlib
 
         return importlib.import_module(f"{__name__}.{name}")

@@ -20,7 +20,7 @@ __all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_option
 _ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v_accel", "omega_accel",
           "slow_distance", "min_fraction")
 _NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}
-_EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction", "trace_scan")
+_EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction", "trace_scan", "phase")
 _LASER = {"beams": "beams", "fov_deg": "fov_deg", "laser_range": "range", "laser_offset": "offset",
           "sector_deg": "sector_deg"}
 _GUIDANCE = ("lookahead", "path_margin", "path_resolution", "path_inflation", "path_inflation_weight")
@@ -50,7 +50,7 @@ DEFAULT_MAX_STEPS: int = int(_sim.EpisodeOptions().max_steps)
 _DEFAULT_BEAMS = 1081  # sensor="laser" without beams: the UST-10's count
 
 _METRICS = ("outcome", "steps", "time", "path_length", "cost", "min_clearance", "mean_clearance",
-            "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance")
+            "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance", "phase")
 
 
 def _resolve(options: dict) -> dict:
@@ -214,7 +214,7 @@ class BatchResult:
         self.shape = shape
         flat = [e for per_c in episodes for per_m in per_c for e in per_m]
         for k in ("cost", "path_length", "time", "steps", "min_clearance", "mean_clearance",
-                  "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance"):
+                  "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance", "phase"):
             setattr(self, k, np.array([getattr(e, k) for e in flat]).reshape(shape))
         self.outcome = np.array([e.outcome for e in flat], dtype=object).reshape(shape)
 

@@ -140,9 +140,14 @@ def _build(data: Any) -> tuple[dict, Any]:
         if "shape" not in o:
             raise ValueError(f"{path}.shape: missing")
         d, s = _shape(o["shape"], f"{path}.shape")
-        if ("velocity" in o) == ("waypoints" in o):
-            raise ValueError(f"{path}: give exactly one of 'velocity' or 'waypoints'")
-        if "velocity" in o:
+        if sum(k in o for k in ("velocity", "waypoints", "keyframes")) != 1:
+            raise ValueError(f"{path}: give exactly one of 'velocity', 'waypoints' or 'keyframes'")
+        if "keyframes" in o:
+            keys = _keyframes(o["keyframes"], f"{path}.keyframes")
+            duration = _number(o, "duration", path) if "duration" in o else keys[-1][0]
+            out["dynamic"].append({"shape": d, "keyframes": keys, "duration": duration})
+            native.add_keyframed(s, keys, duration)
+        elif "velocity" in o:
             v = _point(o["velocity"], f"{path}.velocity")
             out["dynamic"].append({"shape": d, "velocity": v})
             native.add_moving(s, v)
@@ -156,6 +161,13 @@ def _build(data: Any) -> tuple[dict, Any]:
             native.add_path_follower(s, wps, speed, mode)
     native.validate()  # geometry: C++ names the same JSON paths
     return out, native
+
+
+def _keyframes(v: Any, path: str) -> list[list[float]]:
+    """[[t, x, y], ...] as floats (the native check names times, order and positions)."""
+    if not isinstance(v, list) or len(v) < 2:
+        raise ValueError(f"{path}: expected a list of at least 2 [t, x, y] keyframes")
+    return [list(_point(k, f"{path}[{i}]", (3,))) for i, k in enumerate(v)]
 
 
 def _shape_dict(s: Any) -> dict:
@@ -172,6 +184,9 @@ def _dict_from_native(m: Any) -> dict:
     for d in m.dynamic:
         if d.mode == "velocity":
             dyn.append({"shape": _shape_dict(d.shape), "velocity": list(d.velocity)})
+        elif d.mode == "keyframes":
+            dyn.append({"shape": _shape_dict(d.shape), "keyframes": [list(k) for k in d.keyframes],
+                        "duration": d.duration})
         else:
             dyn.append({"shape": _shape_dict(d.shape), "waypoints": [list(p) for p in d.waypoints],
                         "speed": d.speed, "mode": d.mode})
@@ -252,6 +267,16 @@ class Map:
         if not math.isfinite(to_float(t)):
             raise ValueError(f"t: must be finite, got {t!r}")
         return tuple(self._native.dynamic[index].displacement(float(t)))
+
+    def dynamic_positions(self, index: int, t: Any) -> np.ndarray:
+        """Where dynamic obstacle ``index``'s reference point is at the world times ``t`` (s):
+        an (n, 2) array, computed natively (keyframed obstacles as Gazebo plays them back)."""
+        times = np.ascontiguousarray(np.atleast_1d(np.asarray(t, dtype=float)))
+        if times.ndim != 1:
+            raise ValueError(f"t: expected a number or a 1-D array of seconds, got shape {times.shape}")
+        if not np.all(np.isfinite(times)):
+            raise ValueError("t: must be finite")
+        return self._native.dynamic[index].positions(times)
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Map) and self._data == other._data
