@@ -72,7 +72,7 @@ BAD = [
     (base_map(size=[500, -1]), "size: width and height must be finite and > 0"),
     (base_map(start=[10, 10, float("inf")]), "start[2]: heading not finite"),
     (base_map(dynamic=[{"shape": {"type": "rect", "center": [300, 300], "size": [40, 20]}}]),
-     "dynamic[0]: give exactly one of 'velocity' or 'waypoints'"),
+     "dynamic[0]: give exactly one of 'velocity', 'waypoints' or 'keyframes'"),
     (base_map(dynamic=[{"shape": {"type": "rect", "center": [300, 300], "size": [40, 20]},
                         "waypoints": [[100, 100]], "speed": 20, "mode": "teleport"}]), "dynamic[0].mode: expected one of"),
     (base_map(dynamic=[{"shape": {"type": "rect", "center": [300, 300], "size": [40, 20]},

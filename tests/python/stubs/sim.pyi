@@ -61,7 +61,18 @@ class DynamicObstacle:
     @property
     def speed(self) -> float: ...
 
+    @property
+    def keyframes(self) -> list[list[float]]: ...
+
+    @property
+    def duration(self) -> float: ...
+
     def displacement(self, t: float) -> list[float]: ...
+
+    def positions(self, t: Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', device='cpu', writable=False)]) -> Annotated[NDArray[numpy.float64], dict(shape=(None, None))]:
+        """
+        The reference point's positions at the world times t (s), one row each.
+        """
 
 class Map:
     """
@@ -75,6 +86,8 @@ class Map:
     def add_moving(self, shape: Shape, velocity: Sequence[float]) -> None: ...
 
     def add_path_follower(self, shape: Shape, waypoints: Sequence[Sequence[float]], speed: float, mode: str) -> None: ...
+
+    def add_keyframed(self, shape: Shape, keyframes: Sequence[Sequence[float]], duration: float) -> None: ...
 
     def validate(self) -> None: ...
 
@@ -428,6 +441,12 @@ class EpisodeOptions:
     def substep_fraction(self, arg: float, /) -> None: ...
 
     @property
+    def phase(self) -> float: ...
+
+    @phase.setter
+    def phase(self, arg: float, /) -> None: ...
+
+    @property
     def trace_scan(self) -> bool: ...
 
     @trace_scan.setter
@@ -510,6 +529,9 @@ class EpisodeResult:
 
     @property
     def cost(self) -> float: ...
+
+    @property
+    def phase(self) -> float: ...
 
     @property
     def final_pose(self) -> list[float]: ...
