@@ -200,3 +200,32 @@ def test_dynabarn_batches_are_deterministic_across_threads():
     two = run_batch(ws, [fis], seeds=range(3), threads=2, **opts)
     assert np.array_equal(one.cost, two.cost) and np.array_equal(one.time, two.time)
     assert math.isfinite(float(one.cost.sum()))
+
+
+def test_generated_train_worlds_follow_the_recipe_and_never_reuse_the_benchmark():
+    shipped = {tuple(map(tuple, np.round(k, 2).tolist())) for i in range(60) for k in dynabarn.keyframes(i)}
+    ws = dynabarn.train_worlds(12, seed=3)
+    assert [w.name for w in ws[:3]] == ["dynabarn-train-easy-3145728", "dynabarn-train-medium-3145729",
+                                          "dynabarn-train-hard-3145730"]
+    assert dynabarn.train_worlds(12, seed=3)[5] is ws[5]  # deterministic and cached
+    for k, w in enumerate(ws):
+        diff = ("easy", "medium", "hard")[k % 3]
+        lo, hi = dynabarn.COUNTS[diff]
+        assert lo <= len(w.dynamic) <= hi
+        vlo, vhi = dynabarn.SPEEDS[diff]
+        for o in w.dynamic:
+            keys = np.array(o["keyframes"])
+            world_keys = np.column_stack([keys[:, 0], dynabarn.to_dynabarn(keys[:, 1:])])
+            assert tuple(map(tuple, np.round(world_keys, 2).tolist())) not in shipped
+            t, xy = world_keys[:, 0], world_keys[:, 1:]
+            assert t[0] == 0 and np.all(np.diff(t) > 0) and o["duration"] == t[-1]
+            assert np.all(np.abs(xy) <= 10 + 1e-9)
+            for end in (xy[0], xy[-1]):  # both ends on the field's border
+                assert np.isclose(np.max(np.abs(end)), 10.0, atol=0.011)
+            # chord speeds in the band, up to the times' rounding to 0.01 s
+            seg, dt = np.linalg.norm(np.diff(xy, axis=0), axis=1), np.diff(t)
+            assert np.all(seg / np.maximum(dt - 0.0101, 1e-9) >= vlo - 1e-9)
+            assert np.all(seg / (dt + 0.0101) <= vhi + 1e-9)
+    assert dynabarn.generate_keyframes("hard", 1) != dynabarn.generate_keyframes("hard", 2)
+    with pytest.raises(ValueError, match="difficulty"):
+        dynabarn.generate_keyframes("extreme", 0)

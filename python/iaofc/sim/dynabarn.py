@@ -33,7 +33,8 @@ import numpy as np
 
 from .maps import Map
 
-__all__ = ["world", "worlds", "difficulty", "keyframes", "to_dynabarn", "from_dynabarn", "NUM_WORLDS",
+__all__ = ["world", "worlds", "difficulty", "keyframes", "generate_keyframes", "generated_world", "train_worlds",
+           "COUNTS", "SPEEDS", "to_dynabarn", "from_dynabarn", "NUM_WORLDS",
            "DIFFICULTIES", "START", "START_HEADING_DEG", "GOAL", "ORIGIN", "SIZE", "OBSTACLE_RADIUS",
            "OPTIMAL_TIME", "SUCCESS_RADIUS", "TIME_LIMIT", "CHALLENGE_INDEX_BASE"]
 
@@ -97,7 +98,10 @@ def keyframes(i: int) -> list[np.ndarray]:
 
 
 def _map_dict(i: int) -> dict:
-    rec = _records()[str(i)]
+    return _map_dict_of(_records()[str(i)], f"dynabarn-{i}")
+
+
+def _map_dict_of(rec: dict, name: str) -> dict:
     ox, oy = ORIGIN
 
     def shift(p: Any) -> list[float]:
@@ -109,7 +113,7 @@ def _map_dict(i: int) -> dict:
         dynamic.append({"shape": {"type": "circle", "center": keys[0][1:], "radius": float(o["radius"])},
                         "keyframes": keys, "duration": float(o["duration"])})
     return {
-        "name": f"dynabarn-{i}",
+        "name": name,
         "size": list(SIZE),
         "origin": list(ORIGIN),
         "start": shift(rec["start"]) + [START_HEADING_DEG],
@@ -141,3 +145,129 @@ def worlds(split: str = "all") -> list[Map]:
     if split not in DIFFICULTIES:
         raise ValueError(f"split: expected 'easy', 'medium', 'hard' or 'all', got {split!r}")
     return [world(i) for i in DIFFICULTIES[split]]
+
+
+# ---- generated train worlds (DynaBARN has no train split; its 60 worlds are for reporting)
+
+#: Obstacle counts and chord-speed bands (m/s, on the generator's 0.1 m/s grid) per difficulty,
+#: as the 60 worlds have them.
+COUNTS: dict[str, tuple[int, int]] = {"easy": (5, 14), "medium": (15, 19), "hard": (20, 24)}
+SPEEDS: dict[str, tuple[float, float]] = {"easy": (0.5, 0.9), "medium": (1.0, 1.4), "hard": (1.5, 1.9)}
+_GRID = -10.0 + np.arange(10) * 20.0 / 9.0  # the x (or y) samples every path has inside the field
+_TRAIN_KEY = 0x44594E42  # "DYNB": the generator's stream, apart from every other seed use
+
+
+@functools.lru_cache(maxsize=1)
+def _shipped_keysets() -> frozenset:
+    return frozenset(tuple(map(tuple, np.round(np.array(o["keyframes"]), 2).tolist()))
+                     for w in _records().values() for o in w["moving"])
+
+
+def _border_crossing(coef: np.ndarray, a: float, b: float) -> float:
+    """x in [a, b] where |f(x)| reaches 10, f inside at a and outside at b (bisection)."""
+    c = [float(v) for v in coef]
+
+    def f(x: float) -> float:  # Horner, on floats (np.polyval per point is 20x slower)
+        y = 0.0
+        for v in c:
+            y = y * x + v
+        return y
+
+    for _ in range(60):
+        mid = 0.5 * (a + b)
+        if abs(f(mid)) <= 10.0:
+            a = mid
+        else:
+            b = mid
+    return a
+
+
+def _path(rng: np.random.Generator) -> np.ndarray | None:
+    """One path across the field as (x, y) keyframes, or None to draw again: a polynomial
+    through 2-5 integer control points, followed across its longest stretch inside the field,
+    sampled at the grid and the control points, 2 decimals."""
+    m = int(rng.choice([2, 3, 4, 5], p=[0.15, 0.3, 0.28, 0.27]))
+    cx = rng.choice(np.arange(-9, 10), size=m, replace=False).astype(float)
+    cy = rng.integers(-9, 10, size=m).astype(float)
+    coef = np.polyfit(cx, cy, m - 1)
+    xs = np.linspace(-10.0, 10.0, 4001)
+    inside = np.abs(np.polyval(coef, xs)) <= 10.0
+    # The stretch inside the field that holds most control points.
+    edges = np.diff(np.concatenate([[0], inside.astype(np.int8), [0]]))
+    starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1
+    if len(starts) == 0:
+        return None
+    held = [int(np.sum((cx >= xs[a]) & (cx <= xs[b]))) for a, b in zip(starts, ends)]
+    k = int(np.argmax(held))
+    best = (held[k], int(starts[k]), int(ends[k]))
+    if best[0] == 0:
+        return None
+    _, i0, i1 = best
+    a = xs[i0] if i0 == 0 else _border_crossing(coef, xs[i0], xs[i0 - 1])
+    b = xs[i1] if i1 == len(xs) - 1 else _border_crossing(coef, xs[i1], xs[i1 + 1])
+    x = np.unique(np.round(np.concatenate([[a, b], _GRID[(_GRID > a) & (_GRID < b)], cx[(cx > a) & (cx < b)]]), 2))
+    y = np.clip(np.polyval(coef, x), -10.0, 10.0)
+    for e in (0, -1):  # an end inside the field's x range is a border crossing: on the border
+        if abs(x[e]) < 10.0:
+            y[e] = math.copysign(10.0, y[e])
+    p = np.round(np.column_stack([x, y]), 2)
+    if len(p) < 3 or np.sum(np.linalg.norm(np.diff(p, axis=0), axis=1)) < 5.0:
+        return None
+    if rng.random() < 0.5:
+        p = p[::-1]
+    if rng.random() < 0.1:  # a tenth of the worlds' paths run along y instead of x
+        p = p[:, ::-1]
+    return p
+
+
+def _keyframes_for(p: np.ndarray, band: tuple[float, float], rng: np.random.Generator) -> list[list[float]]:
+    """Times for path p: each segment at a chord speed on the 0.1 m/s grid within the band
+    (a base speed per obstacle, each segment within 0.1 m/s of it), 2 decimals."""
+    grid = np.round(np.arange(band[0], band[1] + 1e-9, 0.1), 1)
+    base = int(rng.integers(0, len(grid)))
+    t = [0.0]
+    for seg in np.linalg.norm(np.diff(p, axis=0), axis=1):
+        v = grid[min(len(grid) - 1, max(0, base + int(rng.integers(-1, 2))))]
+        t.append(float(max(round(t[-1] + seg / v, 2), round(t[-1] + 0.01, 2))))
+    return [[float(tk), float(x), float(y)] for tk, (x, y) in zip(t, p)]
+
+
+def generate_keyframes(difficulty: str, seed: int) -> list[list[list[float]]]:
+    """The moving obstacles' keyframes ([[t, x, y], ...] each, world frame) of one generated
+    DynaBARN-like world: the 60 worlds' recipe as their data imply it (module docstring,
+    docs/dynabarn.md), never one of their keyframe sets. Deterministic in (difficulty, seed)."""
+    if difficulty not in COUNTS:
+        raise ValueError(f"difficulty: expected 'easy', 'medium' or 'hard', got {difficulty!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= int(seed) < 2**63:
+        raise ValueError(f"seed: expected an integer in [0, 2**63), got {seed!r}")
+    rng = np.random.default_rng([_TRAIN_KEY, list(COUNTS).index(difficulty), int(seed)])
+    n = int(rng.integers(COUNTS[difficulty][0], COUNTS[difficulty][1] + 1))
+    shipped = _shipped_keysets()
+    out: list[list[list[float]]] = []
+    while len(out) < n:
+        p = _path(rng)
+        if p is None:
+            continue
+        keys = _keyframes_for(p, SPEEDS[difficulty], rng)
+        if tuple(map(tuple, keys)) not in shipped:
+            out.append(keys)
+    return out
+
+
+@functools.lru_cache(maxsize=256)
+def generated_world(difficulty: str, seed: int) -> Map:
+    """A DynaBARN-like world (the 60 worlds' walls, start and goal; generated moving obstacles)
+    for training and tuning: :func:`generate_keyframes` as a map (cached: maps are immutable)."""
+    keysets = generate_keyframes(difficulty, seed)
+    moving = [{"keyframes": k, "duration": k[-1][0], "radius": OBSTACLE_RADIUS} for k in keysets]
+    rec = {"start": [*START, 3.14], "goal": list(GOAL), "moving": moving}
+    return Map.from_dict(_map_dict_of(rec, f"dynabarn-train-{difficulty}-{int(seed)}"))
+
+
+def train_worlds(n: int = 60, seed: int = 0) -> list[Map]:
+    """``n`` generated train worlds, difficulties in turn (easy, medium, hard, easy, ...), world
+    k from seed ``seed * 2**20 + k``: DynaBARN has no train split, so tune on these."""
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or not 1 <= n <= 2**20:
+        raise ValueError(f"n: expected an integer in [1, 2**20], got {n!r}")
+    names = list(COUNTS)
+    return [generated_world(names[k % 3], int(seed) * 2**20 + k) for k in range(int(n))]
