@@ -70,8 +70,11 @@ KeyframePath::KeyframePath(std::vector<Keyframe> keys, double duration)
 }
 
 Vec2 KeyframePath::position(double t) const {
-  double tau = std::fmod(t, duration_);
-  if (tau < 0) tau += duration_;
+  double tau = t;
+  if (!(tau >= 0.0 && tau < duration_)) {  // fmod only off the first loop (it is slow)
+    tau = std::fmod(t, duration_);
+    if (tau < 0) tau += duration_;
+  }
   // The first keyframe at or after tau (lower bound); tau between keyframes i and i + 1.
   const auto it = std::lower_bound(keys_.begin(), keys_.end(), tau,
                                    [](const Keyframe& f, double v) { return f.t < v; });

@@ -96,6 +96,8 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     if sensor == "laser":
         options.setdefault("beams", _DEFAULT_BEAMS)
     for k, v in options.items():
+        if k == "phase" and v is None:  # drawn from the seed (the native default, NaN)
+            continue
         if k in ("clearance", "trace_scan"):
             if not isinstance(v, bool):
                 raise TypeError(f"option {k!r} expects a bool, got {v!r}")
