@@ -60,6 +60,16 @@ KeyframePath::KeyframePath(std::vector<Keyframe> keys, double duration)
     tangent_[n - 1] = 0.5 * (keys_[n - 1].p - keys_[n - 2].p);
   }
 
+  times_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) times_[k] = keys_[k].t;
+  cubic_.resize(n - 1);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    // h00 p0 + h10 m0 + h01 p1 + h11 m1 in powers of u.
+    const Vec2 p0 = keys_[k].p, p1 = keys_[k + 1].p, m0 = tangent_[k], m1 = tangent_[k + 1];
+    cubic_[k] = Cubic{p0, m0, -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - 1.0 * m1, 2.0 * p0 + m0 - 2.0 * p1 + m1,
+                      1.0 / (keys_[k + 1].t - keys_[k].t)};
+  }
+
   // p'(u) = (6u^2 - 6u)(p0 - p1) + (3u^2 - 4u + 1) m0 + (3u^2 - 2u) m1, per unit of u.
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const Vec2 d = keys_[k].p - keys_[k + 1].p, m0 = tangent_[k], m1 = tangent_[k + 1];
@@ -71,23 +81,32 @@ KeyframePath::KeyframePath(std::vector<Keyframe> keys, double duration)
 
 Vec2 KeyframePath::position(double t) const {
   double tau = t;
-  if (!(tau >= 0.0 && tau < duration_)) {  // fmod only off the first loop (it is slow)
-    tau = std::fmod(t, duration_);
-    if (tau < 0) tau += duration_;
+  if (!(tau >= 0.0 && tau < duration_)) {  // off the first loop: t mod duration
+    tau = t - std::floor(t / duration_) * duration_;
+    if (tau < 0.0) tau += duration_;  // the rounding of the product, either way
+    if (tau >= duration_) tau -= duration_;
   }
-  // The first keyframe at or after tau (lower bound); tau between keyframes i and i + 1.
-  const auto it = std::lower_bound(keys_.begin(), keys_.end(), tau,
-                                   [](const Keyframe& f, double v) { return f.t < v; });
+  // The first keyframe at or after tau (lower bound) ends tau's segment.
+  const double* times = times_.data();
+  const std::size_t n = times_.size();
+  std::size_t lo = 0, len = n;
+  while (len > 0) {  // branch-light lower bound over a few dozen keys at most
+    const std::size_t half = len / 2;
+    if (times[lo + half] < tau) {
+      lo += half + 1;
+      len -= half + 1;
+    } else {
+      len = half;
+    }
+  }
   // Past the last keyframe (a duration longer than the keys): Gazebo holds the last one.
-  if (it == keys_.end()) return keys_.back().p;
-  const std::size_t next = static_cast<std::size_t>(it - keys_.begin());
-  if (it->t == tau || next == 0) return it->p;
-  const std::size_t i = next - 1;
-  const double u = (tau - keys_[i].t) / (keys_[next].t - keys_[i].t);
-  if (std::abs(u) <= kKeyTolerance) return keys_[i].p;
-  const double u2 = u * u, u3 = u2 * u;
-  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-  return h00 * keys_[i].p + h10 * tangent_[i] + h01 * keys_[next].p + h11 * tangent_[next];
+  if (lo == n) return keys_.back().p;
+  if (lo == 0 || times[lo] == tau) return keys_[lo].p;
+  const std::size_t i = lo - 1;
+  const Cubic& c = cubic_[i];
+  const double u = (tau - times[i]) * c.inv_dt;
+  if (u <= kKeyTolerance) return keys_[i].p;  // u > 0 here
+  return c.c0 + u * (c.c1 + u * (c.c2 + u * c.c3));
 }
 
 }  // namespace iaofc::sim

@@ -46,6 +46,14 @@ class KeyframePath {
  private:
   std::vector<Keyframe> keys_;
   std::vector<Vec2> tangent_;  // Catmull-Rom tangents by index (per unit of u, not of time)
+  std::vector<double> times_;  // the keyframes' times, contiguous for the search
+  // Segment k as a cubic in u per coordinate, c0 + u (c1 + u (c2 + u c3)): the Hermite form
+  // expanded once, so a position is a search and two Horner evaluations.
+  struct Cubic {
+    Vec2 c0, c1, c2, c3;
+    double inv_dt;  // 1 / (t_{k+1} - t_k)
+  };
+  std::vector<Cubic> cubic_;
   double duration_ = 0.0;
   double max_speed_ = 0.0;
   bool closed_ = false;
