@@ -229,3 +229,28 @@ def test_generated_train_worlds_follow_the_recipe_and_never_reuse_the_benchmark(
     assert dynabarn.generate_keyframes("hard", 1) != dynabarn.generate_keyframes("hard", 2)
     with pytest.raises(ValueError, match="difficulty"):
         dynabarn.generate_keyframes("extreme", 0)
+
+
+def test_protocol_reports_overall_and_per_difficulty_with_the_intended_metric():
+    c = iaofc.fuzzy.paper_controller(table=1)
+    r = dynabarn.evaluate(c, worlds=[0, 25, 45], runs=2, progress=False)
+    assert [p["world"] for p in r.per_world] == [0, 25, 45]
+    assert set(r.by_difficulty) == {"easy", "medium", "hard"}
+    assert r.by_difficulty["hard"]["Avg Success"] == r.per_world[2]["success"]
+    for row in r.runs:  # OT = 10 s: a success scores 10 / clip(T, 20, 80), a failure 0
+        want = 10.0 / min(max(row["time"], 20.0), 80.0) if row["outcome"] == "goal" else 0.0
+        assert row["metric"] == pytest.approx(want) and row["optimal_time"] == 10.0
+        assert 0 <= row["phase"] < 3600
+    assert "phase" in r.to_csv("run").splitlines()[0]
+    assert "| hard |" in r.to_markdown()
+    # the same arguments give the same result on 1 and 2 threads; runs differ by phase
+    r1 = dynabarn.evaluate(c, worlds=[0, 25, 45], runs=2, progress=False, threads=1)
+    assert r1.runs == r.runs
+    assert r.runs[0]["phase"] != r.runs[1]["phase"]
+    # generated worlds are run as given, labelled by name
+    g = dynabarn.evaluate(c, worlds=dynabarn.train_worlds(2), runs=1, progress=False)
+    assert [p["world"] for p in g.per_world] == ["dynabarn-train-easy-0", "dynabarn-train-medium-1"]
+    with pytest.raises(ValueError, match="twice"):
+        dynabarn.evaluate(c, worlds=[1, 1], runs=1, progress=False)
+    with pytest.raises(ValueError, match="worlds"):
+        dynabarn.evaluate(c, worlds={1: 2}, runs=1, progress=False)

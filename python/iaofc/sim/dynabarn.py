@@ -31,9 +31,11 @@ from typing import Any
 
 import numpy as np
 
+from .barn._result import SUMMARY_KEYS, BarnResult, summarise
 from .maps import Map
 
 __all__ = ["world", "worlds", "difficulty", "keyframes", "generate_keyframes", "generated_world", "train_worlds",
+           "evaluate", "DynaBarnResult",
            "COUNTS", "SPEEDS", "to_dynabarn", "from_dynabarn", "NUM_WORLDS",
            "DIFFICULTIES", "START", "START_HEADING_DEG", "GOAL", "ORIGIN", "SIZE", "OBSTACLE_RADIUS",
            "OPTIMAL_TIME", "SUCCESS_RADIUS", "TIME_LIMIT", "CHALLENGE_INDEX_BASE"]
@@ -271,3 +273,104 @@ def train_worlds(n: int = 60, seed: int = 0) -> list[Map]:
         raise ValueError(f"n: expected an integer in [1, 2**20], got {n!r}")
     names = list(COUNTS)
     return [generated_world(names[k % 3], int(seed) * 2**20 + k) for k in range(int(n))]
+
+
+# ---- the protocol
+
+class DynaBarnResult(BarnResult):
+    """DynaBARN's protocol result: :class:`~iaofc.sim.barn.BarnResult`'s fields (runs, per_world,
+    summary, ...; ``world`` is the DynaBARN index 0-59 or a generated world's name) plus
+    ``by_difficulty``: the summary of the easy, medium and hard worlds run. Every run records
+    its ``phase``. The metric is the intended one (OT = 10 s; docs/dynabarn.md)."""
+
+    run_fields = (*BarnResult.run_fields, "phase")
+
+    @classmethod
+    def from_runs(cls, runs: list[dict], **meta: Any) -> "DynaBarnResult":
+        r = super().from_runs(runs, **meta)
+        groups: dict[str, list[dict]] = {}
+        for p in r["per_world"]:
+            if isinstance(p["world"], (int, np.integer)):
+                groups.setdefault(difficulty(int(p["world"])), []).append(p)
+        r["by_difficulty"] = {d: summarise(groups[d]) for d in DIFFICULTIES if d in groups}
+        return r  # type: ignore[return-value]
+
+    def to_markdown(self, baseline: bool = False) -> str:
+        """The summary overall and per difficulty as a Markdown table (no published rows exist)."""
+        lines = ["| controller | worlds | " + " | ".join(SUMMARY_KEYS) + " |",
+                 "|" + "---|" * (len(SUMMARY_KEYS) + 2)]
+        rows = [("all", self["summary"])] + list(self.get("by_difficulty", {}).items())
+        for name, s in rows:
+            lines.append(f"| {self.get('controller', '?')} | {name} | "
+                         + " | ".join(_cell(s[k], k) for k in SUMMARY_KEYS) + " |")
+        return "\n".join(lines) + "\n"
+
+
+def _cell(v: float, key: str) -> str:
+    if isinstance(v, float) and math.isnan(v):
+        return "n/a"
+    return f"{v:.2f}" if key == "Avg Time" else f"{v:.4f}"
+
+
+def _world_entries(ws: Any) -> tuple[list[Map], list[Any]]:
+    """(maps, labels) of evaluate's ``worlds``: a split name, an index, indices, or maps."""
+    bad = f"worlds: expected 'all', 'easy', 'medium', 'hard', indices 0-59 or maps (a list), got {ws!r}"
+    if isinstance(ws, str):
+        if ws != "all" and ws not in DIFFICULTIES:
+            raise ValueError(bad)
+        idx = list(range(NUM_WORLDS)) if ws == "all" else list(DIFFICULTIES[ws])
+        return [world(i) for i in idx], idx
+    if isinstance(ws, Map) or (isinstance(ws, (int, np.integer)) and not isinstance(ws, bool)):
+        ws = [ws]
+    if isinstance(ws, (dict, set, frozenset)) or not isinstance(ws, (list, tuple, range)):
+        raise ValueError(bad)
+    maps, labels = [], []
+    for w in ws:
+        if isinstance(w, Map):
+            maps.append(w)
+            name = w.name
+            labels.append(int(name.split("-")[1]) if name.startswith("dynabarn-") and name[9:].isdigit() else name)
+        else:
+            maps.append(world(w))
+            labels.append(_index(w))
+    if not maps:
+        raise ValueError("worlds: empty")
+    if len(set(labels)) != len(labels):
+        raise ValueError("worlds: a world is given twice (results are per world; use runs= for more runs)")
+    return maps, labels
+
+
+def evaluate(controller: Any, worlds: Any = "all", runs: int = 10, seed: int = 0, robot: Any = "jackal",
+             guidance: Any = None, threads: int | None = None, progress: bool = True,
+             **options: Any) -> DynaBarnResult:
+    """Run DynaBARN's protocol: ``runs`` runs of ``controller`` on each world with BARN's
+    conditions (:func:`iaofc.sim.barn.protocol_options`: the same robot, sensor, noise, success
+    radius 1 m and 100 s), judged by the intended metric (OT = 10 s; run.py's own figure is
+    broken for these worlds, docs/dynabarn.md).
+
+    ``worlds``: ``"all"`` (the 60), ``"easy"``, ``"medium"``, ``"hard"``, indices 0-59, or maps
+    (e.g. :func:`train_worlds`). ``guidance``: as :func:`iaofc.sim.barn.evaluate`'s by default.
+    The runs of one world differ by their seed (:func:`iaofc.sim.barn.run_seeds`): the sensor
+    noise and the obstacles' phase (drawn from it unless ``phase=`` is given). Same arguments,
+    same result for any thread count.
+    """
+    import inspect
+
+    from . import barn
+    from .controllers import as_controller
+
+    maps, labels = _world_entries(worlds)
+    if not isinstance(runs, (int, np.integer)) or isinstance(runs, bool) or not 1 <= runs <= 2**20:
+        raise ValueError(f"runs: expected an integer in [1, 2**20], got {runs!r}")
+    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or not 0 <= seed < 2**43:
+        raise ValueError(f"seed: expected an integer in [0, 2**43), got {seed!r}")
+    if guidance is None:  # BARN's default, whatever it is
+        guidance = inspect.signature(barn.evaluate).parameters["guidance"].default
+    kw = barn.protocol_options(robot, guidance, **options)
+    native = as_controller(controller)
+    seeds = barn.run_seeds(int(seed), int(runs))
+    rows, wall = barn.run_protocol(maps, labels, native, seeds, kw, threads=threads, progress=progress,
+                                   desc=f"DynaBARN {native.name}")
+    return DynaBarnResult.from_runs(rows, controller=native.name, options=dict(kw), seed=int(seed),
+                                    runs_per_world=int(runs), run_seeds=seeds, wall_time=wall,
+                                    robot=robot, guidance=guidance)

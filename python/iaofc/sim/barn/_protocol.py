@@ -88,6 +88,50 @@ def _world_list(ws: Any, root: str | None) -> list[BarnWorld | tuple[int, str | 
     return out
 
 
+def run_protocol(maps: list, labels: list, native: Any, seeds: list[int], options: dict, *,
+                 threads: int | None = None, progress: bool = True, desc: str = "") -> tuple[list[dict], float]:
+    """The runs of a protocol: ``native`` on every map with every seed, a few maps per native
+    call, judged by the challenge's metric against each map's ``optimal_time``; returns one
+    row per run (world = the map's label, run, seed, outcome, time, metric, path_length,
+    min_clearance, optimal_time, steps, phase) and the seconds the episodes took. Shared by
+    BARN's and DynaBARN's protocols (docs/barn.md, docs/dynabarn.md)."""
+    from ..episode import run_batch
+
+    runs = len(seeds)
+    group = max(1, math.ceil(64 / runs))  # enough episodes per native call for every thread
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=len(maps), desc=desc, unit="world", leave=False)
+    rows: list[dict] = []
+    t0 = _time.perf_counter()
+    try:
+        for lo in range(0, len(maps), group):
+            chunk = maps[lo:lo + group]
+            b = run_batch(chunk, [native], seeds, threads=threads, **options)
+            for k, m in enumerate(chunk):
+                for r, s in enumerate(seeds):
+                    e = b.episodes[0][k][r]
+                    ok = e.outcome == "goal"
+                    rows.append({"world": labels[lo + k], "run": r, "seed": s, "outcome": e.outcome,
+                                 "time": float(e.time),
+                                 "metric": float(navigation_metric(ok, e.time, m.optimal_time)),
+                                 "path_length": float(e.path_length),
+                                 "min_clearance": float(e.min_clearance),
+                                 "optimal_time": m.optimal_time, "steps": int(e.steps),
+                                 "phase": float(e.phase)})
+            if bar is not None:
+                bar.update(len(chunk))
+    finally:
+        if bar is not None:
+            bar.close()
+    unknown = {r["outcome"] for r in rows} - set(_OUTCOMES)
+    if unknown:  # a new outcome of the simulator must be mapped onto the protocol's three
+        raise RuntimeError(f"protocol: unexpected episode outcome(s) {sorted(unknown)}")
+    return rows, _time.perf_counter() - t0
+
+
 def run_seeds(seed: int, runs: int) -> list[int]:
     """The episode (sensor-noise) seeds of runs 0...runs-1 under protocol seed ``seed``:
     seed * 2**20 + run, so that two protocol seeds never share a run's noise."""
@@ -111,7 +155,6 @@ def evaluate(controller: Any, worlds: Any = "test", runs: int = 10, seed: int = 
     result for any thread count. ``progress`` shows a bar over worlds.
     """
     from ..controllers import as_controller
-    from ..episode import run_batch
 
     ws = _world_list(worlds, _root(root))
     if not isinstance(runs, (int, np.integer)) or isinstance(runs, bool) or not 1 <= runs <= 2**20:
@@ -125,37 +168,9 @@ def evaluate(controller: Any, worlds: Any = "test", runs: int = 10, seed: int = 
     # parsed once per process, then cached (a checkout's again when its files change)
     maps = [w if isinstance(w, BarnWorld) else world(*w) for w in ws]
     load_time = _time.perf_counter() - t_load
-    group = max(1, math.ceil(64 / runs))  # enough episodes per native call for every thread
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
-
-        bar = tqdm(total=len(ws), desc=f"BARN {native.name}", unit="world", leave=False)
-    rows: list[dict] = []
-    t0 = _time.perf_counter()
-    try:
-        for lo in range(0, len(maps), group):
-            chunk = maps[lo:lo + group]
-            b = run_batch(chunk, [native], seeds, threads=threads, **kw)
-            for k, m in enumerate(chunk):
-                for r, s in enumerate(seeds):
-                    e = b.episodes[0][k][r]
-                    ok = e.outcome == "goal"
-                    rows.append({"world": m.index, "run": r, "seed": s, "outcome": e.outcome,
-                                 "time": float(e.time),
-                                 "metric": float(navigation_metric(ok, e.time, m.optimal_time)),
-                                 "path_length": float(e.path_length),
-                                 "min_clearance": float(e.min_clearance),
-                                 "optimal_time": m.optimal_time, "steps": int(e.steps)})
-            if bar is not None:
-                bar.update(len(chunk))
-    finally:
-        if bar is not None:
-            bar.close()
-    unknown = {r["outcome"] for r in rows} - set(_OUTCOMES)
-    if unknown:  # a new outcome of the simulator must be mapped onto the protocol's three
-        raise RuntimeError(f"BARN protocol: unexpected episode outcome(s) {sorted(unknown)}")
+    rows, wall_time = run_protocol(maps, [m.index for m in maps], native, seeds, kw, threads=threads,
+                                   progress=progress, desc=f"BARN {native.name}")
     return BarnResult.from_runs(rows, controller=native.name, options=dict(kw), seed=int(seed),
                                 runs_per_world=int(runs), run_seeds=seeds,
-                                wall_time=_time.perf_counter() - t0, load_time=load_time,
+                                wall_time=wall_time, load_time=load_time,
                                 robot=robot, guidance=guidance)

@@ -17,6 +17,19 @@ _WORLD_FIELDS = ("world", "runs", "success", "collision", "timeout", "time", "me
 SUMMARY_KEYS = ("Avg Time", "Avg Metric", "Avg Success", "Avg Collision", "Avg Timeout")
 
 
+def summarise(per_world: list[dict]) -> dict:
+    """The summary of per-world rows: the means over worlds (Avg Time over the worlds with a
+    success)."""
+    times = [p["time"] for p in per_world if not math.isnan(p["time"])]
+    return {
+        "Avg Time": float(np.mean(times)) if times else math.nan,
+        "Avg Metric": float(np.mean([p["metric"] for p in per_world])),
+        "Avg Success": float(np.mean([p["success"] for p in per_world])),
+        "Avg Collision": float(np.mean([p["collision"] for p in per_world])),
+        "Avg Timeout": float(np.mean([p["timeout"] for p in per_world])),
+    }
+
+
 class BarnResult(dict):
     """The protocol's result (a dict with attribute access, like scipy's OptimizeResult).
 
@@ -28,6 +41,9 @@ class BarnResult(dict):
     ``run_seeds``, ``seed``, ``runs_per_world``, ``robot``, ``guidance``, ``wall_time`` (seconds
     running the episodes) and ``load_time`` (seconds reading worlds not yet cached).
     """
+
+    #: The columns of ``to_csv(per="run")``.
+    run_fields: tuple[str, ...] = _RUN_FIELDS
 
     def __getattr__(self, name: str) -> Any:
         try:
@@ -61,15 +77,7 @@ class BarnResult(dict):
                 if any(not math.isnan(r["min_clearance"]) for r in rs) else math.nan,
                 "optimal_time": rs[0]["optimal_time"],
             })
-        times = [p["time"] for p in per_world if not math.isnan(p["time"])]
-        summary = {
-            "Avg Time": float(np.mean(times)) if times else math.nan,
-            "Avg Metric": float(np.mean([p["metric"] for p in per_world])),
-            "Avg Success": float(np.mean([p["success"] for p in per_world])),
-            "Avg Collision": float(np.mean([p["collision"] for p in per_world])),
-            "Avg Timeout": float(np.mean([p["timeout"] for p in per_world])),
-        }
-        return cls(runs=runs, per_world=per_world, summary=summary, worlds=order, **meta)
+        return cls(runs=runs, per_world=per_world, summary=summarise(per_world), worlds=order, **meta)
 
     def to_markdown(self, baseline: bool = True) -> str:
         """The summary as a Markdown table (with the published DWA row when ``baseline``)."""
@@ -87,7 +95,7 @@ class BarnResult(dict):
         """CSV text: ``per="world"`` one row per world (means), ``"run"`` one row per run."""
         if per not in ("world", "run"):
             raise ValueError(f"per: expected 'world' or 'run', got {per!r}")
-        fields, rows = (_WORLD_FIELDS, self["per_world"]) if per == "world" else (_RUN_FIELDS, self["runs"])
+        fields, rows = (_WORLD_FIELDS, self["per_world"]) if per == "world" else (self.run_fields, self["runs"])
         out = [",".join(fields)]
         for r in rows:
             out.append(",".join(_csv(r[f]) for f in fields))
@@ -95,7 +103,7 @@ class BarnResult(dict):
 
     def __repr__(self) -> str:
         s = self["summary"]
-        return (f"BarnResult({self.get('controller', '?')!r}, {len(self['per_world'])} worlds x "
+        return (f"{type(self).__name__}({self.get('controller', '?')!r}, {len(self['per_world'])} worlds x "
                 f"{len(self['runs']) // max(1, len(self['per_world']))} runs: "
                 + ", ".join(f"{k} {_fmt(s[k], k)}" for k in SUMMARY_KEYS) + ")")
 
