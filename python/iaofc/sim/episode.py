@@ -21,7 +21,7 @@ _ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v
 _DRIVE_FLAGS = ("reverse", "latency")  # RobotConfig's bool and int drive options
 _EPISODE_NUMBERS = ("clock_distance",)
 _NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}
-_EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction", "trace_scan", "profile")
+_EPISODE = ("goal_tolerance", "max_steps", "clearance", "substep_fraction", "trace_scan", "profile", "phase")
 _LASER = {"beams": "beams", "fov_deg": "fov_deg", "laser_range": "range", "laser_offset": "offset",
           "sector_deg": "sector_deg"}
 _GUIDANCE = ("lookahead", "path_margin", "path_resolution", "path_inflation", "path_inflation_weight")
@@ -66,7 +66,7 @@ _DEFAULT_BEAMS = 1081  # sensor="laser" without beams: the UST-10's count
 
 _METRICS = ("outcome", "steps", "time", "path_length", "cost", "min_clearance", "mean_clearance",
             "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance",
-            "plans", "triggered_plans", "failed_plans", "expanded_cells")
+            "plans", "triggered_plans", "failed_plans", "expanded_cells", "phase")
 #: The phases of EpisodeResult.profile (with profile=True), CPU seconds of the thread each.
 PROFILE_PHASES = ("scan", "costmap", "planning", "control", "collision")
 
@@ -134,6 +134,8 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     if sensor == "laser":
         options.setdefault("beams", _DEFAULT_BEAMS)
     for k, v in options.items():
+        if k == "phase" and v is None:  # drawn from the seed (the native default, NaN)
+            continue
         if k in ("clearance", "trace_scan", "reverse", "profile"):
             if not isinstance(v, bool):
                 raise TypeError(f"option {k!r} expects a bool, got {v!r}")
@@ -262,7 +264,7 @@ class BatchResult:
         self.shape = shape
         flat = [e for per_c in episodes for per_m in per_c for e in per_m]
         for k in ("cost", "path_length", "time", "steps", "min_clearance", "mean_clearance",
-                  "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance"):
+                  "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance", "phase"):
             setattr(self, k, np.array([getattr(e, k) for e in flat]).reshape(shape))
         self.outcome = np.array([e.outcome for e in flat], dtype=object).reshape(shape)
 
