@@ -24,6 +24,12 @@ FILES = ("report.md", "per_world.csv", "runs.csv", "per_world.png", "montage.png
 QUICK = ["barn", "--controller", "apf", "--guidance", "goal", "--worlds", "18", "--runs", "1", "--no-progress"]
 
 
+@pytest.fixture(autouse=True)
+def _no_figures_before():
+    plt.close("all")  # a figure another test left open is not this test's to account for
+    yield
+
+
 def _old_report(out):
     out.mkdir()
     for name in FILES:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pathlib
 import re
+from pathlib import Path
 
 import pytest
 
@@ -67,8 +68,14 @@ def test_sim_hpp_reaches_every_header_of_the_simulator():
             continue
         seen.add(h)
         todo.extend(_includes(h))
-    missing = sorted(p.name for p in top.parent.glob("*.hpp") if p not in seen)
+    # The internal headers (not installed: CMakeLists.txt's IAOFC_INTERNAL_HEADERS) stay out of it.
+    cmake = (REPO / "CMakeLists.txt").read_text(encoding="utf-8")
+    internal = {Path(h).name for h in re.search(r"set\(IAOFC_INTERNAL_HEADERS ([^)]*)\)", cmake).group(1).split()
+                if h.startswith("sim/")}
+    assert internal == {"flat_tree.hpp", "box2d_access.hpp"}
+    missing = sorted(p.name for p in top.parent.glob("*.hpp") if p not in seen and p.name not in internal)
     assert missing == []
+    assert not internal & {h.name for h in seen}  # sim.hpp does not reach an internal header
 
 
 def test_the_documented_ruff_line_length_is_the_configured_one():

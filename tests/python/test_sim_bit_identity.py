@@ -64,12 +64,20 @@ def _vector_env_hash(**opts) -> str:
     return _h(*parts)
 
 
-def _barn_hash(controller: str) -> str:
+# The run fields the BARN hashes were recorded with (later fields, e.g. metric_4ot and phase, are
+# derived or new and not part of the recorded behaviour).
+_BARN_FIELDS = ("world", "run", "seed", "outcome", "time", "metric", "path_length", "min_clearance",
+                "optimal_time", "steps")
+
+
+def _barn_hash(controller: str, **conditions) -> str:
     from iaofc.sim import barn
 
-    res = barn.evaluate(barn.controller(controller), worlds=[0, 150, 299], runs=2, threads=2, progress=False)
-    return _h(*[tuple(sorted((k, v) for k, v in run.items() if not isinstance(v, float) or v == v))
-                for run in res.runs])
+    # The protocol as it was recorded (the 'jackal' preset with the known map's path) unless given.
+    kw = conditions or {"robot": "jackal", "guidance": "path"}
+    res = barn.evaluate(barn.controller(controller), worlds=[0, 150, 299], runs=2, threads=2, progress=False, **kw)
+    return _h(*[tuple(sorted((k, run[k]) for k in _BARN_FIELDS
+                             if not isinstance(run[k], float) or run[k] == run[k])) for run in res.runs])
 
 
 FIXTURES = {
@@ -86,11 +94,15 @@ FIXTURES = {
     "barn_table1": lambda: _barn_hash("table1"),
     "barn_dwa": lambda: _barn_hash("dwa"),
     "barn_apf": lambda: _barn_hash("apf"),
+    # The challenge's conditions (recorded when they became the protocol's defaults; the shipped
+    # tuned controller was tuned under them, so `reproduce barn` regenerating it depends on this).
+    "barn_challenge_table1": lambda: _barn_hash("table1", robot="jackal_challenge", guidance="costmap"),
 }
 
 RECORDED = {
     'accel_limits': 'a08209eb43b2d6d6',
     'barn_apf': 'bf43024b7fd3ebf2',
+    'barn_challenge_table1': '809733f5a0636003',
     'barn_dwa': '841105df77996e8e',
     'barn_table1': '7bd59ecabc49ead4',
     'dynamic_map': '78384838fd4cc97d',
