@@ -419,6 +419,7 @@ void init_sim(nb::module_ m) {
   m.attr("DEFAULT_PATH_CLEARANCE") = kDefaultPathClearance;
   m.attr("DEFAULT_START_GOAL_CLEARANCE") = kStartGoalClearance;
   m.attr("DEFAULT_PATH_RESOLUTION") = kDefaultPathResolution;
+  m.attr("DEFAULT_REPLAN_HZ") = kDefaultReplanHz;
   m.def("free_space_path",
         [](const Map& shared_map, double clearance, double resolution, bool want_path) {
           const Map mp = shared_map;  // a copy under the GIL, as in run_episode

@@ -25,10 +25,12 @@ from ._core import sim as _sim
 from .fuzzy import FuzzySystem, formats, paper_controller, read_fis
 
 __all__ = ["SYSTEM_PRESETS", "PRESETS", "SystemPreset", "ControllerNotFoundError", "load_system", "as_system",
-           "native_system", "native_controller", "TUNED_FIS"]
+           "native_system", "native_controller", "TUNED_FIS", "TUNED_KNOWN_MAP_FIS"]
 
-#: The shipped IAO-tuned controller for BARN (docs/barn.md), with its options beside it (.json).
+#: The shipped IAO-tuned controller for BARN under the challenge's conditions (docs/barn.md),
+#: with its options beside it (.json); and the earlier one tuned with the true map's path (known map).
 TUNED_FIS = Path(__file__).resolve().parent / "data" / "barn" / "iaofc_barn.fis"
+TUNED_KNOWN_MAP_FIS = TUNED_FIS.with_name("iaofc_barn_known_map.fis")
 
 
 @dataclass(frozen=True)
@@ -44,8 +46,11 @@ SYSTEM_PRESETS: dict[str, SystemPreset] = {p.name: p for p in (
     SystemPreset("table1", "the paper's IT2 controller with Table 1's MFs (untuned)", lambda: paper_controller(1)),
     SystemPreset("table7", "the paper's IT2 controller with Table 7's MFs (tuned in the paper)",
                  lambda: paper_controller(7)),
-    SystemPreset("tuned", "the shipped IAO-tuned Table 1 for BARN (docs/barn.md; run it with "
-                          "iaofc.sim.barn.tuned_options())", lambda: read_fis(TUNED_FIS)),
+    SystemPreset("tuned", "the shipped IAO-tuned Table 1 for BARN under the challenge's conditions "
+                          "(docs/barn.md; run it with iaofc.sim.barn.tuned_options())", lambda: read_fis(TUNED_FIS)),
+    SystemPreset("tuned_known_map", "KNOWN MAP: the earlier IAO-tuned Table 1 for BARN, tuned and reported with "
+                                    "the true map's path (iaofc.sim.barn.tuned_options('tuned_known_map'))",
+                 lambda: read_fis(TUNED_KNOWN_MAP_FIS)),
 )}
 #: The paper's two tables by preset name (tuning reads the table number).
 PRESETS = {"table1": 1, "table7": 7}

@@ -172,8 +172,11 @@ def _parser() -> argparse.ArgumentParser:
                    help="which worlds (default: the 50 test worlds)")
     n.add_argument("--runs", type=int, default=10, help="runs per world (default: 10)")
     n.add_argument("--seed", type=int, default=0, help="protocol seed (sensor noise of the runs)")
-    n.add_argument("--robot", default="jackal", help="robot preset (default: jackal)")
-    n.add_argument("--guidance", default="path", choices=("path", "goal"), help="global guidance")
+    n.add_argument("--robot", default=None,
+                   help="robot preset (default: jackal_challenge, the Jackal as the challenge runs it)")
+    n.add_argument("--guidance", default=None, choices=("costmap", "path", "goal"),
+                   help="global guidance (default: costmap, sensed from the laser; path: the true map's "
+                        "path, a known-map result)")
     n.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE", dest="set_options",
                    help="an episode option on top of the preset (repeatable), e.g. --set v_max=1.5 "
                         "--set path_inflation=0.8; `iaofc reproduce barn` writes the ones it used")
@@ -394,14 +397,19 @@ def _cmd_barn(a: argparse.Namespace) -> int:
         raise UserError(f"--runs must be >= 1, got {a.runs}")
     _check_controller(a.controller, "barn")
     controller = barn.controller(a.controller)
-    robot = None if a.robot.lower() == "none" else a.robot
     extra = _parse_set_options(a.set_options)
-    if a.controller == "tuned":  # the options it is reported with, under any --set
-        extra = {**barn.tuned_options(), **extra}
+    if a.controller in barn.TUNED_CONTROLLERS:  # the options it is reported with, under any --set
+        extra = {**barn.tuned_options(a.controller), **extra}
+    # The conditions: --robot / --guidance, else the tuned controller's, else the challenge's.
+    robot = a.robot if a.robot is not None else extra.pop("robot", barn.DEFAULT_ROBOT)
+    guidance = a.guidance if a.guidance is not None else extra.pop("guidance", barn.DEFAULT_GUIDANCE)
+    extra.pop("robot", None)
+    extra.pop("guidance", None)
+    robot = None if isinstance(robot, str) and robot.lower() == "none" else robot
     barn_report.check_out(a.out)  # before the protocol: a bad --out must not cost the run
     try:
         res = barn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
-                            guidance=a.guidance, threads=a.threads, progress=not a.no_progress,
+                            guidance=guidance, threads=a.threads, progress=not a.no_progress,
                             root=a.root, **extra)
     except TypeError as e:  # an unknown option name
         raise UserError(f"--set: {e}") from None

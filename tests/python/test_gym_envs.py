@@ -276,19 +276,25 @@ def test_custom_reward_callable_sees_the_batch_arrays():
     assert (r == 0).all()  # autoreset steps earn nothing, whatever the callable says
 
 
-def test_barn_env_is_registered_and_says_what_it_needs():
+def test_barn_env_is_registered_under_the_challenges_conditions():
     assert "iaofc/BARN-v0" in gym.registry
-    from iaofc.gym.envs import _barn_missing, barn_train_worlds
+    from iaofc.gym.envs import barn_train_worlds
     from iaofc.sim import barn
 
     train = barn_train_worlds()
     assert len(train) == 250 and not set(train) & set(barn.worlds("test").indices)
-    if _barn_missing():  # until the Jackal preset and path guidance are merged
-        with pytest.raises(NotImplementedError, match="BARN-v0.*robot='jackal'"):
-            gym.make("iaofc/BARN-v0")
-    else:
-        env = gym.make("iaofc/BARN-v0")
-        assert {m.name for m in env.unwrapped.maps} == {barn.world(i).name for i in train}
+    env = gym.make("iaofc/BARN-v0", max_steps=30)
+    u = env.unwrapped
+    assert {m.name for m in u.maps} == {barn.world(i).name for i in train}
+    assert (u._cfg.robot, u._cfg.guidance, u._cfg.sensor) == ("jackal_challenge", "costmap", "laser")
+    obs, _ = env.reset(seed=3)
+    for _ in range(30):
+        obs, r, term, trunc, _ = env.step(np.array([0.5, 0.0], np.float32))
+        assert np.isfinite(r) and env.observation_space.contains(obs)
+        if term or trunc:
+            break
+    with pytest.raises(TypeError, match="fixes guidance"):
+        gym.make("iaofc/BARN-v0", guidance="path")
 
 
 @pytest.mark.parametrize("kwargs, exc, match", [

@@ -161,7 +161,8 @@ def test_summary_by_hand():
     assert s["Avg Timeout"] == pytest.approx((0.25 + 0.5 + 0) / 3)
     assert s["Avg Success"] + s["Avg Collision"] + s["Avg Timeout"] == pytest.approx(1.0)
     md = res.to_markdown()
-    assert "| x | iaofc (kinematic 2-D) | 32.50 |" in md and "Gazebo + move_base | 33.47 | 0.1693 | 0.8800" in md
+    assert "| x | iaofc (kinematic 2-D) | 32.50 |" in md and "Gazebo + move_base | 33.47 | n/a | 0.1693 | 0.8800" in md
+    assert md.startswith("Conditions: not recorded")
     csv = res.to_csv("world").splitlines()
     assert csv[0].startswith("world,runs,success") and csv[2].split(",")[5] == ""  # NaN time: empty
     assert len(res.to_csv("run").splitlines()) == 13
@@ -264,14 +265,16 @@ def test_barn_cost_against_the_metric_by_hand():
 
 def test_protocol_options_are_the_presets_with_the_protocol():
     kw = barn.protocol_options()
-    assert kw["robot"] == "jackal" and kw["guidance"] == "path"
+    assert kw["robot"] == "jackal_challenge" and kw["guidance"] == "costmap"
     assert kw["goal_tolerance"] == 1.0 and kw["max_steps"] == 2000  # 100 s at the preset's 20 Hz
     from iaofc.sim.episode import episode_options
 
     o = episode_options(0, **kw)
-    assert o.robot.laser.beams == 1081 and o.guidance == "path"
-    assert kw["noise_sigma"] * o.robot.ray_range == pytest.approx(barn.PROTOCOL_NOISE)  # 2 cm
-    assert barn.protocol_options(ray_range=5.0)["noise_sigma"] == pytest.approx(0.02 / 5.0)
+    assert o.robot.laser.beams == 720 and o.guidance == "costmap"
+    assert "noise_sigma" not in kw and o.noise.sigma * o.robot.ray_range == pytest.approx(0.001)  # 1 mm
+    assert barn.protocol_options(ray_range=5.0)["noise_sigma"] == pytest.approx(0.001 / 5.0)
+    old = barn.protocol_options(robot="jackal", guidance="path", ray_range=5.0)
+    assert old["noise_sigma"] == 0.02 / 5.0  # the earlier protocol's, bit for bit
     assert barn.protocol_options(dt=0.1)["max_steps"] == 1000
     assert barn.protocol_options(noise_sigma=0.0)["noise_sigma"] == 0.0
     with pytest.raises(ValueError, match="max_steps: fixed by the BARN protocol"):
@@ -283,7 +286,7 @@ def test_protocol_options_are_the_presets_with_the_protocol():
 def test_evaluate_defaults_are_the_protocol_and_take_worlds_sequences():
     ctrl = barn.controller("apf")
     a = barn.evaluate(ctrl, worlds=barn.worlds("train")[:2], runs=2, progress=False, threads=2)
-    assert a.worlds == [1, 2] and a.robot == "jackal" and a.guidance == "path"
+    assert a.worlds == [1, 2] and a.robot == "jackal_challenge" and a.guidance == "costmap"
     assert a.options == barn.protocol_options()
     b = barn.evaluate(ctrl, worlds=[barn.world(1), 2], runs=2, progress=False, threads=1)
     assert [(r["outcome"], r["time"]) for r in a.runs] == [(r["outcome"], r["time"]) for r in b.runs]

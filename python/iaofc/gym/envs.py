@@ -22,7 +22,7 @@ __all__ = ["NavigationEnv", "NavigationVectorEnv", "make_barn_env", "make_barn_v
            "SENSORS", "GUIDANCES", "ROBOTS"]
 
 SENSORS = ("rays", "laser")
-GUIDANCES = ("goal", "path")
+GUIDANCES = ("goal", "path", "costmap")  # costmap: sensed from the laser (sensor="laser")
 ROBOTS = tuple(ROBOT_PRESETS)  # their one definition: robot_presets.cpp
 _PENDING: dict[str, set[str]] = {"sensor": set(), "guidance": set(), "robot": set()}
 
@@ -397,35 +397,21 @@ def barn_train_worlds() -> list[int]:
     return train
 
 
-def _barn_missing() -> list[str]:
-    missing = [f"robot='{r}'" for r in ("jackal",) if r not in ROBOTS]
-    missing += [f"guidance='{g}'" for g in ("path",) if g not in GUIDANCES]
-    try:
-        from ..sim import barn  # noqa: F401
-    except ImportError:
-        missing.append("iaofc.sim.barn (the BARN worlds)")
-    return missing
-
-
 def _barn_kwargs(kwargs: dict) -> dict:
-    missing = _barn_missing()
-    if missing:
-        raise NotImplementedError(
-            "iaofc/BARN-v0 (the Jackal preset with path guidance on the BARN train worlds) needs "
-            f"{', '.join(missing)}, which this build of iaofc does not have yet (the laser, path guidance "
-            "and the BARN worlds are there); use iaofc/Navigation-v0 meanwhile, e.g. with "
-            "sensor='laser', guidance='path'")
+    """The challenge's conditions (barn.DEFAULT_ROBOT, barn.DEFAULT_GUIDANCE: the Jackal as run.py
+    runs it, knowing only its laser) on the BARN train worlds; other keywords as NavigationEnv's."""
     from ..sim import barn
 
     bad = {"map_or_maps", "robot", "guidance"} & set(kwargs)
     if bad:
         raise TypeError(f"iaofc/BARN-v0 fixes {', '.join(sorted(bad))}")
-    return dict(kwargs, map_or_maps=[barn.world(i) for i in barn_train_worlds()], robot="jackal",
-                guidance="path", sensor=kwargs.get("sensor", "laser"))
+    return dict(kwargs, map_or_maps=[barn.world(i) for i in barn_train_worlds()], robot=barn.DEFAULT_ROBOT,
+                guidance=barn.DEFAULT_GUIDANCE, sensor=kwargs.get("sensor", "laser"))
 
 
 def make_barn_env(**kwargs: Any) -> NavigationEnv:
-    """iaofc/BARN-v0: the Jackal preset with path guidance on the BARN train worlds."""
+    """iaofc/BARN-v0: the challenge's Jackal with the sensed costmap's guidance on the BARN train
+    worlds."""
     return NavigationEnv(**_barn_kwargs(kwargs))
 
 

@@ -2,8 +2,9 @@
 on BARN").
 
 IAO (and AO for comparison) tune the Table 1 controller on BARN's train worlds only, with the
-protocol's episodes (:func:`iaofc.sim.barn.protocol_options`: the Jackal preset, the laser, path
-guidance, the protocol's noise, 1 m success radius, 100 s) and the ``"barn"`` episode cost. Then
+protocol's episodes (:func:`iaofc.sim.barn.protocol_options`: the challenge's conditions, i.e. the
+Jackal's body, drive and UST-10 laser, the costmap sensed from the laser, the clock from 0.1 m,
+1 m success radius, 100 s) and the ``"barn"`` episode cost. Then
 every controller (Table 1 untuned, type-1, DWA, APF, AO-tuned, IAO-tuned) runs the challenge's
 test protocol on the 50 test worlds. The test worlds are never used for tuning or for choosing
 options: :data:`OPTIONS` were chosen on train worlds (docs/barn.md says how).
@@ -22,14 +23,13 @@ from typing import Any
 from .._io import atomic_write_json, atomic_write_text
 from .report import Report, write_csv
 
-#: Episode options on top of the protocol's (chosen on train worlds only; docs/barn.md): a
-#: clearance-preferring global path, a speed law that may stop (turning in place is safe for a
-#: disc), 1.5 m/s.
-OPTIONS: dict[str, Any] = {"v_max": 1.5, "ray_range": 5.0, "lookahead": 0.8, "path_inflation": 0.6,
-                           "slow_distance": 0.4, "min_fraction": 0.0, "ray_angle_deg": 55.0}
-#: The options the controllers were tuned with (OPTIONS before the tuned controller's
-#: look-ahead, inflation and side sectors were chosen on the 250 train worlds; docs/barn.md).
-TUNING_OPTIONS: dict[str, Any] = {**OPTIONS, "lookahead": 1.0, "path_inflation": 0.8, "ray_angle_deg": 45.0}
+#: Episode options on top of the protocol's conditions (barn.DEFAULT_ROBOT / DEFAULT_GUIDANCE:
+#: the challenge's Jackal, the sensed costmap), chosen on train worlds only (docs/barn.md, "Tuning
+#: on BARN": 16 train worlds x 2 runs, v_max 1.0 / 1.5 / 2.0 x lookahead 0.8 / 1.5).
+OPTIONS: dict[str, Any] = {"v_max": 1.5, "ray_range": 5.0, "lookahead": 0.8, "slow_distance": 0.4,
+                           "min_fraction": 0.0, "ray_angle_deg": 55.0}
+#: The options the controllers are tuned with: the same.
+TUNING_OPTIONS: dict[str, Any] = dict(OPTIONS)
 #: Tuning episodes differ from the protocol's only by having no sensor noise (a third of the
 #: cost of a step: tuning runs three times as many episodes in the same time); the test
 #: protocol keeps its noise.
@@ -52,11 +52,15 @@ class BarnProfile:
     radius: float = 0.25  # tune's search box around its start (fraction of each parameter's range)
     test_worlds: int = 50  # the first k test worlds (50: the protocol; fewer only for smoke tests)
     stages: int = 1       # stage s > 0 restarts from stage s - 1's controller on other train worlds
+    # The controller stage 0 starts from (a registry name): Table 1, or the earlier Table 1 tuned
+    # with the known map (itself tuned on train worlds only), whose MFs a small budget refines.
+    start: str = "table1"
 
 
 PROFILES = {
     "quick": BarnProfile("quick", pop_size=4, max_iter=2, tune_worlds=4, tune_runs=1, test_runs=1),
-    "paper": BarnProfile("paper", pop_size=12, max_iter=12, tune_worlds=32, tune_runs=1, test_runs=10, stages=2),
+    "paper": BarnProfile("paper", pop_size=10, max_iter=8, tune_worlds=20, tune_runs=1, test_runs=10,
+                         start="tuned_known_map"),
 }
 
 
@@ -72,15 +76,16 @@ def tuning_worlds(k: int, stage: int = 0) -> Any:
 
 def tune_on_barn(method: str, profile: BarnProfile, progress: bool = True) -> list:
     """Tune the Table 1 controller on :func:`tuning_worlds` with the protocol's episodes (no
-    noise, :data:`TUNE_OPTIONS`) and the ``"barn"`` cost, in ``profile.stages`` stages (stage s
-    starts from stage s - 1's controller, on ``tuning_worlds(k, s)``, seed s); returns the
-    stages' TuneResults (the last one's controller is the tuned one)."""
+    noise, :data:`TUNE_OPTIONS`) and the ``"barn"`` cost, in ``profile.stages`` stages (stage 0
+    starts from ``profile.start``, stage s from stage s - 1's controller, on
+    ``tuning_worlds(k, s)``, seed s); returns the stages' TuneResults (the last one's controller
+    is the tuned one)."""
     import iaofc
-    from ..fuzzy import paper_controller
+    from .._controllers import SYSTEM_PRESETS
     from ..sim import barn
 
     kw = barn.protocol_options(**{**TUNING_OPTIONS, **TUNE_OPTIONS})
-    start, out = paper_controller(1), []
+    start, out = SYSTEM_PRESETS[profile.start].build(), []
     for stage in range(profile.stages):
         r = iaofc.tune(start, tuning_worlds(profile.tune_worlds, stage), method=method,
                        pop_size=profile.pop_size, max_iter=profile.max_iter, seed=stage,
@@ -140,7 +145,8 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
     rep.text(f"Profile `{p.name}` ({', '.join(f'{k} {v}' for k, v in asdict(p).items() if k != 'name')}). "
              f"Tuned on {p.tune_worlds} train worlds per stage ({p.stages} stage(s), worlds below) "
              f"with the `barn` cost; reported on {p.test_worlds} test worlds x {p.test_runs} run(s) with "
-             f"`barn.evaluate`'s defaults (Jackal preset, laser, path guidance){' and ' + str(OPTIONS) if OPTIONS else ''}. "
+             f"`barn.evaluate`'s defaults, the challenge's conditions ({barn.conditions(barn.protocol_options(**OPTIONS))})"
+             f"{' and ' + str(OPTIONS) if OPTIONS else ''}. "
              f"Tuning {t_tune:.0f} s, total {t_total:.0f} s.")
     rep.heading("Test worlds")
     rep.table("summary_table", headers, rows,

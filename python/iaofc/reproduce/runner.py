@@ -32,10 +32,12 @@ DESCRIPTIONS = {
     "dynamic": "Section V.B, dynamic environment: tuning, Tables 7 and 9, Figures 17, 19.",
     "barn": "Beyond the paper: the Table 1 controller tuned (IAO, AO) on BARN's train worlds and every "
             "controller on the 50 test worlds beside the published DWA (docs/barn.md).",
+    "barn_table": "Beyond the paper: the shipped controllers (tuned, baselines, the known-map one labelled) on "
+                  "BARN's 50 test worlds under the challenge's conditions, no tuning (docs/barn.md).",
 }
 PART_ORDER = {"benchmarks": ("benchmarks",), "static": ("static",), "dynamic": ("dynamic",),
               "barn": ("barn",),
-              "all": ("fuzzy", "sim", "benchmarks", "static", "dynamic")}
+              "all": ("fuzzy", "sim", "benchmarks", "static", "dynamic", "barn_table")}
 
 
 def _call(fn: Callable[..., Any], out: Path, **kw: Any) -> Any:
@@ -55,7 +57,8 @@ def run_part(name: str, out: Path, profile: str, executor: Any, progress: bool) 
 
         return paths.run(name, out, profile=profile, executor=executor, progress=progress)
     module = {"benchmarks": "iaofc.reproduce.benchmarks", "fuzzy": "iaofc.reproduce.controller",
-              "sim": "iaofc.reproduce.navigation", "barn": "iaofc.reproduce.barn"}[name]
+              "sim": "iaofc.reproduce.navigation", "barn": "iaofc.reproduce.barn",
+              "barn_table": "iaofc.reproduce.barn_table"}[name]
     try:
         mod = importlib.import_module(module)
     except ModuleNotFoundError as exc:
@@ -125,6 +128,11 @@ def summary_section(out: Path, names: Any, profile: str) -> str:
             continue
         if s is None:
             rows.append([name, "–", "–", "not produced", "–"])
+            continue
+        if name == "barn_table":
+            from .barn_table import summary_row
+
+            rows.append(summary_row(s))
             continue
         if name == "benchmarks":
             ours, paper = s["mean_rank"]["ours"], s["mean_rank"]["paper"]

@@ -18,15 +18,16 @@ OT, the navigation metric), ``_worlds`` (worlds as maps, the splits), ``_control
 from __future__ import annotations
 
 from ._archive import NUM_WORLDS
-from ._controller import CONTROLLERS, controller, tuned_options
+from ._controller import CONTROLLERS, TUNED_CONTROLLERS, controller, tuned_options
 from ._frames import BOUNDS, GOAL, ORIGIN, START, START_HEADING_DEG, from_barn, to_barn
 from ._metric import OPTIMAL_SPEED, navigation_metric, optimal_path, optimal_time, reference_path
-from ._protocol import PROTOCOL_NOISE, SUCCESS_RADIUS, TIME_LIMIT, evaluate, protocol_options, run_protocol, run_seeds
-from ._result import PUBLISHED_DWA, SUMMARY_KEYS, BarnResult
+from ._protocol import (DEFAULT_GUIDANCE, DEFAULT_ROBOT, SUCCESS_RADIUS, TIME_LIMIT, evaluate, protocol_options,
+                        run_protocol, run_seeds)
+from ._result import PUBLISHED_DWA, SUMMARY_KEYS, BarnResult, conditions
 from ._worlds import START_GOAL_CLEARANCE, BarnWorld, BarnWorlds, world, worlds
 
 __all__ = ["world", "worlds", "reference_path", "optimal_path", "optimal_time", "navigation_metric",
            "to_barn", "from_barn", "evaluate", "BarnResult", "BarnWorld", "NUM_WORLDS", "START", "GOAL",
            "START_HEADING_DEG", "BOUNDS", "ORIGIN", "SUCCESS_RADIUS", "TIME_LIMIT", "OPTIMAL_SPEED",
-           "START_GOAL_CLEARANCE", "PUBLISHED_DWA", "PROTOCOL_NOISE", "protocol_options", "controller", "CONTROLLERS",
-           "tuned_options", "run_seeds", "run_protocol", "SUMMARY_KEYS", "BarnWorlds"]
+           "START_GOAL_CLEARANCE", "PUBLISHED_DWA", "DEFAULT_ROBOT", "DEFAULT_GUIDANCE", "protocol_options",
+           "controller", "CONTROLLERS", "TUNED_CONTROLLERS", "tuned_options", "run_seeds", "run_protocol", "SUMMARY_KEYS", "conditions", "BarnWorlds"]

@@ -10,16 +10,21 @@ from ._archive import _DATA
 
 #: Names :func:`controller` knows (the CLI's --controller choices besides a .fis file).
 CONTROLLERS = tuple(_REGISTRY)  # the registry of iaofc.sim.controllers
-_TUNED = "iaofc_barn"  # data/barn/iaofc_barn.fis and .json: the shipped IAO-tuned controller
+#: The shipped tuned controllers and their files (data/barn/<file>.fis and .json): ``tuned``
+#: under the challenge's conditions, ``tuned_known_map`` the earlier one with the true map's path.
+TUNED_CONTROLLERS: dict[str, str] = {"tuned": "iaofc_barn", "tuned_known_map": "iaofc_barn_known_map"}
 
 
-def tuned_options() -> dict:
-    """The episode options the shipped ``tuned`` controller is reported with (docs/barn.md,
-    "Measured results"; ``iaofc.reproduce.barn.OPTIONS`` when it was tuned): pass them to
-    :func:`evaluate` with ``controller("tuned")`` to get its row again."""
+def tuned_options(name: str = "tuned") -> dict:
+    """The episode options a shipped tuned controller (:data:`TUNED_CONTROLLERS`) is reported
+    with (docs/barn.md, "Measured results"): pass them to :func:`evaluate` with
+    ``controller(name)`` to get its row again. ``tuned_known_map``'s include ``robot="jackal"``
+    and ``guidance="path"`` (a known-map result)."""
     import json
 
-    return dict(json.loads((_DATA / f"{_TUNED}.json").read_text())["options"])
+    if name not in TUNED_CONTROLLERS:
+        raise ValueError(f"tuned_options: expected one of {', '.join(TUNED_CONTROLLERS)}, got {name!r}")
+    return dict(json.loads((_DATA / f"{TUNED_CONTROLLERS[name]}.json").read_text())["options"])
 # DWA's and APF's defaults are in the paper's map units (robot radius 5); on BARN (metres) their
 # lengths are scaled by the ratio of robot radii, 0.267 / 5.
 _LENGTH_SCALE = 0.267 / 5.0

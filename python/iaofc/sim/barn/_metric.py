@@ -49,12 +49,15 @@ def _optimal_time(cells: np.ndarray) -> float:
     return float(np.sum(np.hypot(*np.diff(p, axis=0).T)) / OPTIMAL_SPEED)
 
 
-def navigation_metric(success: Any, time: Any, optimal_time: Any) -> np.ndarray:
-    """The challenge's score of a run: success * OT / clip(T, 2 OT, 8 OT) (at most 0.5).
-    Broadcasts over arrays; a failed run scores 0 whatever its time (NaN times included)."""
+def navigation_metric(success: Any, time: Any, optimal_time: Any, lower: float = 2.0) -> np.ndarray:
+    """The challenge's score of a run: success * OT / clip(T, lower OT, 8 OT). ``lower`` = 2 is
+    run.py's formula since 2024-02 (at most 0.5, ``metric``); ``lower`` = 4 the earlier one under
+    which the published DWA row was computed (at most 0.25, ``metric_4ot``). Broadcasts over
+    arrays; a failed run scores 0 whatever its time (NaN times included)."""
+    if not (isinstance(lower, (int, float)) and 0 < lower <= 8):
+        raise ValueError(f"lower: expected a number in (0, 8], got {lower!r}")
     s = np.asarray(success, dtype=bool)
     ot = np.asarray(optimal_time, dtype=float)
     t = np.asarray(time, dtype=float)
-    score = ot / np.clip(np.where(s, t, 8 * ot), 2 * ot, 8 * ot)
+    score = ot / np.clip(np.where(s, t, 8 * ot), lower * ot, 8 * ot)
     return np.where(s, score, 0.0)
-

@@ -16,21 +16,24 @@ from ._worlds import BarnWorld, BarnWorlds, _split, world
 #: The protocol: success = centre within 1 m of the goal; 100 s of simulated time; 2 m/s for OT.
 SUCCESS_RADIUS: float = 1.0
 TIME_LIMIT: float = 100.0
-#: The protocol's range noise (metres, one standard deviation per reading; the UST-10LX's
-#: stated accuracy is +-40 mm): evaluate() passes noise_sigma = PROTOCOL_NOISE / ray_range
-#: (the simulator's noise is in units of the readings' range) unless told otherwise.
-PROTOCOL_NOISE: float = 0.02
+#: The challenge's conditions (docs/barn.md, "Conditions"): the Jackal as run.py runs it (its
+#: chassis and wheels, control.yaml's drive with lag and latency, the simulated UST-10 with its
+#: 1 mm noise, the clock from 0.1 m), knowing only its sensors: the costmap sensed from the laser.
+DEFAULT_ROBOT: str = "jackal_challenge"
+DEFAULT_GUIDANCE: str = "costmap"
 
 _OUTCOMES = ("goal", "collision", "timeout")
 
 
-def protocol_options(robot: Any = "jackal", guidance: Any = "path", **options: Any) -> dict:
+def protocol_options(robot: Any = DEFAULT_ROBOT, guidance: Any = DEFAULT_GUIDANCE, **options: Any) -> dict:
     """The episode keywords of the BARN protocol, as :func:`evaluate` gives them to
     :func:`iaofc.sim.run_batch` (and as ``iaofc.tune`` takes them, so tuning sees the same
-    episodes): ``robot``, ``guidance``, the other ``options``, the protocol's success radius
-    (1 m, as ``goal_tolerance``) and time limit (100 s, as ``max_steps`` = 100 s / dt with the
-    dt the episodes will use), the sensor noise: ``noise_sigma`` = :data:`PROTOCOL_NOISE`
-    metres over the readings' range (``ray_range``) unless given."""
+    episodes): ``robot`` (default: the challenge's Jackal, ``"jackal_challenge"``), ``guidance``
+    (default: ``"costmap"``, sensed from the laser; ``"path"`` is the *known map*), the other
+    ``options``, the protocol's success radius (1 m, as ``goal_tolerance``) and time limit
+    (100 s, as ``max_steps`` = 100 s / dt with the dt the episodes will use). The sensor noise
+    is the robot preset's in metres (the UST-10's 1 mm for ``jackal_challenge``, 2 cm for
+    ``jackal``), i.e. ``noise_sigma`` rescaled when ``ray_range`` is changed, unless given."""
     from ..episode import episode_options
 
     for k in ("goal_tolerance", "max_steps"):
@@ -43,7 +46,12 @@ def protocol_options(robot: Any = "jackal", guidance: Any = "path", **options: A
     if guidance is not None:
         kw["guidance"] = guidance
     robot_cfg = episode_options(0, **kw).robot  # validates the options, naming the bad one
-    kw.setdefault("noise_sigma", PROTOCOL_NOISE / float(robot_cfg.ray_range))
+    if "noise_sigma" not in kw:
+        # The simulator's noise is in units of ray_range: keep the preset's noise in metres
+        # when ray_range is changed (a reading range is not a sensor's accuracy).
+        preset = episode_options(0, **({"robot": kw["robot"]} if "robot" in kw else {}))
+        if float(robot_cfg.ray_range) != float(preset.robot.ray_range):
+            kw["noise_sigma"] = float(preset.noise.sigma) * float(preset.robot.ray_range) / float(robot_cfg.ray_range)
     kw["goal_tolerance"] = SUCCESS_RADIUS
     kw["max_steps"] = max(1, int(math.floor(TIME_LIMIT / float(robot_cfg.dt) + 1e-9)))
     episode_options(0, **kw)
@@ -92,7 +100,7 @@ def run_protocol(maps: list, labels: list, native: Any, seeds: list[int], option
                  threads: int | None = None, progress: bool = True, desc: str = "") -> tuple[list[dict], float]:
     """The runs of a protocol: ``native`` on every map with every seed, a few maps per native
     call, judged by the challenge's metric against each map's ``optimal_time``; returns one
-    row per run (world = the map's label, run, seed, outcome, time, metric, path_length,
+    row per run (world = the map's label, run, seed, outcome, time, metric, metric_4ot, path_length,
     min_clearance, optimal_time, steps, phase) and the seconds the episodes took. Shared by
     BARN's and DynaBARN's protocols (docs/barn.md, docs/dynabarn.md)."""
     from ..episode import run_batch
@@ -117,6 +125,7 @@ def run_protocol(maps: list, labels: list, native: Any, seeds: list[int], option
                     rows.append({"world": labels[lo + k], "run": r, "seed": s, "outcome": e.outcome,
                                  "time": float(e.time),
                                  "metric": float(navigation_metric(ok, e.time, m.optimal_time)),
+                                 "metric_4ot": float(navigation_metric(ok, e.time, m.optimal_time, 4.0)),
                                  "path_length": float(e.path_length),
                                  "min_clearance": float(e.min_clearance),
                                  "optimal_time": m.optimal_time, "steps": int(e.steps),
@@ -139,18 +148,20 @@ def run_seeds(seed: int, runs: int) -> list[int]:
 
 
 def evaluate(controller: Any, worlds: Any = "test", runs: int = 10, seed: int = 0,
-             robot: Any = "jackal", guidance: Any = "path", threads: int | None = None,
+             robot: Any = DEFAULT_ROBOT, guidance: Any = DEFAULT_GUIDANCE, threads: int | None = None,
              progress: bool = True, root: Any = None, **options: Any) -> BarnResult:
     """Run the BARN challenge's protocol: ``runs`` runs of ``controller`` on each world, judged
     as the challenge's run.py does (docs/barn.md, "Protocol").
 
     ``worlds``: ``"test"`` (the 50 test worlds), ``"train"``, ``"all"``, a :class:`BarnWorlds`
     (e.g. ``worlds("train")[:10]``), BARN world maps, an index or a list of indices.
-    ``robot``, ``guidance`` and the other ``options`` (``sensor``, ``noise_sigma``, ``dt``, ...)
-    go to :func:`iaofc.sim.run_batch`; the protocol fixes the success radius (1 m, as
+    ``robot`` (default ``"jackal_challenge"``), ``guidance`` (default ``"costmap"``: the robot
+    knows only its sensors; ``"path"`` hands it the true map's path, a *known map* result) and
+    the other ``options`` (``sensor``, ``noise_sigma``, ``dt``, ...) go to
+    :func:`iaofc.sim.run_batch`; the protocol fixes the success radius (1 m, as
     ``goal_tolerance``) and the time limit (100 s, as ``max_steps`` = 100 s / dt).
     The runs of one world differ by their sensor-noise seed (:func:`run_seeds`); the noise is
-    the protocol's (:func:`protocol_options`) unless given. Everything runs natively in
+    the robot preset's unless given. Everything runs natively in
     parallel (``threads``: OpenMP's default), a few worlds per call; same arguments, same
     result for any thread count. ``progress`` shows a bar over worlds.
     """
