@@ -71,12 +71,16 @@ def test_long_native_calls_stop_on_ctrl_c(setup, call, caller):
 
 
 @pytest.mark.slow
-def test_tune_interrupted_inside_an_iteration_keeps_the_best_so_far():
+def test_tune_interrupted_inside_an_iteration_keeps_the_best_so_far(tmp_path):
     # SIGINT 0.2 s into the second iteration, whose episodes run for seconds: the native step stops
-    # and tune returns the best of the iterations that completed, as the callback saw it.
+    # and tune returns the best of the evaluations told so far: the completed iterations and, when
+    # IAO's guessed next main step was evaluated beside the last perturbation (optim/speculation.hpp),
+    # that main step of the interrupted iteration too. Its nfev and cost are the checkpoint's log.
+    ck = tmp_path / "ck.npz"
     code = f"""
         import os, signal, threading, time
         import iaofc, iaofc.sim as s
+        from iaofc.tuning._tune import load_checkpoint
         m = s.load_map('static-simple')
         seen = []
         def callback(info):
@@ -84,15 +88,19 @@ def test_tune_interrupted_inside_an_iteration_keeps_the_best_so_far():
             if len(seen) == 1:
                 threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
         r = iaofc.tune('table1', m, pop_size=2, max_iter=50, progress=False, callback=callback,
-                       max_steps=400000, {_SLOW}, threads=2)
-        print(r.interrupted, r.nit, r.nfev, repr(r.fun), seen[-1][0], seen[-1][1], repr(seen[-1][2]), len(seen))
+                       max_steps=400000, {_SLOW}, threads=2, checkpoint={str(ck)!r})
+        log = load_checkpoint({str(ck)!r})
+        print(r.interrupted, r.nit, r.nfev, repr(r.fun), seen[-1][0], seen[-1][1], repr(seen[-1][2]),
+              len(seen), int(log["sizes"].sum()), repr(float(log["values"].min())))
     """
     r = _child(code)
     assert r.returncode == 0, r.stderr
-    interrupted, nit, nfev, fun, it, it_nfev, it_cost, calls = r.stdout.split()
+    interrupted, nit, nfev, fun, it, it_nfev, it_cost, calls, logged, logged_min = r.stdout.split()
     assert interrupted == "True"
     assert calls == "1"  # stopped inside the second iteration
-    assert (nit, nfev, fun) == (it, it_nfev, it_cost)
+    assert nit == it  # the interrupted iteration does not count
+    assert int(nfev) == int(logged) >= int(it_nfev)  # every evaluation told is logged, no other
+    assert float(fun) == float(logged_min) <= float(it_cost)  # the best of those told
 
 
 @pytest.mark.slow
