@@ -276,19 +276,46 @@ def test_custom_reward_callable_sees_the_batch_arrays():
     assert (r == 0).all()  # autoreset steps earn nothing, whatever the callable says
 
 
-def test_barn_env_is_registered_and_says_what_it_needs():
+def test_barn_env_is_the_jackal_with_path_guidance_on_the_train_worlds(monkeypatch):
+    # docs/gym.md, "Registered environments" (issue 20.20: it said BARN-v0 raised NotImplementedError)
     assert "iaofc/BARN-v0" in gym.registry
-    from iaofc.gym.envs import _barn_missing, barn_train_worlds
+    from iaofc.gym import envs
     from iaofc.sim import barn
 
-    train = barn_train_worlds()
-    assert len(train) == 250 and not set(train) & set(barn.worlds("test").indices)
-    if _barn_missing():  # until the Jackal preset and path guidance are merged
-        with pytest.raises(NotImplementedError, match="BARN-v0.*robot='jackal'"):
-            gym.make("iaofc/BARN-v0")
-    else:
-        env = gym.make("iaofc/BARN-v0")
-        assert {m.name for m in env.unwrapped.maps} == {barn.world(i).name for i in train}
+    train = envs.barn_train_worlds()
+    assert train == barn.worlds("train").indices and len(train) == 250
+    assert not set(train) & set(barn.worlds("test").indices)
+    # reading all 250 worlds takes seconds: the env is built on three of them
+    monkeypatch.setattr(envs, "barn_train_worlds", lambda: train[:3])
+    env = gym.make("iaofc/BARN-v0")
+    cfg = env.unwrapped._cfg
+    assert [m.name for m in cfg.maps] == [barn.world(i).name for i in train[:3]]
+    assert (cfg.robot, cfg.guidance, cfg.sensor) == ("jackal", "path", "laser")
+    obs, _ = env.reset(seed=0)
+    assert env.observation_space.contains(obs)
+    assert env.observation_space.contains(env.step(np.zeros(2, np.float32))[0])
+    with pytest.raises(TypeError, match="iaofc/BARN-v0 fixes guidance, robot"):
+        gym.make("iaofc/BARN-v0", robot="paper", guidance="goal")
+
+
+def test_the_documented_robot_presets_are_the_accepted_ones():
+    # docs/gym.md lists robot= presets (it said robot="jackal" was refused): exactly ROBOTS, each
+    # accepted; the policy-search example's docstring describes the barn.evaluate call it makes.
+    import re
+    from pathlib import Path
+
+    from iaofc.gym.envs import ROBOTS
+
+    repo = Path(__file__).resolve().parents[2]
+    gym_md = (repo / "docs" / "gym.md").read_text()
+    assert "NotImplementedError" not in gym_md  # BARN-v0 is made (test above)
+    line = next(ln for ln in gym_md.split("\n- ") if ln.startswith("`robot`"))
+    assert tuple(re.findall(r'`"(\w+)"`', line)) == ROBOTS
+    for robot in ROBOTS:
+        assert igym.NavigationEnv(robot=robot)._cfg.robot == robot
+    doc = (repo / "examples" / "gym_policy_search.py").read_text().split('"""')[1]
+    assert "fallback" not in doc and 'guidance="goal"' in doc
+    assert 'guidance="goal"' in (repo / "examples" / "gym_policy_search.py").read_text().split('"""', 2)[2]
 
 
 @pytest.mark.parametrize("kwargs, exc, match", [

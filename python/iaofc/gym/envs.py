@@ -24,7 +24,6 @@ __all__ = ["NavigationEnv", "NavigationVectorEnv", "make_barn_env", "make_barn_v
 SENSORS = ("rays", "laser")
 GUIDANCES = ("goal", "path")
 ROBOTS = tuple(ROBOT_PRESETS)  # their one definition: robot_presets.cpp
-_PENDING: dict[str, set[str]] = {"sensor": set(), "guidance": set(), "robot": set()}
 
 _OBS_LOW = np.array([0, 0, 0, -1, 0, -1], np.float32)
 _OBS_HIGH = np.ones(len(OBS_NAMES), np.float32)
@@ -33,10 +32,6 @@ _OBS_HIGH = np.ones(len(OBS_NAMES), np.float32)
 def _choice(name: str, value: Any, allowed: tuple[str, ...]) -> str:
     if not isinstance(value, str):
         raise TypeError(f"{name}: expected one of {', '.join(map(repr, allowed))}, got {value!r}")
-    if value in _PENDING[name]:
-        raise ValueError(f"{name}={value!r} needs the BARN simulator work (the Jackal preset), "
-                         f"which this build does not have yet; available: "
-                         f"{', '.join(map(repr, allowed))}")
     if value not in allowed:
         raise ValueError(f"{name}: expected one of {', '.join(map(repr, allowed))}, got {value!r}")
     return value
@@ -397,24 +392,7 @@ def barn_train_worlds() -> list[int]:
     return train
 
 
-def _barn_missing() -> list[str]:
-    missing = [f"robot='{r}'" for r in ("jackal",) if r not in ROBOTS]
-    missing += [f"guidance='{g}'" for g in ("path",) if g not in GUIDANCES]
-    try:
-        from ..sim import barn  # noqa: F401
-    except ImportError:
-        missing.append("iaofc.sim.barn (the BARN worlds)")
-    return missing
-
-
 def _barn_kwargs(kwargs: dict) -> dict:
-    missing = _barn_missing()
-    if missing:
-        raise NotImplementedError(
-            "iaofc/BARN-v0 (the Jackal preset with path guidance on the BARN train worlds) needs "
-            f"{', '.join(missing)}, which this build of iaofc does not have yet (the laser, path guidance "
-            "and the BARN worlds are there); use iaofc/Navigation-v0 meanwhile, e.g. with "
-            "sensor='laser', guidance='path'")
     from ..sim import barn
 
     bad = {"map_or_maps", "robot", "guidance"} & set(kwargs)
