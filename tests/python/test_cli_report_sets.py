@@ -3,10 +3,12 @@ name their file, and Ctrl-C during the report stage is never lost (issue 20, ite
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
 import weakref
+from pathlib import Path
 
 import matplotlib
 
@@ -161,6 +163,32 @@ def test_an_io_error_names_its_file(tmp_path, monkeypatch, capsys):
     assert main([*QUICK, "--out", str(tmp_path / "rep")]) == 2
     err = capsys.readouterr().err.strip()
     assert err == f"iaofc: error: {tmp_path / 'world_7.world'}: Input/output error"
+
+
+def test_an_unreadable_world_under_root_names_its_file(tmp_path, monkeypatch, capsys):
+    # A read that fails with EIO (a bad disk, a network folder gone) raised a bare
+    # "OSError: [Errno 5]" with no file name, from barn.world and from `iaofc barn --root`.
+    import errno
+    import tarfile
+
+    d = tmp_path / "worlds" / "BARN"
+    (d / "path_files").mkdir(parents=True)
+    archive = Path(barn.__file__).resolve().parents[2] / "data" / "barn" / "barn-worlds.tar.xz"
+    with tarfile.open(archive, "r:xz") as tar:
+        for name, dest in (("world_18.world", d), ("path_18.npy", d / "path_files")):
+            (dest / name).write_bytes(tar.extractfile(f"barn/{name}").read())
+
+    def eio(fd, n):
+        raise OSError(errno.EIO, os.strerror(errno.EIO))
+
+    monkeypatch.setattr(os, "read", eio)
+    where = d / "world_18.world"
+    with pytest.raises(ValueError, match=rf"^{re.escape(str(where))}: cannot read: {os.strerror(errno.EIO)}$"):
+        barn.world(18, root=tmp_path)
+    assert main([*QUICK, "--root", str(tmp_path), "--out", str(tmp_path / "rep")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"iaofc: error: {where}: cannot read: {os.strerror(errno.EIO)}"]
+    assert not (tmp_path / "rep").exists()
 
 
 def test_tune_checkpoint_is_checked_before_the_episodes(tmp_path):
