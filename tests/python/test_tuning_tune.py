@@ -5,6 +5,7 @@ from __future__ import annotations
 import concurrent.futures as cf
 import math
 import pickle
+import re
 
 import numpy as np
 import pytest
@@ -51,6 +52,20 @@ def test_tuning_improves_table1_on_static_complex(tuned):
     assert isinstance(tuned.controller, iaofc.fuzzy.FuzzySystem)
     assert len(tuned.table()) == 22 and tuned.table()[0][:3] == ["DistanceFront", "Low", "Gaussmf"]
     assert "| DistanceFront | Low | Gaussmf |" in tuned.table_markdown()
+
+
+@pytest.mark.parametrize("content, why", [
+    (bytes(range(256)), "not UTF-8"),
+    (b"[" * 200_000, "nested too deeply"),  # json.loads raises RecursionError on this
+    (b'{"cost": 1', "invalid JSON"),
+    (b"[1, 2]", "no 'controller_fis'"),
+    (b'{"controller_fis": "[System]\\nName=x"}', "line 2: expected a quoted string"),
+])
+def test_result_load_names_the_file_of_anything_else(tmp_path, content, why):
+    p = tmp_path / "r.json"
+    p.write_bytes(content)
+    with pytest.raises(ValueError, match=rf"^{re.escape(str(p))}: not a tuning result.*{why}"):
+        TuneResult.load(p)
 
 
 def test_result_round_trips(tuned, tmp_path):

@@ -98,7 +98,22 @@ class TuneResult(OptimizeResult):
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> "TuneResult":
-        return cls.from_dict(json.loads(Path(path).read_text()))
+        """A result written by :meth:`save`; ValueError naming the file for anything else."""
+        where = os.fspath(path)
+        try:
+            d = json.loads(Path(path).read_bytes().decode("utf-8"))
+        except UnicodeDecodeError:
+            raise ValueError(f"{where}: not a tuning result (not UTF-8 JSON text)") from None
+        except RecursionError:  # json's decoder recurses once per level
+            raise ValueError(f"{where}: not a tuning result (JSON nested too deeply)") from None
+        except json.JSONDecodeError as e:
+            raise ValueError(f"{where}: not a tuning result (invalid JSON: {e})") from None
+        if not isinstance(d, dict) or not isinstance(d.get("controller_fis"), str):
+            raise ValueError(f"{where}: not a tuning result (no 'controller_fis' text)")
+        try:
+            return cls.from_dict(d)
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"{where}: not a tuning result ({e})") from None
 
     # Picklable whatever the native FuzzySystem supports (for process pools and Dask).
     def __reduce__(self):
