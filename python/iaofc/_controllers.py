@@ -73,6 +73,8 @@ def load_system(spec: str | os.PathLike) -> FuzzySystem:
         raise ControllerNotFoundError(f"controller {s!r}: no such file (or use a preset: {_preset_names()})")
     if p.is_dir():
         raise IsADirectoryError(f"controller {s!r} is a folder, expected a .fis file")
+    if not p.is_file():  # a FIFO would block the read, /dev/zero never end
+        raise ValueError(f"controller {s}: not a regular file, expected a .fis file")
     try:
         return FuzzySystem.from_native(formats.parse_fis(p.read_text()))  # warns on mislabelled MF lines
     except ValueError as exc:

@@ -1,5 +1,6 @@
 """.fis and JSON round trips, the shipped preset files, malformed files."""
 import json
+import os
 import pickle
 from pathlib import Path
 
@@ -107,6 +108,37 @@ def test_bad_json():
     del d["inputs"][1]["range"]
     with pytest.raises(ValueError, match=r"inputs\[1\]: missing key 'range'"):
         FuzzySystem.from_dict(d)
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs here")
+def test_a_fifo_or_a_device_as_a_fis_file_is_refused_not_waited_on(tmp_path):
+    # Opening a FIFO without a writer blocks for ever, /dev/zero reads until memory runs out.
+    import threading
+
+    from iaofc._controllers import load_system
+
+    fifo = tmp_path / "c.fis"
+    os.mkfifo(fifo)
+    out = {}
+
+    def load():
+        for name, fn in (("read_fis", iaofc.fuzzy.read_fis), ("load_system", load_system)):
+            try:
+                fn(fifo)
+            except ValueError as e:
+                out[name] = str(e)
+
+    t = threading.Thread(target=load, daemon=True)
+    t.start()
+    t.join(30)
+    assert not t.is_alive(), "reading a .fis FIFO blocked"
+    assert out == {"read_fis": f"cannot open .fis file '{fifo}': not a regular file",
+                   "load_system": f"controller {fifo}: not a regular file, expected a .fis file"}
+    if os.path.exists("/dev/zero"):
+        with pytest.raises(ValueError, match="not a regular file"):
+            iaofc.fuzzy.read_fis("/dev/zero")
+        with pytest.raises(ValueError, match="not a regular file"):
+            load_system("/dev/zero")
 
 
 def test_native_handle_round_trip():

@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import stat
 import warnings
 from typing import Any, Callable, Mapping
 
@@ -125,6 +126,8 @@ def read_fis(path: str | os.PathLike) -> Any:
     if "\0" in p:
         raise ValueError(f"cannot open .fis file {shown!r}: the path contains a NUL character")
     try:
+        if not stat.S_ISREG(os.stat(p).st_mode):  # a FIFO would block the open, /dev/zero never end
+            raise ValueError(f"cannot open .fis file '{shown}': not a regular file")
         with open(p, "rb") as f:
             data = f.read()
     except OSError as e:
