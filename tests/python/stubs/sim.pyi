@@ -1,7 +1,7 @@
 """Navigation simulator"""
 
 from collections.abc import Sequence
-from typing import Annotated
+from typing import Annotated, overload
 
 import numpy
 from numpy.typing import NDArray
@@ -254,6 +254,16 @@ class World:
 
     def disc_collides(self, center: Sequence[float], radius: float) -> bool: ...
 
+    def body_collides(self, pose: Sequence[float], robot: RobotConfig) -> bool:
+        """
+        Does robot's body (its footprint) at pose (x, y, theta) overlap an obstacle or leave the map?
+        """
+
+    def sweep_collides(self, pose: Sequence[float], v: float, omega: float, robot: RobotConfig, substep_fraction: float = 0.25) -> tuple[float, list[float]]:
+        """
+        The collision sweep of one control period (robot.dt) from pose with (v, omega) at the current time: (fraction of dt of the first colliding sub-step or -1, the pose there or at the end).
+        """
+
     def clearance(self, center: Sequence[float], radius: float) -> float: ...
 
     def scan(self, pose: Sequence[float], robot: RobotConfig) -> tuple[NDArray[numpy.float64], NDArray[numpy.float64]]:
@@ -331,6 +341,64 @@ class RobotConfig:
 
     @laser.setter
     def laser(self, arg: LaserConfig, /) -> None: ...
+
+    @property
+    def footprint(self) -> str:
+        """
+        The body that collides: 'disc' (the disc of radius) or 'jackal' (its chassis and four wheels).
+        """
+
+    @footprint.setter
+    def footprint(self, arg: str, /) -> None: ...
+
+    @property
+    def footprint_boxes(self) -> list[list[float]]:
+        """
+        The footprint's boxes (x, y, half_x, half_y) in the robot frame (x ahead); empty for the disc.
+        """
+
+    @property
+    def circumradius(self) -> float:
+        """The farthest point of the body from the centre."""
+
+    @property
+    def reverse(self) -> bool: ...
+
+    @reverse.setter
+    def reverse(self, arg: bool, /) -> None: ...
+
+    @property
+    def tau_v(self) -> float: ...
+
+    @tau_v.setter
+    def tau_v(self, arg: float, /) -> None: ...
+
+    @property
+    def tau_omega(self) -> float: ...
+
+    @tau_omega.setter
+    def tau_omega(self, arg: float, /) -> None: ...
+
+    @property
+    def latency(self) -> int: ...
+
+    @latency.setter
+    def latency(self, arg: int, /) -> None: ...
+
+    @property
+    def slip(self) -> float: ...
+
+    @slip.setter
+    def slip(self, arg: float, /) -> None: ...
+
+    @property
+    def sensor_hz(self) -> float:
+        """
+        The sensor's rate (readings at k / sensor_hz, the controller seeing the latest); 0: every control step.
+        """
+
+    @sensor_hz.setter
+    def sensor_hz(self, arg: float, /) -> None: ...
 
 class LaserConfig:
     def __init__(self) -> None: ...
@@ -453,6 +521,12 @@ class EpisodeOptions:
     def trace_scan(self, arg: bool, /) -> None: ...
 
     @property
+    def clock_distance(self) -> float: ...
+
+    @clock_distance.setter
+    def clock_distance(self, arg: float, /) -> None: ...
+
+    @property
     def profile(self) -> bool: ...
 
     @profile.setter
@@ -537,6 +611,11 @@ class EpisodeOptions:
     def cost(self, arg: str, /) -> None: ...
 
     def validate(self) -> None: ...
+
+def robot_presets() -> list[tuple[str, str, EpisodeOptions]]:
+    """
+    The named robots (robot_presets.hpp): (name, description, EpisodeOptions with the preset's values).
+    """
 
 class EpisodeResult:
     @property
@@ -624,11 +703,119 @@ def plan_on_costs(costs: Annotated[NDArray[numpy.uint8], dict(shape=(None, None)
     The global planner on a (ny, nx) uint8 cost grid from cell start to cell goal (j * nx + i): (found, cells, cost, expanded).
     """
 
+class Command:
+    """
+    What a controller returns each step: v (units/s), omega (rad/s, counter-clockwise), steer (the fuzzy controllers' Steer; NaN otherwise).
+    """
+
+    @overload
+    def __init__(self) -> None: ...
+
+    @overload
+    def __init__(self, v: float, omega: float, steer: float = float('nan')) -> None: ...
+
+    @property
+    def v(self) -> float: ...
+
+    @v.setter
+    def v(self, arg: float, /) -> None: ...
+
+    @property
+    def omega(self) -> float: ...
+
+    @omega.setter
+    def omega(self, arg: float, /) -> None: ...
+
+    @property
+    def steer(self) -> float: ...
+
+    @steer.setter
+    def steer(self, arg: float, /) -> None: ...
+
+class EpisodeContext:
+    """What a controller knows at an episode's start."""
+
+    @property
+    def robot(self) -> RobotConfig: ...
+
+    @property
+    def start(self) -> list[float]: ...
+
+    @property
+    def goal(self) -> list[float]: ...
+
+    @property
+    def start_heading(self) -> float: ...
+
+class Observation:
+    """What a controller sees at a step (a copy it may keep)."""
+
+    @property
+    def step(self) -> int: ...
+
+    @property
+    def time(self) -> float: ...
+
+    @property
+    def pose(self) -> list[float]: ...
+
+    @property
+    def goal(self) -> list[float]: ...
+
+    @property
+    def dleft(self) -> float:
+        """DistanceFrontLeft."""
+
+    @property
+    def dfront(self) -> float:
+        """DistanceFront."""
+
+    @property
+    def dright(self) -> float:
+        """DistanceFrontRight."""
+
+    @property
+    def angle_goal(self) -> float: ...
+
+    @property
+    def distance_goal(self) -> float: ...
+
+    @property
+    def turn(self) -> float: ...
+
+    @property
+    def v(self) -> float:
+        """The previous command's v."""
+
+    @property
+    def omega(self) -> float:
+        """The previous command's omega."""
+
+    @property
+    def scan(self) -> object:
+        """The laser's ranges from the sensor (None without the laser)."""
+
+    def row(self) -> NDArray[numpy.float32]:
+        """
+        The observation as the vector env's 1 x 6 float32 row (VECTOR_OBS_NAMES).
+        """
+
 class Controller:
-    """Native controller interface."""
+    """
+    Controller interface: the native controllers, and Python subclasses (iaofc.sim.Controller) through a trampoline.
+    """
+
+    def __init__(self) -> None: ...
 
     @property
     def name(self) -> str: ...
+
+def action_command(action: Sequence[float], robot: RobotConfig) -> Command:
+    """
+    The command a normalised action (a0, a1) asks for (the vector env's scaling, docs/gym.md).
+    """
+
+VECTOR_OBS_NAMES: list = ...
 
 class SpeedLaw:
     """
