@@ -110,6 +110,26 @@ def test_reproduce_replaces_its_earlier_report(tmp_path, monkeypatch):
     assert _no_temporaries(tmp_path)
 
 
+def test_an_interrupted_reproduce_keeps_its_finished_parts_and_closes_its_figures(tmp_path, monkeypatch):
+    from iaofc.reproduce import runner
+
+    def run_part(name, sub, *a):
+        sub.mkdir(parents=True)
+        (sub / "x.txt").write_text(name)
+        plt.figure()  # a part interrupted while its figures are open
+        if name == "dynamic":
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(runner, "run_part", run_part)
+    out = tmp_path / "res"
+    with pytest.raises(KeyboardInterrupt):
+        runner.reproduce("all", out, progress=False)
+    assert plt.get_fignums() == []
+    assert (out / "static" / "x.txt").read_text() == "static"
+    assert "Interrupted by the user during `dynamic`" in (out / "report.md").read_text()
+    assert _no_temporaries(tmp_path)
+
+
 # ------------------------------------------------------------------ item 10: checked first
 
 @pytest.fixture()
