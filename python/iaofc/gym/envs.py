@@ -24,7 +24,6 @@ __all__ = ["NavigationEnv", "NavigationVectorEnv", "make_barn_env", "make_barn_v
 SENSORS = ("rays", "laser")
 GUIDANCES = ("goal", "path", "costmap")  # costmap: sensed from the laser (sensor="laser")
 ROBOTS = tuple(ROBOT_PRESETS)  # their one definition: robot_presets.cpp
-_PENDING: dict[str, set[str]] = {"sensor": set(), "guidance": set(), "robot": set()}
 
 _OBS_LOW = np.array([0, 0, 0, -1, 0, -1], np.float32)
 _OBS_HIGH = np.ones(len(OBS_NAMES), np.float32)
@@ -33,10 +32,6 @@ _OBS_HIGH = np.ones(len(OBS_NAMES), np.float32)
 def _choice(name: str, value: Any, allowed: tuple[str, ...]) -> str:
     if not isinstance(value, str):
         raise TypeError(f"{name}: expected one of {', '.join(map(repr, allowed))}, got {value!r}")
-    if value in _PENDING[name]:
-        raise ValueError(f"{name}={value!r} needs the BARN simulator work (the Jackal preset), "
-                         f"which this build does not have yet; available: "
-                         f"{', '.join(map(repr, allowed))}")
     if value not in allowed:
         raise ValueError(f"{name}: expected one of {', '.join(map(repr, allowed))}, got {value!r}")
     return value
