@@ -22,6 +22,7 @@
 #include "iaofc/sim/fuzzy_controller.hpp"
 #include "iaofc/sim/geometry.hpp"
 #include "iaofc/sim/map.hpp"
+#include "iaofc/sim/move_base.hpp"
 #include "iaofc/sim/random_map.hpp"
 #include "iaofc/sim/robot_presets.hpp"
 #include "iaofc/sim/vector_env.hpp"
@@ -760,6 +761,54 @@ void init_sim(nb::module_ m) {
       .def_rw("tangential", &APFParams::tangential)
       .def_rw("memory_steps", &APFParams::memory_steps);
   nb::class_<APF, Controller>(m, "APF").def(nb::init<APFParams>(), "params"_a);
+
+  nb::class_<TrajectoryPlannerParams>(m, "TrajectoryPlannerParams",
+                                      "base_local_planner's TrajectoryPlanner (DWA mode): the challenge's values.")
+      .def(nb::init<>())
+      .def_rw("max_vel_x", &TrajectoryPlannerParams::max_vel_x)
+      .def_rw("min_vel_x", &TrajectoryPlannerParams::min_vel_x)
+      .def_rw("max_vel_theta", &TrajectoryPlannerParams::max_vel_theta)
+      .def_rw("min_vel_theta", &TrajectoryPlannerParams::min_vel_theta)
+      .def_rw("min_in_place_vel_theta", &TrajectoryPlannerParams::min_in_place_vel_theta)
+      .def_rw("acc_lim_x", &TrajectoryPlannerParams::acc_lim_x)
+      .def_rw("acc_lim_theta", &TrajectoryPlannerParams::acc_lim_theta)
+      .def_rw("escape_vel", &TrajectoryPlannerParams::escape_vel)
+      .def_rw("sim_time", &TrajectoryPlannerParams::sim_time)
+      .def_rw("sim_granularity", &TrajectoryPlannerParams::sim_granularity)
+      .def_rw("angular_sim_granularity", &TrajectoryPlannerParams::angular_sim_granularity)
+      .def_rw("vx_samples", &TrajectoryPlannerParams::vx_samples)
+      .def_rw("vtheta_samples", &TrajectoryPlannerParams::vtheta_samples)
+      .def_rw("sim_period", &TrajectoryPlannerParams::sim_period)
+      .def_rw("pdist_scale", &TrajectoryPlannerParams::pdist_scale)
+      .def_rw("gdist_scale", &TrajectoryPlannerParams::gdist_scale)
+      .def_rw("occdist_scale", &TrajectoryPlannerParams::occdist_scale)
+      .def_rw("meter_scoring", &TrajectoryPlannerParams::meter_scoring)
+      .def_rw("heading_lookahead", &TrajectoryPlannerParams::heading_lookahead)
+      .def_rw("oscillation_reset_dist", &TrajectoryPlannerParams::oscillation_reset_dist)
+      .def_rw("escape_reset_dist", &TrajectoryPlannerParams::escape_reset_dist)
+      .def_rw("escape_reset_theta", &TrajectoryPlannerParams::escape_reset_theta)
+      .def_rw("half_length", &TrajectoryPlannerParams::half_length)
+      .def_rw("half_width", &TrajectoryPlannerParams::half_width);
+  nb::class_<MoveBaseParams>(m, "MoveBaseParams", "move_base's costmap, planner and recovery parameters.")
+      .def(nb::init<>())
+      .def_rw("local", &MoveBaseParams::local)
+      .def_rw("resolution", &MoveBaseParams::resolution)
+      .def_rw("obstacle_range", &MoveBaseParams::obstacle_range)
+      .def_rw("raytrace_range", &MoveBaseParams::raytrace_range)
+      .def_rw("inflation_radius", &MoveBaseParams::inflation_radius)
+      .def_rw("cost_scaling_factor", &MoveBaseParams::cost_scaling_factor)
+      .def_rw("local_window", &MoveBaseParams::local_window)
+      .def_rw("planner_frequency", &MoveBaseParams::planner_frequency)
+      .def_rw("controller_patience", &MoveBaseParams::controller_patience)
+      .def_rw("planner_patience", &MoveBaseParams::planner_patience)
+      .def_rw("recovery_behavior_enabled", &MoveBaseParams::recovery_behavior_enabled)
+      .def_rw("clearing_rotation_allowed", &MoveBaseParams::clearing_rotation_allowed)
+      .def_rw("conservative_reset_dist", &MoveBaseParams::conservative_reset_dist)
+      .def_rw("aggressive_reset_dist", &MoveBaseParams::aggressive_reset_dist)
+      .def_rw("reset_clears", &MoveBaseParams::reset_clears)
+      .def_rw("rotate_sim_granularity", &MoveBaseParams::rotate_sim_granularity)
+      .def_rw("rotate_tolerance", &MoveBaseParams::rotate_tolerance);
+  nb::class_<MoveBase, Controller>(m, "MoveBase").def(nb::init<MoveBaseParams>(), "params"_a);
 
   m.def("run_episode",
         [](const Map& shared_map, const Controller& controller, const EpisodeOptions& shared_o, bool want_trace) {

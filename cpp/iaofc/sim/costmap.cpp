@@ -89,6 +89,20 @@ void Costmap::reset(double width, double height, const CostmapOptions& o) {
   num_marked_ = n_added_ = n_removed_ = 0;
 }
 
+void Costmap::clear_outside(Vec2 c, double side) {
+  const double x0 = c.x - 0.5 * side, y0 = c.y - 0.5 * side, x1 = x0 + side, y1 = y0 + side;
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * nx_ + i;
+      if (!occ_[k]) continue;
+      const double x = (i + 0.5) * res_, y = (j + 0.5) * res_;
+      if (x >= x0 && x <= x1 && y >= y0 && y <= y1) continue;
+      occ_[k] = 0;
+      --num_marked_;
+      remove_mark(static_cast<int>(k));
+    }
+}
+
 int Costmap::cell_of(Vec2 p) const {
   const double fx = std::floor(p.x / res_), fy = std::floor(p.y / res_);
   if (!(fx >= 0 && fx < nx_ && fy >= 0 && fy < ny_)) return -1;

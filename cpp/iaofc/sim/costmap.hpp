@@ -61,6 +61,9 @@ class Costmap {
   void reset(double width, double height, const CostmapOptions& o);
   // Clears and marks from one scan: the sensor at `origin`, n hit points.
   void update(Vec2 origin, const Vec2* hits, std::size_t n);
+  // Forgets every mark outside the square of side `side` centred at c (move_base's
+  // ClearCostmapRecovery: the cells outside become unknown, i.e. free). Does not allocate.
+  void clear_outside(Vec2 c, double side);
 
   int nx() const { return nx_; }
   int ny() const { return ny_; }

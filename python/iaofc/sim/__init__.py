@@ -9,14 +9,14 @@ in :data:`CONTROLLERS`), episodes
 BARN benchmark (:mod:`iaofc.sim.barn`, docs/barn.md). Plots are in :mod:`iaofc.sim.plotting`; the example
 report is :mod:`iaofc.reproduce.navigation` (``iaofc.sim.report``: its deprecated alias).
 """
-from .controllers import APF, CONTROLLERS, DWA, Controller, FuzzyController, as_controller
+from .controllers import APF, CONTROLLERS, DWA, Controller, FuzzyController, MoveBase, as_controller
 from .episode import OPTION_NAMES, BatchResult, Episode, run_batch, run_episode
 from .gazebo import load_gazebo_world
 from .maps import Map, builtin_maps, free_space_path, load_map, path_exists, random_map
 from .policy import PolicyController
 
 __all__ = ["Map", "load_map", "load_gazebo_world", "builtin_maps", "random_map", "path_exists", "free_space_path",
-           "Controller", "FuzzyController", "DWA", "APF", "PolicyController", "CONTROLLERS", "as_controller",
+           "Controller", "FuzzyController", "DWA", "APF", "MoveBase", "PolicyController", "CONTROLLERS", "as_controller",
            "Episode", "BatchResult", "run_episode", "run_batch", "OPTION_NAMES"]
 
 

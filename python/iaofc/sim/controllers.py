@@ -15,7 +15,7 @@ from .._controllers import SYSTEM_PRESETS, ControllerNotFoundError, native_contr
 from .._core import sim as _sim
 from ..fuzzy import paper_controller
 
-__all__ = ["Controller", "FuzzyController", "DWA", "APF", "as_controller", "ControllerPreset", "CONTROLLERS",
+__all__ = ["Controller", "FuzzyController", "DWA", "APF", "MoveBase", "as_controller", "ControllerPreset", "CONTROLLERS",
            "controller"]
 
 
@@ -101,6 +101,41 @@ class APF(_Wrapped):
     def __init__(self, **params: Any):
         self.params = _params(_sim.APFParams, "APF", params)
         self._native = _sim.APF(self.params)
+
+
+class MoveBase(_Wrapped):
+    """The BARN challenge's baseline: move_base with TrajectoryPlannerROS in DWA mode, navfn and
+    the recovery behaviours, under the challenge's parameters (docs/barn.md, "move_base baseline").
+    It builds its own costmap from the laser's scan, so it needs ``sensor="laser"``; its lengths are
+    metres (BARN's Jackal).
+
+    Keyword parameters: any field of ``iaofc._core.sim.MoveBaseParams`` (``resolution``,
+    ``inflation_radius``, ``controller_patience``, ``reset_clears``, ...) or of its ``local``
+    ``TrajectoryPlannerParams`` (``max_vel_x``, ``sim_time``, ``pdist_scale``, ``occdist_scale``, ...).
+    """
+
+    def __init__(self, **params: Any):
+        p = _sim.MoveBaseParams()
+        local_names = {n for n in dir(p.local) if not n.startswith("_")}
+        top = {k: v for k, v in params.items() if k not in local_names}
+        local = {k: v for k, v in params.items() if k in local_names}
+        base = _params(_sim.MoveBaseParams, "MoveBase", {k: v for k, v in top.items()
+                                                          if not isinstance(v, bool)})
+        for k, v in top.items():  # the switches
+            if isinstance(v, bool):
+                if not isinstance(getattr(base, k, None), bool):
+                    raise TypeError(f"MoveBase: unknown parameter {k!r}")
+                setattr(base, k, v)
+        lp = _params(_sim.TrajectoryPlannerParams, "MoveBase", {k: v for k, v in local.items()
+                                                                 if not isinstance(v, bool)})
+        for k, v in local.items():
+            if isinstance(v, bool):
+                if not isinstance(getattr(lp, k), bool):
+                    raise TypeError(f"MoveBase: parameter {k!r} expects a number, got {v!r}")
+                setattr(lp, k, v)
+        base.local = lp
+        self.params = base
+        self._native = _sim.MoveBase(base)
 
 
 class Controller(_sim.Controller):
@@ -207,6 +242,9 @@ CONTROLLERS: dict[str, ControllerPreset] = {p.name: p for p in (
                      lambda length_scale=1.0: FuzzyController(paper_controller(1), type1=True)),
     ControllerPreset("dwa", "the Dynamic Window Approach baseline (defaults of docs/sim.md)", _dwa),
     ControllerPreset("apf", "the Artificial Potential Field baseline (defaults of docs/sim.md)", _apf),
+    ControllerPreset("move_base", "the BARN challenge's baseline: move_base, TrajectoryPlannerROS in DWA mode, "
+                     "navfn, recoveries (metres; needs sensor='laser'; docs/barn.md)",
+                     lambda length_scale=1.0: MoveBase()),
 )}
 
 
