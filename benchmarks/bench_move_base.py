@@ -65,7 +65,10 @@ def main(argv: list[str] | None = None) -> None:
     params = {}
     for kv in a.param:
         k, v = kv.split("=", 1)
-        params[k] = v.lower() == "true" if v.lower() in ("true", "false") else float(v)
+        if v.lower() in ("true", "false"):
+            params[k] = v.lower() == "true"
+        else:
+            params[k] = int(v) if v.lstrip("-").isdigit() else float(v)
     from iaofc.sim import MoveBase
 
     ctrl = MoveBase(**params) if params else barn.controller("move_base")

@@ -4,6 +4,7 @@
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/trampoline.h>
 
+#include <array>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -809,6 +810,33 @@ void init_sim(nb::module_ m) {
       .def_rw("rotate_sim_granularity", &MoveBaseParams::rotate_sim_granularity)
       .def_rw("rotate_tolerance", &MoveBaseParams::rotate_tolerance);
   nb::class_<MoveBase, Controller>(m, "MoveBase").def(nb::init<MoveBaseParams>(), "params"_a);
+  m.def("trajectory_planner_best",
+        [](Arr2<const std::uint8_t> cost, double res, Arr2<const double> plan, std::array<double, 3> pose, double vx,
+           double vth, const TrajectoryPlannerParams& p) {
+          if (plan.shape(1) != 2) throw std::invalid_argument("plan: expected an (n, 2) array");
+          if (!(std::isfinite(res) && res > 0)) throw std::invalid_argument("res: must be > 0");
+          const int ny = static_cast<int>(cost.shape(0)), nx = static_cast<int>(cost.shape(1));
+          const std::size_t n = plan.shape(0);
+          std::vector<Vec2> pts(n);
+          for (std::size_t k = 0; k < n; ++k) pts[k] = {plan(k, 0), plan(k, 1)};
+          nb::gil_scoped_release release;
+          CostWindow w;
+          w.cost = cost.data();
+          w.stride = nx;
+          w.nx = nx;
+          w.ny = ny;
+          w.res = res;
+          TrajectoryPlanner tp;
+          tp.reset(p, nx, ny, n);
+          tp.set_plan(pts.data(), n);
+          const Pose q{pose[0], pose[1], pose[2]};
+          tp.compute_maps(w, q);
+          const Trajectory t = tp.find_best(w, q, vx, vth);
+          return std::make_tuple(t.vx, t.vth, t.cost);
+        },
+        "cost"_a, "res"_a, "plan"_a, "pose"_a, "vx"_a, "vth"_a, "params"_a,
+        "One cycle of the move_base baseline's local planner from a fresh state on a cost grid (ny, nx) of "
+        "cells res wide with the origin at (0, 0): (vx, vtheta, cost) of its choice (cost < 0: none legal).");
 
   m.def("run_episode",
         [](const Map& shared_map, const Controller& controller, const EpisodeOptions& shared_o, bool want_trace) {

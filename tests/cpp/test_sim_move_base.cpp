@@ -74,13 +74,19 @@ TEST_CASE("move_base: a rollout's cost worked out by hand") {
 
 TEST_CASE("move_base: lethal cells reject a rollout, an inscribed wall cuts the goal off") {
   Tiny t;
-  t.column(14, kCostLethal);
+  // Lethal cells where the front edge ends up (column 14, rows 11..13); the maps go around them.
+  for (int j = 11; j <= 13; ++j) t.cost[static_cast<std::size_t>(j) * 40 + 14] = kCostLethal;
   TrajectoryPlanner tp;
   tp.reset(t.p, 40, 20, t.plan.size());
   tp.set_plan(t.plan.data(), t.plan.size());
   const Pose q{0.5, 0.625, 0.0};
   tp.compute_maps(t.window(), q);
+  CHECK(tp.goal_dist_at(13, 12) == (38 - 13) + (12 - 10));
   CHECK(tp.score(t.window(), q, 0.1, 0.0, 0.1, 0.0).cost == -1.0);
+  // A whole lethal column also cuts the maps: the first point already has no way to the goal (-2).
+  t.column(14, kCostLethal);
+  tp.compute_maps(t.window(), q);
+  CHECK(tp.score(t.window(), q, 0.1, 0.0, 0.1, 0.0).cost == -2.0);
   // An inscribed column is passable for the outline (only lethal cells reject it) but no path to
   // the local goal crosses it: every cell on this side is unreachable, so the rollout is -2.
   t.column(14, kCostInscribed);

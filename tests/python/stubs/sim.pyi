@@ -1,7 +1,7 @@
 """Navigation simulator"""
 
 from collections.abc import Sequence
-from typing import Annotated
+from typing import Annotated, overload
 
 import numpy
 from numpy.typing import NDArray
@@ -254,6 +254,16 @@ class World:
 
     def disc_collides(self, center: Sequence[float], radius: float) -> bool: ...
 
+    def body_collides(self, pose: Sequence[float], robot: RobotConfig) -> bool:
+        """
+        Does robot's body (its footprint) at pose (x, y, theta) overlap an obstacle or leave the map?
+        """
+
+    def sweep_collides(self, pose: Sequence[float], v: float, omega: float, robot: RobotConfig, substep_fraction: float = 0.25) -> tuple[float, list[float]]:
+        """
+        The collision sweep of one control period (robot.dt) from pose with (v, omega) at the current time: (fraction of dt of the first colliding sub-step or -1, the pose there or at the end).
+        """
+
     def clearance(self, center: Sequence[float], radius: float) -> float: ...
 
     def scan(self, pose: Sequence[float], robot: RobotConfig) -> tuple[NDArray[numpy.float64], NDArray[numpy.float64]]:
@@ -331,6 +341,64 @@ class RobotConfig:
 
     @laser.setter
     def laser(self, arg: LaserConfig, /) -> None: ...
+
+    @property
+    def footprint(self) -> str:
+        """
+        The body that collides: 'disc' (the disc of radius) or 'jackal' (its chassis and four wheels).
+        """
+
+    @footprint.setter
+    def footprint(self, arg: str, /) -> None: ...
+
+    @property
+    def footprint_boxes(self) -> list[list[float]]:
+        """
+        The footprint's boxes (x, y, half_x, half_y) in the robot frame (x ahead); empty for the disc.
+        """
+
+    @property
+    def circumradius(self) -> float:
+        """The farthest point of the body from the centre."""
+
+    @property
+    def reverse(self) -> bool: ...
+
+    @reverse.setter
+    def reverse(self, arg: bool, /) -> None: ...
+
+    @property
+    def tau_v(self) -> float: ...
+
+    @tau_v.setter
+    def tau_v(self, arg: float, /) -> None: ...
+
+    @property
+    def tau_omega(self) -> float: ...
+
+    @tau_omega.setter
+    def tau_omega(self, arg: float, /) -> None: ...
+
+    @property
+    def latency(self) -> int: ...
+
+    @latency.setter
+    def latency(self, arg: int, /) -> None: ...
+
+    @property
+    def slip(self) -> float: ...
+
+    @slip.setter
+    def slip(self, arg: float, /) -> None: ...
+
+    @property
+    def sensor_hz(self) -> float:
+        """
+        The sensor's rate (readings at k / sensor_hz, the controller seeing the latest); 0: every control step.
+        """
+
+    @sensor_hz.setter
+    def sensor_hz(self, arg: float, /) -> None: ...
 
 class LaserConfig:
     def __init__(self) -> None: ...
@@ -453,6 +521,12 @@ class EpisodeOptions:
     def trace_scan(self, arg: bool, /) -> None: ...
 
     @property
+    def clock_distance(self) -> float: ...
+
+    @clock_distance.setter
+    def clock_distance(self, arg: float, /) -> None: ...
+
+    @property
     def profile(self) -> bool: ...
 
     @profile.setter
@@ -537,6 +611,11 @@ class EpisodeOptions:
     def cost(self, arg: str, /) -> None: ...
 
     def validate(self) -> None: ...
+
+def robot_presets() -> list[tuple[str, str, EpisodeOptions]]:
+    """
+    The named robots (robot_presets.hpp): (name, description, EpisodeOptions with the preset's values).
+    """
 
 class EpisodeResult:
     @property
@@ -624,11 +703,119 @@ def plan_on_costs(costs: Annotated[NDArray[numpy.uint8], dict(shape=(None, None)
     The global planner on a (ny, nx) uint8 cost grid from cell start to cell goal (j * nx + i): (found, cells, cost, expanded).
     """
 
+class Command:
+    """
+    What a controller returns each step: v (units/s), omega (rad/s, counter-clockwise), steer (the fuzzy controllers' Steer; NaN otherwise).
+    """
+
+    @overload
+    def __init__(self) -> None: ...
+
+    @overload
+    def __init__(self, v: float, omega: float, steer: float = float('nan')) -> None: ...
+
+    @property
+    def v(self) -> float: ...
+
+    @v.setter
+    def v(self, arg: float, /) -> None: ...
+
+    @property
+    def omega(self) -> float: ...
+
+    @omega.setter
+    def omega(self, arg: float, /) -> None: ...
+
+    @property
+    def steer(self) -> float: ...
+
+    @steer.setter
+    def steer(self, arg: float, /) -> None: ...
+
+class EpisodeContext:
+    """What a controller knows at an episode's start."""
+
+    @property
+    def robot(self) -> RobotConfig: ...
+
+    @property
+    def start(self) -> list[float]: ...
+
+    @property
+    def goal(self) -> list[float]: ...
+
+    @property
+    def start_heading(self) -> float: ...
+
+class Observation:
+    """What a controller sees at a step (a copy it may keep)."""
+
+    @property
+    def step(self) -> int: ...
+
+    @property
+    def time(self) -> float: ...
+
+    @property
+    def pose(self) -> list[float]: ...
+
+    @property
+    def goal(self) -> list[float]: ...
+
+    @property
+    def dleft(self) -> float:
+        """DistanceFrontLeft."""
+
+    @property
+    def dfront(self) -> float:
+        """DistanceFront."""
+
+    @property
+    def dright(self) -> float:
+        """DistanceFrontRight."""
+
+    @property
+    def angle_goal(self) -> float: ...
+
+    @property
+    def distance_goal(self) -> float: ...
+
+    @property
+    def turn(self) -> float: ...
+
+    @property
+    def v(self) -> float:
+        """The previous command's v."""
+
+    @property
+    def omega(self) -> float:
+        """The previous command's omega."""
+
+    @property
+    def scan(self) -> object:
+        """The laser's ranges from the sensor (None without the laser)."""
+
+    def row(self) -> NDArray[numpy.float32]:
+        """
+        The observation as the vector env's 1 x 6 float32 row (VECTOR_OBS_NAMES).
+        """
+
 class Controller:
-    """Native controller interface."""
+    """
+    Controller interface: the native controllers, and Python subclasses (iaofc.sim.Controller) through a trampoline.
+    """
+
+    def __init__(self) -> None: ...
 
     @property
     def name(self) -> str: ...
+
+def action_command(action: Sequence[float], robot: RobotConfig) -> Command:
+    """
+    The command a normalised action (a0, a1) asks for (the vector env's scaling, docs/gym.md).
+    """
+
+VECTOR_OBS_NAMES: list = ...
 
 class SpeedLaw:
     """
@@ -768,6 +955,272 @@ class APFParams:
 
 class APF(Controller):
     def __init__(self, params: APFParams) -> None: ...
+
+class TrajectoryPlannerParams:
+    """
+    base_local_planner's TrajectoryPlanner (DWA mode): the challenge's values.
+    """
+
+    def __init__(self) -> None: ...
+
+    @property
+    def max_vel_x(self) -> float: ...
+
+    @max_vel_x.setter
+    def max_vel_x(self, arg: float, /) -> None: ...
+
+    @property
+    def min_vel_x(self) -> float: ...
+
+    @min_vel_x.setter
+    def min_vel_x(self, arg: float, /) -> None: ...
+
+    @property
+    def max_vel_theta(self) -> float: ...
+
+    @max_vel_theta.setter
+    def max_vel_theta(self, arg: float, /) -> None: ...
+
+    @property
+    def min_vel_theta(self) -> float: ...
+
+    @min_vel_theta.setter
+    def min_vel_theta(self, arg: float, /) -> None: ...
+
+    @property
+    def min_in_place_vel_theta(self) -> float: ...
+
+    @min_in_place_vel_theta.setter
+    def min_in_place_vel_theta(self, arg: float, /) -> None: ...
+
+    @property
+    def acc_lim_x(self) -> float: ...
+
+    @acc_lim_x.setter
+    def acc_lim_x(self, arg: float, /) -> None: ...
+
+    @property
+    def acc_lim_theta(self) -> float: ...
+
+    @acc_lim_theta.setter
+    def acc_lim_theta(self, arg: float, /) -> None: ...
+
+    @property
+    def escape_vel(self) -> float: ...
+
+    @escape_vel.setter
+    def escape_vel(self, arg: float, /) -> None: ...
+
+    @property
+    def sim_time(self) -> float: ...
+
+    @sim_time.setter
+    def sim_time(self, arg: float, /) -> None: ...
+
+    @property
+    def sim_granularity(self) -> float: ...
+
+    @sim_granularity.setter
+    def sim_granularity(self, arg: float, /) -> None: ...
+
+    @property
+    def angular_sim_granularity(self) -> float: ...
+
+    @angular_sim_granularity.setter
+    def angular_sim_granularity(self, arg: float, /) -> None: ...
+
+    @property
+    def vx_samples(self) -> int: ...
+
+    @vx_samples.setter
+    def vx_samples(self, arg: int, /) -> None: ...
+
+    @property
+    def vtheta_samples(self) -> int: ...
+
+    @vtheta_samples.setter
+    def vtheta_samples(self, arg: int, /) -> None: ...
+
+    @property
+    def sim_period(self) -> float: ...
+
+    @sim_period.setter
+    def sim_period(self, arg: float, /) -> None: ...
+
+    @property
+    def pdist_scale(self) -> float: ...
+
+    @pdist_scale.setter
+    def pdist_scale(self, arg: float, /) -> None: ...
+
+    @property
+    def gdist_scale(self) -> float: ...
+
+    @gdist_scale.setter
+    def gdist_scale(self, arg: float, /) -> None: ...
+
+    @property
+    def occdist_scale(self) -> float: ...
+
+    @occdist_scale.setter
+    def occdist_scale(self, arg: float, /) -> None: ...
+
+    @property
+    def meter_scoring(self) -> bool: ...
+
+    @meter_scoring.setter
+    def meter_scoring(self, arg: bool, /) -> None: ...
+
+    @property
+    def heading_lookahead(self) -> float: ...
+
+    @heading_lookahead.setter
+    def heading_lookahead(self, arg: float, /) -> None: ...
+
+    @property
+    def oscillation_reset_dist(self) -> float: ...
+
+    @oscillation_reset_dist.setter
+    def oscillation_reset_dist(self, arg: float, /) -> None: ...
+
+    @property
+    def escape_reset_dist(self) -> float: ...
+
+    @escape_reset_dist.setter
+    def escape_reset_dist(self, arg: float, /) -> None: ...
+
+    @property
+    def escape_reset_theta(self) -> float: ...
+
+    @escape_reset_theta.setter
+    def escape_reset_theta(self, arg: float, /) -> None: ...
+
+    @property
+    def half_length(self) -> float: ...
+
+    @half_length.setter
+    def half_length(self, arg: float, /) -> None: ...
+
+    @property
+    def half_width(self) -> float: ...
+
+    @half_width.setter
+    def half_width(self, arg: float, /) -> None: ...
+
+class MoveBaseParams:
+    """move_base's costmap, planner and recovery parameters."""
+
+    def __init__(self) -> None: ...
+
+    @property
+    def local(self) -> TrajectoryPlannerParams: ...
+
+    @local.setter
+    def local(self, arg: TrajectoryPlannerParams, /) -> None: ...
+
+    @property
+    def resolution(self) -> float: ...
+
+    @resolution.setter
+    def resolution(self, arg: float, /) -> None: ...
+
+    @property
+    def obstacle_range(self) -> float: ...
+
+    @obstacle_range.setter
+    def obstacle_range(self, arg: float, /) -> None: ...
+
+    @property
+    def raytrace_range(self) -> float: ...
+
+    @raytrace_range.setter
+    def raytrace_range(self, arg: float, /) -> None: ...
+
+    @property
+    def inflation_radius(self) -> float: ...
+
+    @inflation_radius.setter
+    def inflation_radius(self, arg: float, /) -> None: ...
+
+    @property
+    def cost_scaling_factor(self) -> float: ...
+
+    @cost_scaling_factor.setter
+    def cost_scaling_factor(self, arg: float, /) -> None: ...
+
+    @property
+    def local_window(self) -> float: ...
+
+    @local_window.setter
+    def local_window(self, arg: float, /) -> None: ...
+
+    @property
+    def planner_frequency(self) -> float: ...
+
+    @planner_frequency.setter
+    def planner_frequency(self, arg: float, /) -> None: ...
+
+    @property
+    def controller_patience(self) -> float: ...
+
+    @controller_patience.setter
+    def controller_patience(self, arg: float, /) -> None: ...
+
+    @property
+    def planner_patience(self) -> float: ...
+
+    @planner_patience.setter
+    def planner_patience(self, arg: float, /) -> None: ...
+
+    @property
+    def recovery_behavior_enabled(self) -> bool: ...
+
+    @recovery_behavior_enabled.setter
+    def recovery_behavior_enabled(self, arg: bool, /) -> None: ...
+
+    @property
+    def clearing_rotation_allowed(self) -> bool: ...
+
+    @clearing_rotation_allowed.setter
+    def clearing_rotation_allowed(self, arg: bool, /) -> None: ...
+
+    @property
+    def conservative_reset_dist(self) -> float: ...
+
+    @conservative_reset_dist.setter
+    def conservative_reset_dist(self, arg: float, /) -> None: ...
+
+    @property
+    def aggressive_reset_dist(self) -> float: ...
+
+    @aggressive_reset_dist.setter
+    def aggressive_reset_dist(self, arg: float, /) -> None: ...
+
+    @property
+    def reset_clears(self) -> bool: ...
+
+    @reset_clears.setter
+    def reset_clears(self, arg: bool, /) -> None: ...
+
+    @property
+    def rotate_sim_granularity(self) -> float: ...
+
+    @rotate_sim_granularity.setter
+    def rotate_sim_granularity(self, arg: float, /) -> None: ...
+
+    @property
+    def rotate_tolerance(self) -> float: ...
+
+    @rotate_tolerance.setter
+    def rotate_tolerance(self, arg: float, /) -> None: ...
+
+class MoveBase(Controller):
+    def __init__(self, params: MoveBaseParams) -> None: ...
+
+def trajectory_planner_best(cost: Annotated[NDArray[numpy.uint8], dict(shape=(None, None), order='C', device='cpu', writable=False)], res: float, plan: Annotated[NDArray[numpy.float64], dict(shape=(None, None), order='C', device='cpu', writable=False)], pose: Sequence[float], vx: float, vth: float, params: TrajectoryPlannerParams) -> tuple[float, float, float]:
+    """
+    One cycle of the move_base baseline's local planner from a fresh state on a cost grid (ny, nx) of cells res wide with the origin at (0, 0): (vx, vtheta, cost) of its choice (cost < 0: none legal).
+    """
 
 def run_episode(map: Map, controller: Controller, options: EpisodeOptions, trace: bool = False) -> tuple[EpisodeResult, object]:
     """
