@@ -195,7 +195,13 @@ def test_every_registered_name_builds_a_controller_that_drives():
         assert isinstance(preset, ControllerPreset) and preset.name == name and preset.description
         native = sim.as_controller(name)
         assert isinstance(native, _cs.Controller)
-        ep = sim.run_episode("static-simple", name, max_steps=20)
+        m, kw = "static-simple", {}
+        if name == "move_base":  # BARN's metres and a scan (docs/sim.md, "move_base")
+            m = sim.load_map({"name": "free", "size": [8.0, 16.0], "start": [4.0, 2.0], "goal": [4.0, 14.0],
+                              "start_goal_clearance": 0.3,
+                              "obstacles": []})
+            kw = dict(robot="jackal_challenge", sensor="laser")
+        ep = sim.run_episode(m, name, max_steps=20, **kw)
         assert ep.steps >= 1
     assert sim.as_controller("TABLE1").name == sim.as_controller("table1").name
 
