@@ -4,6 +4,7 @@
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/trampoline.h>
 
+#include <array>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -22,6 +23,7 @@
 #include "iaofc/sim/fuzzy_controller.hpp"
 #include "iaofc/sim/geometry.hpp"
 #include "iaofc/sim/map.hpp"
+#include "iaofc/sim/move_base.hpp"
 #include "iaofc/sim/random_map.hpp"
 #include "iaofc/sim/robot_presets.hpp"
 #include "iaofc/sim/vector_env.hpp"
@@ -761,6 +763,81 @@ void init_sim(nb::module_ m) {
       .def_rw("tangential", &APFParams::tangential)
       .def_rw("memory_steps", &APFParams::memory_steps);
   nb::class_<APF, Controller>(m, "APF").def(nb::init<APFParams>(), "params"_a);
+
+  nb::class_<TrajectoryPlannerParams>(m, "TrajectoryPlannerParams",
+                                      "base_local_planner's TrajectoryPlanner (DWA mode): the challenge's values.")
+      .def(nb::init<>())
+      .def_rw("max_vel_x", &TrajectoryPlannerParams::max_vel_x)
+      .def_rw("min_vel_x", &TrajectoryPlannerParams::min_vel_x)
+      .def_rw("max_vel_theta", &TrajectoryPlannerParams::max_vel_theta)
+      .def_rw("min_vel_theta", &TrajectoryPlannerParams::min_vel_theta)
+      .def_rw("min_in_place_vel_theta", &TrajectoryPlannerParams::min_in_place_vel_theta)
+      .def_rw("acc_lim_x", &TrajectoryPlannerParams::acc_lim_x)
+      .def_rw("acc_lim_theta", &TrajectoryPlannerParams::acc_lim_theta)
+      .def_rw("escape_vel", &TrajectoryPlannerParams::escape_vel)
+      .def_rw("sim_time", &TrajectoryPlannerParams::sim_time)
+      .def_rw("sim_granularity", &TrajectoryPlannerParams::sim_granularity)
+      .def_rw("angular_sim_granularity", &TrajectoryPlannerParams::angular_sim_granularity)
+      .def_rw("vx_samples", &TrajectoryPlannerParams::vx_samples)
+      .def_rw("vtheta_samples", &TrajectoryPlannerParams::vtheta_samples)
+      .def_rw("sim_period", &TrajectoryPlannerParams::sim_period)
+      .def_rw("pdist_scale", &TrajectoryPlannerParams::pdist_scale)
+      .def_rw("gdist_scale", &TrajectoryPlannerParams::gdist_scale)
+      .def_rw("occdist_scale", &TrajectoryPlannerParams::occdist_scale)
+      .def_rw("meter_scoring", &TrajectoryPlannerParams::meter_scoring)
+      .def_rw("heading_lookahead", &TrajectoryPlannerParams::heading_lookahead)
+      .def_rw("oscillation_reset_dist", &TrajectoryPlannerParams::oscillation_reset_dist)
+      .def_rw("escape_reset_dist", &TrajectoryPlannerParams::escape_reset_dist)
+      .def_rw("escape_reset_theta", &TrajectoryPlannerParams::escape_reset_theta)
+      .def_rw("half_length", &TrajectoryPlannerParams::half_length)
+      .def_rw("half_width", &TrajectoryPlannerParams::half_width);
+  nb::class_<MoveBaseParams>(m, "MoveBaseParams", "move_base's costmap, planner and recovery parameters.")
+      .def(nb::init<>())
+      .def_rw("local", &MoveBaseParams::local)
+      .def_rw("resolution", &MoveBaseParams::resolution)
+      .def_rw("obstacle_range", &MoveBaseParams::obstacle_range)
+      .def_rw("raytrace_range", &MoveBaseParams::raytrace_range)
+      .def_rw("inflation_radius", &MoveBaseParams::inflation_radius)
+      .def_rw("cost_scaling_factor", &MoveBaseParams::cost_scaling_factor)
+      .def_rw("local_window", &MoveBaseParams::local_window)
+      .def_rw("planner_frequency", &MoveBaseParams::planner_frequency)
+      .def_rw("controller_patience", &MoveBaseParams::controller_patience)
+      .def_rw("planner_patience", &MoveBaseParams::planner_patience)
+      .def_rw("recovery_behavior_enabled", &MoveBaseParams::recovery_behavior_enabled)
+      .def_rw("clearing_rotation_allowed", &MoveBaseParams::clearing_rotation_allowed)
+      .def_rw("conservative_reset_dist", &MoveBaseParams::conservative_reset_dist)
+      .def_rw("aggressive_reset_dist", &MoveBaseParams::aggressive_reset_dist)
+      .def_rw("reset_clears", &MoveBaseParams::reset_clears)
+      .def_rw("rotate_sim_granularity", &MoveBaseParams::rotate_sim_granularity)
+      .def_rw("rotate_tolerance", &MoveBaseParams::rotate_tolerance);
+  nb::class_<MoveBase, Controller>(m, "MoveBase").def(nb::init<MoveBaseParams>(), "params"_a);
+  m.def("trajectory_planner_best",
+        [](Arr2<const std::uint8_t> cost, double res, Arr2<const double> plan, std::array<double, 3> pose, double vx,
+           double vth, const TrajectoryPlannerParams& p) {
+          if (plan.shape(1) != 2) throw std::invalid_argument("plan: expected an (n, 2) array");
+          if (!(std::isfinite(res) && res > 0)) throw std::invalid_argument("res: must be > 0");
+          const int ny = static_cast<int>(cost.shape(0)), nx = static_cast<int>(cost.shape(1));
+          const std::size_t n = plan.shape(0);
+          std::vector<Vec2> pts(n);
+          for (std::size_t k = 0; k < n; ++k) pts[k] = {plan(k, 0), plan(k, 1)};
+          nb::gil_scoped_release release;
+          CostWindow w;
+          w.cost = cost.data();
+          w.stride = nx;
+          w.nx = nx;
+          w.ny = ny;
+          w.res = res;
+          TrajectoryPlanner tp;
+          tp.reset(p, nx, ny, n);
+          tp.set_plan(pts.data(), n);
+          const Pose q{pose[0], pose[1], pose[2]};
+          tp.compute_maps(w, q);
+          const Trajectory t = tp.find_best(w, q, vx, vth);
+          return std::make_tuple(t.vx, t.vth, t.cost);
+        },
+        "cost"_a, "res"_a, "plan"_a, "pose"_a, "vx"_a, "vth"_a, "params"_a,
+        "One cycle of the move_base baseline's local planner from a fresh state on a cost grid (ny, nx) of "
+        "cells res wide with the origin at (0, 0): (vx, vtheta, cost) of its choice (cost < 0: none legal).");
 
   m.def("run_episode",
         [](const Map& shared_map, const Controller& controller, const EpisodeOptions& shared_o, bool want_trace) {
