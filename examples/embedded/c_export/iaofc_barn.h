@@ -1,4 +1,4 @@
-/* iaofc_barn.h: interval type-2 Mamdani system 'IAOFC_Table1', exported by iaofc 0.1.0
+/* iaofc_barn.h: interval type-2 Mamdani system 'IAO-tuned Table 1, BARN', exported by iaofc 0.1.0
    (FuzzySystem.export_c / `iaofc export-c`). Generated code: regenerate rather than edit.
 
    Plain C99, no dependency beyond <math.h> (link with -lm), no heap, no global mutable state,

@@ -30,4 +30,5 @@ __all__ = ["world", "worlds", "reference_path", "optimal_path", "optimal_time", 
            "to_barn", "from_barn", "evaluate", "BarnResult", "BarnWorld", "NUM_WORLDS", "START", "GOAL",
            "START_HEADING_DEG", "BOUNDS", "ORIGIN", "SUCCESS_RADIUS", "TIME_LIMIT", "OPTIMAL_SPEED",
            "START_GOAL_CLEARANCE", "PUBLISHED_DWA", "DEFAULT_ROBOT", "DEFAULT_GUIDANCE", "protocol_options",
-           "controller", "CONTROLLERS", "TUNED_CONTROLLERS", "tuned_options", "run_seeds", "run_protocol", "SUMMARY_KEYS", "conditions", "BarnWorlds"]
+           "controller", "CONTROLLERS", "TUNED_CONTROLLERS", "tuned_options", "run_seeds", "run_protocol",
+           "SUMMARY_KEYS", "conditions", "BarnWorlds"]
