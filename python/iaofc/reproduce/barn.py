@@ -5,7 +5,7 @@ IAO (and AO for comparison) tune the Table 1 controller on BARN's train worlds o
 protocol's episodes (:func:`iaofc.sim.barn.protocol_options`: the challenge's conditions, i.e. the
 Jackal's body, drive and UST-10 laser, the costmap sensed from the laser, the clock from 0.1 m,
 1 m success radius, 100 s) and the ``"barn"`` episode cost. Then
-every controller (Table 1 untuned, type-1, DWA, APF, AO-tuned, IAO-tuned) runs the challenge's
+every controller (Table 1 untuned, type-1, DWA, APF, move_base, AO-tuned, IAO-tuned) runs the challenge's
 test protocol on the 50 test worlds. The test worlds are never used for tuning or for choosing
 options: :data:`OPTIONS` were chosen on train worlds (docs/barn.md says how).
 
@@ -35,7 +35,7 @@ TUNING_OPTIONS: dict[str, Any] = dict(OPTIONS)
 #: protocol keeps its noise.
 TUNE_OPTIONS: dict[str, Any] = {"noise_sigma": 0.0}
 #: The controllers reported, in order (the tuned ones are added by the run).
-BASELINES = ("table1", "type1", "dwa", "apf")
+BASELINES = ("table1", "type1", "dwa", "apf", "move_base")
 METHODS = ("IAO", "AO")
 #: The name the IAO-tuned controller is saved with (iaofc_barn.fis; the shipped one has it too).
 TUNED_NAME = "IAO-tuned Table 1, BARN"
@@ -126,8 +126,9 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
     controllers += list(tuned.items())
     results = []
     for name, c in controllers:
+        # move_base runs with the challenge's parameters only (its own speed limits and costmap)
         res = barn.evaluate(c, barn.worlds("test")[:p.test_worlds], runs=p.test_runs, seed=0,
-                            progress=progress, **OPTIONS)
+                            progress=progress, **({} if name == "move_base" else OPTIONS))
         results.append((name, res))
     t_total = time.perf_counter() - t0
 
