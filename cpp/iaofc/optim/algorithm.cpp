@@ -1,6 +1,9 @@
 #include "iaofc/optim/algorithm.hpp"
 
 #include <cmath>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -91,8 +94,7 @@ void Algorithm::prepare_step() {
       }
     } else {
       propose(step_, *cand_);
-      for (Eigen::Index i = 0; i < cand_->rows(); ++i)
-        for (int j = 0; j < D_; ++j) (*cand_)(i, j) = clip(j, (*cand_)(i, j));
+      clip_rows(*cand_);
     }
     if (cand_->rows() > 0) break;
     fbuf_->resize(0);
@@ -166,9 +168,34 @@ bool Algorithm::guess_next(RowMatrix& next) {
   if (!propose_if_unchanged(step_, next) || next.rows() == 0 || next.cols() != D_) return false;
   // A next batch the budget would cut is not worth guessing.
   if (max_evals_ > 0 && nfev_ + asked_rows_ + next.rows() > max_evals_) return false;
-  for (Eigen::Index i = 0; i < next.rows(); ++i)
-    for (int j = 0; j < D_; ++j) next(i, j) = clip(j, next(i, j));
+  clip_rows(next);
   return true;
+}
+
+void Algorithm::clip_rows(RowMatrix& X) const {
+  // clip() on raw rows, branch-free, so that the loop runs on several values at once.
+  const double* lo = lb_.data();
+  const double* hi = ub_.data();
+  for (Eigen::Index i = 0; i < X.rows(); ++i) {
+    double* x = X.row(i).data();
+    int j = 0;
+#ifdef __SSE2__
+    const __m128d half = _mm_set1_pd(0.5);
+    for (; j + 2 <= D_; j += 2) {  // select: NaN -> middle, then above -> upper, below -> lower
+      const __m128d v = _mm_loadu_pd(x + j), l = _mm_loadu_pd(lo + j), h = _mm_loadu_pd(hi + j);
+      const __m128d mid = _mm_add_pd(l, _mm_mul_pd(half, _mm_sub_pd(h, l)));
+      auto pick = [](__m128d mask, __m128d a, __m128d b) { return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b)); };
+      __m128d r = pick(_mm_cmpunord_pd(v, v), mid, v);
+      r = pick(_mm_cmpgt_pd(v, h), h, r);
+      r = pick(_mm_cmplt_pd(v, l), l, r);
+      _mm_storeu_pd(x + j, r);
+    }
+#endif
+    for (; j < D_; ++j) {
+      const double v = x[j];
+      x[j] = v < lo[j] ? lo[j] : (v > hi[j] ? hi[j] : (v == v ? v : lo[j] + 0.5 * (hi[j] - lo[j])));
+    }
+  }
 }
 
 void Algorithm::finish_iteration() {

@@ -136,6 +136,7 @@ class Algorithm {
   BusyFlag busy_;
 
   void prepare_step();
+  void clip_rows(RowMatrix& X) const;  // clip() on every entry
   void select_buffers();
   void finish_iteration();
 };

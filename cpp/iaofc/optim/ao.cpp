@@ -1,7 +1,11 @@
 #include "iaofc/optim/ao.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "iaofc/core/pi.hpp"
 
@@ -31,6 +35,43 @@ double cbrt_positive(double x) {
     y = y * (y3 + 2.0 * x) / (2.0 * y3 + x);
   }
   return y;
+}
+
+void cbrt_positive_n(double* x, int n) {
+  // cbrt_positive on every element, the Halley steps in a loop of their own so that they
+  // run on several elements at once (the same operations, so the same values).
+  constexpr int kChunk = 64;
+  double y[kChunk];
+  for (int b = 0; b < n; b += kChunk) {
+    const int m = std::min(kChunk, n - b);
+    double* xb = x + b;
+    for (int k = 0; k < m; ++k) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &xb[k], sizeof bits);
+      const std::uint64_t hi = (bits >> 32) / 3 + 715094163u;
+      bits = hi << 32;
+      std::memcpy(&y[k], &bits, sizeof bits);
+    }
+    int k = 0;
+#ifdef __SSE2__
+    const __m128d two = _mm_set1_pd(2.0);
+    for (; k + 2 <= m; k += 2) {
+      const __m128d xv = _mm_loadu_pd(xb + k);
+      __m128d yv = _mm_loadu_pd(y + k);
+      for (int it = 0; it < 3; ++it) {
+        const __m128d y3 = _mm_mul_pd(_mm_mul_pd(yv, yv), yv);
+        yv = _mm_div_pd(_mm_mul_pd(yv, _mm_add_pd(y3, _mm_mul_pd(two, xv))), _mm_add_pd(_mm_mul_pd(two, y3), xv));
+      }
+      _mm_storeu_pd(y + k, yv);
+    }
+#endif
+    for (; k < m; ++k)
+      for (int it = 0; it < 3; ++it) {
+        const double y3 = y[k] * y[k] * y[k];
+        y[k] = y[k] * (y3 + 2.0 * xb[k]) / (2.0 * y3 + xb[k]);
+      }
+    for (int k = 0; k < m; ++k) xb[k] = (xb[k] >= 1e-100 && xb[k] <= 1e100) ? y[k] : std::cbrt(xb[k]);
+  }
 }
 
 double levy_sigma(double beta) {
@@ -84,6 +125,7 @@ AquilaFamily::AquilaFamily(const std::string& name, const Vector& lower, const V
   sigma_ = levy_sigma(kBeta);
   mean_.resize(D_);
   levy_.resize(D_);
+  levy_u_.resize(D_);
   spiral_x_.resize(D_);
   spiral_y_.resize(D_);
 }
@@ -156,11 +198,14 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
     Stream r = stream(static_cast<std::uint64_t>(i), kMain);
     auto x = cand.row(i);
     const auto xi = pop_.X.row(i);
-    auto levy = [&]() {
+    auto levy = [&]() {  // levy_scale u / |v|^(1/beta), beta = 1.5
       for (int j = 0; j < D_; ++j) {
-        const double u = r.normal() * sigma_, v = r.normal();
-        levy_[j] = levy_scale_ * u / cbrt_positive(v * v);  // |v|^(1/beta), beta = 1.5
+        levy_u_[j] = r.normal() * sigma_;
+        const double v = r.normal();
+        levy_[j] = v * v;
       }
+      cbrt_positive_n(levy_.data(), D_);
+      for (int j = 0; j < D_; ++j) levy_[j] = levy_scale_ * levy_u_[j] / levy_[j];
     };
     if (explore) {
       if (r.uniform() < 0.5) {  // Eq. 16, expanded exploration

@@ -26,6 +26,8 @@ namespace iaofc::optim {
 
 // x^(1/3) for x > 0, to about 1 ulp (faster than std::cbrt; used for |v|^(2/3)).
 double cbrt_positive(double x);
+// x[k] = cbrt_positive(x[k]) for k < n (the same values, several at a time).
+void cbrt_positive_n(double* x, int n);
 
 // sigma of Mantegna's Levy step for beta (AO: beta = 1.5).
 double levy_sigma(double beta);
@@ -58,7 +60,7 @@ class AquilaFamily : public Algorithm {
   bool obl_dynamic_ = false;
   double levy_scale_, sigma_;
   std::vector<int> scouts_;
-  Vector mean_, spiral_x_, spiral_y_, levy_;
+  Vector mean_, spiral_x_, spiral_y_, levy_, levy_u_;
   int perturb_target_ = 0;
   int last_perturb_success_ = -1000000;  // iteration; only steers guess_next
 };
