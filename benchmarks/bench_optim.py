@@ -2,7 +2,10 @@
 
 1. Overhead per evaluation: AO on F1 (D = 30, N = 30, T = 500) with iaofc (native
    problem; and a Python callable, per point and vectorized) against mealpy's
-   OriginalAO in the same run. Target: native >= 50x faster than mealpy.
+   OriginalAO in the same run, and IAO native. Targets (issue 22): <= 250 ns per evaluation,
+   >= 400x faster than mealpy. Where valgrind is installed, also the instructions per
+   evaluation of the native driver (callgrind on a 100-iteration run), which compare across
+   machines.
 2. Speed-up of 2 threads over 1 on an expensive native objective (F-function with
    the artificial cost knob, cost=k repeats the kernel k times).
 3. With --paper: wall time of the full Tables 4-6 reproduction (paper profile:
@@ -14,6 +17,11 @@
 from __future__ import annotations
 
 import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
 import tempfile
 import time
 
@@ -22,6 +30,8 @@ import numpy as np
 from iaofc import benchmarks, optim
 
 D, N, T = 30, 30, 500
+CALLGRIND_T = 100  # iterations of the run counted by callgrind (it runs ~50x slower)
+TARGET_NS = 250.0  # issue 22: optimizer overhead per evaluation, AO and IAO on F1, D = 30
 
 
 def best_of(fn, repeat):
@@ -33,7 +43,7 @@ def best_of(fn, repeat):
     return min(times), out
 
 
-def overhead(repeat: int) -> None:
+def overhead(repeat: int, callgrind: bool = True) -> None:
     f1 = benchmarks.get("F1", dim=D)
     t_nat, r = best_of(lambda: optim.minimize(f1, method="AO", pop_size=N, max_iter=T, seed=0), repeat)
     nfev = r.nfev
@@ -43,6 +53,20 @@ def overhead(repeat: int) -> None:
                                              method="AO", pop_size=N, max_iter=T, seed=0), repeat)
     print(f"AO on F1, D={D}, N={N}, T={T}: iaofc uses {nfev} evaluations")
     print(f"  iaofc native problem      {t_nat * 1e3:8.1f} ms  {t_nat / nfev * 1e6:7.3f} us/eval  best {r.fun:.3e}")
+    t_iao, ri = best_of(lambda: optim.minimize(f1, method="IAO", pop_size=N, max_iter=T, seed=0), repeat)
+    print(f"  iaofc native, IAO         {t_iao * 1e3:8.1f} ms  {t_iao / ri.nfev * 1e6:7.3f} us/eval  best {ri.fun:.3e}")
+    for name, t, n in (("AO", t_nat, nfev), ("IAO", t_iao, ri.nfev)):
+        ns = 1e9 * t / n
+        print(f"  {name} overhead {ns:.0f} ns/eval: target <= {TARGET_NS:.0f} ns "
+              f"[{'OK' if ns <= TARGET_NS else 'MISSED'}]")
+    if callgrind:
+        for name in ("AO", "IAO"):
+            ipe = instructions(name)
+            if ipe is None:
+                print("  instructions per evaluation: valgrind not installed, skipped")
+                break
+            print(f"  {name}: {ipe:.0f} instructions per evaluation (callgrind, native driver, "
+                  f"T = {CALLGRIND_T}, 1 thread)")
     print(f"  iaofc Python callable     {t_py * 1e3:8.1f} ms  {t_py / nfev * 1e6:7.3f} us/eval")
     print(f"  iaofc vectorized callable {t_vec * 1e3:8.1f} ms  {t_vec / nfev * 1e6:7.3f} us/eval")
     try:
@@ -67,8 +91,32 @@ def overhead(repeat: int) -> None:
     print(f"  mealpy OriginalAO         {t_m * 1e3:8.1f} ms  {t_m / m_evals * 1e6:7.3f} us/eval  best "
           f"{g.target.fitness:.3e} ({m_evals} evaluations)")
     ratio = (t_m / m_evals) / (t_nat / nfev)
-    print(f"  per-evaluation ratio mealpy / iaofc native: {ratio:.0f}x (target >= 50x)"
+    print(f"  per-evaluation ratio mealpy / iaofc native: {ratio:.0f}x (target >= 400x)"
           f"; Python callable: {(t_m / m_evals) / (t_py / nfev):.1f}x")
+
+
+def callgrind_child(method: str) -> None:
+    """Run under callgrind by instructions(): one short run on one thread, its nfev printed."""
+    optim.set_num_threads(1)
+    r = optim.minimize(benchmarks.get("F1", dim=D), method=method, pop_size=N, max_iter=CALLGRIND_T, seed=0)
+    print(f"nfev {r.nfev}")
+
+
+def instructions(method: str) -> float | None:
+    """Instructions per evaluation inside the native driver (run_iterations: the update, the
+    random numbers, clipping, F1 itself), counted by callgrind on a short run: a figure that,
+    unlike times, compares across machines and loads. None if valgrind is not installed."""
+    if shutil.which("valgrind") is None:
+        return None
+    cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", "--collect-atstart=no",
+           "--toggle-collect=*run_iterations*", sys.executable, __file__, "--callgrind-child", method]
+    p = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    ir = re.search(r"Collected : (\d+)", p.stderr)
+    nfev = re.search(r"nfev (\d+)", p.stdout)
+    if p.returncode != 0 or not ir or not nfev:
+        print(f"  callgrind failed: {p.stderr[-300:]}")
+        return None
+    return int(ir.group(1)) / int(nfev.group(1))
 
 
 def speedup(repeat: int, cost: int) -> None:
@@ -108,12 +156,16 @@ def main() -> None:
     p.add_argument("--paper", action="store_true", help="also time the full paper-profile reproduction")
     p.add_argument("--repeat", type=int, default=3, help="best of this many repetitions")
     p.add_argument("--cost", type=int, default=200, help="cost knob of the speed-up objective")
+    p.add_argument("--no-callgrind", action="store_true", help="do not count instructions with callgrind")
+    p.add_argument("--callgrind-child", metavar="METHOD", help=argparse.SUPPRESS)
     a = p.parse_args()
-    import os
+    if a.callgrind_child:
+        callgrind_child(a.callgrind_child)
+        return
 
     print(f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f} (other processes distort the "
           f"timings, the 2-thread ones most), OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY', 'unset')}")
-    overhead(a.repeat)
+    overhead(a.repeat, not a.no_callgrind)
     speedup(a.repeat, a.cost)
     if a.paper:
         paper_profile()

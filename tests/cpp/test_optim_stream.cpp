@@ -86,3 +86,17 @@ TEST_CASE("core stream: philox4x32_block is Random123's Philox4x32 (known answer
     for (int w = 0; w < 4; ++w) REQUIRE(out[w] == ref[w]);
   }
 }
+
+TEST_CASE("core stream: several blocks per refill give the same words in the same order") {
+  // Switched on mid-block and changed between refills: every word is still block b's word w.
+  optim::Stream plain(99, 1, 4, 2, 5), burst(99, 1, 4, 2, 5);
+  for (int i = 0; i < 3; ++i) CHECK(burst.bits() == plain.bits());
+  for (int blocks : {4, 2, 3, 1, 4, 0, 9}) {
+    burst.set_blocks_per_refill(blocks);
+    for (int i = 0; i < 23; ++i) CHECK(burst.bits() == plain.bits());
+    CHECK(burst.normal() == plain.normal());  // the polar method's spare too
+  }
+  core::Philox32Stream a({{3, 4}}, {{1, 2, 3, 0}}, 3), b({{3, 4}}, {{1, 2, 3, 0}}, 3);
+  b.set_blocks_per_refill(4);
+  for (int i = 0; i < 37; ++i) CHECK(a.bits() == b.bits());
+}

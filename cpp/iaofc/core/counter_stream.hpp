@@ -29,9 +29,13 @@ class CounterStream {
       : key_(key), ctr_(counter), draw_word_(draw_word) {}
 
   word bits() {
-    if (pos_ == 4) refill();
+    if (pos_ == len_) refill();
     return out_[pos_++];
   }
+  // Let each refill compute `blocks` (1..kMaxBlocks) consecutive blocks at once: the same words
+  // in the same order, but independent blocks overlap in the pipeline instead of each waiting
+  // for its ten dependent rounds. For a stream about to draw many words (a Levy step).
+  void set_blocks_per_refill(int blocks) { blocks_ = blocks < 1 ? 1 : (blocks > kMaxBlocks ? kMaxBlocks : blocks); }
   // 32-bit words: (w + 1/2) 2^-32, in (0, 1). 64-bit words: the top 53 bits, in [0, 1).
   double uniform() {
     if constexpr (kWordBits == 64) {
@@ -78,16 +82,21 @@ class CounterStream {
   double cauchy() { return std::tan(kPi * (uniform() - 0.5)); }
 
  private:
+  static constexpr int kMaxBlocks = 4;
   void refill() {
-    out_ = Gen()(ctr_, key_);
-    ++ctr_[draw_word_];
+    for (int b = 0; b < blocks_; ++b) {
+      const ctr_type o = Gen()(ctr_, key_);
+      for (int w = 0; w < 4; ++w) out_[4 * b + w] = o[w];
+      ++ctr_[draw_word_];
+    }
+    len_ = 4 * blocks_;
     pos_ = 0;
   }
   key_type key_;
   ctr_type ctr_;
-  ctr_type out_{};
+  word out_[4 * kMaxBlocks] = {};
   int draw_word_;
-  int pos_ = 4;
+  int pos_ = 0, len_ = 0, blocks_ = 1;
   bool has_spare_ = false;
   double spare_ = 0.0;
 };

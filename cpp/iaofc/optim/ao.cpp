@@ -199,6 +199,7 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
     auto x = cand.row(i);
     const auto xi = pop_.X.row(i);
     auto levy = [&]() {  // levy_scale u / |v|^(1/beta), beta = 1.5
+      r.set_blocks_per_refill(4);  // 2 D normals: about D / 2 blocks
       for (int j = 0; j < D_; ++j) {
         levy_u_[j] = r.normal() * sigma_;
         const double v = r.normal();
