@@ -5,17 +5,29 @@ and pyit2fls evaluating an equivalent system (same MFs, lower MFs, rules, min/ma
 same 101 points) in the same run; prints absolute figures and ratios, and checks that the two
 engines agree.
 
-    python benchmarks/bench_fis.py [--batch 200000] [--pyit2fls-evals 200]
+Where valgrind is installed it also prints the instructions per evaluation (callgrind on a
+small batch), a figure that compares across machines.
+
+    python benchmarks/bench_fis.py [--batch 200000] [--pyit2fls-evals 200] [--no-callgrind]
 """
 from __future__ import annotations
 
 import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
 import time
 
 import numpy as np
 
 from iaofc.fuzzy import paper_controller
 from iaofc._core.fuzzy import max_threads
+
+
+TARGET_INSTRUCTIONS = 3000  # issue 22: per evaluation, native batch (callgrind)
+TARGET_BATCH_S = 350e-9      # issue 22: per evaluation, native batch, 1 thread
 
 
 def best_of(fn, repeat: int, clock=time.perf_counter) -> float:
@@ -87,12 +99,41 @@ def pyit2fls_system(fis):
     return sys
 
 
+CALLGRIND_N = 2000  # rows of the batch counted by callgrind (it runs ~50x slower)
+
+
+def callgrind_child(n: int) -> None:
+    """Run under callgrind by instructions(): one 1-thread batch of n rows."""
+    paper_controller(1).evaluate(inputs(n), threads=1)
+
+
+def instructions(n: int = CALLGRIND_N) -> float | None:
+    """Instructions per evaluation of the native inference (FuzzySystem::run: fuzzification,
+    firing, aggregation, KM) counted by callgrind over a 1-thread batch of n rows: unlike
+    times, comparable across machines and loads. None if valgrind is not installed."""
+    if shutil.which("valgrind") is None:
+        return None
+    cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", "--collect-atstart=no",
+           "--toggle-collect=*FuzzySystem::run(*", sys.executable, __file__, "--callgrind-child", str(n)]
+    p = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    ir = re.search(r"Collected : (\d+)", p.stderr)
+    if p.returncode != 0 or not ir:
+        print(f"  callgrind failed: {p.stderr[-300:]}")
+        return None
+    return int(ir.group(1)) / n
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--batch", type=int, default=200_000)
     ap.add_argument("--single", type=int, default=20_000)
     ap.add_argument("--pyit2fls-evals", type=int, default=100)
+    ap.add_argument("--no-callgrind", action="store_true", help="do not count instructions with callgrind")
+    ap.add_argument("--callgrind-child", type=int, metavar="N", help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.callgrind_child:
+        callgrind_child(args.callgrind_child)
+        return
 
     fis = paper_controller(1)
     assert fis.num_inputs == 6 and fis.num_rules == 25 and fis.num_points == 101
@@ -124,6 +165,12 @@ def main() -> None:
           f"CPU time {t_b1_cpu * 1e6:.3f} us)")
     print(f"  iaofc, native batch, {threads} threads : {t_bn * 1e6:10.3f} us / evaluation  "
           f"(speed-up {t_b1 / t_bn:.2f}x)")
+    ipe = None if args.no_callgrind else instructions()
+    if ipe is not None:
+        print(f"  instructions per evaluation    : {ipe:10.0f}  (callgrind, FuzzySystem::run, 1-thread batch of "
+              f"{CALLGRIND_N}; target <= {TARGET_INSTRUCTIONS}: {'met' if ipe <= TARGET_INSTRUCTIONS else 'NOT met'})")
+    print(f"  target (issue 22) <= {1e9 * TARGET_BATCH_S:.0f} ns / evaluation, native batch, 1 thread: "
+          f"{'met' if min(t_b1, t_b1_cpu) <= TARGET_BATCH_S else 'NOT met'}")
     if not have_ref:
         print("  pyit2fls not installed: no reference timing")
         return

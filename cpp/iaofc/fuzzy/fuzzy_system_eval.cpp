@@ -6,6 +6,9 @@
 #include <string>
 
 #include <Eigen/Core>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "iaofc/core/number_text.hpp"
 #include "iaofc/fuzzy/aggregate.hpp"
@@ -28,7 +31,7 @@ Workspace FuzzySystem::make_workspace() const {
   ws.num_points_ = static_cast<std::size_t>(num_points_);
   ws.mu_lo_.assign(terms, 0.0);
   ws.mu_up_.assign(terms, 0.0);
-  ws.ext_lo_.assign(2 * terms + 2, 0.0);
+  ws.ext_lo_.assign(2 * (2 * terms + 2), 0.0);  // room for (lower, upper) pairs (run)
   ws.ext_up_.assign(2 * terms + 2, 0.0);
   ws.exp_arg_.assign(terms, 0.0);
   ws.fire_lo_.assign(rules_.size(), 0.0);
@@ -141,6 +144,33 @@ void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) cons
   if (and_min && or_max) {
     // Fixed-width rows over [terms, NOT terms, 1, 0]: no per-antecedent branches.
     const std::size_t T = compiled_terms_.size();
+    const int W = slot_width_;
+    const int* slot = ant_slot_.data();
+#ifdef __SSE2__
+    // Each slot's (lower, upper) pair side by side, so that one SSE2 min or max serves both
+    // ends. _mm_min_pd(e, f) is (e < f ? e : f), which is std::min(f, e) exactly (NaN and
+    // signed zeros included), and likewise _mm_max_pd(e, f) is std::max(f, e): same values.
+    double* ex = ws.ext_lo_.data();  // 2 (2 T + 2) values
+    for (std::size_t k = 0; k < T; ++k) {
+      ex[2 * k] = mlo[k];
+      ex[2 * k + 1] = mup[k];
+      ex[2 * (T + k)] = 1.0 - mup[k];
+      ex[2 * (T + k) + 1] = 1.0 - mlo[k];
+    }
+    ex[4 * T] = ex[4 * T + 1] = 1.0;
+    ex[4 * T + 2] = ex[4 * T + 3] = 0.0;
+    for (std::size_t r = 0; r < rules_.size(); ++r, slot += W) {
+      __m128d f = _mm_loadu_pd(ex + 2 * slot[0]);
+      if (rules_[r].connective == Connective::And) {
+        for (int q = 1; q < W; ++q) f = _mm_min_pd(_mm_loadu_pd(ex + 2 * slot[q]), f);
+      } else {
+        for (int q = 1; q < W; ++q) f = _mm_max_pd(_mm_loadu_pd(ex + 2 * slot[q]), f);
+      }
+      f = _mm_mul_pd(f, _mm_set1_pd(rules_[r].weight));
+      ws.fire_lo_[r] = _mm_cvtsd_f64(f);
+      ws.fire_up_[r] = _mm_cvtsd_f64(_mm_unpackhi_pd(f, f));
+    }
+#else
     double* el = ws.ext_lo_.data();
     double* eu = ws.ext_up_.data();
     for (std::size_t k = 0; k < T; ++k) {
@@ -151,8 +181,6 @@ void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) cons
     }
     el[2 * T] = eu[2 * T] = 1.0;
     el[2 * T + 1] = eu[2 * T + 1] = 0.0;
-    const int W = slot_width_;
-    const int* slot = ant_slot_.data();
     for (std::size_t r = 0; r < rules_.size(); ++r, slot += W) {
       double fl = el[slot[0]], fu = eu[slot[0]];
       if (rules_[r].connective == Connective::And) {
@@ -164,6 +192,7 @@ void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) cons
       ws.fire_lo_[r] = fl * w;
       ws.fire_up_[r] = fu * w;
     }
+#endif
   } else
   for (std::size_t r = 0; r < rules_.size(); ++r) {
     const int b = ant_offset_[r], e = ant_offset_[r + 1];
