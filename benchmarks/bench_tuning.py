@@ -4,7 +4,9 @@
    2 threads. Target: <= 15 s on 2 cores.
 2. Its speed-up with 2 threads over 1. Target: >= 1.7x. (Both runs give the same result,
    which is checked.) Also the speed-up of the parallel loop alone on one batch of 200
-   candidates. IAO asks for batches of 50, 10 and 1 candidates per iteration, so every
+   candidates, and the speed-up the run's schedule allows at best (per-episode CPU times
+   replayed into two lanes: independent of the machine's load). IAO asks for batches of 50,
+   10 and 1 candidates per iteration, so every
    iteration joins the thread team three times: on a machine shared with other work the
    full-run speed-up drops far below the batch speed-up (measure on an idle machine).
 3. The paper profile of the path-planning reproduction (6 algorithms x 10 repeats x static
@@ -16,6 +18,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import tempfile
 import time
 
@@ -26,6 +29,7 @@ from iaofc.reproduce import paths
 
 TARGET_RUN_S = 15.0
 TARGET_SPEEDUP = 1.7
+TARGET_SPEEDUP_22 = 1.85  # issue 22, in a fresh process
 
 
 def one_run(threads: int, iters: int, maps="static-complex", method="IAO"):
@@ -33,6 +37,60 @@ def one_run(threads: int, iters: int, maps="static-complex", method="IAO"):
     r = iaofc.tune("table1", maps, method=method, pop_size=50, max_iter=iters, seed=0,
                    progress=False, threads=threads)
     return time.perf_counter() - t, r
+
+
+def _makespan(jobs: list[float], lanes: int = 2) -> float:
+    """Finish time of jobs claimed in order by whichever lane is free (the pool's schedule)."""
+    end = [0.0] * lanes
+    for d in jobs:
+        k = end.index(min(end))
+        end[k] += d
+    return max(end)
+
+
+def schedule_bound(iters: int) -> tuple[float, float]:
+    """The 2-thread speed-up the run's batches allow, independent of the machine's load: the CPU
+    time (thread_time) of every episode of the tuning run on one thread, replayed into two lanes
+    with the pool's claim order; without and with IAO's guessed main step beside its
+    one-candidate perturbation (guessed once the perturbation failed for 10 iterations, as the
+    driver does). Pool and Python overheads are left out: a measured speed-up stays below it."""
+    from iaofc import optim
+    from iaofc._core import tuning as ct
+    from iaofc.tuning import ParameterSpace, TuneConfig, _inputs
+
+    space = ParameterSpace(iaofc.fuzzy.paper_controller(1), radius=0.1)
+    maps, _ = _inputs.resolve_maps(["static-complex"])
+    prob = ct.NavigationProblem(space.native, maps, TuneConfig(threads=1).navigation_options(clearance=False))
+    opt = optim.Optimizer("IAO", bounds=np.column_stack([space.lower, space.upper]), pop_size=50,
+                          max_iter=iters, seed=0, x0=space.encode()[None, :])
+    batches = []  # (episode CPU times, whether the batch replaced an agent)
+    while not opt.done:
+        X = opt.ask()
+        f, d = np.empty(len(X)), []
+        for i in range(len(X)):
+            t = time.thread_time()
+            f[i] = prob.evaluate(X[i:i + 1])[0]
+            d.append(time.thread_time() - t)
+        before = opt.population[1].copy()
+        opt.tell(f)
+        batches.append((d, bool(np.any(opt.population[1] != before))))
+    work = sum(sum(d) for d, _ in batches)
+    plain = sum(_makespan(d) for d, _ in batches)
+    guessed, it, last_success, k = 0.0, 0, -1000, 0
+    while k < len(batches):
+        d, changed = batches[k]
+        if len(d) == 1:  # the perturbation; the next batch is the next iteration's main step
+            it += 1
+            if it - last_success > 10 and k + 1 < len(batches):
+                guessed += _makespan(d + batches[k + 1][0])
+                k += 1  # handed out from the guess
+            else:
+                guessed += _makespan(d)
+            last_success = it if changed else last_success
+        else:
+            guessed += _makespan(d)
+        k += 1
+    return work / plain, work / guessed
 
 
 def _timed(fn) -> float:
@@ -78,6 +136,13 @@ def main() -> None:
         tb[th] = min(_timed(lambda p=prob: p.evaluate(X)) for _ in range(3))
     print(f"  one batch of 200 candidates: 1 thread {1e3 * tb[1]:.0f} ms, 2 threads {1e3 * tb[2]:.0f} ms, "
           f"speed-up {tb[1] / tb[2]:.2f}x")
+
+    plain, guessed = schedule_bound(a.iters)
+    print(f"  schedule bound (per-episode CPU times replayed into 2 lanes, load-independent): "
+          f"{plain:.2f}x without the guessed step, {guessed:.2f}x with it; target >= {TARGET_SPEEDUP_22}x "
+          f"(issue 22) [{'reachable' if guessed >= TARGET_SPEEDUP_22 else 'not reachable'}]")
+    with open("/proc/loadavg") as f:
+        print(f"  load average {f.read().split()[0]} on {os.cpu_count()} CPUs (timed speed-ups need a quiet machine)")
 
     prof = paths.PROFILES["paper"]
     runs = len(prof.algorithms) * prof.repeats
