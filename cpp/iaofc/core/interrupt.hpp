@@ -53,11 +53,19 @@ class Interrupt {
   bool on_owner() const { return std::this_thread::get_id() == owner_; }
   // On the owner, after its share of a parallel loop: keeps polling until done() (the other
   // threads' work is finished), so that a stop is seen while they run. Throws Interrupted.
+  // The others' work usually ends within an episode (a fraction of a millisecond in tuning),
+  // and a batch cannot end before it: so yield for a short while first, then sleep in short
+  // steps. (A 10 ms sleep here made every small batch of a 2-thread tuning run wait out most of
+  // it, which left 2 threads slower than 1.)
   template <class Done>
   void poll_until(Done&& done) {
+    const Clock::time_point spin_end = Clock::now() + std::chrono::microseconds(500);
     while (!done()) {
       poll();
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (Clock::now() < spin_end)
+        std::this_thread::yield();
+      else
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
     }
   }
   // Rethrows what check threw, if it threw (the caller's handler of Interrupted).
