@@ -94,3 +94,23 @@ def test_tuned_controllers_and_their_options():
     from iaofc.sim.controllers import CONTROLLERS
 
     assert "KNOWN MAP" in CONTROLLERS["tuned_known_map"].description
+
+
+def test_reproduce_all_barn_table_part(tmp_path, monkeypatch):
+    import csv
+
+    from iaofc.reproduce import barn_table, runner
+
+    assert "barn_table" in runner.PART_ORDER["all"]
+    monkeypatch.setitem(barn_table.BUDGET, "quick", (1, 1))  # one test world, one run a controller
+    report = barn_table.run(tmp_path, profile="quick", progress=False)
+    rows = list(csv.DictReader(open(tmp_path / "table.csv")))
+    names = [r["controller"] for r in rows]
+    assert names[0] == "tuned" and "tuned_known_map" in names and names[-1] == "move_base DWA (published)"
+    cond = {r["controller"]: r["conditions"] for r in rows}
+    assert cond["tuned"] == "challenge" and cond["tuned_known_map"] == "KNOWN MAP"
+    s = runner._read_summary(tmp_path)
+    assert s["worlds"] == 1 and "KNOWN MAP" in s["conditions"]["tuned_known_map"]
+    row = barn_table.summary_row(s)
+    assert "(1 x 1)" in row[0] and "tuned_known_map" in row[3] and "KNOWN MAP" in row[3]
+    assert "known map" in report.read_text()

@@ -18,8 +18,9 @@ from .report import Report, write_csv
 
 #: The controllers of the table, in order (move_base when the registry has it).
 CONTROLLERS = ("tuned", "move_base", "table1", "type1", "dwa", "apf", "tuned_known_map")
-#: Runs per test world: the challenge's 10 with the paper profile; one with quick (a smoke test).
-RUNS = {"quick": 1, "paper": 10}
+#: (test worlds, runs per world): the challenge's 50 x 10 with the paper profile; with quick (a
+#: smoke test of the part, about a minute) the first 10 test worlds once.
+BUDGET = {"quick": (10, 1), "paper": (50, 10)}
 
 
 def _controllers() -> list[str]:
@@ -41,11 +42,12 @@ def run(out: str | Path, profile: str = "quick", progress: bool = True) -> Path:
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    runs = RUNS[profile]
+    n_worlds, runs = BUDGET[profile]
     t0 = time.perf_counter()
     results = []
     for name in _controllers():
-        res = barn.evaluate(barn.controller(name), "test", runs=runs, seed=0, progress=progress, **_options(name))
+        res = barn.evaluate(barn.controller(name), barn.worlds("test")[:n_worlds], runs=runs, seed=0,
+                            progress=progress, **_options(name))
         results.append((name, res))
     headers = ["controller", "conditions", *SUMMARY_KEYS, "wall_time_s"]
     rows = [[name, "KNOWN MAP" if res.options.get("guidance") == "path" else "challenge",
@@ -57,12 +59,12 @@ def run(out: str | Path, profile: str = "quick", progress: bool = True) -> Path:
               [[name, w["world"], w["success"], w["collision"], w["timeout"], w["time"], w["metric"],
                 w["metric_4ot"]] for name, res in results for w in res.per_world])
     atomic_write_json(out / "summary.json", {
-        "runs": runs, "worlds": 50,
+        "runs": runs, "worlds": n_worlds,
         "conditions": {name: res.conditions for name, res in results},
         "summary": {name: res.summary for name, res in results}})
     rep = Report(out / "report.md", "BARN: the shipped controllers on the test worlds")
     challenge = next((res.conditions for _, res in results if res.options.get("guidance") != "path"), "")
-    rep.text(f"50 test worlds x {runs} run(s) (profile `{profile}`; the challenge's protocol is 10 runs), "
+    rep.text(f"{n_worlds} test worlds x {runs} run(s) (profile `{profile}`; the challenge's protocol is 50 x 10), "
              f"{time.perf_counter() - t0:.0f} s. Conditions: {challenge}. A tuned controller runs with its own "
              "options (`barn.tuned_options`). `tuned_known_map` is the earlier controller tuned with the true "
              "map's path, and runs with it: **known map**, not comparable with the published row.")
@@ -80,5 +82,5 @@ def summary_row(s: dict[str, Any]) -> list[str]:
     ours = "; ".join(f"{n}: success {v['Avg Success']:.2f}, metric {v['Avg Metric']:.3f} (4OT "
                      f"{v['Avg Metric 4OT']:.3f})" + (" KNOWN MAP" if n == "tuned_known_map" else "")
                      for n, v in summ.items())
-    return [f"BARN test worlds, the challenge's conditions (50 x {s['runs']})", "– (beyond the paper)",
+    return [f"BARN test worlds, the challenge's conditions ({s['worlds']} x {s['runs']})", "– (beyond the paper)",
             "move_base DWA published (Gazebo): success 0.88, metric 4OT 0.1693", ours, "–"]
