@@ -327,3 +327,27 @@ def test_example_control_loop_on_the_host(tmp_path):
     print(f"example loop: max |dv| {dv:.3g} m/s, max |domega| {dw:.3g} rad/s")
     assert dv <= 1e-5 * 1.5
     assert dw <= 1e-5 * 2.0
+
+
+def test_a_failed_export_leaves_the_old_pair_and_no_temporaries(tmp_path, monkeypatch):
+    # issue 20 item 5 ("every --out"): both files are written in full before either replaces its target
+    from pathlib import Path
+
+    from iaofc.fuzzy import paper_controller
+
+    stem = tmp_path / "ctl"
+    (tmp_path / "ctl.h").write_text("old h\n")
+    (tmp_path / "ctl.c").write_text("old c\n")
+    real_write = Path.write_text
+
+    def failing(self, text, *a, **k):
+        if self.name == "ctl.c.tmp":
+            raise OSError(28, "No space left on device")
+        return real_write(self, text, *a, **k)
+
+    monkeypatch.setattr(Path, "write_text", failing)
+    with pytest.raises(OSError, match="No space"):
+        paper_controller(1).export_c(stem)
+    monkeypatch.undo()
+    assert (tmp_path / "ctl.h").read_text() == "old h\n" and (tmp_path / "ctl.c").read_text() == "old c\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ctl.c", "ctl.h"]

@@ -546,9 +546,18 @@ def export_c(fis: "FuzzySystem", path_stem: str | os.PathLike, *, real: str = "d
         raise FileNotFoundError(f"export_c: folder {str(stem.parent)!r} does not exist")
     header, source = _generate(fis, stem.name, real, prefix)
     h_path, c_path = stem.with_name(stem.name + ".h"), stem.with_name(stem.name + ".c")
-    for path, text in ((h_path, header), (c_path, source)):
-        tmp = path.with_name(path.name + ".tmp")
-        tmp.write_text(text, encoding="ascii")
+    # Both files written in full beside their targets first, then renamed one after the other:
+    # an interrupted or failed export leaves the old pair (or, killed between the two renames, a
+    # new header beside the old source), never a truncated file.
+    tmps = [(path.with_name(path.name + ".tmp"), path, text) for path, text in ((h_path, header), (c_path, source))]
+    try:
+        for tmp, _, text in tmps:
+            tmp.write_text(text, encoding="ascii")
+    except BaseException:
+        for tmp, _, _ in tmps:
+            tmp.unlink(missing_ok=True)
+        raise
+    for tmp, path, _ in tmps:
         os.replace(tmp, path)
     return h_path, c_path
 
