@@ -42,7 +42,7 @@ def controller_names(command: str) -> tuple[str, ...]:
     """The names ``iaofc COMMAND --controller`` accepts besides a ``.fis`` file: the one list
     its messages and checks use (barn: :data:`iaofc.sim.barn.CONTROLLERS`; run and tune: the
     fuzzy presets of :data:`iaofc._controllers.PRESETS`)."""
-    if command == "barn":
+    if command in ("barn", "dynabarn"):
         from .sim.barn import CONTROLLERS
 
         return tuple(CONTROLLERS)
@@ -56,7 +56,7 @@ def _check_controller(spec: str, command: str) -> None:
     with the names it accepts (before any work)."""
     names = controller_names(command)
     # run and tune read presets in any case (iaofc._controllers); barn's names are exact.
-    if (spec if command == "barn" else spec.lower()) in names or Path(spec).exists():
+    if (spec if command in ("barn", "dynabarn") else spec.lower()) in names or Path(spec).exists():
         return
     msg = (f"--controller {spec!r}: no such file; `iaofc {command}` accepts "
            f"{', '.join(names)} or a .fis file")
@@ -182,6 +182,24 @@ def _parser() -> argparse.ArgumentParser:
     n.add_argument("--out", default="iaofc-barn", metavar="DIR", help="output folder (default: iaofc-barn)")
     n.add_argument("--no-progress", action="store_true", help="no progress bar")
 
+    d = sub.add_parser("dynabarn", help="run the DynaBARN protocol (60 dynamic worlds) and write a report")
+    d.add_argument("--controller", default="table1", metavar="{table1,type1,dwa,apf,tuned,PATH.fis}",
+                   help="the controller (default: the paper's Table 1; tuned: the shipped controller tuned on "
+                        "BARN's static train worlds, run with the options it was reported with)")
+    d.add_argument("--worlds", default="all", metavar="all|easy|medium|hard|I,J,...",
+                   help="which worlds (default: all 60; easy 0-19, medium 20-39, hard 40-59)")
+    d.add_argument("--runs", type=int, default=10, help="runs per world (default: 10)")
+    d.add_argument("--seed", type=int, default=0,
+                   help="protocol seed (the runs' sensor noise and obstacle phase)")
+    d.add_argument("--robot", default="jackal", help="robot preset (default: jackal)")
+    d.add_argument("--guidance", default="path", choices=("path", "goal"), help="global guidance")
+    d.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE", dest="set_options",
+                   help="an episode option on top of the preset (repeatable), e.g. --set v_max=1.5 "
+                        "--set phase=0 (one fixed obstacle phase for every run)")
+    d.add_argument("--threads", type=int, default=None, help="OpenMP threads (default: all cores)")
+    d.add_argument("--out", default="iaofc-dynabarn", metavar="DIR", help="output folder (default: iaofc-dynabarn)")
+    d.add_argument("--no-progress", action="store_true", help="no progress bar")
+
     e = sub.add_parser("export-c", help="write a .fis controller as dependency-free C99 (<name>.h, <name>.c)")
     e.add_argument("fis", metavar="FILE.fis", help="the controller")
     e.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
@@ -195,7 +213,7 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--dir", default=None,
                    help="benchmarks folder (default: benchmarks/ of the iaofc source checkout "
                         "containing the current directory)")
-    p.subcommands = {"reproduce": r, "tune": t, "run": u, "barn": n, "bench": b}
+    p.subcommands = {"reproduce": r, "tune": t, "run": u, "barn": n, "dynabarn": d, "bench": b}
     return p
 
 
@@ -421,6 +439,52 @@ def _cmd_barn(a: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_dynabarn(a: argparse.Namespace) -> int:
+    from .sim import barn, dynabarn, dynabarn_report
+
+    if a.worlds in ("all", *dynabarn.DIFFICULTIES):
+        worlds: object = a.worlds
+    else:
+        try:
+            worlds = [int(w) for w in a.worlds.split(",") if w.strip()]
+        except ValueError:
+            raise UserError(f"--worlds: expected all, easy, medium, hard or indices like 0,20,40, "
+                            f"got {a.worlds!r}") from None
+    if a.runs < 1:
+        raise UserError(f"--runs must be >= 1, got {a.runs}")
+    if a.threads is not None and not 1 <= a.threads <= _max_threads():
+        raise UserError(f"--threads must be between 1 and {_max_threads()}, got {a.threads}")
+    _check_controller(a.controller, "dynabarn")  # the same names as `iaofc barn`
+    controller = barn.controller(a.controller)
+    robot = None if a.robot.lower() == "none" else a.robot
+    extra = _parse_set_options(a.set_options)
+    note = None
+    if a.controller == "tuned":  # the options it is reported with, under any --set
+        extra = {**barn.tuned_options(), **extra}
+        note = ("Controller `tuned`: the shipped Table 1 controller tuned by IAO on BARN's static train "
+                "worlds (docs/barn.md), run with the options it was reported with; it was not tuned on "
+                "DynaBARN (`iaofc reproduce dynabarn` tunes on generated DynaBARN train worlds).")
+    dynabarn_report.check_out(a.out)  # before the protocol: a bad --out must not cost the run
+    try:
+        res = dynabarn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
+                                guidance=a.guidance, threads=a.threads, progress=not a.no_progress, **extra)
+    except TypeError as e:  # an unknown option name
+        raise UserError(f"--set: {e}") from None
+    except ValueError as e:
+        if str(e).startswith("max_steps") and "dt" in extra and "max_steps" not in extra:
+            raise UserError(f"--set dt={extra['dt']}: the protocol's time limit of {dynabarn.TIME_LIMIT:g} s "
+                            f"would take more steps than the simulator allows ({e}); give a larger dt") from None
+        raise
+    figures = dynabarn_report.can_plot()
+    path = dynabarn_report.write_report(res, controller, a.out, figures=figures, controller_note=note)
+    print(res.to_markdown(), end="")
+    print(f"wrote {path} ({res['wall_time']:.1f} s running episodes)")
+    if not figures:
+        print(f"iaofc: the data files are written; the figures are not: {dynabarn_report.FIGURES_NEED}",
+              file=sys.stderr)
+    return 0
+
+
 def _suffixed(path: str, tag: str) -> str:
     p = Path(path)
     return str(p.with_name(f"{p.stem}-{tag}{p.suffix}"))
@@ -481,7 +545,7 @@ def _cmd_export_c(a: argparse.Namespace) -> int:
 
 
 _COMMANDS = {"reproduce": _cmd_reproduce, "tune": _cmd_tune, "run": _cmd_run, "barn": _cmd_barn,
-             "bench": _cmd_bench, "export-c": _cmd_export_c}
+             "dynabarn": _cmd_dynabarn, "bench": _cmd_bench, "export-c": _cmd_export_c}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
