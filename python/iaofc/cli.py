@@ -17,7 +17,7 @@ from typing import Sequence
 from . import __version__
 from ._optional import MissingExtra
 
-PARTS = ("benchmarks", "static", "dynamic", "barn", "all")
+PARTS = ("benchmarks", "static", "dynamic", "barn", "dynabarn", "all")
 def _max_threads() -> int:
     """The native thread-count bound (core::kMaxThreads), read when a command needs it."""
     from ._core.fuzzy import MAX_BATCH_THREADS
@@ -100,7 +100,8 @@ def _parser() -> argparse.ArgumentParser:
     map_names = ", ".join(_builtin_map_names())
 
     r = sub.add_parser("reproduce", help="reproduce the paper's experiments into a folder")
-    r.add_argument("part", choices=PARTS, help="benchmarks (Sec. V.A), static / dynamic (Sec. V.B), barn (BARN), or all")
+    r.add_argument("part", choices=PARTS, help="benchmarks (Sec. V.A), static / dynamic (Sec. V.B), barn (BARN), "
+                                               "dynabarn (DynaBARN, the dynamic comparison), or all")
     r.add_argument("--profile", choices=("quick", "paper"), default="quick",
                    help="quick (default): about a minute on 2 cores, a smoke test whose tiny "
                         "tuning budget cannot rank the algorithms; paper: the paper's budgets, "

@@ -32,10 +32,13 @@ DESCRIPTIONS = {
     "dynamic": "Section V.B, dynamic environment: tuning, Tables 7 and 9, Figures 17, 19.",
     "barn": "Beyond the paper: the Table 1 controller tuned (IAO, AO) on BARN's train worlds and every "
             "controller on the 50 test worlds beside the published DWA (docs/barn.md).",
+    "dynabarn": "The paper's dynamic comparison on DynaBARN: Table 1 tuned by IAO and by AO on generated "
+                "train worlds, every controller on the 60 dynamic worlds, IAO vs AO by the Wilcoxon test "
+                "(docs/dynabarn.md).",
 }
 PART_ORDER = {"benchmarks": ("benchmarks",), "static": ("static",), "dynamic": ("dynamic",),
-              "barn": ("barn",),
-              "all": ("fuzzy", "sim", "benchmarks", "static", "dynamic")}
+              "barn": ("barn",), "dynabarn": ("dynabarn",),
+              "all": ("fuzzy", "sim", "benchmarks", "static", "dynamic", "dynabarn")}
 
 
 def _call(fn: Callable[..., Any], out: Path, **kw: Any) -> Any:
@@ -55,7 +58,8 @@ def run_part(name: str, out: Path, profile: str, executor: Any, progress: bool) 
 
         return paths.run(name, out, profile=profile, executor=executor, progress=progress)
     module = {"benchmarks": "iaofc.reproduce.benchmarks", "fuzzy": "iaofc.reproduce.controller",
-              "sim": "iaofc.reproduce.navigation", "barn": "iaofc.reproduce.barn"}[name]
+              "sim": "iaofc.reproduce.navigation", "barn": "iaofc.reproduce.barn",
+              "dynabarn": "iaofc.reproduce.dynabarn"}[name]
     try:
         mod = importlib.import_module(module)
     except ModuleNotFoundError as exc:
@@ -125,6 +129,18 @@ def summary_section(out: Path, names: Any, profile: str) -> str:
             continue
         if s is None:
             rows.append([name, "–", "–", "not produced", "–"])
+            continue
+        if name == "dynabarn":
+            w = s["wilcoxon"]
+            ok = bool(s.get("iao_beats_ao"))
+            held[name] = ok
+            p = "n/a" if w["statistic"] is None or w["statistic"] != w["statistic"] else f"{w['pvalue']:.3g}"
+            rows.append([f"DynaBARN, 60 dynamic worlds ({s['profile']['pop_size']} x {s['profile']['max_iter']}, "
+                         f"{s['profile']['test_runs']} run(s) per world)",
+                         "IAO's tuned controller beats AO's among moving obstacles", "– (the paper's own map)",
+                         f"mean metric IAO {w['mean_a']:.4f}, AO {w['mean_b']:.4f}; Wilcoxon p = {p} "
+                         f"({w['verdict'].replace('a better', 'IAO better').replace('b better', 'AO better')})",
+                         _verdict(ok, profile, "IAO better here" if ok else "IAO not better here")])
             continue
         if name == "benchmarks":
             ours, paper = s["mean_rank"]["ours"], s["mean_rank"]["paper"]
