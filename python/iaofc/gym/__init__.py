@@ -4,7 +4,7 @@
 :class:`NavigationEnv` (a ``gymnasium.Env``) and :class:`NavigationVectorEnv` (a
 ``gymnasium.vector.VectorEnv`` whose step advances all robots in one native call). Importing
 this module registers ``iaofc/Navigation-v0`` (``gymnasium.make``, and ``gymnasium.make_vec``
-with ``vectorization_mode="vector_entry_point"``) and ``iaofc/BARN-v0``.
+with ``vectorization_mode="vector_entry_point"``), ``iaofc/BARN-v0`` and ``iaofc/DynaBARN-v0``.
 """
 try:
     import gymnasium as _gymnasium
@@ -18,7 +18,8 @@ __all__ = ["NavigationEnv", "NavigationVectorEnv", "SENSORS", "GUIDANCES", "ROBO
 
 def _register() -> None:
     ids = {"iaofc/Navigation-v0": ("iaofc.gym.envs:NavigationEnv", "iaofc.gym.envs:NavigationVectorEnv"),
-           "iaofc/BARN-v0": ("iaofc.gym.envs:make_barn_env", "iaofc.gym.envs:make_barn_vector_env")}
+           "iaofc/BARN-v0": ("iaofc.gym.envs:make_barn_env", "iaofc.gym.envs:make_barn_vector_env"),
+           "iaofc/DynaBARN-v0": ("iaofc.gym.envs:make_dynabarn_env", "iaofc.gym.envs:make_dynabarn_vector_env")}
     for env_id, (entry, vector_entry) in ids.items():
         if env_id not in _gymnasium.registry:
             _gymnasium.register(id=env_id, entry_point=entry, vector_entry_point=vector_entry)

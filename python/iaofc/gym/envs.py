@@ -19,6 +19,7 @@ from ..sim.episode import ROBOT_PRESETS
 from ..sim.vector_env import METRIC_NAMES, OBS_NAMES, OUTCOMES, VectorStepper, resolve_maps
 
 __all__ = ["NavigationEnv", "NavigationVectorEnv", "make_barn_env", "make_barn_vector_env",
+           "make_dynabarn_env", "make_dynabarn_vector_env", "dynabarn_train_worlds",
            "SENSORS", "GUIDANCES", "ROBOTS"]
 
 SENSORS = ("rays", "laser")
@@ -431,3 +432,36 @@ def make_barn_env(**kwargs: Any) -> NavigationEnv:
 
 def make_barn_vector_env(num_envs: int = 1, **kwargs: Any) -> NavigationVectorEnv:
     return NavigationVectorEnv(num_envs, **_barn_kwargs(kwargs))
+
+
+def dynabarn_train_worlds(n: int = 60, seed: int = 0) -> list:
+    """The worlds iaofc/DynaBARN-v0 draws from: ``n`` generated DynaBARN-like train worlds
+    (:func:`iaofc.sim.dynabarn.train_worlds`), never the 60 DynaBARN worlds."""
+    from ..sim import dynabarn
+
+    return dynabarn.train_worlds(n, seed=seed)
+
+
+def _dynabarn_kwargs(kwargs: dict) -> dict:
+    from ..sim import dynabarn
+
+    bad = {"map_or_maps", "robot", "guidance"} & set(kwargs)
+    if bad:
+        raise TypeError(f"iaofc/DynaBARN-v0 fixes {', '.join(sorted(bad))} (choose the train worlds with "
+                        "train_worlds=N and train_seed=S)")
+    kw = dict(kwargs)
+    maps = dynabarn_train_worlds(kw.pop("train_worlds", 60), kw.pop("train_seed", 0))
+    # The protocol's success radius (1 m) unless given; the episode's time limit is max_steps.
+    kw.setdefault("goal_tolerance", dynabarn.SUCCESS_RADIUS)
+    return dict(kw, map_or_maps=maps, robot="jackal", guidance="path", sensor=kw.get("sensor", "laser"))
+
+
+def make_dynabarn_env(**kwargs: Any) -> NavigationEnv:
+    """iaofc/DynaBARN-v0: the Jackal preset with path guidance and the laser on generated
+    DynaBARN-like train worlds (``train_worlds=60``, ``train_seed=0``), success within 1 m; each
+    episode's obstacle phase is drawn from its seed."""
+    return NavigationEnv(**_dynabarn_kwargs(kwargs))
+
+
+def make_dynabarn_vector_env(num_envs: int = 1, **kwargs: Any) -> NavigationVectorEnv:
+    return NavigationVectorEnv(num_envs, **_dynabarn_kwargs(kwargs))

@@ -117,13 +117,16 @@ def plot_by_difficulty(result: Any) -> Any:
 
 def obstacle_loops(m: Any, samples: int = 200) -> list[np.ndarray]:
     """Each moving obstacle's path over one loop of its animation, as Gazebo plays it back
-    (``Map.dynamic_positions`` at ``samples`` times in [0, duration]): an (samples, 2) array each."""
+    (``Map.dynamic_positions`` at ``samples - 1`` times in [0, duration), then the last keyframe,
+    where the loop ends before it jumps back to the first): an (samples, 2) array each."""
     out = []
     for j, d in enumerate(m.dynamic):
-        dur = float(d.get("duration") or (d["keyframes"][-1][0] if d.get("keyframes") else 0.0))
-        if dur <= 0:
+        keys = d.get("keyframes")
+        if not keys:
             continue
-        out.append(m.dynamic_positions(j, np.linspace(0.0, dur, samples)))
+        dur = float(d.get("duration") or keys[-1][0])
+        t = np.linspace(0.0, dur, samples - 1, endpoint=False)
+        out.append(np.vstack([m.dynamic_positions(j, t), [keys[-1][1:]]]))
     return out
 
 
