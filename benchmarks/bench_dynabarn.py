@@ -4,10 +4,16 @@
    position, natively over 10^6 random times of every obstacle of three worlds, beside the same
    positions from a vectorised numpy implementation of the spec's rules (the tests' reference),
    measured side by side in this run; the ratio is native over numpy.
-2. The protocol: ``dynabarn.evaluate`` of the shipped tuned controller on the 60 worlds x 10 runs
-   (600 runs) on 1 and 2 threads: wall seconds, CPU seconds, and episodes per second.
+2. The protocol: ``dynabarn.evaluate`` of the shipped tuned controller (with the options it is
+   reported with) on the 60 worlds x 10 runs (600 runs) on 1 and 2 threads: wall seconds, CPU
+   seconds, runs per second; beside BARN's protocol of the same controller on its 50 test worlds x
+   the same runs (``barn.evaluate``, the reference), measured in the same run: the ratio is
+   DynaBARN's seconds per run over BARN's.
 
-    python benchmarks/bench_dynabarn.py [--runs 10] [--controller tuned] [--positions-only]
+Targets (issue 24, item 8): an obstacle position <= 50 ns; the 600-run protocol <= 60 s wall on
+2 cores. The machine's load is printed before and after (others may share it).
+
+    python benchmarks/bench_dynabarn.py [--runs 10] [--controller tuned] [--positions-only] [--no-reference]
 """
 from __future__ import annotations
 
@@ -39,7 +45,7 @@ def spec_positions(keys: np.ndarray, duration: float, t: np.ndarray) -> np.ndarr
 
 def bench_positions(n: int = 1_000_000) -> None:
     rng = np.random.default_rng(0)
-    native_s = numpy_s = 0.0
+    native_s = numpy_s = native_cpu = numpy_cpu = 0.0
     count = 0
     for i in (0, 30, 59):
         w = dynabarn.world(i)
@@ -47,29 +53,46 @@ def bench_positions(n: int = 1_000_000) -> None:
             dur = w.dynamic[j]["duration"]
             t = rng.uniform(0, 20 * dur, n // 20)
             w.dynamic_positions(j, t[:1000])  # warm up
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             w.dynamic_positions(j, t)
             native_s += time.perf_counter() - t0
-            t0 = time.perf_counter()
+            native_cpu += time.process_time() - c0
+            t0, c0 = time.perf_counter(), time.process_time()
             spec_positions(keys, dur, t)
             numpy_s += time.perf_counter() - t0
+            numpy_cpu += time.process_time() - c0
             count += len(t)
-    print(f"obstacle position: native {native_s / count * 1e9:.1f} ns, numpy reference "
-          f"{numpy_s / count * 1e9:.1f} ns per position ({count:,} positions); numpy / native = "
-          f"{numpy_s / native_s:.1f}x")
+    # One thread computes the positions: its CPU time is what a position costs; the wall time
+    # also holds the time other processes had the core (a shared machine's load).
+    ns, ns_cpu = native_s / count * 1e9, native_cpu / count * 1e9
+    print(f"obstacle position: native {ns:.1f} ns wall ({ns_cpu:.1f} ns CPU), numpy reference "
+          f"{numpy_s / count * 1e9:.1f} ns wall ({numpy_cpu / count * 1e9:.1f} ns CPU) per position "
+          f"({count:,} positions); numpy / native = {numpy_s / native_s:.1f}x wall, "
+          f"{numpy_cpu / max(native_cpu, 1e-12):.1f}x CPU; target <= 50 ns: {'met' if ns <= 50 else 'NOT met'} "
+          f"(wall), {'met' if ns_cpu <= 50 else 'NOT met'} (CPU)")
 
 
-def bench_protocol(controller: str, runs: int) -> None:
+def bench_protocol(controller: str, runs: int, reference: bool = True) -> None:
     from iaofc.sim import barn
 
     fis = barn.controller(controller)
+    options = barn.tuned_options() if controller == "tuned" else {}
+    n = 60 * runs
     for threads in (1, 2):
         t0, c0 = time.perf_counter(), time.process_time()
-        res = dynabarn.evaluate(fis, worlds="all", runs=runs, threads=threads, progress=False)
+        res = dynabarn.evaluate(fis, worlds="all", runs=runs, threads=threads, progress=False, **options)
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-        n = 60 * runs
-        print(f"protocol {n} runs, {threads} thread(s): {wall:.1f} s wall, {cpu:.1f} s CPU, "
-              f"{n / wall:.1f} runs/s; Avg Success {res.summary['Avg Success']:.3f}")
+        target = f"; target <= 60 s on 2 cores: {'met' if wall <= 60 else 'NOT met'}" if threads == 2 else ""
+        print(f"DynaBARN protocol {n} runs, {threads} thread(s): {wall:.1f} s wall, {cpu:.1f} s CPU, "
+              f"{n / wall:.1f} runs/s; Avg Success {res.summary['Avg Success']:.3f}{target}", flush=True)
+        if reference:
+            t0, c0 = time.perf_counter(), time.process_time()
+            ref = barn.evaluate(fis, worlds="test", runs=runs, threads=threads, progress=False, **options)
+            bwall, bcpu = time.perf_counter() - t0, time.process_time() - c0
+            m = 50 * runs
+            print(f"  reference: BARN protocol {m} runs, {threads} thread(s): {bwall:.1f} s wall, "
+                  f"{bcpu:.1f} s CPU, {m / bwall:.1f} runs/s (Avg Success {ref.summary['Avg Success']:.3f}); "
+                  f"DynaBARN / BARN seconds per run = {(wall / n) / (bwall / m):.2f}", flush=True)
 
 
 def main() -> None:
@@ -77,11 +100,13 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=10)
     ap.add_argument("--controller", default="tuned")
     ap.add_argument("--positions-only", action="store_true")
+    ap.add_argument("--no-reference", action="store_true", help="skip BARN's protocol (the reference)")
     a = ap.parse_args()
-    print(f"load {os.getloadavg()[0]:.2f}, {os.cpu_count()} CPUs")
+    print(f"load {os.getloadavg()[0]:.2f} (1-min average), {os.cpu_count()} CPUs", flush=True)
     bench_positions()
     if not a.positions_only:
-        bench_protocol(a.controller, a.runs)
+        bench_protocol(a.controller, a.runs, reference=not a.no_reference)
+    print(f"load {os.getloadavg()[0]:.2f} (1-min average) at the end")
 
 
 if __name__ == "__main__":
