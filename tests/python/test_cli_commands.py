@@ -139,8 +139,9 @@ def test_reproduce_all_quick_profile(tmp_path):
     the README runs it: progress bars on."""
     out = tmp_path / "all"
     assert main(["reproduce", "all", "--profile", "quick", "--out", str(out)]) == 0
-    for part in ("benchmarks", "fuzzy", "sim", "static", "dynamic"):
+    for part in ("benchmarks", "fuzzy", "sim", "static", "dynamic", "dynabarn"):
         assert (out / part).is_dir() and any((out / part).iterdir()), part
+    assert "DynaBARN" in (out / "report.md").read_text()
     _check_part(out, "static", EXPECTED_STATIC)
     _check_part(out, "dynamic", EXPECTED_DYNAMIC)
     for f in _linked_files(out / "report.md"):

@@ -93,19 +93,19 @@ def wilcoxon_over_worlds(a: Sequence[float], b: Sequence[float], alpha: float = 
     defined and the verdict is "no difference"."""
     from scipy.stats import wilcoxon
 
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    if a.shape != b.shape or a.ndim != 1 or a.size == 0:
-        raise ValueError(f"wilcoxon_over_worlds: two equal-length 1-D sequences, got {a.shape} and {b.shape}")
-    d = a - b
-    out = {"n": int(a.size), "higher": int(np.sum(d > 0)), "equal": int(np.sum(d == 0)),
-           "lower": int(np.sum(d < 0)), "mean_a": float(a.mean()), "mean_b": float(b.mean()),
+    x, y = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if x.shape != y.shape or x.ndim != 1 or x.size == 0:
+        raise ValueError(f"wilcoxon_over_worlds: two equal-length 1-D sequences, got {x.shape} and {y.shape}")
+    d = x - y
+    out = {"n": int(x.size), "higher": int(np.sum(d > 0)), "equal": int(np.sum(d == 0)),
+           "lower": int(np.sum(d < 0)), "mean_a": float(x.mean()), "mean_b": float(y.mean()),
            "mean_difference": float(d.mean()), "alpha": alpha}
     if not np.any(d != 0):
         return {**out, "statistic": math.nan, "pvalue": 1.0, "pvalue_greater": 1.0, "pvalue_less": 1.0,
                 "verdict": "no difference"}
-    two = wilcoxon(a, b, zero_method="wilcox", alternative="two-sided")
-    greater = wilcoxon(a, b, zero_method="wilcox", alternative="greater")
-    less = wilcoxon(a, b, zero_method="wilcox", alternative="less")
+    two = wilcoxon(x, y, zero_method="wilcox", alternative="two-sided")
+    greater = wilcoxon(x, y, zero_method="wilcox", alternative="greater")
+    less = wilcoxon(x, y, zero_method="wilcox", alternative="less")
     verdict = ("a better" if greater.pvalue < alpha else
                "b better" if less.pvalue < alpha else "no significant difference")
     return {**out, "statistic": float(two.statistic), "pvalue": float(two.pvalue),
