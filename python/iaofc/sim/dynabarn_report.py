@@ -96,6 +96,8 @@ def plot_by_difficulty(result: Any) -> Any:
         bars = a1.bar(x, h, bottom=bottom, color=color, label=key.removeprefix("Avg ").lower(), width=0.6)
         if key == "Avg Success":
             for b, v in zip(bars, h):
+                if v < 0.08:  # no room inside the bar
+                    continue
                 a1.annotate(f"{v:.0%}", (b.get_x() + b.get_width() / 2, v / 2), ha="center", va="center",
                             fontsize=8, color="white")
         bottom += h
