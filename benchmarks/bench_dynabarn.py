@@ -13,7 +13,7 @@
 Targets (issue 24, item 8): an obstacle position <= 50 ns; the 600-run protocol <= 60 s wall on
 2 cores. The machine's load is printed before and after (others may share it).
 
-    python benchmarks/bench_dynabarn.py [--runs 10] [--controller tuned] [--positions-only] [--no-reference]
+    python benchmarks/bench_dynabarn.py [--runs 10] [--controller tuned] [--positions-only] [--no-reference] [--threads 1,2]
 """
 from __future__ import annotations
 
@@ -72,13 +72,13 @@ def bench_positions(n: int = 1_000_000) -> None:
           f"(wall), {'met' if ns_cpu <= 50 else 'NOT met'} (CPU)")
 
 
-def bench_protocol(controller: str, runs: int, reference: bool = True) -> None:
+def bench_protocol(controller: str, runs: int, reference: bool = True, thread_counts: tuple = (1, 2)) -> None:
     from iaofc.sim import barn
 
     fis = barn.controller(controller)
     options = barn.tuned_options() if controller == "tuned" else {}
     n = 60 * runs
-    for threads in (1, 2):
+    for threads in thread_counts:
         t0, c0 = time.perf_counter(), time.process_time()
         res = dynabarn.evaluate(fis, worlds="all", runs=runs, threads=threads, progress=False, **options)
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
@@ -101,11 +101,13 @@ def main() -> None:
     ap.add_argument("--controller", default="tuned")
     ap.add_argument("--positions-only", action="store_true")
     ap.add_argument("--no-reference", action="store_true", help="skip BARN's protocol (the reference)")
+    ap.add_argument("--threads", default="1,2", help="thread counts of the protocol runs (default: 1,2)")
     a = ap.parse_args()
     print(f"load {os.getloadavg()[0]:.2f} (1-min average), {os.cpu_count()} CPUs", flush=True)
     bench_positions()
     if not a.positions_only:
-        bench_protocol(a.controller, a.runs, reference=not a.no_reference)
+        bench_protocol(a.controller, a.runs, reference=not a.no_reference,
+                       thread_counts=tuple(int(t) for t in a.threads.split(",")))
     print(f"load {os.getloadavg()[0]:.2f} (1-min average) at the end")
 
 
