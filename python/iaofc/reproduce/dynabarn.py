@@ -60,7 +60,8 @@ PROFILES = {
     "paper": DynaBarnProfile("paper", pop_size=12, max_iter=12, tune_worlds=30, tune_runs=1, test_runs=10),
 }
 #: The paper profile's measured duration (docs/dynabarn.md).
-PAPER_TIME = "not yet measured"
+PAPER_TIME = ("1084 s wall, 343 s CPU, on 2 cores shared with other builds (load about 10; measured "
+              "2026-12-23): a few minutes on 2 quiet cores")
 
 
 def controller_names() -> list[str]:
