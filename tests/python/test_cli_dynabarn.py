@@ -244,3 +244,7 @@ def test_dynabarn_env_is_registered_on_the_generated_train_worlds():
     assert vec.reset(seed=0)[0].shape == (2, 6)
     with pytest.raises(TypeError, match="map_or_maps"):
         gym.make("iaofc/DynaBARN-v0", map_or_maps="static-simple")
+    with pytest.raises(ValueError, match="train_worlds"):
+        gym.make("iaofc/DynaBARN-v0", train_worlds=0)
+    with pytest.raises(ValueError, match="train_seed"):
+        gym.make("iaofc/DynaBARN-v0", train_seed=-1)

@@ -450,7 +450,12 @@ def _dynabarn_kwargs(kwargs: dict) -> dict:
         raise TypeError(f"iaofc/DynaBARN-v0 fixes {', '.join(sorted(bad))} (choose the train worlds with "
                         "train_worlds=N and train_seed=S)")
     kw = dict(kwargs)
-    maps = dynabarn_train_worlds(kw.pop("train_worlds", 60), kw.pop("train_seed", 0))
+    n, seed = kw.pop("train_worlds", 60), kw.pop("train_seed", 0)
+    if isinstance(n, bool) or not is_int(n) or not 1 <= int(n) <= 2**20:
+        raise ValueError(f"train_worlds: expected an integer in [1, 2**20], got {n!r}")
+    if isinstance(seed, bool) or not is_int(seed) or not 0 <= int(seed) < 2**43:
+        raise ValueError(f"train_seed: expected an integer in [0, 2**43), got {seed!r}")
+    maps = dynabarn_train_worlds(int(n), int(seed))
     # The protocol's success radius (1 m) unless given; the episode's time limit is max_steps.
     kw.setdefault("goal_tolerance", dynabarn.SUCCESS_RADIUS)
     return dict(kw, map_or_maps=maps, robot="jackal", guidance="path", sensor=kw.get("sensor", "laser"))
