@@ -47,6 +47,9 @@ def test_easiest_and_hardest_and_the_figures():
     assert easy == [12, 0] and hard == [18, 6]  # ties (metric 0) broken by success, then index
     fig = barn_report.plot_per_world(res)
     assert len(fig.axes) == 2 and len(fig.axes[1].lines[0].get_xdata()) == 5
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)  # test_cli_report_sets checks that no figure is left open
 
 
 @pytest.mark.parametrize("argv, msg", [

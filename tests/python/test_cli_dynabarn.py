@@ -9,6 +9,7 @@ import math
 import warnings
 
 import matplotlib
+import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from scipy.stats import wilcoxon
@@ -73,6 +74,7 @@ def test_without_matplotlib_the_data_files_are_written_and_one_line_names_the_ex
 
 def test_the_figures_are_figures_and_draw_the_obstacles_loops(small_result):
     fig = dynabarn_report.plot_by_difficulty(small_result)
+    plt.close(fig)  # (later tests check that reports leave no figure open)
     bars = fig.axes[1].patches  # the metric panel: all, easy, medium, hard
     assert [b.get_height() for b in bars] == pytest.approx(
         [small_result.summary["Avg Metric"]] + [small_result.by_difficulty[d]["Avg Metric"]
@@ -81,6 +83,7 @@ def test_the_figures_are_figures_and_draw_the_obstacles_loops(small_result):
     assert ep.outcome == small_result.runs[-1]["outcome"] and ep.phase == small_result.runs[-1]["phase"]
     m = dynabarn.world(45)
     fig = dynabarn_report.plot_montage([(m, ep, "hard")])
+    plt.close(fig)
     assert isinstance(fig, matplotlib.figure.Figure)
     # every obstacle's loop is drawn (red) and passes through that obstacle's keyframes
     loops = dynabarn_report.obstacle_loops(m, samples=400)
