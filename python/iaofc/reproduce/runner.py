@@ -4,7 +4,8 @@ Each part writes into its own sub-folder of the output folder (benchmarks/, fuzz
 static/, dynamic/); ``report.md`` at the top links every file produced. The parts are the
 optimizer benchmarks (Section V.A, ``iaofc.reproduce.benchmarks``), the fuzzy controller's
 figures (``iaofc.reproduce.controller``), the simulator's maps and baselines (``iaofc.reproduce.navigation``), and
-the path-planning experiments (Section V.B, :mod:`iaofc.reproduce.paths`).
+the path-planning experiments (Section V.B, :mod:`iaofc.reproduce.paths`), and the dynamic
+comparison on DynaBARN (:mod:`iaofc.reproduce.dynabarn`).
 """
 from __future__ import annotations
 
@@ -139,7 +140,8 @@ def summary_section(out: Path, names: Any, profile: str) -> str:
             p = "n/a" if w["statistic"] is None or w["statistic"] != w["statistic"] else f"{w['pvalue']:.3g}"
             rows.append([f"DynaBARN, 60 dynamic worlds ({s['profile']['pop_size']} x {s['profile']['max_iter']}, "
                          f"{s['profile']['test_runs']} run(s) per world)",
-                         "IAO's tuned controller beats AO's among moving obstacles", "– (the paper's own map)",
+                         "IAO's tuned controller beats AO's among moving obstacles",
+                         "– (the paper used its own dynamic map, not DynaBARN)",
                          f"mean metric IAO {w['mean_a']:.4f}, AO {w['mean_b']:.4f}; Wilcoxon p = {p} "
                          f"({w['verdict'].replace('a better', 'IAO better').replace('b better', 'AO better')})",
                          _verdict(ok, profile, "IAO better here" if ok else "IAO not better here")])
