@@ -174,8 +174,11 @@ def _parser() -> argparse.ArgumentParser:
                    help="which worlds (default: the 50 test worlds)")
     n.add_argument("--runs", type=int, default=10, help="runs per world (default: 10)")
     n.add_argument("--seed", type=int, default=0, help="protocol seed (sensor noise of the runs)")
-    n.add_argument("--robot", default="jackal", help="robot preset (default: jackal)")
-    n.add_argument("--guidance", default="path", choices=("path", "goal"), help="global guidance")
+    n.add_argument("--robot", default=None,
+                   help="robot preset (default: jackal_challenge, the Jackal as the challenge runs it)")
+    n.add_argument("--guidance", default=None, choices=("costmap", "path", "goal"),
+                   help="global guidance (default: costmap, sensed from the laser; path: the true map's "
+                        "path, a known-map result)")
     n.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE", dest="set_options",
                    help="an episode option on top of the preset (repeatable), e.g. --set v_max=1.5 "
                         "--set path_inflation=0.8; `iaofc reproduce barn` writes the ones it used")
@@ -193,8 +196,10 @@ def _parser() -> argparse.ArgumentParser:
     d.add_argument("--runs", type=int, default=10, help="runs per world (default: 10)")
     d.add_argument("--seed", type=int, default=0,
                    help="protocol seed (the runs' sensor noise and obstacle phase)")
-    d.add_argument("--robot", default="jackal", help="robot preset (default: jackal)")
-    d.add_argument("--guidance", default="path", choices=("path", "goal"), help="global guidance")
+    d.add_argument("--robot", default=None, help="robot preset (default: dynabarn.evaluate's, jackal)")
+    d.add_argument("--guidance", default=None, choices=("costmap", "path", "goal"),
+                   help="global guidance (default: the BARN protocol's, costmap; path: the true map's "
+                        "path, a known-map result)")
     d.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE", dest="set_options",
                    help="an episode option on top of the preset (repeatable), e.g. --set v_max=1.5 "
                         "--set phase=0 (one fixed obstacle phase for every run)")
@@ -414,14 +419,19 @@ def _cmd_barn(a: argparse.Namespace) -> int:
         raise UserError(f"--runs must be >= 1, got {a.runs}")
     _check_controller(a.controller, "barn")
     controller = barn.controller(a.controller)
-    robot = None if a.robot.lower() == "none" else a.robot
     extra = _parse_set_options(a.set_options)
-    if a.controller == "tuned":  # the options it is reported with, under any --set
-        extra = {**barn.tuned_options(), **extra}
+    if a.controller in barn.TUNED_CONTROLLERS:  # the options it is reported with, under any --set
+        extra = {**barn.tuned_options(a.controller), **extra}
+    # The conditions: --robot / --guidance, else the tuned controller's, else the challenge's.
+    robot = a.robot if a.robot is not None else extra.pop("robot", barn.DEFAULT_ROBOT)
+    guidance = a.guidance if a.guidance is not None else extra.pop("guidance", barn.DEFAULT_GUIDANCE)
+    extra.pop("robot", None)
+    extra.pop("guidance", None)
+    robot = None if isinstance(robot, str) and robot.lower() == "none" else robot
     barn_report.check_out(a.out)  # before the protocol: a bad --out must not cost the run
     try:
         res = barn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
-                            guidance=a.guidance, threads=a.threads, progress=not a.no_progress,
+                            guidance=guidance, threads=a.threads, progress=not a.no_progress,
                             root=a.root, **extra)
     except TypeError as e:  # an unknown option name
         raise UserError(f"--set: {e}") from None
@@ -441,6 +451,9 @@ def _cmd_barn(a: argparse.Namespace) -> int:
     return 0
 
 
+_DYNABARN_DEFAULT = object()  # "no robot given": dynabarn.evaluate's own default
+
+
 def _cmd_dynabarn(a: argparse.Namespace) -> int:
     from .sim import barn, dynabarn, dynabarn_report
 
@@ -458,18 +471,27 @@ def _cmd_dynabarn(a: argparse.Namespace) -> int:
         raise UserError(f"--threads must be between 1 and {_max_threads()}, got {a.threads}")
     _check_controller(a.controller, "dynabarn")  # the same names as `iaofc barn`
     controller = barn.controller(a.controller)
-    robot = None if a.robot.lower() == "none" else a.robot
     extra = _parse_set_options(a.set_options)
     note = None
-    if a.controller == "tuned":  # the options it is reported with, under any --set
-        extra = {**barn.tuned_options(), **extra}
-        note = ("Controller `tuned`: the shipped Table 1 controller tuned by IAO on BARN's static train "
-                "worlds (docs/barn.md), run with the options it was reported with; it was not tuned on "
-                "DynaBARN (`iaofc reproduce dynabarn` tunes on generated DynaBARN train worlds).")
+    if a.controller in barn.TUNED_CONTROLLERS:  # the options it is reported with, under any --set
+        extra = {**barn.tuned_options(a.controller), **extra}
+        note = (f"Controller `{a.controller}`: a shipped controller tuned on BARN's static train worlds "
+                "(docs/barn.md), run with the options it was reported with; it was not tuned on DynaBARN "
+                "(`iaofc reproduce dynabarn` tunes on generated DynaBARN train worlds).")
+    # The conditions: --robot / --guidance, else the tuned controller's, else dynabarn.evaluate's.
+    robot = a.robot if a.robot is not None else extra.pop("robot", _DYNABARN_DEFAULT)
+    guidance = a.guidance if a.guidance is not None else extra.pop("guidance", None)
+    extra.pop("robot", None)
+    extra.pop("guidance", None)
+    robot = None if isinstance(robot, str) and robot.lower() == "none" else robot
+    if robot is _DYNABARN_DEFAULT:
+        import inspect
+
+        robot = inspect.signature(dynabarn.evaluate).parameters["robot"].default
     dynabarn_report.check_out(a.out)  # before the protocol: a bad --out must not cost the run
     try:
         res = dynabarn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
-                                guidance=a.guidance, threads=a.threads, progress=not a.no_progress, **extra)
+                                guidance=guidance, threads=a.threads, progress=not a.no_progress, **extra)
     except TypeError as e:  # an unknown option name
         raise UserError(f"--set: {e}") from None
     except ValueError as e:

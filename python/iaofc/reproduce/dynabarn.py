@@ -72,6 +72,17 @@ def controller_names() -> list[str]:
     return [*ORDER, *(n for n in OPTIONAL if n in CONTROLLERS)]
 
 
+def conditions() -> tuple[Any, Any]:
+    """(robot, guidance) of every episode of this part, tuning and test alike:
+    :func:`iaofc.sim.dynabarn.evaluate`'s defaults (its robot; BARN's protocol guidance)."""
+    import inspect
+
+    from ..sim import barn, dynabarn
+
+    robot = inspect.signature(dynabarn.evaluate).parameters["robot"].default
+    return robot, inspect.signature(barn.evaluate).parameters["guidance"].default
+
+
 def tune_on_dynabarn(method: str, profile: DynaBarnProfile, progress: bool = True) -> Any:
     """Tune the Table 1 controller with ``method`` on ``profile.tune_worlds`` generated train
     worlds with the protocol's episodes (no noise) and the ``"barn"`` cost; returns the TuneResult."""
@@ -79,7 +90,8 @@ def tune_on_dynabarn(method: str, profile: DynaBarnProfile, progress: bool = Tru
     from ..fuzzy import paper_controller
     from ..sim import barn, dynabarn
 
-    kw = barn.protocol_options(**{**OPTIONS, **TUNE_OPTIONS})
+    robot, guidance = conditions()
+    kw = barn.protocol_options(robot, guidance, **{**OPTIONS, **TUNE_OPTIONS})
     return iaofc.tune(paper_controller(1), dynabarn.train_worlds(profile.tune_worlds, seed=0), method=method,
                       pop_size=profile.pop_size, max_iter=profile.max_iter, seed=0, progress=progress,
                       episode_seeds=profile.tune_runs, search_radius=profile.radius, cost="barn", **kw)
@@ -150,11 +162,13 @@ def run(out: str | Path, profile: str | DynaBarnProfile = "quick", progress: boo
     from ..sim.controllers import CONTROLLERS
 
     names = controller_names()
+    robot, guidance = conditions()
     skipped = [n for n in OPTIONAL if n not in CONTROLLERS]
     results = []
     for name in names:
         c = tuned[name] if name in tuned else barn.controller(name)
-        res = dynabarn.evaluate(c, worlds=p.test_worlds, runs=p.test_runs, seed=0, progress=progress, **OPTIONS)
+        res = dynabarn.evaluate(c, worlds=p.test_worlds, runs=p.test_runs, seed=0, progress=progress,
+                                robot=robot, guidance=guidance, **OPTIONS)
         results.append((name, res))
     t_total = time.perf_counter() - t0
 
@@ -184,9 +198,9 @@ def run(out: str | Path, profile: str | DynaBarnProfile = "quick", progress: boo
              f"worlds ({', '.join(w.name for w in train)}; never on the 60 DynaBARN worlds) with the "
              f"`barn` cost, {p.tune_runs} episode seed(s) per world (each its own obstacle phase), no "
              f"sensor noise. Every controller then ran DynaBARN's protocol on the 60 worlds x {p.test_runs} "
-             f"run(s) (protocol seed 0; `dynabarn.evaluate`'s defaults: Jackal, laser, path guidance, "
-             f"the protocol's noise) with the options {OPTIONS} (chosen on BARN's train worlds). "
-             f"Tuning {t_tune:.0f} s, total {t_total:.0f} s.")
+             f"run(s) (protocol seed 0; `dynabarn.evaluate`'s defaults: robot {robot!r}, guidance "
+             f"{guidance!r}, the protocol's noise) with the options {OPTIONS} (chosen on BARN's train "
+             f"worlds). Conditions: {results[0][1].conditions()}. Tuning {t_tune:.0f} s, total {t_total:.0f} s.")
     if p.name == "quick":
         rep.text("**The quick profile is a smoke test**: its tuning budget (population "
                  f"{p.pop_size} x {p.max_iter} iterations on {p.tune_worlds} worlds) and one run per world "

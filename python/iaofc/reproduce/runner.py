@@ -35,13 +35,15 @@ DESCRIPTIONS = {
     "dynamic": "Section V.B, dynamic environment: tuning, Tables 7 and 9, Figures 17, 19.",
     "barn": "Beyond the paper: the Table 1 controller tuned (IAO, AO) on BARN's train worlds and every "
             "controller on the 50 test worlds beside the published DWA (docs/barn.md).",
+    "barn_table": "Beyond the paper: the shipped controllers (tuned, baselines, the known-map one labelled) on "
+                  "BARN's 50 test worlds under the challenge's conditions, no tuning (docs/barn.md).",
     "dynabarn": "The paper's dynamic comparison on DynaBARN: Table 1 tuned by IAO and by AO on generated "
                 "train worlds, every controller on the 60 dynamic worlds, IAO vs AO by the Wilcoxon test "
                 "(docs/dynabarn.md).",
 }
 PART_ORDER = {"benchmarks": ("benchmarks",), "static": ("static",), "dynamic": ("dynamic",),
               "barn": ("barn",), "dynabarn": ("dynabarn",),
-              "all": ("fuzzy", "sim", "benchmarks", "static", "dynamic", "dynabarn")}
+              "all": ("fuzzy", "sim", "benchmarks", "static", "dynamic", "barn_table", "dynabarn")}
 
 
 def _call(fn: Callable[..., Any], out: Path, **kw: Any) -> Any:
@@ -62,7 +64,7 @@ def run_part(name: str, out: Path, profile: str, executor: Any, progress: bool) 
         return paths.run(name, out, profile=profile, executor=executor, progress=progress)
     module = {"benchmarks": "iaofc.reproduce.benchmarks", "fuzzy": "iaofc.reproduce.controller",
               "sim": "iaofc.reproduce.navigation", "barn": "iaofc.reproduce.barn",
-              "dynabarn": "iaofc.reproduce.dynabarn"}[name]
+              "barn_table": "iaofc.reproduce.barn_table", "dynabarn": "iaofc.reproduce.dynabarn"}[name]
     try:
         mod = importlib.import_module(module)
     except ModuleNotFoundError as exc:
@@ -132,6 +134,11 @@ def summary_section(out: Path, names: Any, profile: str) -> str:
             continue
         if s is None:
             rows.append([name, "–", "–", "not produced", "–"])
+            continue
+        if name == "barn_table":
+            from .barn_table import summary_row
+
+            rows.append(summary_row(s))
             continue
         if name == "dynabarn":
             w = s["wilcoxon"]

@@ -332,6 +332,8 @@ def _markdown(result: Any, controller_note: str | None, montage: list | None, gi
         f"{result['seed']}), robot {result.get('robot')!r}, guidance {result.get('guidance')!r}; "
         f"episode options: {opts}. Wall time: {result['wall_time']:.1f} s running the episodes.",
         "",
+        f"Conditions: {result.conditions()}.",
+        "",
     ]
     if controller_note:
         lines += [controller_note, ""]
