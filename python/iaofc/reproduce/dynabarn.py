@@ -200,7 +200,8 @@ def run(out: str | Path, profile: str | DynaBarnProfile = "quick", progress: boo
              f"sensor noise. Every controller then ran DynaBARN's protocol on the 60 worlds x {p.test_runs} "
              f"run(s) (protocol seed 0; `dynabarn.evaluate`'s defaults: robot {robot!r}, guidance "
              f"{guidance!r}, the protocol's noise) with the options {OPTIONS} (chosen on BARN's train "
-             f"worlds). Conditions: {results[0][1].conditions()}. Tuning {t_tune:.0f} s, total {t_total:.0f} s.")
+             f"worlds). Conditions: {barn.conditions(results[0][1].options)}. Tuning {t_tune:.0f} s, "
+             f"total {t_total:.0f} s.")
     if p.name == "quick":
         rep.text("**The quick profile is a smoke test**: its tuning budget (population "
                  f"{p.pop_size} x {p.max_iter} iterations on {p.tune_worlds} worlds) and one run per world "

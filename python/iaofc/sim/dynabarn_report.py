@@ -11,7 +11,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from .._io import atomic_savefig, atomic_write_bytes, atomic_write_text
-from . import dynabarn
+from . import barn, dynabarn
 
 __all__ = ["plot_by_difficulty", "obstacle_loops", "montage_choice", "gif_choice", "traced_runs",
            "plot_run", "plot_montage", "animate_run", "write_report", "check_out", "can_plot",
@@ -332,7 +332,7 @@ def _markdown(result: Any, controller_note: str | None, montage: list | None, gi
         f"{result['seed']}), robot {result.get('robot')!r}, guidance {result.get('guidance')!r}; "
         f"episode options: {opts}. Wall time: {result['wall_time']:.1f} s running the episodes.",
         "",
-        f"Conditions: {result.conditions()}.",
+        f"Conditions: {barn.conditions(result['options'])}.",
         "",
     ]
     if controller_note:
