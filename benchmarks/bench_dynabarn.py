@@ -72,11 +72,18 @@ def bench_positions(n: int = 1_000_000) -> None:
           f"(wall), {'met' if ns_cpu <= 50 else 'NOT met'} (CPU)")
 
 
-def bench_protocol(controller: str, runs: int, reference: bool = True, thread_counts: tuple = (1, 2)) -> None:
+def bench_protocol(controller: str, runs: int, reference: bool = True, thread_counts: tuple = (1, 2),
+                   guidance: str | None = None) -> None:
     from iaofc.sim import barn
 
     fis = barn.controller(controller)
-    options = barn.tuned_options() if controller == "tuned" else {}
+    options = barn.tuned_options(controller) if controller in barn.TUNED_CONTROLLERS else {}
+    if guidance is None and "path_inflation" in options:
+        guidance = "path"  # options of the known map's planner (the shipped file's, as reported)
+    if guidance is not None:
+        options["guidance"] = guidance
+    print(f"controller {controller!r}, options {options}"
+          + (" (guidance 'path': KNOWN MAP)" if options.get("guidance") == "path" else ""), flush=True)
     n = 60 * runs
     for threads in thread_counts:
         t0, c0 = time.perf_counter(), time.process_time()
@@ -102,12 +109,14 @@ def main() -> None:
     ap.add_argument("--positions-only", action="store_true")
     ap.add_argument("--no-reference", action="store_true", help="skip BARN's protocol (the reference)")
     ap.add_argument("--threads", default="1,2", help="thread counts of the protocol runs (default: 1,2)")
+    ap.add_argument("--guidance", default=None,
+                    help="the protocol's guidance (default: the protocol's; 'path' when the tuned options need it)")
     a = ap.parse_args()
     print(f"load {os.getloadavg()[0]:.2f} (1-min average), {os.cpu_count()} CPUs", flush=True)
     bench_positions()
     if not a.positions_only:
         bench_protocol(a.controller, a.runs, reference=not a.no_reference,
-                       thread_counts=tuple(int(t) for t in a.threads.split(",")))
+                       thread_counts=tuple(int(t) for t in a.threads.split(",")), guidance=a.guidance)
     print(f"load {os.getloadavg()[0]:.2f} (1-min average) at the end")
 
 
