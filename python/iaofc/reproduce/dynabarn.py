@@ -60,8 +60,9 @@ PROFILES = {
     "paper": DynaBarnProfile("paper", pop_size=12, max_iter=12, tune_worlds=30, tune_runs=1, test_runs=10),
 }
 #: The paper profile's measured duration (docs/dynabarn.md).
-PAPER_TIME = ("1084 s wall, 343 s CPU, on 2 cores shared with other builds (load about 10; measured "
-              "2026-12-23): a few minutes on 2 quiet cores")
+PAPER_TIME = ("with the known map's path guidance 1084 s wall, 343 s CPU, on 2 shared cores (load "
+              "about 10; 2026-12-23); with the default costmap guidance much longer: IAO's tuning alone "
+              "had not finished after 1050 s of CPU (20 min wall at load 5), docs/dynabarn.md")
 
 
 def controller_names() -> list[str]:
