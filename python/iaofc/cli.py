@@ -106,7 +106,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="quick (default): about a minute on 2 cores, a smoke test whose tiny "
                         "tuning budget cannot rank the algorithms; paper: the paper's budgets, "
                         "about 12 minutes for 'all' on 2 cores (688 s measured before the dynabarn part "
-                        "joined it; that part adds about 343 s of CPU)")
+                        "joined it; that part adds more, docs/dynabarn.md)")
     r.add_argument("--out", default="iaofc-report", help="output folder (default: iaofc-report)")
     r.add_argument("--workers", type=int, default=None, metavar="N",
                    help="run independent tuning runs in N spawned processes (default: in this "

@@ -23,8 +23,9 @@ from .report import markdown_table, write_index
 #: The paper profile's measured duration, quoted by the summary and the command's help.
 PAPER_PROFILE_TIME = ("688 s for `iaofc reproduce all --profile paper` on 2 cores (measured "
                       "2026-12-15 at low priority beside other builds; docs/tuning.md), before the "
-                      "dynabarn part joined it; that part's paper profile adds 343 s of CPU (1084 s "
-                      "wall on 2 heavily shared cores, docs/dynabarn.md)")
+                      "dynabarn part joined it; that part's paper profile added 343 s of CPU with path "
+                      "guidance and takes far longer with the costmap default (not measured to the end; "
+                      "docs/dynabarn.md)")
 
 DESCRIPTIONS = {
     "benchmarks": "Section V.A: IAO and the comparison algorithms on F1–F23 (Tables 4–6, Figures 10–12).",
