@@ -17,7 +17,7 @@ from typing import Sequence
 from . import __version__
 from ._optional import MissingExtra
 
-PARTS = ("benchmarks", "static", "dynamic", "barn", "all")
+PARTS = ("benchmarks", "static", "dynamic", "barn", "dynabarn", "all")
 def _max_threads() -> int:
     """The native thread-count bound (core::kMaxThreads), read when a command needs it."""
     from ._core.fuzzy import MAX_BATCH_THREADS
@@ -42,7 +42,7 @@ def controller_names(command: str) -> tuple[str, ...]:
     """The names ``iaofc COMMAND --controller`` accepts besides a ``.fis`` file: the one list
     its messages and checks use (barn: :data:`iaofc.sim.barn.CONTROLLERS`; run and tune: the
     fuzzy presets of :data:`iaofc._controllers.PRESETS`)."""
-    if command == "barn":
+    if command in ("barn", "dynabarn"):
         from .sim.barn import CONTROLLERS
 
         return tuple(CONTROLLERS)
@@ -56,7 +56,7 @@ def _check_controller(spec: str, command: str) -> None:
     with the names it accepts (before any work)."""
     names = controller_names(command)
     # run and tune read presets in any case (iaofc._controllers); barn's names are exact.
-    if (spec if command == "barn" else spec.lower()) in names or Path(spec).exists():
+    if (spec if command in ("barn", "dynabarn") else spec.lower()) in names or Path(spec).exists():
         return
     msg = (f"--controller {spec!r}: no such file; `iaofc {command}` accepts "
            f"{', '.join(names)} or a .fis file")
@@ -100,11 +100,13 @@ def _parser() -> argparse.ArgumentParser:
     map_names = ", ".join(_builtin_map_names())
 
     r = sub.add_parser("reproduce", help="reproduce the paper's experiments into a folder")
-    r.add_argument("part", choices=PARTS, help="benchmarks (Sec. V.A), static / dynamic (Sec. V.B), barn (BARN), or all")
+    r.add_argument("part", choices=PARTS, help="benchmarks (Sec. V.A), static / dynamic (Sec. V.B), barn (BARN), "
+                                               "dynabarn (DynaBARN, the dynamic comparison), or all")
     r.add_argument("--profile", choices=("quick", "paper"), default="quick",
                    help="quick (default): about a minute on 2 cores, a smoke test whose tiny "
                         "tuning budget cannot rank the algorithms; paper: the paper's budgets, "
-                        "about 12 minutes for 'all' on 2 cores (688 s measured)")
+                        "about 12 minutes for 'all' on 2 cores (688 s measured before the dynabarn part "
+                        "joined it; that part adds more, docs/dynabarn.md)")
     r.add_argument("--out", default="iaofc-report", help="output folder (default: iaofc-report)")
     r.add_argument("--workers", type=int, default=None, metavar="N",
                    help="run independent tuning runs in N spawned processes (default: in this "
@@ -185,6 +187,26 @@ def _parser() -> argparse.ArgumentParser:
     n.add_argument("--out", default="iaofc-barn", metavar="DIR", help="output folder (default: iaofc-barn)")
     n.add_argument("--no-progress", action="store_true", help="no progress bar")
 
+    d = sub.add_parser("dynabarn", help="run the DynaBARN protocol (60 dynamic worlds) and write a report")
+    d.add_argument("--controller", default="table1", metavar="{table1,type1,dwa,apf,tuned,PATH.fis}",
+                   help="the controller (default: the paper's Table 1; tuned: the shipped controller tuned on "
+                        "BARN's static train worlds, run with the options it was reported with)")
+    d.add_argument("--worlds", default="all", metavar="all|easy|medium|hard|I,J,...",
+                   help="which worlds (default: all 60; easy 0-19, medium 20-39, hard 40-59)")
+    d.add_argument("--runs", type=int, default=10, help="runs per world (default: 10)")
+    d.add_argument("--seed", type=int, default=0,
+                   help="protocol seed (the runs' sensor noise and obstacle phase)")
+    d.add_argument("--robot", default=None, help="robot preset (default: dynabarn.evaluate's, jackal)")
+    d.add_argument("--guidance", default=None, choices=("costmap", "path", "goal"),
+                   help="global guidance (default: the BARN protocol's, costmap; path: the true map's "
+                        "path, a known-map result)")
+    d.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE", dest="set_options",
+                   help="an episode option on top of the preset (repeatable), e.g. --set v_max=1.5 "
+                        "--set phase=0 (one fixed obstacle phase for every run)")
+    d.add_argument("--threads", type=int, default=None, help="OpenMP threads (default: all cores)")
+    d.add_argument("--out", default="iaofc-dynabarn", metavar="DIR", help="output folder (default: iaofc-dynabarn)")
+    d.add_argument("--no-progress", action="store_true", help="no progress bar")
+
     e = sub.add_parser("export-c", help="write a .fis controller as dependency-free C99 (<name>.h, <name>.c)")
     e.add_argument("fis", metavar="FILE.fis", help="the controller")
     e.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
@@ -198,7 +220,7 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--dir", default=None,
                    help="benchmarks folder (default: benchmarks/ of the iaofc source checkout "
                         "containing the current directory)")
-    p.subcommands = {"reproduce": r, "tune": t, "run": u, "barn": n, "bench": b}
+    p.subcommands = {"reproduce": r, "tune": t, "run": u, "barn": n, "dynabarn": d, "bench": b}
     return p
 
 
@@ -429,6 +451,64 @@ def _cmd_barn(a: argparse.Namespace) -> int:
     return 0
 
 
+_DYNABARN_DEFAULT = object()  # "no robot given": dynabarn.evaluate's own default
+
+
+def _cmd_dynabarn(a: argparse.Namespace) -> int:
+    from .sim import barn, dynabarn, dynabarn_report
+
+    if a.worlds in ("all", *dynabarn.DIFFICULTIES):
+        worlds: object = a.worlds
+    else:
+        try:
+            worlds = [int(w) for w in a.worlds.split(",") if w.strip()]
+        except ValueError:
+            raise UserError(f"--worlds: expected all, easy, medium, hard or indices like 0,20,40, "
+                            f"got {a.worlds!r}") from None
+    if a.runs < 1:
+        raise UserError(f"--runs must be >= 1, got {a.runs}")
+    if a.threads is not None and not 1 <= a.threads <= _max_threads():
+        raise UserError(f"--threads must be between 1 and {_max_threads()}, got {a.threads}")
+    _check_controller(a.controller, "dynabarn")  # the same names as `iaofc barn`
+    controller = barn.controller(a.controller)
+    extra = _parse_set_options(a.set_options)
+    note = None
+    if a.controller in barn.TUNED_CONTROLLERS:  # the options it is reported with, under any --set
+        extra = {**barn.tuned_options(a.controller), **extra}
+        note = (f"Controller `{a.controller}`: a shipped controller tuned on BARN's static train worlds "
+                "(docs/barn.md), run with the options it was reported with; it was not tuned on DynaBARN "
+                "(`iaofc reproduce dynabarn` tunes on generated DynaBARN train worlds).")
+    # The conditions: --robot / --guidance, else the tuned controller's, else dynabarn.evaluate's.
+    robot = a.robot if a.robot is not None else extra.pop("robot", _DYNABARN_DEFAULT)
+    guidance = a.guidance if a.guidance is not None else extra.pop("guidance", None)
+    extra.pop("robot", None)
+    extra.pop("guidance", None)
+    robot = None if isinstance(robot, str) and robot.lower() == "none" else robot
+    if robot is _DYNABARN_DEFAULT:
+        import inspect
+
+        robot = inspect.signature(dynabarn.evaluate).parameters["robot"].default
+    dynabarn_report.check_out(a.out)  # before the protocol: a bad --out must not cost the run
+    try:
+        res = dynabarn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
+                                guidance=guidance, threads=a.threads, progress=not a.no_progress, **extra)
+    except TypeError as e:  # an unknown option name
+        raise UserError(f"--set: {e}") from None
+    except ValueError as e:
+        if str(e).startswith("max_steps") and "dt" in extra and "max_steps" not in extra:
+            raise UserError(f"--set dt={extra['dt']}: the protocol's time limit of {dynabarn.TIME_LIMIT:g} s "
+                            f"would take more steps than the simulator allows ({e}); give a larger dt") from None
+        raise
+    figures = dynabarn_report.can_plot()
+    path = dynabarn_report.write_report(res, controller, a.out, figures=figures, controller_note=note)
+    print(res.to_markdown(), end="")
+    print(f"wrote {path} ({res['wall_time']:.1f} s running episodes)")
+    if not figures:
+        print(f"iaofc: the data files are written; the figures are not: {dynabarn_report.FIGURES_NEED}",
+              file=sys.stderr)
+    return 0
+
+
 def _suffixed(path: str, tag: str) -> str:
     p = Path(path)
     return str(p.with_name(f"{p.stem}-{tag}{p.suffix}"))
@@ -489,7 +569,7 @@ def _cmd_export_c(a: argparse.Namespace) -> int:
 
 
 _COMMANDS = {"reproduce": _cmd_reproduce, "tune": _cmd_tune, "run": _cmd_run, "barn": _cmd_barn,
-             "bench": _cmd_bench, "export-c": _cmd_export_c}
+             "dynabarn": _cmd_dynabarn, "bench": _cmd_bench, "export-c": _cmd_export_c}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

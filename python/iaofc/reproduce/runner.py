@@ -4,7 +4,8 @@ Each part writes into its own sub-folder of the output folder (benchmarks/, fuzz
 static/, dynamic/); ``report.md`` at the top links every file produced. The parts are the
 optimizer benchmarks (Section V.A, ``iaofc.reproduce.benchmarks``), the fuzzy controller's
 figures (``iaofc.reproduce.controller``), the simulator's maps and baselines (``iaofc.reproduce.navigation``), and
-the path-planning experiments (Section V.B, :mod:`iaofc.reproduce.paths`).
+the path-planning experiments (Section V.B, :mod:`iaofc.reproduce.paths`), and the dynamic
+comparison on DynaBARN (:mod:`iaofc.reproduce.dynabarn`).
 """
 from __future__ import annotations
 
@@ -21,7 +22,10 @@ from .report import markdown_table, write_index
 
 #: The paper profile's measured duration, quoted by the summary and the command's help.
 PAPER_PROFILE_TIME = ("688 s for `iaofc reproduce all --profile paper` on 2 cores (measured "
-                      "2026-12-15 at low priority beside other builds; docs/tuning.md)")
+                      "2026-12-15 at low priority beside other builds; docs/tuning.md), before the "
+                      "dynabarn part joined it; that part's paper profile added 343 s of CPU with path "
+                      "guidance and takes far longer with the costmap default (not measured to the end; "
+                      "docs/dynabarn.md)")
 
 DESCRIPTIONS = {
     "benchmarks": "Section V.A: IAO and the comparison algorithms on F1–F23 (Tables 4–6, Figures 10–12).",
@@ -34,10 +38,13 @@ DESCRIPTIONS = {
             "controller on the 50 test worlds beside the published DWA (docs/barn.md).",
     "barn_table": "Beyond the paper: the shipped controllers (tuned, baselines, the known-map one labelled) on "
                   "BARN's 50 test worlds under the challenge's conditions, no tuning (docs/barn.md).",
+    "dynabarn": "The paper's dynamic comparison on DynaBARN: Table 1 tuned by IAO and by AO on generated "
+                "train worlds, every controller on the 60 dynamic worlds, IAO vs AO by the Wilcoxon test "
+                "(docs/dynabarn.md).",
 }
 PART_ORDER = {"benchmarks": ("benchmarks",), "static": ("static",), "dynamic": ("dynamic",),
-              "barn": ("barn",),
-              "all": ("fuzzy", "sim", "benchmarks", "static", "dynamic", "barn_table")}
+              "barn": ("barn",), "dynabarn": ("dynabarn",),
+              "all": ("fuzzy", "sim", "benchmarks", "static", "dynamic", "barn_table", "dynabarn")}
 
 
 def _call(fn: Callable[..., Any], out: Path, **kw: Any) -> Any:
@@ -58,7 +65,7 @@ def run_part(name: str, out: Path, profile: str, executor: Any, progress: bool) 
         return paths.run(name, out, profile=profile, executor=executor, progress=progress)
     module = {"benchmarks": "iaofc.reproduce.benchmarks", "fuzzy": "iaofc.reproduce.controller",
               "sim": "iaofc.reproduce.navigation", "barn": "iaofc.reproduce.barn",
-              "barn_table": "iaofc.reproduce.barn_table"}[name]
+              "barn_table": "iaofc.reproduce.barn_table", "dynabarn": "iaofc.reproduce.dynabarn"}[name]
     try:
         mod = importlib.import_module(module)
     except ModuleNotFoundError as exc:
@@ -133,6 +140,19 @@ def summary_section(out: Path, names: Any, profile: str) -> str:
             from .barn_table import summary_row
 
             rows.append(summary_row(s))
+            continue
+        if name == "dynabarn":
+            w = s["wilcoxon"]
+            ok = bool(s.get("iao_beats_ao"))
+            held[name] = ok
+            p = "n/a" if w["statistic"] is None or w["statistic"] != w["statistic"] else f"{w['pvalue']:.3g}"
+            rows.append([f"DynaBARN, 60 dynamic worlds ({s['profile']['pop_size']} x {s['profile']['max_iter']}, "
+                         f"{s['profile']['test_runs']} run(s) per world)",
+                         "IAO's tuned controller beats AO's among moving obstacles",
+                         "– (the paper used its own dynamic map, not DynaBARN)",
+                         f"mean metric IAO {w['mean_a']:.4f}, AO {w['mean_b']:.4f}; Wilcoxon p = {p} "
+                         f"({w['verdict'].replace('a better', 'IAO better').replace('b better', 'AO better')})",
+                         _verdict(ok, profile, "IAO better here" if ok else "IAO not better here")])
             continue
         if name == "benchmarks":
             ours, paper = s["mean_rank"]["ours"], s["mean_rank"]["paper"]
