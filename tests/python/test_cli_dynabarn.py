@@ -96,7 +96,8 @@ def test_the_figures_are_figures_and_draw_the_obstacles_loops(small_result):
     red = [ln for ln in fig.axes[0].lines if ln.get_color() == "tab:red" and len(ln.get_xdata()) == 200]
     assert len(red) == len(m.dynamic)
     # where the obstacles are drawn at the run's end is where the run had them (its trace)
-    at_end = dynabarn_report._obstacles_at(m, ep, float(ep.time))
+    at_end = dynabarn_report._obstacles_at(m, ep, float(ep.trace["time"][-1]))
+    assert ep.time < ep.trace["time"][-1]  # the run's clock started after 0.1 m, the obstacles' did not
     assert np.allclose(at_end, np.column_stack([ep.trace["dynamic_x"][-1], ep.trace["dynamic_y"][-1]]))
 
 
@@ -239,6 +240,7 @@ def test_dynabarn_env_is_registered_on_the_generated_train_worlds():
     assert all(m.dynamic and "keyframes" in m.dynamic[0] for m in u.maps)
     o = u._s.options
     assert o.goal_tolerance == dynabarn.SUCCESS_RADIUS and u.observation_space.shape == (6,)
+    assert (u._cfg.robot, u._cfg.guidance) == ("jackal_challenge", "costmap")  # the challenge's conditions
     # the same seed, the same episode (obstacle phase included)
     a = [env.reset(seed=5)[0]] + [env.step(np.array([1.0, 0.1], np.float32))[0] for _ in range(5)]
     b = [env.reset(seed=5)[0]] + [env.step(np.array([1.0, 0.1], np.float32))[0] for _ in range(5)]

@@ -114,3 +114,11 @@ def test_reproduce_all_barn_table_part(tmp_path, monkeypatch):
     row = barn_table.summary_row(s)
     assert "(1 x 1)" in row[0] and "tuned_known_map" in row[3] and "KNOWN MAP" in row[3]
     assert "known map" in report.read_text()
+
+
+def test_dynabarn_defaults_are_barns():
+    from iaofc.sim import dynabarn
+
+    r = dynabarn.evaluate("table1", worlds=[0], runs=1, progress=False, threads=1)
+    assert (r.robot, r.guidance) == (barn.DEFAULT_ROBOT, barn.DEFAULT_GUIDANCE)
+    assert r.options["robot"] == "jackal_challenge" and "KNOWN MAP" not in r.conditions

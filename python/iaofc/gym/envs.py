@@ -439,11 +439,14 @@ def _dynabarn_kwargs(kwargs: dict) -> dict:
     maps = dynabarn_train_worlds(int(n), int(seed))
     # The protocol's success radius (1 m) unless given; the episode's time limit is max_steps.
     kw.setdefault("goal_tolerance", dynabarn.SUCCESS_RADIUS)
-    return dict(kw, map_or_maps=maps, robot="jackal", guidance="path", sensor=kw.get("sensor", "laser"))
+    from ..sim import barn
+
+    return dict(kw, map_or_maps=maps, robot=barn.DEFAULT_ROBOT, guidance=barn.DEFAULT_GUIDANCE,
+                sensor=kw.get("sensor", "laser"))
 
 
 def make_dynabarn_env(**kwargs: Any) -> NavigationEnv:
-    """iaofc/DynaBARN-v0: the Jackal preset with path guidance and the laser on generated
+    """iaofc/DynaBARN-v0: the challenge's conditions (as BARN-v0's) on generated
     DynaBARN-like train worlds (``train_worlds=60``, ``train_seed=0``), success within 1 m; each
     episode's obstacle phase is drawn from its seed."""
     return NavigationEnv(**_dynabarn_kwargs(kwargs))

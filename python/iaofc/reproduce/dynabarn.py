@@ -3,7 +3,7 @@
 
 IAO and AO tune the Table 1 controller on generated DynaBARN-like train worlds
 (:func:`iaofc.sim.dynabarn.train_worlds`; DynaBARN has no train split and its 60 worlds are never
-tuned on) with the protocol's episodes (the Jackal, laser, path guidance, 1 m success radius,
+tuned on) with the protocol's episodes (the challenge's Jackal and laser, the sensed costmap, 1 m success radius,
 100 s; no sensor noise while tuning, each episode's obstacle phase drawn from its seed) and the
 ``"barn"`` episode cost. Then every controller (Table 1, type-1, IAO-tuned, AO-tuned, APF, DWA,
 and ``move_base`` when the controller registry has it) runs DynaBARN's protocol on the 60 worlds,
@@ -75,13 +75,13 @@ def controller_names() -> list[str]:
 
 def conditions() -> tuple[Any, Any]:
     """(robot, guidance) of every episode of this part, tuning and test alike:
-    :func:`iaofc.sim.dynabarn.evaluate`'s defaults (its robot; BARN's protocol guidance)."""
+    :func:`iaofc.sim.dynabarn.evaluate`'s defaults, which are BARN's (the challenge's conditions)."""
     import inspect
 
-    from ..sim import barn, dynabarn
+    from ..sim import barn
 
-    robot = inspect.signature(dynabarn.evaluate).parameters["robot"].default
-    return robot, inspect.signature(barn.evaluate).parameters["guidance"].default
+    defaults = inspect.signature(barn.evaluate).parameters  # dynabarn.evaluate takes BARN's
+    return defaults["robot"].default, defaults["guidance"].default
 
 
 def tune_on_dynabarn(method: str, profile: DynaBarnProfile, progress: bool = True) -> Any:

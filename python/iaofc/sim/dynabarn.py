@@ -340,7 +340,7 @@ def _world_entries(ws: Any) -> tuple[list[Map], list[Any]]:
     return maps, labels
 
 
-def evaluate(controller: Any, worlds: Any = "all", runs: int = 10, seed: int = 0, robot: Any = "jackal",
+def evaluate(controller: Any, worlds: Any = "all", runs: int = 10, seed: int = 0, robot: Any = None,
              guidance: Any = None, threads: int | None = None, progress: bool = True,
              **options: Any) -> DynaBarnResult:
     """Run DynaBARN's protocol: ``runs`` runs of ``controller`` on each world with BARN's
@@ -349,7 +349,8 @@ def evaluate(controller: Any, worlds: Any = "all", runs: int = 10, seed: int = 0
     broken for these worlds, docs/dynabarn.md).
 
     ``worlds``: ``"all"`` (the 60), ``"easy"``, ``"medium"``, ``"hard"``, indices 0-59, or maps
-    (e.g. :func:`train_worlds`). ``guidance``: as :func:`iaofc.sim.barn.evaluate`'s by default.
+    (e.g. :func:`train_worlds`). ``robot`` and ``guidance``: :func:`iaofc.sim.barn.evaluate`'s by
+    default (the challenge's conditions: ``"jackal_challenge"``, ``"costmap"``).
     The runs of one world differ by their seed (:func:`iaofc.sim.barn.run_seeds`): the sensor
     noise and the obstacles' phase (drawn from it unless ``phase=`` is given). Same arguments,
     same result for any thread count.
@@ -364,8 +365,11 @@ def evaluate(controller: Any, worlds: Any = "all", runs: int = 10, seed: int = 0
         raise ValueError(f"runs: expected an integer in [1, 2**20], got {runs!r}")
     if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or not 0 <= seed < 2**43:
         raise ValueError(f"seed: expected an integer in [0, 2**43), got {seed!r}")
-    if guidance is None:  # BARN's default, whatever it is
-        guidance = inspect.signature(barn.evaluate).parameters["guidance"].default
+    defaults = inspect.signature(barn.evaluate).parameters  # BARN's defaults, whatever they are
+    if robot is None:
+        robot = defaults["robot"].default
+    if guidance is None:
+        guidance = defaults["guidance"].default
     kw = barn.protocol_options(robot, guidance, **options)
     native = as_controller(controller)
     seeds = barn.run_seeds(int(seed), int(runs))

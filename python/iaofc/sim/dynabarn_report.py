@@ -177,7 +177,7 @@ def traced_runs(result: Any, controller: Any, chosen: Sequence[tuple[Any, int]])
 
 
 def _obstacles_at(m: Any, episode: Any, t: float) -> list[tuple[float, float]]:
-    """Every moving obstacle's centre at the episode's time t (world time phase + t)."""
+    """Every moving obstacle's centre t seconds after the episode's start (world time phase + t)."""
     return [tuple(m.dynamic_positions(j, [episode.phase + t])[0]) for j in range(len(m.dynamic))]
 
 
@@ -213,7 +213,9 @@ def plot_run(m: Any, episode: Any, *, ax: Any = None, title: str | None = None, 
     fig = ax.figure if ax is not None else plt.figure(figsize=(5, 5))
     ax = ax or fig.add_subplot(111)
     _field(ax, m)
-    for j, (x, y) in enumerate(_obstacles_at(m, episode, float(episode.time))):
+    # The trace's last time (since the start), not episode.time: the run's clock may start later
+    # (clock_distance, run.py's 0.1 m), the obstacles' does not.
+    for j, (x, y) in enumerate(_obstacles_at(m, episode, float(episode.trace["time"][-1]))):
         r = float(m.dynamic[j]["shape"].get("radius", dynabarn.OBSTACLE_RADIUS))
         ax.add_patch(patches.Circle((x, y), r, facecolor="tab:red", alpha=0.45, edgecolor="tab:red"))
     t = episode.trace
