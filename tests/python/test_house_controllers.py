@@ -216,12 +216,14 @@ def test_barn_and_the_registry_agree():
     d = sim.DWA().params
     if not math.isnan(d.clearance_cap):
         assert barn.controller("dwa").params.clearance_cap == pytest.approx(d.clearance_cap * 0.267 / 5)
-    with pytest.raises(ValueError, match="expected one of table1, table7, tuned, type1, dwa, apf"):
+    names = ", ".join(CONTROLLERS)  # every registry name, in its order
+    assert names.startswith("table1, table7, tuned, tuned_known_map, type1, dwa, apf")
+    with pytest.raises(ValueError, match=f"expected one of {names} or a .fis file"):
         barn.controller("mpc")
 
 
 def test_an_unknown_name_lists_the_registry(tmp_path):
-    with pytest.raises(TypeError, match="controllers by name: table1, table7, tuned, type1, dwa, apf"):
+    with pytest.raises(TypeError, match=f"controllers by name: {', '.join(CONTROLLERS)}"):
         sim.run_episode("static-simple", str(tmp_path / "nope.fis"))
     with pytest.raises(FileNotFoundError, match="a preset: 'table1', 'table7', 'tuned'"):
         _controllers.load_system(str(tmp_path / "nope.fis"))

@@ -322,16 +322,17 @@ def test_reproduce_barn_part_writes_its_files(tmp_path):
     assert (tmp_path / "iaofc_barn.fis").read_text().startswith("[System]")
     import json
     assert json.loads((tmp_path / "options.json").read_text()) == rb.OPTIONS
-    assert f"--set path_inflation={rb.OPTIONS['path_inflation']}" in report.read_text()
+    assert f"--set lookahead={rb.OPTIONS['lookahead']}" in report.read_text()
+    assert "Conditions" in report.read_text() or "jackal_challenge" in report.read_text()
     rows = (tmp_path / "summary.csv").read_text().splitlines()
-    assert rows[0].startswith("controller,simulator,Avg Time,Avg Metric,Avg Success")
+    assert rows[0].startswith("controller,simulator,Avg Time,Avg Metric,Avg Metric 4OT,Avg Success")
     names = [r.split(",")[0] for r in rows[1:]]
-    assert names == ["table1", "type1", "dwa", "apf", "IAO-tuned", "AO-tuned", "DWA (published)"]
+    assert names == ["table1", "type1", "dwa", "apf", "move_base", "IAO-tuned", "AO-tuned", "DWA (published)"]
     assert "Gazebo + move_base" in report.read_text()
     # the saved controller is the IAO-tuned one: it scores as the summary says on world 0
     res = barn.evaluate(barn.controller(tmp_path / "iaofc_barn.fis"), [0], runs=1, progress=False, **rb.OPTIONS)
     iao = [r.split(",") for r in rows[1:] if r.startswith("IAO-tuned")][0]
-    assert float(iao[4]) == res.summary["Avg Success"]
+    assert float(iao[5]) == res.summary["Avg Success"]
 
 
 def test_barn_imports_no_layer_above_it():
