@@ -103,10 +103,10 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("part", choices=PARTS, help="benchmarks (Sec. V.A), static / dynamic (Sec. V.B), barn (BARN), "
                                                "dynabarn (DynaBARN, the dynamic comparison), or all")
     r.add_argument("--profile", choices=("quick", "paper"), default="quick",
-                   help="quick (default): about a minute on 2 cores, a smoke test whose tiny "
+                   help="quick (default): about two minutes on 2 cores, a smoke test whose tiny "
                         "tuning budget cannot rank the algorithms; paper: the paper's budgets, "
                         "about 12 minutes for 'all' on 2 cores (688 s measured before the dynabarn part "
-                        "joined it; that part adds more, docs/dynabarn.md)")
+                        "and the BARN table joined it; those parts add much more, docs/cli.md)")
     r.add_argument("--out", default="iaofc-report", help="output folder (default: iaofc-report)")
     r.add_argument("--workers", type=int, default=None, metavar="N",
                    help="run independent tuning runs in N spawned processes (default: in this "
