@@ -56,7 +56,8 @@ def schedule_bound(iters: int) -> tuple[float, float]:
     driver does). Pool and Python overheads are left out: a measured speed-up stays below it."""
     from iaofc import optim
     from iaofc._core import tuning as ct
-    from iaofc.tuning import ParameterSpace, TuneConfig, _inputs
+    from iaofc.tuning import ParameterSpace, TuneConfig
+    from iaofc.tuning import inputs as _inputs
 
     space = ParameterSpace(iaofc.fuzzy.paper_controller(1), radius=0.1)
     maps, _ = _inputs.resolve_maps(["static-complex"])
@@ -125,7 +126,8 @@ def main() -> None:
 
     # The parallel loop alone: one batch of 200 candidates (random in the tuning box).
     from iaofc._core import tuning as ct
-    from iaofc.tuning import ParameterSpace, TuneConfig, _inputs
+    from iaofc.tuning import ParameterSpace, TuneConfig
+    from iaofc.tuning import inputs as _inputs
 
     space = ParameterSpace(iaofc.fuzzy.paper_controller(1), radius=0.1)
     maps, _ = _inputs.resolve_maps(["static-complex"])

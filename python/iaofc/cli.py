@@ -279,7 +279,7 @@ def _make_executor(workers: int | None, dask_address: str | None,
 
 def _cmd_tune(a: argparse.Namespace) -> int:
     from . import tuning
-    from .tuning import _inputs
+    from .tuning import inputs as _inputs
 
     _check_controller(a.controller, "tune")
     controller = _inputs.load_controller(a.controller)
@@ -350,7 +350,7 @@ def _save_or_keep(save, path: str, option: str) -> str:
 
 def _cmd_run(a: argparse.Namespace) -> int:
     from . import sim
-    from .tuning import _inputs
+    from .tuning import inputs as _inputs
 
     _check_controller(a.controller, "run")
     controller = _inputs.load_controller(a.controller)

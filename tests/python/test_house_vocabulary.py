@@ -149,7 +149,7 @@ def test_moved_reports_keep_their_old_names_for_a_release():
 
 
 def test_inputs_run_episode_controller_first_is_deprecated():
-    from iaofc.tuning import _inputs
+    from iaofc.tuning import inputs as _inputs
 
     with pytest.warns(DeprecationWarning, match=r"iaofc.sim.run_episode\(map, controller"):
         metrics, ep = _inputs.run_episode("table1", "static-simple", noise=0.02, seed=3)
@@ -220,7 +220,7 @@ def test_reproduce_imports_no_private_tuning_module():
     folder = pathlib.Path(iaofc.__file__).parent / "reproduce"
     for f in folder.glob("*.py"):
         text = f.read_text(encoding="utf-8")
-        for private in ("tuning._tune", "tuning._inputs", "tuning._space", "tuning._executor", "tuning._config"):
+        for private in ("tuning._tune", "tuning._space", "tuning._executor", "tuning._config"):
             assert private not in text, f"{f.name} imports {private}"
 
 

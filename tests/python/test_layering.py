@@ -31,11 +31,7 @@ LAYERS: dict[str, int] = {
 # Private modules every layer may import: the neutral helpers and the native extension.
 NEUTRAL_PRIVATE = {name for name, layer in LAYERS.items() if name.startswith("iaofc._")} - {"iaofc.__main__"}
 # A private import across packages that remains, with its reason (removed when it goes).
-KNOWN_PRIVATE: dict[tuple[str, str], str] = {
-    ("iaofc.cli", "iaofc.tuning._inputs"): "the CLI's map/plot helpers (load_map, format_metrics, save_path_plot, "
-                                           "save_gif) still live in tuning._inputs; cli.py is being reworked "
-                                           "elsewhere",
-}
+KNOWN_PRIVATE: dict[tuple[str, str], str] = {}
 
 
 def _modules() -> dict[str, pathlib.Path]:

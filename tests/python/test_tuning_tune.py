@@ -13,7 +13,7 @@ import pytest
 import iaofc
 from iaofc.fuzzy import paper_controller
 from iaofc.tuning import TuneResult, evaluate_controller, load_checkpoint, process_pool, tune
-from iaofc.tuning import _inputs
+from iaofc.tuning import inputs as _inputs
 
 SMALL = dict(pop_size=8, max_iter=4, progress=False)
 

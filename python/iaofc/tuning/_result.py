@@ -10,7 +10,7 @@ import numpy as np
 
 from .._io import atomic_write_json, atomic_write_text
 from .._optimize_result import OptimizeResult
-from . import _inputs
+from . import inputs as _inputs
 from ._space import mf_rows, table_markdown, table_rows
 
 

@@ -7,7 +7,7 @@ import numpy as np
 
 from .._checks import text
 from .._tables import markdown_table
-from . import _inputs
+from . import inputs as _inputs
 
 
 def _fmt_num(v: float) -> str:

@@ -24,7 +24,7 @@ import numpy as np
 
 from .._checks import path_text
 from .._io import atomic_write_bytes
-from . import _inputs
+from . import inputs as _inputs
 from ._config import DEPRECATED_NAMES, TuneConfig
 from ._executor import map_tasks
 from ._result import TuneResult

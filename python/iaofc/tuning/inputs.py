@@ -1,4 +1,5 @@
-"""Turning what users pass (names, paths, objects) into the native objects tuning needs.
+"""Turning what users pass (names, paths, objects) into the native objects tuning needs
+(``iaofc.tuning.inputs``: public, so that the layers above, the CLI among them, use it).
 
 Kept in one place so that ``tune``, the reproduction and the CLI accept the same things:
 controllers as FuzzySystem objects, ``.fis`` paths, or the presets ``table1`` / ``table7``;
@@ -118,7 +119,7 @@ def run_episode(controller: Any, world_map: Any, *, seed: int = 0, noise: float 
     as everywhere) and its ``metrics()``. Returns (metrics dict, :class:`iaofc.sim.Episode`)."""
     from .. import sim
 
-    warnings.warn("iaofc.tuning._inputs.run_episode(controller, map, noise=...) is deprecated; use "
+    warnings.warn("iaofc.tuning.inputs.run_episode(controller, map, noise=...) is deprecated; use "
                   "iaofc.sim.run_episode(map, controller, noise_sigma=...)", DeprecationWarning, stacklevel=2)
     kw: dict[str, Any] = {} if max_steps is None else {"max_steps": int(max_steps)}
     ep = sim.run_episode(load_map(world_map), controller, seed=int(seed), trace=trace,
