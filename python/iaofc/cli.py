@@ -12,7 +12,7 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 from . import __version__
 from ._optional import MissingExtra
@@ -422,25 +422,14 @@ def _cmd_barn(a: argparse.Namespace) -> int:
     extra = _parse_set_options(a.set_options)
     if a.controller in barn.TUNED_CONTROLLERS:  # the options it is reported with, under any --set
         extra = {**barn.tuned_options(a.controller), **extra}
-    # The conditions: --robot / --guidance, else the tuned controller's, else the challenge's.
-    robot = a.robot if a.robot is not None else extra.pop("robot", barn.DEFAULT_ROBOT)
-    guidance = a.guidance if a.guidance is not None else extra.pop("guidance", barn.DEFAULT_GUIDANCE)
-    extra.pop("robot", None)
-    extra.pop("guidance", None)
-    robot = None if isinstance(robot, str) and robot.lower() == "none" else robot
+    robot, guidance = _conditions(a, extra)
     barn_report.check_out(a.out)  # before the protocol: a bad --out must not cost the run
     try:
         res = barn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
                             guidance=guidance, threads=a.threads, progress=not a.no_progress,
                             root=a.root, **extra)
-    except TypeError as e:  # an unknown option name
-        raise UserError(f"--set: {e}") from None
-    except ValueError as e:
-        if str(e).startswith("max_steps") and "dt" in extra and "max_steps" not in extra:
-            # max_steps is the protocol's, derived from dt: say so, not the derived number.
-            raise UserError(f"--set dt={extra['dt']}: the protocol's time limit of {barn.TIME_LIMIT:g} s "
-                            f"would take more steps than the simulator allows ({e}); give a larger dt") from None
-        raise
+    except (TypeError, ValueError) as e:
+        raise _protocol_error(e, extra, barn.TIME_LIMIT) from None
     figures = barn_report.can_plot()
     path = barn_report.write_report(res, controller, a.out, root=a.root, figures=figures)
     print(res.to_markdown(), end="")
@@ -451,7 +440,28 @@ def _cmd_barn(a: argparse.Namespace) -> int:
     return 0
 
 
-_DYNABARN_DEFAULT = object()  # "no robot given": dynabarn.evaluate's own default
+def _conditions(a: argparse.Namespace, extra: dict) -> tuple[Any, Any]:
+    """(robot, guidance) of a protocol command: --robot / --guidance, else a tuned controller's
+    (its options, taken out of ``extra``), else the challenge's (barn's defaults); ``--robot
+    none`` is no preset."""
+    from .sim import barn
+
+    robot = a.robot if a.robot is not None else extra.get("robot", barn.DEFAULT_ROBOT)
+    guidance = a.guidance if a.guidance is not None else extra.get("guidance", barn.DEFAULT_GUIDANCE)
+    extra.pop("robot", None)
+    extra.pop("guidance", None)
+    return (None if isinstance(robot, str) and robot.lower() == "none" else robot), guidance
+
+
+def _protocol_error(e: Exception, extra: dict, time_limit: float) -> Exception:
+    """The user's error of a protocol's bad option: an unknown name (TypeError) names it; a dt
+    whose time limit needs too many steps names dt, not the max_steps derived from it."""
+    if isinstance(e, TypeError):
+        return UserError(f"--set: {e}")
+    if str(e).startswith("max_steps") and "dt" in extra and "max_steps" not in extra:
+        return UserError(f"--set dt={extra['dt']}: the protocol's time limit of {time_limit:g} s "
+                         f"would take more steps than the simulator allows ({e}); give a larger dt")
+    return e
 
 
 def _cmd_dynabarn(a: argparse.Namespace) -> int:
@@ -478,27 +488,13 @@ def _cmd_dynabarn(a: argparse.Namespace) -> int:
         note = (f"Controller `{a.controller}`: a shipped controller tuned on BARN's static train worlds "
                 "(docs/barn.md), run with the options it was reported with; it was not tuned on DynaBARN "
                 "(`iaofc reproduce dynabarn` tunes on generated DynaBARN train worlds).")
-    # The conditions: --robot / --guidance, else the tuned controller's, else dynabarn.evaluate's.
-    robot = a.robot if a.robot is not None else extra.pop("robot", _DYNABARN_DEFAULT)
-    guidance = a.guidance if a.guidance is not None else extra.pop("guidance", None)
-    extra.pop("robot", None)
-    extra.pop("guidance", None)
-    robot = None if isinstance(robot, str) and robot.lower() == "none" else robot
-    if robot is _DYNABARN_DEFAULT:
-        import inspect
-
-        robot = inspect.signature(dynabarn.evaluate).parameters["robot"].default
+    robot, guidance = _conditions(a, extra)  # dynabarn.evaluate takes BARN's conditions
     dynabarn_report.check_out(a.out)  # before the protocol: a bad --out must not cost the run
     try:
         res = dynabarn.evaluate(controller, worlds=worlds, runs=a.runs, seed=a.seed, robot=robot,
                                 guidance=guidance, threads=a.threads, progress=not a.no_progress, **extra)
-    except TypeError as e:  # an unknown option name
-        raise UserError(f"--set: {e}") from None
-    except ValueError as e:
-        if str(e).startswith("max_steps") and "dt" in extra and "max_steps" not in extra:
-            raise UserError(f"--set dt={extra['dt']}: the protocol's time limit of {dynabarn.TIME_LIMIT:g} s "
-                            f"would take more steps than the simulator allows ({e}); give a larger dt") from None
-        raise
+    except (TypeError, ValueError) as e:
+        raise _protocol_error(e, extra, dynabarn.TIME_LIMIT) from None
     figures = dynabarn_report.can_plot()
     path = dynabarn_report.write_report(res, controller, a.out, figures=figures, controller_note=note)
     print(res.to_markdown(), end="")
