@@ -74,6 +74,24 @@ def test_dwa_with_the_laser_shared_by_threads_gives_the_serial_costs():
     assert len({m["path_length"] for m in serial}) > 1  # the seeds' noise gives different runs
 
 
+def test_move_base_shared_by_threads_gives_the_serial_runs():
+    # move_base keeps its costmap, plan and recovery state in each episode's clone.
+    from iaofc.sim import barn
+
+    world = barn.world(1)  # a train world
+    mb = barn.controller("move_base")
+    opts = dict(barn.protocol_options(), max_steps=80)  # the challenge's conditions, 4 s
+
+    def run(seed):
+        m = sim.run_episode(world, mb, seed=seed, **opts).metrics()
+        del m["compute_time_per_step"]  # wall time, not a result
+        return m
+
+    serial = [run(s) for s in range(N_THREADS)]
+    assert _in_threads(run) == serial
+    assert len({m["path_length"] for m in serial}) > 1  # the seeds' noise gives different runs
+
+
 def _rows(fis, n, seed=0):
     rng = np.random.default_rng(seed)
     lo = np.array([v.range[0] for v in fis.inputs])
