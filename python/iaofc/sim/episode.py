@@ -54,9 +54,7 @@ def _preset_keywords(native: Any) -> dict[str, Any]:
 
 
 # Robot presets (docs/sim.md, "Robot presets"): keyword options that other keywords override,
-# read from their one definition in C++ (robot_presets.cpp): "paper" (every default), "jackal"
-# (BARN's Jackal as a disc with an ideal drive, as the BARN protocol runs it), "jackal_challenge"
-# (the Jackal as the challenge runs it: its chassis and wheels, drive, UST-10 and clock).
+# read from their one definition in C++ (robot_presets.cpp; ROBOT_DESCRIPTIONS says what each is).
 ROBOT_PRESETS: dict[str, dict[str, Any]] = {name: _preset_keywords(o) for name, _, o in _sim.robot_presets()}
 #: One line on each preset.
 ROBOT_DESCRIPTIONS: dict[str, str] = {name: text for name, text, _ in _sim.robot_presets()}
@@ -115,7 +113,7 @@ def _resolve(options: dict) -> dict:
 def episode_options(seed: int = 0, **options: Any) -> Any:
     """Native EpisodeOptions from keyword options (names in OPTION_NAMES; TypeError otherwise).
 
-    ``robot`` ("paper", "jackal" or "jackal_challenge", see ROBOT_PRESETS) sets a preset that the
+    ``robot`` (a name of ROBOT_PRESETS, robot_presets.cpp's) sets a preset that the
     other keywords override; ``footprint`` is "disc" (the disc of ``radius``) or "jackal" (its
     chassis and wheels, swept with the heading); the drive: ``reverse``, ``tau_v``, ``tau_omega``,
     ``latency`` (control periods), ``slip``; ``clock_distance`` starts the clock (and the time
@@ -237,7 +235,7 @@ def run_episode(map: Any, controller: Any, seed: int = 0, trace: bool = False, *
     :class:`iaofc.sim.Controller` such as a PolicyController, or a name of
     :data:`iaofc.sim.controllers.CONTROLLERS`) on ``map``
     (a Map, built-in name, path or dict). ``seed`` keys the sensor noise. Options: robot
-    ("paper", "jackal", "jackal_challenge"), sensor ("rays", "laser"), guidance ("goal", "path", "costmap"),
+    (a name of ROBOT_PRESETS), sensor ("rays", "laser"), guidance ("goal", "path", "costmap"),
     footprint ("disc", "jackal"), reverse, tau_v, tau_omega, latency, slip, clock_distance, radius, v_max,
     omega_max, dt, v_accel, omega_accel, ray_range, ray_angle_deg, beams, fov_deg, laser_range,
     laser_offset, sector_deg, noise_sigma, dropout, goal_tolerance, max_steps, clearance,
