@@ -46,7 +46,7 @@ def _preset_keywords(native: Any) -> dict[str, Any]:
     pairs = [(k, getattr(native.robot, k), getattr(d.robot, k)) for k in (*_ROBOT, *_DRIVE_FLAGS, "footprint")]
     pairs += [(k, getattr(native.robot.laser, a), getattr(d.robot.laser, a)) for k, a in _LASER.items()]
     pairs += [(k, getattr(native.noise, a), getattr(d.noise, a)) for k, a in _NOISE.items()]
-    pairs += [(k, getattr(native, k), getattr(d, k)) for k in (*_EPISODE, *_EPISODE_NUMBERS, *_GUIDANCE)]
+    pairs += [(k, getattr(native, k), getattr(d, k)) for k in (*_EPISODE, *_EPISODE_NUMBERS, *_GUIDANCE, *_COSTMAP)]
     out: dict[str, Any] = {k: v for k, v, dv in pairs if not _same(v, dv)}
     if native.robot.laser.beams > 0:
         out["sensor"] = "laser"
@@ -99,6 +99,8 @@ def _resolve(options: dict) -> dict:
         given = [k for k in _COSTMAP if k in options]
         if given:
             raise ValueError(f"{given[0]}: an option of the sensed costmap, needs guidance='costmap'")
+        for k in _COSTMAP:  # a preset's costmap values do not apply to the known map's planner
+            merged.pop(k, None)
     else:  # costmap: the known map's planner options do not apply
         given = [k for k in _PATH_ONLY if k in options]
         if given:
