@@ -63,6 +63,39 @@ std::vector<RobotPreset> make_presets() {
   out.push_back({"jackal_challenge",
                  "BARN's Jackal as the challenge runs it: chassis and wheels, control.yaml's drive limits with "
                  "lag and latency, the UST-10 (720 beams, 1 mm), the clock from 0.1 m", c});
+
+  // ROBOTIS's TurtleBot3 Burger (turtlebot3_description's URDF and Gazebo model, the
+  // turtlebot3_navigation parameters; docs/sim.md, "The TurtleBot3 Burger").
+  EpisodeOptions b;
+  RobotConfig& t = b.robot;
+  t.radius = 0.124;  // circumscribes the 0.140 m chassis box centred 0.032 m behind the axle
+  t.v_max = 0.22;
+  t.omega_max = 2.84;
+  t.v_accel = 2.5;
+  t.omega_accel = 3.2;
+  t.dt = 0.1;  // controller_frequency 10 Hz
+  t.ray_range = 1.0;
+  t.ray_angle_deg = 45.0;
+  // The LDS-01 as Gazebo simulates it: 360 samples over the full turn, 3.5 m, sigma 1 cm, on
+  // the chassis centre (0.032 m behind the axle), 5 Hz.
+  t.laser.beams = 360;
+  t.laser.fov_deg = 360.0;
+  t.laser.range = 3.5;
+  t.laser.offset = -0.032;
+  t.sensor_hz = 5.0;
+  b.noise.sigma = 0.01;  // 1 cm over ray_range 1 m
+  b.goal_tolerance = 0.25;
+  b.max_steps = 1200;  // 120 s at 10 Hz
+  b.guidance.lookahead = 0.6;
+  b.guidance.margin = 0.05;
+  b.guidance.resolution = 0.05;
+  b.guidance.obstacle_range = 3.0;
+  b.guidance.raytrace_range = 3.5;
+  b.guidance.inflation_radius = 0.2;
+  b.guidance.cost_scaling_factor = 20.0;
+  out.push_back({"turtlebot3_burger",
+                 "ROBOTIS's TurtleBot3 Burger: a 0.124 m disc, 0.22 m/s, 2.84 rad/s, the LDS-01 (360 beams, 360 degrees, "
+                 "3.5 m, 1 cm) at 5 Hz, 10 Hz control", b});
   return out;
 }
 
