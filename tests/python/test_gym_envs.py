@@ -303,8 +303,9 @@ def test_barn_env_is_registered_under_the_challenges_conditions(monkeypatch):
 
 
 def test_the_documented_robot_presets_are_the_accepted_ones():
-    # docs/gym.md lists robot= presets (it said robot="jackal" was refused): exactly ROBOTS, each
-    # accepted; the policy-search example's docstring describes the barn.evaluate call it makes.
+    # docs/gym.md points to ROBOTS (it once said robot="jackal" was refused) and docs/sim.md
+    # documents every preset in its own section; each is accepted; the policy-search example's
+    # docstring describes the barn.evaluate call it makes.
     import re
     from pathlib import Path
 
@@ -314,7 +315,10 @@ def test_the_documented_robot_presets_are_the_accepted_ones():
     gym_md = (repo / "docs" / "gym.md").read_text()
     assert "NotImplementedError" not in gym_md  # BARN-v0 is made (test above)
     line = next(ln for ln in gym_md.split("\n- ") if ln.startswith("`robot`"))
-    assert tuple(re.findall(r'`"(\w+)"`', line)) == ROBOTS
+    assert "iaofc.gym.ROBOTS" in line and not re.findall(r'`"(\w+)"`', line)  # names not restated
+    sim_md = (repo / "docs" / "sim.md").read_text()
+    sections = re.findall(r'^### .*\(`robot="(\w+)"`\)$', sim_md, flags=re.M)
+    assert sorted(sections) == sorted(r for r in ROBOTS if r != "paper")
     for robot in ROBOTS:
         assert igym.NavigationEnv(robot=robot)._cfg.robot == robot
     doc = (repo / "examples" / "gym_policy_search.py").read_text().split('"""')[1]
