@@ -13,8 +13,10 @@
 
 #include <chrono>
 #include <functional>
+#include <variant>
 
 #include "iaofc/core/interrupt.hpp"
+#include "iaofc/core/options.hpp"
 
 namespace iaofc::bind {
 namespace nb = nanobind;
@@ -22,6 +24,26 @@ void init_fuzzy(nb::module_ m);
 void init_optim(nb::module_ m);
 void init_sim(nb::module_ m);
 void init_tuning(nb::module_ m);
+
+// Declared options (the optimizers' and the sensors' registries) as a list of dicts: name,
+// default, description, choices, min, max.
+inline nb::list option_specs(const std::vector<core::OptionSpec>& specs) {
+  nb::list opts;
+  for (const auto& o : specs) {
+    nb::dict d;
+    d["name"] = o.name;
+    if (std::holds_alternative<double>(o.default_value))
+      d["default"] = std::get<double>(o.default_value);
+    else
+      d["default"] = std::get<std::string>(o.default_value);
+    d["description"] = o.description;
+    d["choices"] = o.choices;
+    d["min"] = o.min;
+    d["max"] = o.max;
+    opts.append(d);
+  }
+  return opts;
+}
 
 // For a native loop running with the GIL released on the thread that released it: cheap to
 // call often; about every 0.1 s it takes the GIL and runs Python's signal handlers, throwing

@@ -146,24 +146,10 @@ void init_optim(nb::module_ m) {
   m.def("methods", []() {
     nb::list out;
     for (const auto& mi : methods()) {
-      nb::list opts;
-      for (const auto& o : mi.options) {
-        nb::dict d;
-        d["name"] = o.name;
-        if (std::holds_alternative<double>(o.default_value))
-          d["default"] = std::get<double>(o.default_value);
-        else
-          d["default"] = std::get<std::string>(o.default_value);
-        d["description"] = o.description;
-        d["choices"] = o.choices;
-        d["min"] = o.min;
-        d["max"] = o.max;
-        opts.append(d);
-      }
       nb::dict d;
       d["name"] = mi.name;
       d["description"] = mi.description;
-      d["options"] = opts;
+      d["options"] = option_specs(mi.options);
       out.append(d);
     }
     return out;

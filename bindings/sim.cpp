@@ -1,7 +1,9 @@
 // iaofc._core.sim: the navigation simulator for Python. Converts arguments (points as
 // [x, y] pairs, traces as numpy arrays) and releases the GIL around episodes; the logic
 // lives in cpp/iaofc/sim and python/iaofc/sim.
+#include <nanobind/stl/map.h>
 #include <nanobind/stl/unique_ptr.h>
+#include <nanobind/stl/variant.h>
 #include <nanobind/trampoline.h>
 
 #include <array>
@@ -26,6 +28,7 @@
 #include "iaofc/sim/move_base.hpp"
 #include "iaofc/sim/random_map.hpp"
 #include "iaofc/sim/robot_presets.hpp"
+#include "iaofc/sim/sensor.hpp"
 #include "iaofc/sim/vector_env.hpp"
 #include "iaofc/sim/world.hpp"
 
@@ -533,6 +536,10 @@ void init_sim(nb::module_ m) {
       .def_rw("slow_distance", &RobotConfig::slow_distance)
       .def_rw("min_fraction", &RobotConfig::min_fraction)
       .def_rw("laser", &RobotConfig::laser)
+      .def_rw("sensor", &RobotConfig::sensor,
+              "The sensor's kind (a name of sensor_kinds()); '': 'laser' if laser.beams > 0, else 'rays'.")
+      .def_rw("sensor_options", &RobotConfig::sensor_options,
+              "The options of the sensor's kind (name -> number or string), checked against its specs.")
       .def_prop_rw("footprint", [](const RobotConfig& r) { return std::string(footprint_name(r.footprint)); },
                    [](RobotConfig& r, const std::string& name) { r.footprint = footprint_named(name.c_str()); },
                    "The body that collides: 'disc' (the disc of radius) or 'jackal' (its chassis and four wheels).")
@@ -639,6 +646,76 @@ void init_sim(nb::module_ m) {
                    })
       .def("validate", [](const EpisodeOptions& o) { validate_options(o); });
 
+  m.def("sensor_kinds",
+        []() {
+          nb::list out;
+          for (const SensorKind& k : sensor_kinds()) {
+            nb::dict d;
+            d["name"] = k.name;
+            d["description"] = k.description;
+            d["options"] = option_specs(k.options);
+            out.append(d);
+          }
+          return out;
+        },
+        "The registered sensors (sensor.cpp): dicts of name, description and options (name, default, "
+        "description, choices, min, max).");
+  m.def("sensor_options",
+        [](const RobotConfig& r) { return read_sensor_options(r).values(); }, "robot"_a,
+        "robot.sensor_options checked against its kind's specs, with the defaults filled in.");
+  m.def("sense",
+        [](const World& w, std::array<double, 3> q, const RobotConfig& r, double noise_sigma, double dropout,
+           std::uint64_t seed, std::uint64_t step) {
+          nb::dict d;
+          std::unique_ptr<Sensor> s;
+          Observation obs;
+          std::vector<double> range, obstacle, points;
+          std::array<double, 3> rays{}, ray_obstacle{};
+          std::array<double, 2> origin{};
+          double heading = 0.0;
+          {
+            nb::gil_scoped_release release;
+            s = make_sensor(r);
+            SensorNoise noise;
+            noise.sigma = noise_sigma;
+            noise.dropout = dropout;
+            SenseStep st;
+            st.noise = &noise;
+            st.seed = seed;
+            st.step = step;
+            st.ray_range = r.ray_range;
+            s->sense(w, {q[0], q[1], q[2]}, st, obs);
+            for (int i = 0; i < kNumRays; ++i) {
+              rays[static_cast<std::size_t>(i)] = obs.rays.range[i];
+              ray_obstacle[static_cast<std::size_t>(i)] = obs.rays.obstacle[i];
+            }
+            if (obs.scan) {
+              range = obs.scan->range;
+              obstacle.assign(obs.scan->obstacle.begin(), obs.scan->obstacle.end());
+              for (const Vec2& p : obs.scan->points) points.insert(points.end(), {p.x, p.y});
+              origin = pt(obs.scan->origin);
+              heading = obs.scan->heading;
+            }
+          }
+          d["kind"] = std::string(s->kind());
+          d["rays"] = rays;
+          d["ray_obstacles"] = ray_obstacle;
+          d["scan_beams"] = s->scan_beams();
+          d["scan_range"] = s->scan_range();
+          if (obs.scan) {
+            d["range"] = to_numpy(range);
+            d["obstacle"] = to_numpy(obstacle);
+            d["points"] = to_numpy(points, points.size() / 2, 2, true);
+            d["origin"] = origin;
+            d["heading"] = heading;
+          }
+          return d;
+        },
+        "world"_a, "pose"_a, "robot"_a, "noise_sigma"_a = 0.0, "dropout"_a = 0.0, "seed"_a = 0, "step"_a = 0,
+        "One reading of robot's sensor (any registered kind) from pose (x, y, theta), with the episode's noise "
+        "of (seed, step): a dict of kind, rays (the three normalised readings), ray_obstacles, scan_beams, "
+        "scan_range and, for a scan sensor, range, obstacle (ids as floats; -1 = no return), points (the "
+        "returns' world-frame hit points), origin and heading.");
   m.def("robot_presets",
         []() {
           std::vector<std::tuple<std::string, std::string, EpisodeOptions>> out;

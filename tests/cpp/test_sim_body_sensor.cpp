@@ -93,6 +93,37 @@ TEST_CASE("sensor seam: make_sensor picks the kind; each writes what its parts c
   for (int i = 0; i < kNumRays; ++i) CHECK(o2.rays.range[i] == want2.range[i]);
 }
 
+TEST_CASE("sensor registry: kinds by name, options checked by their specs, the rule when unnamed") {
+  // rays and laser are registered first, in that order, and each kind's factory makes its kind.
+  const auto& kinds = sensor_kinds();
+  REQUIRE(kinds.size() >= 2);
+  CHECK(kinds[0].name == "rays");
+  CHECK(kinds[1].name == "laser");
+  for (const SensorKind& k : kinds) {
+    CHECK(!k.description.empty());
+    CHECK(k.name == k.make()->kind());
+  }
+  RobotConfig r;
+  CHECK(std::strcmp(sensor_kind(r), "rays") == 0);  // unnamed: the rule
+  r.laser.beams = 10;
+  CHECK(std::strcmp(sensor_kind(r), "laser") == 0);
+  r.sensor = "rays";  // named: the name wins
+  CHECK(std::strcmp(make_sensor(r)->kind(), "rays") == 0);
+  r.sensor = "sonar";
+  try {
+    (void)make_sensor(r);
+    FAIL("an unknown kind must throw");
+  } catch (const std::invalid_argument& e) {  // names it and the kinds (however many there are)
+    CHECK(std::string(e.what()).rfind("sensor: unknown kind 'sonar'; kinds: 'rays' 'laser'", 0) == 0);
+  }
+  for (const char* kind : {"rays", "laser"}) {
+    r.sensor = kind;
+    r.sensor_options = {{"colour", 1.0}};
+    CHECK_THROWS_WITH_AS(make_sensor(r), (std::string("sensor '") + kind + "': unknown option 'colour' (it takes no options)").c_str(),
+                         std::invalid_argument);
+  }
+}
+
 TEST_CASE("body boxes: hand-computed overlaps (open sets: touching is not overlap)") {
   const BodyBox b{0.0, 0.0, 0.2, 0.1};
   // Unrotated at (1, 1): x in [0.8, 1.2], y in [0.9, 1.1].

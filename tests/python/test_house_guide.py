@@ -52,6 +52,21 @@ def test_every_registered_controller_is_documented_and_tested():
         assert f'"{name}"' in TESTS, f"{name}: no test names it"
 
 
+def test_every_registered_sensor_is_documented_and_tested():
+    from iaofc.sim import SENSOR_KINDS
+
+    text = (DOCS / "sim.md").read_text(encoding="utf-8")
+    table = text[text.index("**Sensors by name**\n"):]
+    table = table[:table.index("\n\n", table.index("| ---"))]
+    rows = re.findall(r"^\| `([a-z0-9_]+)` \|", table, re.M)
+    assert rows == list(SENSOR_KINDS)  # every kind, in the registry's order, and no other
+    for name in SENSOR_KINDS:
+        assert f'"{name}"' in TESTS, f"{name}: no test names it"
+        for opt in SENSOR_KINDS[name]["options"]:  # each option is documented in its row
+            row = next(line for line in table.splitlines() if line.startswith(f"| `{name}` |"))
+            assert f"`{opt['name']}`" in row, f"{name}.{opt['name']}: not in its row of docs/sim.md"
+
+
 def _includes(path: pathlib.Path) -> list[pathlib.Path]:
     out = []
     for inc in re.findall(r'^#include "(iaofc/[^"]+)"', path.read_text(encoding="utf-8"), re.M):

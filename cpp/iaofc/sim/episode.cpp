@@ -63,7 +63,8 @@ void validate_options(const EpisodeOptions& o) {
   require(std::isnan(r.min_fraction) || (r.min_fraction >= 0 && r.min_fraction <= 1), "min_fraction",
           r.min_fraction, "in [0, 1]");
   require(r.omega_accel > 0, "omega_accel", r.omega_accel, "> 0 (inf: no limit)");
-  if (r.laser.beams != 0) (void)LaserScanner(r);  // names a bad laser option
+  // Names an unknown kind or a bad option of it (the laser's: a LaserScanner is built).
+  const int scan_beams = make_sensor(r)->scan_beams();
   const Footprint& f = r.footprint;
   if (!f.is_disc()) {
     require(f.count >= 1 && f.count <= kMaxBodyBoxes, "footprint", f.count, "a count of boxes in [1, 8]");
@@ -100,8 +101,9 @@ void validate_options(const EpisodeOptions& o) {
   require(std::isnan(g.cost_scaling_factor) || (std::isfinite(g.cost_scaling_factor) && g.cost_scaling_factor >= 0),
           "cost_scaling_factor", g.cost_scaling_factor, ">= 0");
   require(std::isnan(g.replan_hz) || g.replan_hz > 0, "replan_hz", g.replan_hz, "> 0 (inf: every control step)");
-  if (g.mode == GuidanceMode::Costmap && !r.laser.enabled())
-    throw std::invalid_argument("guidance: 'costmap' is built from the laser's scans: it needs sensor='laser'");
+  if (g.mode == GuidanceMode::Costmap && scan_beams == 0)
+    throw std::invalid_argument(std::string("guidance: 'costmap' is built from a scan: it needs sensor='laser' or "
+                                            "another scan sensor (sensor '") + sensor_kind(r) + "' writes none)");
   require(std::isfinite(o.goal_tolerance) && o.goal_tolerance > 0, "goal_tolerance", o.goal_tolerance, "> 0");
   require(o.max_steps >= 1 && o.max_steps <= 100000000, "max_steps", o.max_steps, "in [1, 1e8]");
   require(std::isfinite(o.substep_fraction) && o.substep_fraction > 0 && o.substep_fraction <= 1,

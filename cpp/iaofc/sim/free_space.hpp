@@ -24,7 +24,7 @@ namespace iaofc::sim {
 // Robot radius (RobotConfig's default, 5) plus a margin of 2: with the default resolution a
 // reported polyline keeps at least 7 - sqrt(2) ~ 5.6 from every obstacle, so the default robot
 // can follow it.
-constexpr double kDefaultPathClearance = RobotConfig{}.radius + 2.0;
+constexpr double kDefaultPathClearance = kPaperRadius + 2.0;
 constexpr double kDefaultPathResolution = 2.0;
 // The grid may have at most this many cells (about 5 bytes each while searching).
 constexpr std::size_t kMaxFreeSpaceCells = 20'000'000;

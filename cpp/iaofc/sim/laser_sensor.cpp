@@ -10,6 +10,7 @@ class LaserSensor final : public Sensor {
  public:
   const char* kind() const override { return "laser"; }
   void configure(const RobotConfig& b) override {
+    (void)read_sensor_options(b);  // it takes none: names any given
     // The scanner (beam directions, rim distances) is rebuilt only when its geometry changes.
     const RobotConfig& a = robot_;
     const bool same = have_ && a.radius == b.radius && a.ray_angle_deg == b.ray_angle_deg &&
@@ -47,6 +48,12 @@ class LaserSensor final : public Sensor {
 
 }  // namespace
 
-std::unique_ptr<Sensor> make_laser_sensor() { return std::make_unique<LaserSensor>(); }
+// No options: the laser is configured by RobotConfig::laser (beams, fov_deg, range, offset,
+// sector_deg), which the robot presets and the Python keywords set.
+SensorKind laser_sensor_kind() {
+  return {"laser", "a planar laser scanner: laser.beams beams evenly over laser.fov_deg (the three readings: "
+                   "sector minima)", {},
+          [] { return std::unique_ptr<Sensor>(std::make_unique<LaserSensor>()); }};
+}
 
 }  // namespace iaofc::sim

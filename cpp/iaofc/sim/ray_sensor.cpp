@@ -8,7 +8,10 @@ namespace {
 class RaySensor final : public Sensor {
  public:
   const char* kind() const override { return "rays"; }
-  void configure(const RobotConfig& robot) override { robot_ = robot; }
+  void configure(const RobotConfig& robot) override {
+    (void)read_sensor_options(robot);  // it takes none: names any given
+    robot_ = robot;
+  }
   void sense(const World& world, const Pose& q, const SenseStep& s, Observation& obs) override {
     obs.rays = world.sense(q, robot_, s.trig);
     apply_sensor_noise(obs.rays, *s.noise, s.seed, s.step);
@@ -22,6 +25,10 @@ class RaySensor final : public Sensor {
 
 }  // namespace
 
-std::unique_ptr<Sensor> make_ray_sensor() { return std::make_unique<RaySensor>(); }
+// No options: the rays are configured by RobotConfig's ray_range and ray_angle_deg.
+SensorKind ray_sensor_kind() {
+  return {"rays", "the paper's three rays (left-front, front, right-front) from the rim, up to ray_range", {},
+          [] { return std::unique_ptr<Sensor>(std::make_unique<RaySensor>()); }};
+}
 
 }  // namespace iaofc::sim

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
 
+#include "iaofc/core/options.hpp"
 #include "iaofc/core/pi.hpp"
 #include "iaofc/sim/body.hpp"
 #include "iaofc/sim/sensors.hpp"
@@ -29,9 +31,12 @@ struct DriveModel {
 };
 constexpr int kMaxLatency = 16;  // control periods
 
+// The paper's robot's radius (RobotConfig's default).
+constexpr double kPaperRadius = 5.0;
+
 // Physical robot and sensor geometry; defaults from docs/sim.md.
 struct RobotConfig {
-  double radius = 5.0;           // disc radius
+  double radius = kPaperRadius;  // disc radius
   double v_max = 30.0;           // units/s
   double omega_max = 2.0;        // rad/s
   double dt = 0.1;               // control period, s
@@ -42,6 +47,11 @@ struct RobotConfig {
   double v_accel = HUGE_VAL;     // units/s^2
   double omega_accel = HUGE_VAL; // rad/s^2
   LaserConfig laser;             // off by default: the three rays
+  // The sensor by kind (a name in sensor_kinds(), sensor.hpp); empty = "laser" if laser.beams > 0,
+  // else "rays". sensor_options: the options of that kind, checked against its OptionSpecs
+  // (rays and laser take none: their configuration is ray_range, ray_angle_deg and laser).
+  std::string sensor;
+  core::Options sensor_options;
   Footprint footprint;           // the body that collides: the disc of `radius` by default
   DriveModel drive;              // the ideal drive by default
   // The sensor's rate: a reading every 1 / sensor_hz s (at k / sensor_hz), the controller seeing

@@ -121,7 +121,8 @@ VectorEnv::VectorEnv(std::vector<Map> maps, const EpisodeOptions& options, const
   validate_reward(reward_);
   const int scan_beams = make_sensor(options_.robot)->scan_beams();
   if (include_scan_ && scan_beams == 0)
-    throw std::invalid_argument("include_scan: needs the laser (robot.laser.beams > 0)");
+    throw std::invalid_argument(std::string("include_scan: needs sensor='laser' or another scan sensor (sensor '") +
+                                sensor_kind(options_.robot) + "' writes none)");
   if (include_scan_) obs_dim_ = kObsDim + scan_beams;
   for (std::size_t m = 0; m < maps_.size(); ++m) {
     try {

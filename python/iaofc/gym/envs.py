@@ -15,15 +15,15 @@ from gymnasium.vector.utils import batch_space
 
 from .._checks import is_int
 from ..sim.episode import DEFAULT_MAX_STEPS
-from ..sim.episode import ROBOT_PRESETS
+from ..sim.episode import ROBOT_PRESETS, SENSOR_KINDS
 from ..sim.vector_env import METRIC_NAMES, OBS_NAMES, OUTCOMES, VectorStepper, resolve_maps
 
 __all__ = ["NavigationEnv", "NavigationVectorEnv", "make_barn_env", "make_barn_vector_env",
            "make_dynabarn_env", "make_dynabarn_vector_env", "dynabarn_train_worlds",
            "SENSORS", "GUIDANCES", "ROBOTS"]
 
-SENSORS = ("rays", "laser")
-GUIDANCES = ("goal", "path", "costmap")  # costmap: sensed from the laser (sensor="laser")
+SENSORS = tuple(SENSOR_KINDS)  # their one definition: the registry in sensor.cpp
+GUIDANCES = ("goal", "path", "costmap")  # costmap: sensed from a scan (sensor="laser" or another scan sensor)
 ROBOTS = tuple(ROBOT_PRESETS)  # their one definition: robot_presets.cpp
 
 _OBS_LOW = np.array([0, 0, 0, -1, 0, -1], np.float32)
@@ -50,9 +50,9 @@ class _Config:
         self.guidance = _choice("guidance", guidance, GUIDANCES)
         if not isinstance(include_scan, bool):
             raise TypeError(f"include_scan: expected a bool, got {include_scan!r}")
-        if include_scan and self.sensor != "laser":
-            raise ValueError("include_scan=True needs sensor='laser' (the three-ray sensor's scan is its "
-                             "three readings, already in the observation)")
+        if include_scan and self.sensor == "rays":
+            raise ValueError("include_scan=True needs a scan sensor such as sensor='laser' (the three-ray sensor's "
+                             "scan is its three readings, already in the observation)")
         if laser is not None and self.sensor != "laser":
             raise ValueError("laser: laser options need sensor='laser'")
         self.laser = (laser or {}) if self.sensor == "laser" else None
@@ -68,11 +68,11 @@ class _Config:
             raise TypeError(f"reward: expected None, a dict of weights or a callable, got {type(reward).__name__}")
         self.weights = weights
         self.max_steps = max_steps
-        self.options = dict(options, max_steps=max_steps)
+        self.options = dict(options, max_steps=max_steps, sensor=self.sensor)
         if self.robot != "paper":
             # The preset (iaofc.sim.ROBOT_PRESETS) carries its own laser; a laser dict given
             # here overrides it.
-            self.options = {"robot": self.robot, "sensor": self.sensor, **self.options}
+            self.options = {"robot": self.robot, **self.options}
             self.laser = laser
 
     def stepper(self, num_envs: int, threads: int | None) -> VectorStepper:
@@ -178,9 +178,11 @@ class NavigationEnv(gym.Env):
     """One robot navigating a map (docs/gym.md), over the native vector stepper with N = 1.
 
     Observation: Box(6,) float32 = (DLF, DF, DRF, AngleGoal, DistanceGoal, Turn), the fuzzy
-    controller's inputs (with ``sensor="laser"`` the readings are the scan's three sectors;
-    ``include_scan=True`` appends every beam's reading / laser range). ``laser``: a dict of
-    laser options (beams=1081, fov_deg=270, range=ray_range, offset=0, sector_deg).
+    controller's inputs (``sensor``: a kind of iaofc.sim.SENSOR_KINDS; with a scan sensor such as
+    ``sensor="laser"`` the readings are the scan's three sectors; ``include_scan=True`` appends
+    every beam's reading / the scan's largest range). ``laser``: a dict of laser options
+    (beams=1081, fov_deg=270, range=ray_range, offset=0, sector_deg); another kind's options go
+    in ``sensor_options`` (a dict).
     Action: Box(2,) in [-1, 1]: v = (a0 + 1) / 2 * v_max (a0 * v_max when the robot may reverse,
     e.g. robot="jackal_challenge"), omega = a1 * omega_max (counter-clockwise). terminated on goal or collision, truncated after
     max_steps steps; the info of the last step holds the episode's metrics (outcome, steps,

@@ -10,14 +10,14 @@ BARN benchmark (:mod:`iaofc.sim.barn`, docs/barn.md). Plots are in :mod:`iaofc.s
 report is :mod:`iaofc.reproduce.navigation` (``iaofc.sim.report``: its deprecated alias).
 """
 from .controllers import APF, CONTROLLERS, DWA, Controller, FuzzyController, MoveBase, as_controller
-from .episode import OPTION_NAMES, BatchResult, Episode, run_batch, run_episode
+from .episode import OPTION_NAMES, SENSOR_KINDS, BatchResult, Episode, run_batch, run_episode
 from .gazebo import load_gazebo_world
 from .maps import Map, builtin_maps, free_space_path, load_map, path_exists, random_map
 from .policy import PolicyController
 
 __all__ = ["Map", "load_map", "load_gazebo_world", "builtin_maps", "random_map", "path_exists", "free_space_path",
            "Controller", "FuzzyController", "DWA", "APF", "MoveBase", "PolicyController", "CONTROLLERS", "as_controller",
-           "Episode", "BatchResult", "run_episode", "run_batch", "OPTION_NAMES"]
+           "Episode", "BatchResult", "run_episode", "run_batch", "OPTION_NAMES", "SENSOR_KINDS"]
 
 
 def __getattr__(name: str):

@@ -14,7 +14,7 @@ from .controllers import as_controller
 from .maps import Map, load_map
 
 __all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_options", "OPTION_NAMES",
-           "ROBOT_PRESETS"]
+           "ROBOT_PRESETS", "SENSOR_KINDS"]
 
 _ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v_accel", "omega_accel",
           "slow_distance", "min_fraction", "tau_v", "tau_omega", "slip", "sensor_hz")
@@ -29,10 +29,15 @@ _GUIDANCE = ("lookahead", "path_margin", "path_resolution", "path_inflation", "p
 _PATH_ONLY = ("path_margin", "path_inflation", "path_inflation_weight")
 _COSTMAP = ("obstacle_range", "raytrace_range", "inscribed_radius", "inflation_radius", "cost_scaling_factor",
             "replan_hz")
-_CHOICES = {"robot": None, "sensor": ("rays", "laser"), "guidance": ("goal", "path", "costmap"),
+#: The registered sensors (their one definition: the registry in sensor.cpp): name -> {"description",
+#: "options": the specs of the options ``sensor_options`` takes (name, default, description,
+#: choices, min, max)}, in the registry's order.
+SENSOR_KINDS: dict[str, dict[str, Any]] = {k["name"]: {"description": k["description"], "options": k["options"]}
+                                           for k in _sim.sensor_kinds()}
+_CHOICES = {"robot": None, "sensor": tuple(SENSOR_KINDS), "guidance": ("goal", "path", "costmap"),
             "cost": ("paper", "barn"), "footprint": ("disc", "jackal")}
-OPTION_NAMES = (*_CHOICES, *_ROBOT, *_DRIVE_FLAGS, *_NOISE, *_EPISODE, *_EPISODE_NUMBERS, *_LASER, *_GUIDANCE,
-                *_COSTMAP)
+OPTION_NAMES = (*_CHOICES, "sensor_options", *_ROBOT, *_DRIVE_FLAGS, *_NOISE, *_EPISODE, *_EPISODE_NUMBERS,
+                *_LASER, *_GUIDANCE, *_COSTMAP)
 
 
 
@@ -50,6 +55,10 @@ def _preset_keywords(native: Any) -> dict[str, Any]:
     out: dict[str, Any] = {k: v for k, v, dv in pairs if not _same(v, dv)}
     if native.robot.laser.beams > 0:
         out["sensor"] = "laser"
+    if native.robot.sensor:
+        out["sensor"] = native.robot.sensor
+    if native.robot.sensor_options:
+        out["sensor_options"] = dict(native.robot.sensor_options)
     return out
 
 
@@ -83,12 +92,17 @@ def _resolve(options: dict) -> dict:
     for k in ("sensor", "guidance", "cost", "footprint"):
         if k in merged and (not isinstance(merged[k], str) or merged[k] not in (_CHOICES[k] or ())):
             raise ValueError(f"{k}: expected one of {', '.join(_CHOICES[k])}, got {merged[k]!r}")
-    if merged.get("sensor", "rays") == "rays":
-        laser_given = [k for k in _LASER if k in options] + (["trace_scan"] if options.get("trace_scan") else [])
+    sensor = merged.get("sensor", "rays")
+    if sensor != "laser":
+        laser_given = [k for k in _LASER if k in options]
+        if sensor == "rays" and options.get("trace_scan"):  # the other kinds may scan (checked natively)
+            laser_given.append("trace_scan")
         if laser_given:
             raise ValueError(f"{laser_given[0]}: a laser option needs sensor='laser'")
         for k in _LASER:
             merged.pop(k, None)
+    if "sensor_options" not in options and sensor != ROBOT_PRESETS[robot].get("sensor", "rays"):
+        merged.pop("sensor_options", None)  # a preset's sensor options are its own sensor's
     guidance = merged.get("guidance", "goal")
     if guidance == "goal":
         given = [k for k in (*_GUIDANCE, *_COSTMAP) if k in options]
@@ -112,6 +126,24 @@ def _resolve(options: dict) -> dict:
     return merged
 
 
+def _sensor_options(given: Any) -> dict[str, float | str]:
+    """``sensor_options`` as the native map: names to numbers or strings (TypeError naming the bad
+    item; names and values are checked natively against the kind's specs: ValueError)."""
+    if not isinstance(given, dict):
+        raise TypeError(f"sensor_options: expected a dict of option names to numbers or strings, got {given!r}")
+    out: dict[str, float | str] = {}
+    for k, v in given.items():
+        if not isinstance(k, str):
+            raise TypeError(f"sensor_options: option names are strings, got {k!r}")
+        if isinstance(v, str):
+            out[k] = v
+        elif isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, (bool, np.bool_)):
+            out[k] = to_float(v)
+        else:
+            raise TypeError(f"sensor_options[{k!r}]: expected a number or a string, got {v!r}")
+    return out
+
+
 def episode_options(seed: int = 0, **options: Any) -> Any:
     """Native EpisodeOptions from keyword options (names in OPTION_NAMES; TypeError otherwise).
 
@@ -119,8 +151,10 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     other keywords override; ``footprint`` is "disc" (the disc of ``radius``) or "jackal" (its
     chassis and wheels, swept with the heading); the drive: ``reverse``, ``tau_v``, ``tau_omega``,
     ``latency`` (control periods), ``slip``; ``clock_distance`` starts the clock (and the time
-    limit) once the robot is that far from its start; ``sensor`` is "rays" (the paper's three rays) or "laser" (beams, fov_deg,
-    laser_range, laser_offset, sector_deg); ``guidance`` is "goal", "path" (the known map's
+    limit) once the robot is that far from its start; ``sensor`` is a registered kind (SENSOR_KINDS):
+    "rays" (the paper's three rays), "laser" (beams, fov_deg, laser_range, laser_offset, sector_deg) or
+    another, configured by ``sensor_options`` (a dict of its options, SENSOR_KINDS[kind]["options"]);
+    ``guidance`` is "goal", "path" (the known map's
     path: lookahead, path_margin, path_resolution, path_inflation, path_inflation_weight) or
     "costmap" (replanned on a costmap sensed from the laser: lookahead, path_resolution as the
     cell size, obstacle_range, raytrace_range, inscribed_radius, inflation_radius,
@@ -131,8 +165,16 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     sensor = options.pop("sensor", "rays")
     guidance = options.pop("guidance", "goal")
     cost = options.pop("cost", "paper")
+    sensor_opts = _sensor_options(options.pop("sensor_options", {}))
     if sensor == "laser":
         options.setdefault("beams", _DEFAULT_BEAMS)
+    if sensor != "rays" or sensor_opts:
+        # "rays" unnamed: the native rule (the laser if it has beams), so that a laser set later
+        # (VectorStepper's laser=) is the sensor, as before.
+        r = o.robot
+        r.sensor = sensor
+        r.sensor_options = sensor_opts
+        o.robot = r
     for k, v in options.items():
         if k == "phase" and v is None:  # drawn from the seed (the native default, NaN)
             continue
@@ -237,7 +279,8 @@ def run_episode(map: Any, controller: Any, seed: int = 0, trace: bool = False, *
     :class:`iaofc.sim.Controller` such as a PolicyController, or a name of
     :data:`iaofc.sim.controllers.CONTROLLERS`) on ``map``
     (a Map, built-in name, path or dict). ``seed`` keys the sensor noise. Options: robot
-    ("paper", "jackal", "jackal_challenge"), sensor ("rays", "laser"), guidance ("goal", "path", "costmap"),
+    ("paper", "jackal", "jackal_challenge"), sensor (a kind of SENSOR_KINDS: "rays", "laser", ...),
+    sensor_options, guidance ("goal", "path", "costmap"),
     footprint ("disc", "jackal"), reverse, tau_v, tau_omega, latency, slip, clock_distance, radius, v_max,
     omega_max, dt, v_accel, omega_accel, ray_range, ray_angle_deg, beams, fov_deg, laser_range,
     laser_offset, sector_deg, noise_sigma, dropout, goal_tolerance, max_steps, clearance,

@@ -1,6 +1,6 @@
 """Navigation simulator"""
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Annotated, overload
 
 import numpy
@@ -345,6 +345,24 @@ class RobotConfig:
     def laser(self, arg: LaserConfig, /) -> None: ...
 
     @property
+    def sensor(self) -> str:
+        """
+        The sensor's kind (a name of sensor_kinds()); '': 'laser' if laser.beams > 0, else 'rays'.
+        """
+
+    @sensor.setter
+    def sensor(self, arg: str, /) -> None: ...
+
+    @property
+    def sensor_options(self) -> dict[str, float | str]:
+        """
+        The options of the sensor's kind (name -> number or string), checked against its specs.
+        """
+
+    @sensor_options.setter
+    def sensor_options(self, arg: Mapping[str, float | str], /) -> None: ...
+
+    @property
     def footprint(self) -> str:
         """
         The body that collides: 'disc' (the disc of radius) or 'jackal' (its chassis and four wheels).
@@ -613,6 +631,21 @@ class EpisodeOptions:
     def cost(self, arg: str, /) -> None: ...
 
     def validate(self) -> None: ...
+
+def sensor_kinds() -> list:
+    """
+    The registered sensors (sensor.cpp): dicts of name, description and options (name, default, description, choices, min, max).
+    """
+
+def sensor_options(robot: RobotConfig) -> dict[str, float | str]:
+    """
+    robot.sensor_options checked against its kind's specs, with the defaults filled in.
+    """
+
+def sense(world: World, pose: Sequence[float], robot: RobotConfig, noise_sigma: float = 0.0, dropout: float = 0.0, seed: int = 0, step: int = 0) -> dict:
+    """
+    One reading of robot's sensor (any registered kind) from pose (x, y, theta), with the episode's noise of (seed, step): a dict of kind, rays (the three normalised readings), ray_obstacles, scan_beams, scan_range and, for a scan sensor, range, obstacle (ids as floats; -1 = no return), points (the returns' world-frame hit points), origin and heading.
+    """
 
 def robot_presets() -> list[tuple[str, str, EpisodeOptions]]:
     """
