@@ -8,11 +8,13 @@ namespace iaofc::sim {
 // line in the table below).
 SensorKind ray_sensor_kind();
 SensorKind laser_sensor_kind();
+SensorKind depth_row_sensor_kind();
 
 const std::vector<SensorKind>& sensor_kinds() {
   static const std::vector<SensorKind> kinds = {
       ray_sensor_kind(),
       laser_sensor_kind(),
+      depth_row_sensor_kind(),
   };
   return kinds;
 }
