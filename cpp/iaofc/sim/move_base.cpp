@@ -43,7 +43,7 @@ MoveBase::MoveBase(MoveBaseParams p) : p_(p) {
 
 void MoveBase::reset(const EpisodeContext& ctx) {
   if (!ctx.map) throw std::invalid_argument("move_base: needs the episode's map (its bounds)");
-  if (ctx.scan_beams <= 0) throw std::invalid_argument("move_base: needs a scan: sensor='laser'");
+  if (ctx.scan_beams <= 0) throw std::invalid_argument("move_base: needs a scan: sensor='laser' or another scan sensor");
   ctx_ = ctx;
   CostmapOptions o;
   o.resolution = p_.resolution;

@@ -243,7 +243,7 @@ CONTROLLERS: dict[str, ControllerPreset] = {p.name: p for p in (
     ControllerPreset("dwa", "the Dynamic Window Approach baseline (defaults of docs/sim.md)", _dwa),
     ControllerPreset("apf", "the Artificial Potential Field baseline (defaults of docs/sim.md)", _apf),
     ControllerPreset("move_base", "the BARN challenge's baseline: move_base, TrajectoryPlannerROS in DWA mode, "
-                     "navfn, recoveries (metres; needs sensor='laser'; docs/barn.md)",
+                     "navfn, recoveries (metres; needs a scan sensor such as sensor='laser'; docs/barn.md)",
                      lambda length_scale=1.0: MoveBase()),
 )}
 

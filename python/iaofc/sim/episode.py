@@ -156,7 +156,7 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     another, configured by ``sensor_options`` (a dict of its options, SENSOR_KINDS[kind]["options"]);
     ``guidance`` is "goal", "path" (the known map's
     path: lookahead, path_margin, path_resolution, path_inflation, path_inflation_weight) or
-    "costmap" (replanned on a costmap sensed from the laser: lookahead, path_resolution as the
+    "costmap" (replanned on a costmap sensed from a scan sensor's scans: lookahead, path_resolution as the
     cell size, obstacle_range, raytrace_range, inscribed_radius, inflation_radius,
     cost_scaling_factor, replan_hz); ``profile`` times the step's phases; ``cost`` is "paper" (the paper's cost) or "barn" (BARN's
     metric as a cost, docs/barn.md). docs/sim.md has them all."""
