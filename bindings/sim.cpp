@@ -531,6 +531,11 @@ void init_sim(nb::module_ m) {
       .def_rw("v_accel", &RobotConfig::v_accel)
       .def_rw("omega_accel", &RobotConfig::omega_accel)
       .def_rw("slow_distance", &RobotConfig::slow_distance)
+      .def_rw("shield_horizon", &RobotConfig::shield_horizon,
+              "The safety shield's look-ahead, s (0: off; needs a scan sensor; shield.hpp).")
+      .def_rw("shield_margin", &RobotConfig::shield_margin)
+      .def_rw("shield_reverse", &RobotConfig::shield_reverse)
+      .def_rw("shield_escape", &RobotConfig::shield_escape)
       .def_rw("min_fraction", &RobotConfig::min_fraction)
       .def_rw("laser", &RobotConfig::laser)
       .def_prop_rw("footprint", [](const RobotConfig& r) { return std::string(footprint_name(r.footprint)); },
@@ -652,6 +657,7 @@ void init_sim(nb::module_ m) {
       .def_ro("steps", &EpisodeResult::steps)
       .def_ro("time", &EpisodeResult::time)
       .def_ro("path_length", &EpisodeResult::path_length)
+      .def_ro("shield_steps", &EpisodeResult::shield_steps)
       .def_ro("min_clearance", &EpisodeResult::min_clearance)
       .def_ro("mean_clearance", &EpisodeResult::mean_clearance)
       .def_ro("heading_smoothness", &EpisodeResult::heading_smoothness)

@@ -237,6 +237,7 @@ void EpisodeStepper::reset(World& world, const EpisodeOptions& o, Trace* trace) 
   if (!sensor_ || std::strcmp(sensor_->kind(), sensor_kind(o.robot)) != 0) sensor_ = make_sensor(o.robot);
   else sensor_->configure(o.robot);
   ctx_.scan_beams = sensor_->scan_beams();
+  shield_.configure(o.robot, ctx_.scan_beams);
 
   const std::size_t nd = world.num_dynamic();
   if (trace) {
@@ -395,6 +396,7 @@ bool EpisodeStepper::step(const Command& cmd) {
     const double dw = robot.omega_accel * robot.dt;
     w = std::clamp(w, std::max(-robot.omega_max, prev_omega_ - dw), std::min(robot.omega_max, prev_omega_ + dw));
   }
+  if (shield_.enabled() && shield_.filter(obs, prev_v_, prev_omega_, v, w)) ++res_.shield_steps;
   // What the robot executes this period (DriveModel): the ideal drive, the command itself; else
   // the command of `latency` periods ago, tracked by each axis's lag (the period's mean velocity,
   // held over the period so that the motion stays an arc), its turn divided by the slip.

@@ -10,6 +10,7 @@
 
 #include "iaofc/sim/controller.hpp"
 #include "iaofc/sim/sensor.hpp"
+#include "iaofc/sim/shield.hpp"
 #include "iaofc/sim/world.hpp"
 
 namespace iaofc::sim {
@@ -87,6 +88,7 @@ struct EpisodeResult {
   double final_distance = 0.0;  // to the goal
   double cost = 0.0;            // episode_cost
   double phase = 0.0;           // the world's time at the start (episode_phase)
+  int shield_steps = 0;         // steps whose command the safety shield replaced (shield.hpp)
   Pose final_pose;
   GuidanceStats guidance;       // guidance = costmap: plans made (times with profile only)
   StepProfile profile;          // with options.profile
@@ -163,6 +165,7 @@ class EpisodeStepper {
   Trace* trace_ = nullptr;
   EpisodeContext ctx_;
   std::unique_ptr<Sensor> sensor_;  // made when the robot's sensor kind changes, configured at reset
+  SafetyShield shield_;             // configured at reset; off unless robot.shield_horizon > 0
   const GuidancePath* path_ = nullptr;  // owned by the World (planned once per clearance)
   PathFollower follower_;
   double lookahead_ = 0.0;

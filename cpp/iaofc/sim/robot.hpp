@@ -52,6 +52,13 @@ struct RobotConfig {
   // not carry it); NaN = each controller's own. Other controllers ignore them.
   double slow_distance = NAN;
   double min_fraction = NAN;
+  // The safety shield (shield.hpp): each command's sweep checked against the scan for this many
+  // seconds ahead (0: off), the body inflated by shield_margin, backing at shield_reverse (when
+  // the drive may reverse; 0: never) as one of its replacements.
+  double shield_horizon = 0.0;  // s
+  double shield_margin = 0.02;  // map units
+  double shield_reverse = 0.2;  // map units / s
+  double shield_escape = 0.0;   // map units backed once every forward candidate hits (0: one period)
 };
 
 // Wraps an angle to [-pi, pi).

@@ -17,7 +17,8 @@ __all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_option
            "ROBOT_PRESETS"]
 
 _ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v_accel", "omega_accel",
-          "slow_distance", "min_fraction", "tau_v", "tau_omega", "slip", "sensor_hz")
+          "slow_distance", "min_fraction", "tau_v", "tau_omega", "slip", "sensor_hz", "shield_horizon",
+          "shield_margin", "shield_reverse", "shield_escape")
 _DRIVE_FLAGS = ("reverse", "latency")  # RobotConfig's bool and int drive options
 _EPISODE_NUMBERS = ("clock_distance",)
 _NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}
@@ -64,7 +65,7 @@ _DEFAULT_BEAMS = 1081  # sensor="laser" without beams: the UST-10's count
 
 _METRICS = ("outcome", "steps", "time", "path_length", "cost", "min_clearance", "mean_clearance",
             "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance",
-            "plans", "triggered_plans", "failed_plans", "expanded_cells", "phase")
+            "plans", "triggered_plans", "failed_plans", "expanded_cells", "phase", "shield_steps")
 #: The phases of EpisodeResult.profile (with profile=True), CPU seconds of the thread each.
 PROFILE_PHASES = ("scan", "costmap", "planning", "control", "collision")
 

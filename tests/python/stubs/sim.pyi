@@ -333,6 +333,33 @@ class RobotConfig:
     def slow_distance(self, arg: float, /) -> None: ...
 
     @property
+    def shield_horizon(self) -> float:
+        """
+        The safety shield's look-ahead, s (0: off; needs a scan sensor; shield.hpp).
+        """
+
+    @shield_horizon.setter
+    def shield_horizon(self, arg: float, /) -> None: ...
+
+    @property
+    def shield_margin(self) -> float: ...
+
+    @shield_margin.setter
+    def shield_margin(self, arg: float, /) -> None: ...
+
+    @property
+    def shield_reverse(self) -> float: ...
+
+    @shield_reverse.setter
+    def shield_reverse(self, arg: float, /) -> None: ...
+
+    @property
+    def shield_escape(self) -> float: ...
+
+    @shield_escape.setter
+    def shield_escape(self, arg: float, /) -> None: ...
+
+    @property
     def min_fraction(self) -> float: ...
 
     @min_fraction.setter
@@ -631,6 +658,9 @@ class EpisodeResult:
 
     @property
     def path_length(self) -> float: ...
+
+    @property
+    def shield_steps(self) -> int: ...
 
     @property
     def min_clearance(self) -> float: ...
