@@ -25,12 +25,14 @@ from ._core import sim as _sim
 from .fuzzy import FuzzySystem, formats, paper_controller, read_fis
 
 __all__ = ["SYSTEM_PRESETS", "PRESETS", "SystemPreset", "ControllerNotFoundError", "load_system", "as_system",
-           "native_system", "native_controller", "TUNED_FIS", "TUNED_KNOWN_MAP_FIS"]
+           "native_system", "native_controller", "TUNED_FIS", "TUNED_KNOWN_MAP_FIS", "TUNED_SHIELD_FIS"]
 
 #: The shipped IAO-tuned controller for BARN under the challenge's conditions (docs/barn.md),
 #: with its options beside it (.json); and the earlier one tuned with the true map's path (known map).
 TUNED_FIS = Path(__file__).resolve().parent / "data" / "barn" / "iaofc_barn.fis"
 TUNED_KNOWN_MAP_FIS = TUNED_FIS.with_name("iaofc_barn_known_map.fis")
+#: The same tuned once more with the safety shield on (run it with the shield: its options).
+TUNED_SHIELD_FIS = TUNED_FIS.with_name("iaofc_barn_shield.fis")
 
 
 @dataclass(frozen=True)
@@ -51,6 +53,9 @@ SYSTEM_PRESETS: dict[str, SystemPreset] = {p.name: p for p in (
     SystemPreset("tuned_known_map", "KNOWN MAP: the earlier IAO-tuned Table 1 for BARN, tuned and reported with "
                                     "the true map's path (iaofc.sim.barn.tuned_options('tuned_known_map'))",
                  lambda: read_fis(TUNED_KNOWN_MAP_FIS)),
+    SystemPreset("tuned_shield", "tuned, tuned once more on BARN's train worlds with the safety shield on (docs/barn.md; "
+                                 "run it with iaofc.sim.barn.tuned_options('tuned_shield'), which turn the shield on)",
+                 lambda: read_fis(TUNED_SHIELD_FIS)),
 )}
 #: The paper's two tables by preset name (tuning reads the table number).
 PRESETS = {"table1": 1, "table7": 7}

@@ -217,7 +217,7 @@ def test_barn_and_the_registry_agree():
     if not math.isnan(d.clearance_cap):
         assert barn.controller("dwa").params.clearance_cap == pytest.approx(d.clearance_cap * 0.267 / 5)
     names = ", ".join(CONTROLLERS)  # every registry name, in its order
-    assert names.startswith("table1, table7, tuned, tuned_known_map, type1, dwa, apf")
+    assert names.startswith("table1, table7, tuned, tuned_known_map, tuned_shield, type1, dwa, apf")
     with pytest.raises(ValueError, match=f"expected one of {names} or a .fis file"):
         barn.controller("mpc")
 

@@ -86,10 +86,14 @@ def test_the_conditions_line_names_a_known_map():
 
 
 def test_tuned_controllers_and_their_options():
-    assert set(barn.TUNED_CONTROLLERS) == {"tuned", "tuned_known_map"}
+    assert set(barn.TUNED_CONTROLLERS) == {"tuned", "tuned_known_map", "tuned_shield"}
     known = barn.tuned_options("tuned_known_map")
     assert (known["robot"], known["guidance"]) == ("jackal", "path")
-    with pytest.raises(ValueError, match="tuned_options: expected one of tuned, tuned_known_map"):
+    # tuned_shield: tuned's options plus the shield it was tuned with (reproduce.barn.tune_shield).
+    from iaofc.reproduce.barn import SHIELD_OPTIONS
+
+    assert barn.tuned_options("tuned_shield") == {**barn.tuned_options("tuned"), **SHIELD_OPTIONS}
+    with pytest.raises(ValueError, match="tuned_options: expected one of tuned, tuned_known_map, tuned_shield"):
         barn.tuned_options("tuned_elsewhere")
     from iaofc.sim.controllers import CONTROLLERS
 

@@ -96,6 +96,25 @@ def tune_on_barn(method: str, profile: BarnProfile, progress: bool = True) -> li
     return out
 
 
+#: The safety shield the ``tuned_shield`` controller is tuned and reported with (docs/sim.md,
+#: "Safety shield"; chosen on BARN train worlds, docs/barn.md).
+SHIELD_OPTIONS: dict[str, Any] = {"shield_horizon": 0.3, "shield_escape": 0.2}
+
+
+def tune_shield(progress: bool = True) -> Any:
+    """The shipped ``tuned_shield`` controller again: one IAO stage (population 10 x 8 iterations,
+    seed 0, search radius 0.25) from ``tuned`` on :func:`tuning_worlds` (20, stage 0) with the
+    protocol's episodes (no noise), the safety shield on (:data:`SHIELD_OPTIONS`) and the
+    ``"barn"`` cost; returns the TuneResult (its controller's MFs are iaofc_barn_shield.fis's)."""
+    import iaofc
+    from .._controllers import SYSTEM_PRESETS
+    from ..sim import barn
+
+    kw = barn.protocol_options(**{**TUNING_OPTIONS, **TUNE_OPTIONS, **SHIELD_OPTIONS})
+    return iaofc.tune(SYSTEM_PRESETS["tuned"].build(), tuning_worlds(20, 0), method="IAO", pop_size=10, max_iter=8,
+                      seed=0, progress=progress, episode_seeds=1, search_radius=0.25, cost="barn", **kw)
+
+
 def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = True) -> Path:
     """Run the part into ``out`` (the ``barn`` folder); returns its report.md."""
     from ..sim import barn

@@ -12,7 +12,8 @@ from ._archive import _DATA
 CONTROLLERS = tuple(_REGISTRY)  # the registry of iaofc.sim.controllers
 #: The shipped tuned controllers and their files (data/barn/<file>.fis and .json): ``tuned``
 #: under the challenge's conditions, ``tuned_known_map`` the earlier one with the true map's path.
-TUNED_CONTROLLERS: dict[str, str] = {"tuned": "iaofc_barn", "tuned_known_map": "iaofc_barn_known_map"}
+TUNED_CONTROLLERS: dict[str, str] = {"tuned": "iaofc_barn", "tuned_known_map": "iaofc_barn_known_map",
+                                     "tuned_shield": "iaofc_barn_shield"}
 
 
 def tuned_options(name: str = "tuned") -> dict:
