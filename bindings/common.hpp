@@ -15,6 +15,7 @@
 #include <functional>
 
 #include "iaofc/core/interrupt.hpp"
+#include "iaofc/core/options.hpp"
 
 namespace iaofc::bind {
 namespace nb = nanobind;
@@ -22,6 +23,21 @@ void init_fuzzy(nb::module_ m);
 void init_optim(nb::module_ m);
 void init_sim(nb::module_ m);
 void init_tuning(nb::module_ m);
+
+// An option's spec as Python sees it (optim.methods(), sim.controller_kinds()).
+inline nb::dict spec_dict(const core::OptionSpec& o) {
+  nb::dict d;
+  d["name"] = o.name;
+  if (std::holds_alternative<double>(o.default_value))
+    d["default"] = std::get<double>(o.default_value);
+  else
+    d["default"] = std::get<std::string>(o.default_value);
+  d["description"] = o.description;
+  d["choices"] = o.choices;
+  d["min"] = o.min;
+  d["max"] = o.max;
+  return d;
+}
 
 // For a native loop running with the GIL released on the thread that released it: cheap to
 // call often; about every 0.1 s it takes the GIL and runs Python's signal handlers, throwing

@@ -147,19 +147,7 @@ void init_optim(nb::module_ m) {
     nb::list out;
     for (const auto& mi : methods()) {
       nb::list opts;
-      for (const auto& o : mi.options) {
-        nb::dict d;
-        d["name"] = o.name;
-        if (std::holds_alternative<double>(o.default_value))
-          d["default"] = std::get<double>(o.default_value);
-        else
-          d["default"] = std::get<std::string>(o.default_value);
-        d["description"] = o.description;
-        d["choices"] = o.choices;
-        d["min"] = o.min;
-        d["max"] = o.max;
-        opts.append(d);
-      }
+      for (const auto& o : mi.options) opts.append(spec_dict(o));
       nb::dict d;
       d["name"] = mi.name;
       d["description"] = mi.description;

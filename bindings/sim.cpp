@@ -1,7 +1,9 @@
 // iaofc._core.sim: the navigation simulator for Python. Converts arguments (points as
 // [x, y] pairs, traces as numpy arrays) and releases the GIL around episodes; the logic
 // lives in cpp/iaofc/sim and python/iaofc/sim.
+#include <nanobind/stl/map.h>
 #include <nanobind/stl/unique_ptr.h>
+#include <nanobind/stl/variant.h>
 #include <nanobind/trampoline.h>
 
 #include <array>
@@ -17,6 +19,8 @@
 #include "iaofc/sim/costmap.hpp"
 #include "iaofc/sim/grid_planner.hpp"
 #include "iaofc/sim/batch.hpp"
+#include "iaofc/sim/controller_probe.hpp"
+#include "iaofc/sim/controller_registry.hpp"
 #include "iaofc/sim/dwa.hpp"
 #include "iaofc/sim/episode.hpp"
 #include "iaofc/sim/free_space.hpp"
@@ -137,11 +141,8 @@ void need_shape(const A& a, const char* name, std::size_t rows, std::size_t cols
 // native parts at once.
 
 // What command() receives: a copy of the step's Observation that owns its scan (a Python
-// controller may keep it after the call).
-struct PyObservation {
-  Observation obs;
-  std::vector<double> scan;
-};
+// controller may keep it after the call); also what probe_controller takes.
+using PyObservation = ObservationCopy;
 
 Command to_command(nb::handle r, const std::string& who) {
   Command c;
@@ -250,6 +251,32 @@ void bind_python_controllers(nb::module_& m) {
       .def_prop_ro("goal", [](const EpisodeContext& c) { return pt(c.goal); })
       .def_ro("start_heading", &EpisodeContext::start_heading);
   nb::class_<PyObservation>(m, "Observation", "What a controller sees at a step (a copy it may keep).")
+      .def("__init__",
+           [](PyObservation* self, std::array<double, 3> pose, Pt goal, double dleft, double dfront, double dright,
+              double angle_goal, double distance_goal, double turn, double v, double omega, int step, double time,
+              std::optional<std::vector<double>> scan) {
+             PyObservation* o = new (self) PyObservation{};
+             o->obs.pose = Pose{pose[0], pose[1], pose[2]};
+             o->obs.goal = {goal[0], goal[1]};
+             const double r[kNumRays] = {dleft, dfront, dright};
+             for (int i = 0; i < kNumRays; ++i) {
+               o->obs.rays.range[i] = r[i];
+               o->obs.rays.obstacle[i] = r[i] < 1.0 ? 0 : kNoObstacle;  // a reading below 1 saw obstacle 0
+             }
+             o->obs.angle_goal = angle_goal;
+             o->obs.distance_goal = distance_goal;
+             o->obs.turn = turn;
+             o->obs.v = v;
+             o->obs.omega = omega;
+             o->obs.step = step;
+             o->obs.time = time;
+             if (scan) o->scan = *scan;
+           },
+           "pose"_a, "goal"_a, "dleft"_a = 1.0, "dfront"_a = 1.0, "dright"_a = 1.0, "angle_goal"_a = 0.0,
+           "distance_goal"_a = 1.0, "turn"_a = 0.0, "v"_a = 0.0, "omega"_a = 0.0, "step"_a = 0, "time"_a = 0.0,
+           "scan"_a = nb::none(),
+           "A hand-built observation for probe_controller (readings normalised as the sensors' are; scan: "
+           "ranges from the sensor, one per beam of the robot's laser).")
       .def_prop_ro("step", [](const PyObservation& o) { return o.obs.step; })
       .def_prop_ro("time", [](const PyObservation& o) { return o.obs.time; })
       .def_prop_ro("pose", [](const PyObservation& o) {
@@ -811,6 +838,41 @@ void init_sim(nb::module_ m) {
       .def_rw("rotate_sim_granularity", &MoveBaseParams::rotate_sim_granularity)
       .def_rw("rotate_tolerance", &MoveBaseParams::rotate_tolerance);
   nb::class_<MoveBase, Controller>(m, "MoveBase").def(nb::init<MoveBaseParams>(), "params"_a);
+
+  // The registry of native controllers (controller_registry.hpp): a new kind needs no binding.
+  m.def("controller_kinds", []() {
+    nb::list out;
+    for (const ControllerKind& k : controller_kinds()) {
+      nb::list opts;
+      for (const core::OptionSpec& o : k.options) opts.append(spec_dict(o));
+      nb::dict d;
+      d["name"] = k.name;
+      d["description"] = k.description;
+      d["options"] = opts;
+      out.append(d);
+    }
+    return out;
+  }, "The native controller kinds: [{name, description, options: [{name, default, description, choices, min, max}]}].");
+  m.def("make_controller",
+        [](const std::string& name, const core::Options& options) { return make_controller(name, options); },
+        "name"_a, "options"_a = core::Options{},
+        "A new native controller of a registry kind (ValueError naming an unknown kind or a bad option).");
+  m.def("probe_controller",
+        [](const Controller& controller, const RobotConfig& robot, Pt start, Pt goal, double start_heading,
+           const std::vector<PyObservation>& observations, const Map* map) {
+          EpisodeContext ctx;
+          ctx.map = map;
+          ctx.robot = robot;
+          ctx.start = {start[0], start[1]};
+          ctx.goal = {goal[0], goal[1]};
+          ctx.start_heading = start_heading;
+          nb::gil_scoped_release release;  // a Python controller's calls take it again
+          return probe_controller(controller, ctx, observations);
+        },
+        "controller"_a, "robot"_a, "start"_a, "goal"_a, "start_heading"_a, "observations"_a,
+        "map"_a = nb::none(),
+        "Tests: a clone of the controller reset for this robot (and map, or None), then commanded once per "
+        "observation in order; the commands (cpp/iaofc/sim/controller_probe.hpp).");
   m.def("trajectory_planner_best",
         [](Arr2<const std::uint8_t> cost, double res, Arr2<const double> plan, std::array<double, 3> pose, double vx,
            double vth, const TrajectoryPlannerParams& p) {

@@ -52,6 +52,17 @@ def test_every_registered_controller_is_documented_and_tested():
         assert f'"{name}"' in TESTS, f"{name}: no test names it"
 
 
+def test_every_native_kind_documents_its_options():
+    from iaofc.sim.controllers import controller_kinds
+
+    text = (DOCS / "sim.md").read_text(encoding="utf-8")
+    controllers = text[text.index("## Controllers"):text.index("**Controllers by name**")]
+    for kind, info in controller_kinds().items():
+        assert f"`{kind}`" in controllers, f"{kind}: no section in docs/sim.md's Controllers"
+        for option in info["options"]:
+            assert f"`{option}`" in controllers, f"{kind}: option {option} is not documented"
+
+
 def _includes(path: pathlib.Path) -> list[pathlib.Path]:
     out = []
     for inc in re.findall(r'^#include "(iaofc/[^"]+)"', path.read_text(encoding="utf-8"), re.M):

@@ -5,6 +5,8 @@
 #include "iaofc/sim/batch.hpp"
 #include "iaofc/sim/body.hpp"
 #include "iaofc/sim/controller.hpp"
+#include "iaofc/sim/controller_probe.hpp"
+#include "iaofc/sim/controller_registry.hpp"
 #include "iaofc/sim/dwa.hpp"
 #include "iaofc/sim/episode.hpp"
 #include "iaofc/sim/free_space.hpp"

@@ -1,7 +1,8 @@
 """Controllers the simulator drives: the fuzzy controllers (IT2 or type-1, from a FuzzySystem),
-the DWA / APF baselines, controllers written in Python (:class:`Controller`), and
-:data:`CONTROLLERS`, the registry of controller names. The first three wrap a native controller;
-parameters are documented in docs/sim.md."""
+the DWA / APF / MoveBase baselines, the native controllers of the C++ registry by kind
+(:class:`NativeController`, :func:`controller_kinds`), controllers written in Python
+(:class:`Controller`), and :data:`CONTROLLERS`, the registry of controller names. All but the
+Python ones wrap a native controller; parameters are documented in docs/sim.md."""
 from __future__ import annotations
 
 import copy
@@ -10,13 +11,13 @@ import numbers
 from dataclasses import dataclass
 from typing import Any, Callable
 
-from .._checks import is_int, to_float
+from .._checks import is_int, text, to_float
 from .._controllers import SYSTEM_PRESETS, ControllerNotFoundError, native_controller, native_system
 from .._core import sim as _sim
 from ..fuzzy import paper_controller
 
-__all__ = ["Controller", "FuzzyController", "DWA", "APF", "MoveBase", "as_controller", "ControllerPreset", "CONTROLLERS",
-           "controller"]
+__all__ = ["Controller", "FuzzyController", "DWA", "APF", "MoveBase", "NativeController", "controller_kinds",
+           "as_controller", "ControllerPreset", "CONTROLLERS", "controller"]
 
 
 def _params(native_cls: Any, owner: str, kwargs: dict) -> Any:
@@ -138,6 +139,50 @@ class MoveBase(_Wrapped):
         self._native = _sim.MoveBase(base)
 
 
+def controller_kinds() -> dict[str, dict[str, Any]]:
+    """The native controller kinds of the C++ registry (``cpp/iaofc/sim/controller_registry.hpp``):
+    ``{kind: {"description": str, "options": {option: {"default", "description", "choices" or
+    "min", "max"}}}}``. Every kind is also a :data:`CONTROLLERS` name."""
+    out = {}
+    for k in _sim.controller_kinds():
+        opts = {}
+        for o in k["options"]:
+            spec = {"default": o["default"], "description": o["description"]}
+            if o["choices"]:
+                spec["choices"] = list(o["choices"])
+            else:
+                spec["min"], spec["max"] = o["min"], o["max"]
+            opts[o["name"]] = spec
+        out[k["name"]] = {"description": k["description"], "options": opts}
+    return out
+
+
+class NativeController(_Wrapped):
+    """A native controller of the registry by its kind (:func:`controller_kinds`), with keyword
+    options (numbers or strings, validated natively: ValueError naming an unknown kind or a bad
+    option). An option left
+    out takes its default; a length whose default is NaN is derived from the robot at each
+    episode's reset (docs/sim.md, "Native controllers by kind")."""
+
+    def __init__(self, kind: str, **options: Any):
+        kind = text(kind, "NativeController: kind")
+        given: dict[str, float | str] = {}
+        for k, v in options.items():  # names and values are checked natively (unknown, range, choices)
+            if isinstance(v, str):
+                given[k] = text(v, f"controller {kind!r}: option {k!r}")
+            elif isinstance(v, numbers.Real) and not isinstance(v, bool):
+                given[k] = to_float(v)
+            else:
+                raise TypeError(f"controller {kind!r}: option {k!r} must be a number or a str, got {type(v).__name__}")
+        self.kind = kind
+        self.options = given
+        self._native = _sim.make_controller(kind, given)
+
+    def __repr__(self) -> str:
+        args = "".join(f", {k}={v!r}" for k, v in self.options.items())
+        return f"NativeController({self.kind!r}{args})"
+
+
 class Controller(_sim.Controller):
     """Base of a controller written in Python: subclass it and define ``command(obs)``.
 
@@ -234,6 +279,10 @@ def _apf(length_scale: float = 1.0) -> "APF":
     return APF(influence=a.influence * k, repulsive_gain=a.repulsive_gain * k**3)
 
 
+def _native_kind(kind: str) -> Callable[..., Any]:
+    return lambda length_scale=1.0: NativeController(kind)
+
+
 #: Every controller name the package knows (docs/sim.md, "Controllers by name"): the CLI,
 #: :func:`iaofc.sim.barn.controller` and :func:`as_controller` read it.
 CONTROLLERS: dict[str, ControllerPreset] = {p.name: p for p in (
@@ -245,6 +294,9 @@ CONTROLLERS: dict[str, ControllerPreset] = {p.name: p for p in (
     ControllerPreset("move_base", "the BARN challenge's baseline: move_base, TrajectoryPlannerROS in DWA mode, "
                      "navfn, recoveries (metres; needs sensor='laser'; docs/barn.md)",
                      lambda length_scale=1.0: MoveBase()),
+    # Every kind of the native registry, in its order: their lengths are derived from the robot
+    # (NaN defaults), so no length_scale applies.
+    *(ControllerPreset(k, info["description"], _native_kind(k)) for k, info in controller_kinds().items()),
 )}
 
 
@@ -257,8 +309,8 @@ def controller(name: str, *, length_scale: float = 1.0) -> Any:
 
 
 def as_controller(controller: Any) -> Any:
-    """The native controller for a simulator controller (FuzzyController, DWA, APF, a Python
-    :class:`Controller` or a native one), a FuzzySystem, a :data:`CONTROLLERS` name or a ``.fis``
+    """The native controller for a simulator controller (FuzzyController, DWA, APF, MoveBase,
+    a NativeController, a Python :class:`Controller` or a native one), a FuzzySystem, a :data:`CONTROLLERS` name or a ``.fis``
     path (see ``iaofc._controllers``)."""
     if isinstance(controller, str) and controller.lower() in CONTROLLERS:
         return CONTROLLERS[controller.lower()].build().native

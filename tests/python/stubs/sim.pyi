@@ -1,6 +1,6 @@
 """Navigation simulator"""
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Annotated, overload
 
 import numpy
@@ -752,6 +752,11 @@ class EpisodeContext:
 class Observation:
     """What a controller sees at a step (a copy it may keep)."""
 
+    def __init__(self, pose: Sequence[float], goal: Sequence[float], dleft: float = 1.0, dfront: float = 1.0, dright: float = 1.0, angle_goal: float = 0.0, distance_goal: float = 1.0, turn: float = 0.0, v: float = 0.0, omega: float = 0.0, step: int = 0, time: float = 0.0, scan: Sequence[float] | None = None) -> None:
+        """
+        A hand-built observation for probe_controller (readings normalised as the sensors' are; scan: ranges from the sensor, one per beam of the robot's laser).
+        """
+
     @property
     def step(self) -> int: ...
 
@@ -1218,6 +1223,21 @@ class MoveBaseParams:
 
 class MoveBase(Controller):
     def __init__(self, params: MoveBaseParams) -> None: ...
+
+def controller_kinds() -> list:
+    """
+    The native controller kinds: [{name, description, options: [{name, default, description, choices, min, max}]}].
+    """
+
+def make_controller(name: str, options: Mapping[str, float | str] = {}) -> Controller:
+    """
+    A new native controller of a registry kind (ValueError naming an unknown kind or a bad option).
+    """
+
+def probe_controller(controller: Controller, robot: RobotConfig, start: Sequence[float], goal: Sequence[float], start_heading: float, observations: Sequence[Observation], map: Map | None = None) -> list[Command]:
+    """
+    Tests: a clone of the controller reset for this robot (and map, or None), then commanded once per observation in order; the commands (cpp/iaofc/sim/controller_probe.hpp).
+    """
 
 def trajectory_planner_best(cost: Annotated[NDArray[numpy.uint8], dict(shape=(None, None), order='C', device='cpu', writable=False)], res: float, plan: Annotated[NDArray[numpy.float64], dict(shape=(None, None), order='C', device='cpu', writable=False)], pose: Sequence[float], vx: float, vth: float, params: TrajectoryPlannerParams) -> tuple[float, float, float]:
     """
