@@ -9,6 +9,7 @@ const std::vector<ControllerKind>& controller_kinds() {
     std::vector<ControllerKind> v;
     // One line per kind, in the order CONTROLLERS and docs/sim.md list them: its descriptor,
     // defined in the kind's own .cpp and declared here, so that no header changes.
+    { extern ControllerKind follow_gap_kind(); v.push_back(follow_gap_kind()); }
     for (const auto& k : v)
       for (const auto& other : v)
         if (&k != &other && k.name == other.name) throw std::logic_error("controller kind listed twice: " + k.name);
