@@ -1,6 +1,6 @@
 // The sensor seam, the Jackal's body boxes and the robot presets; the episode with the
 // challenge's Jackal (boxes, drive, 720-beam laser) allocates nothing per step (operator new is
-// counted in this binary while a flag is set).
+// counted in this binary while a flag is set), and so does every native controller kind.
 #include <doctest/doctest.h>
 
 #include <atomic>
@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "iaofc/sim/body.hpp"
+#include "iaofc/sim/controller_registry.hpp"
 #include "iaofc/sim/episode.hpp"
 #include "iaofc/sim/laser.hpp"
 #include "iaofc/sim/robot_presets.hpp"
@@ -162,4 +163,47 @@ TEST_CASE("the challenge's Jackal: boxes, drive and laser allocate nothing per s
   g_counting = false;
   CHECK(n > 10);
   CHECK(g_allocations.load() == 0);
+}
+
+TEST_CASE("every native controller kind allocates nothing per step, on the laser and on the rays") {
+  const Map m = metre_map();
+  REQUIRE(!controller_kinds().empty());
+  for (const ControllerKind& kind : controller_kinds()) {
+    for (const char* robot : {"jackal_challenge", "paper_rays"}) {
+      CAPTURE(kind.name);
+      CAPTURE(robot);
+      World w(m);
+      EpisodeOptions o = robot_preset("jackal_challenge").options;
+      if (std::strcmp(robot, "paper_rays") == 0) o.robot.laser.beams = 0;  // the three readings
+      o.max_steps = 200;
+      const std::unique_ptr<Controller> c = make_controller(kind.name);
+      EpisodeStepper st;
+      st.reset(w, o);
+      c->reset(st.context());
+      st.step(c->command(st.observe()));  // the first scan builds the circle order of its cell
+      st.step(c->command(st.observe()));
+      g_allocations = 0;
+      g_counting = true;
+      int n = 0;
+      while (!st.done() && n < 60) {
+        st.step(c->command(st.observe()));
+        ++n;
+      }
+      g_counting = false;
+      CHECK(n > 10);
+      CHECK(g_allocations.load() == 0);
+    }
+  }
+}
+
+TEST_CASE("the controller registry names an unknown kind and a bad option") {
+  CHECK_THROWS_WITH_AS(make_controller("mpc"), doctest::Contains("controller 'mpc': not a native controller kind (kinds: "),
+                       std::invalid_argument);
+  for (const ControllerKind& kind : controller_kinds()) {
+    CAPTURE(kind.name);
+    CHECK(make_controller(kind.name)->name() == kind.name);
+    const std::string message = "controller '" + kind.name + "': unknown option 'nope'";
+    CHECK_THROWS_WITH_AS(make_controller(kind.name, {{"nope", 1.0}}), doctest::Contains(message.c_str()),
+                         std::invalid_argument);
+  }
 }
