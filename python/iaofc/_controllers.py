@@ -9,7 +9,8 @@ recognised by type and by their public ``native`` property, never by private att
 
 :data:`SYSTEM_PRESETS` names the fuzzy systems; :data:`iaofc.sim.controllers.CONTROLLERS`, the
 registry of every controller name (the CLI, ``barn.controller`` and ``as_controller`` read it),
-drives each of them and adds the ones that are not a fuzzy system (``type1``, ``dwa``, ``apf``).
+drives each of them and adds the ones that are not a fuzzy system (``type1``, ``dwa``, ``apf``,
+``move_base`` and the native registry's kinds).
 This module sits just above :mod:`iaofc.fuzzy` and imports nothing of the simulator's Python
 layer, so both the simulator and the tuning layer build on it.
 """
