@@ -160,9 +160,8 @@ def controller_kinds() -> dict[str, dict[str, Any]]:
 class NativeController(_Wrapped):
     """A native controller of the registry by its kind (:func:`controller_kinds`), with keyword
     options (numbers or strings, validated natively: ValueError naming an unknown kind or a bad
-    option). An option left
-    out takes its default; a length whose default is NaN is derived from the robot at each
-    episode's reset (docs/sim.md, "Native controllers by kind")."""
+    option). An option left out takes its default; a length whose default is NaN is derived from
+    the robot at each episode's reset (docs/sim.md, "Native controllers by kind")."""
 
     def __init__(self, kind: str, **options: Any):
         kind = text(kind, "NativeController: kind")
@@ -309,9 +308,9 @@ def controller(name: str, *, length_scale: float = 1.0) -> Any:
 
 
 def as_controller(controller: Any) -> Any:
-    """The native controller for a simulator controller (FuzzyController, DWA, APF, MoveBase,
-    a NativeController, a Python :class:`Controller` or a native one), a FuzzySystem, a :data:`CONTROLLERS` name or a ``.fis``
-    path (see ``iaofc._controllers``)."""
+    """The native controller for a simulator controller (FuzzyController, DWA, APF, MoveBase, a
+    NativeController, a Python :class:`Controller` or a native one), a FuzzySystem, a
+    :data:`CONTROLLERS` name or a ``.fis`` path (see ``iaofc._controllers``)."""
     if isinstance(controller, str) and controller.lower() in CONTROLLERS:
         return CONTROLLERS[controller.lower()].build().native
     try:
