@@ -25,23 +25,25 @@ void init_optim(nb::module_ m);
 void init_sim(nb::module_ m);
 void init_tuning(nb::module_ m);
 
-// Declared options (the optimizers' and the sensors' registries) as a list of dicts: name,
-// default, description, choices, min, max.
+// An option's spec as Python sees it (optim.methods(), sim.controller_kinds()).
+inline nb::dict spec_dict(const core::OptionSpec& o) {
+  nb::dict d;
+  d["name"] = o.name;
+  if (std::holds_alternative<double>(o.default_value))
+    d["default"] = std::get<double>(o.default_value);
+  else
+    d["default"] = std::get<std::string>(o.default_value);
+  d["description"] = o.description;
+  d["choices"] = o.choices;
+  d["min"] = o.min;
+  d["max"] = o.max;
+  return d;
+}
+
+// Declared options (the optimizers', sensors' and controllers' registries) as a list of dicts.
 inline nb::list option_specs(const std::vector<core::OptionSpec>& specs) {
   nb::list opts;
-  for (const auto& o : specs) {
-    nb::dict d;
-    d["name"] = o.name;
-    if (std::holds_alternative<double>(o.default_value))
-      d["default"] = std::get<double>(o.default_value);
-    else
-      d["default"] = std::get<std::string>(o.default_value);
-    d["description"] = o.description;
-    d["choices"] = o.choices;
-    d["min"] = o.min;
-    d["max"] = o.max;
-    opts.append(d);
-  }
+  for (const auto& o : specs) opts.append(spec_dict(o));
   return opts;
 }
 
