@@ -3,8 +3,9 @@
 
 Every controller runs under the challenge's conditions (``barn.evaluate``'s defaults: the
 Jackal's body, drive and laser, the costmap sensed from the laser, the clock from 0.1 m), a
-tuned one with its own options (``tuned_shield``'s turn the safety shield on); ``tuned_known_map`` is run with the true map's path, as it was
-tuned, and its row is labelled *known map*. Writes ``table.csv``, ``per_world.csv``,
+tuned one with its own options (``tuned_shield``'s turn the safety shield on);
+``tuned_known_map`` is run with the true map's path, as it was tuned, and its row is labelled
+*known map*. Writes ``table.csv``, ``per_world.csv``,
 ``summary.json`` and ``report.md``.
 """
 from __future__ import annotations
