@@ -558,6 +558,12 @@ void init_sim(nb::module_ m) {
                    [](RobotConfig& r, int v) { r.drive.latency = v; })
       .def_prop_rw("slip", [](const RobotConfig& r) { return r.drive.slip; },
                    [](RobotConfig& r, double v) { r.drive.slip = v; })
+      .def_prop_rw("icr_offset", [](const RobotConfig& r) { return r.drive.icr_offset; },
+                   [](RobotConfig& r, double v) { r.drive.icr_offset = v; },
+                   "The skid's instantaneous centre of rotation, m ahead of the centre (0: turns about the centre).")
+      .def_prop_rw("drift_sigma", [](const RobotConfig& r) { return r.drive.drift_sigma; },
+                   [](RobotConfig& r, double v) { r.drive.drift_sigma = v; },
+                   "Seeded velocity noise on the body's x and y per period, sd drift_sigma * |omega| (0: none).")
       .def_rw("sensor_hz", &RobotConfig::sensor_hz,
               "The sensor's rate (readings at k / sensor_hz, the controller seeing the latest); 0: every control step.");
   nb::class_<LaserConfig>(m, "LaserConfig")

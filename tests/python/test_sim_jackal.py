@@ -56,7 +56,8 @@ def test_jackal_challenge_is_the_spec():
 def test_bad_drive_and_body_options_are_named():
     for k, v, err in [("tau_v", -1.0, ValueError), ("slip", 0.0, ValueError), ("latency", 17, ValueError),
                       ("latency", 1.5, TypeError), ("clock_distance", float("nan"), ValueError),
-                      ("footprint", "square", ValueError), ("reverse", 1, TypeError)]:
+                      ("footprint", "square", ValueError), ("reverse", 1, TypeError),
+                      ("icr_offset", float("nan"), ValueError), ("drift_sigma", -0.1, ValueError)]:
         with pytest.raises(err, match=k):
             episode_options(0, **{k: v})
 
@@ -268,6 +269,94 @@ def test_reverse_drives_backwards_only_when_allowed():
 def test_paper_drive_is_exact():
     e = _trace((1.0, 0.25))
     np.testing.assert_allclose(np.diff(e.trace["theta"]), 1.0 * 0.05, rtol=1e-12)
+
+
+# ---------------------------------------------------------------- skid drift (icr_offset, drift_sigma)
+
+def test_icr_offset_turns_in_place_about_a_point_ahead():
+    # v = 0, omega = 2 about the point d ahead of the start (10, 30) at heading 0: the centre
+    # stays on the circle of radius d about (10 + d, 30), at (10 + d - d cos th, 30 - d sin th).
+    d = 0.131
+    e = _trace((-1.0, 0.5), icr_offset=d)
+    x, y, th = (np.asarray(e.trace[k]) for k in ("x", "y", "theta"))
+    np.testing.assert_allclose(np.diff(th), 2.0 * 0.05, rtol=1e-12)
+    np.testing.assert_allclose(np.hypot(x - 10.0 - d, y - 30.0), d, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(x, 10.0 + d - d * np.cos(th), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(y, 30.0 - d * np.sin(th), rtol=0, atol=1e-12)
+    # the distance the centre travelled: the arc d |th|
+    assert e.path_length == pytest.approx(d * th[-1], rel=1e-12)
+
+
+def test_icr_offset_on_an_arc_matches_a_fine_numerical_integration():
+    # Body velocity (v, -d omega, omega), integrated by RK4 in 2000 sub-steps per period.
+    d, v, w, dt, steps = -0.05, 1.0, -2.0, 0.05, 20  # a0 = 0 -> v = 1, a1 = -0.5 -> omega = -2
+    e = _trace((0.0, -0.5), steps=steps, icr_offset=d)
+    st = np.array([10.0, 30.0, 0.0])
+
+    def f(s):
+        c, sn = math.cos(s[2]), math.sin(s[2])
+        vy = -d * w
+        return np.array([v * c - vy * sn, v * sn + vy * c, w])
+    h = dt / 2000
+    want = [st.copy()]
+    for _ in range(steps):
+        for _ in range(2000):
+            k1 = f(st); k2 = f(st + h / 2 * k1); k3 = f(st + h / 2 * k2); k4 = f(st + h * k3)
+            st = st + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        want.append(st.copy())
+    got = np.stack([e.trace["x"], e.trace["y"], e.trace["theta"]], axis=1)
+    np.testing.assert_allclose(got, np.array(want), rtol=0, atol=1e-9)
+
+
+def test_no_drift_is_bit_identical_and_drift_is_deterministic():
+    base = _trace((0.3, 0.4), steps=40, tau_v=0.1, latency=1)
+    zero = _trace((0.3, 0.4), steps=40, tau_v=0.1, latency=1, icr_offset=0.0, drift_sigma=0.0)
+    for k in ("x", "y", "theta"):
+        assert np.array_equal(base.trace[k], zero.trace[k])
+    # drift_sigma scales with |omega|: driving straight it adds nothing, bit for bit
+    straight = _trace((0.3, 0.0), steps=40)
+    assert np.array_equal(straight.trace["y"], _trace((0.3, 0.0), steps=40, drift_sigma=0.5).trace["y"])
+    a = _trace((-1.0, 0.5), steps=40, seed=3, drift_sigma=0.05)
+    b = _trace((-1.0, 0.5), steps=40, seed=3, drift_sigma=0.05)
+    c = _trace((-1.0, 0.5), steps=40, seed=4, drift_sigma=0.05)
+    assert np.array_equal(a.trace["x"], b.trace["x"]) and np.array_equal(a.trace["y"], b.trace["y"])
+    assert not np.array_equal(a.trace["x"], c.trace["x"])
+    np.testing.assert_allclose(np.diff(a.trace["theta"]), 2.0 * 0.05, rtol=1e-12)  # the turn is not noised
+
+
+def test_drift_sigma_is_a_random_walk_of_the_stated_size():
+    # Turning in place at 2 rad/s, the centre takes N steps of sd (drift_sigma * 2) * dt per axis
+    # (each period an arc whose chord is within (omega dt)^2 / 24 = 4e-4 of it): E|x_N - x_0|^2
+    # = 2 N (drift_sigma * 2 * dt)^2.
+    ds, n, runs = 0.05, 40, 300
+    pol = sim.PolicyController(lambda obs: np.tile(np.float32([-1.0, 0.5]), (obs.shape[0], 1)), name="const")
+    b = sim.run_batch(load_map(_OPEN), [pol], np.arange(runs), threads=2, max_steps=n, radius=0.3, v_max=2.0,
+                      omega_max=4.0, dt=0.05, goal_tolerance=0.5, clearance=False, drift_sigma=ds)
+    fp = np.array([e.final_pose for e in b.episodes[0][0]])
+    msd = np.mean((fp[:, 0] - 10.0) ** 2 + (fp[:, 1] - 30.0) ** 2)
+    want = 2 * n * (ds * 2.0 * 0.05) ** 2
+    assert want * 0.8 < msd < want * 1.2  # 300 runs: the estimate's sd is want * sqrt(1 / 300) = 6 %
+    one = sim.run_batch(load_map(_OPEN), [pol], np.arange(runs), threads=1, max_steps=n, radius=0.3, v_max=2.0,
+                        omega_max=4.0, dt=0.05, goal_tolerance=0.5, clearance=False, drift_sigma=ds)
+    assert np.array_equal(np.array([e.final_pose for e in one.episodes[0][0]]), fp)  # any thread count
+
+
+def test_icr_offset_sweeps_the_body_where_it_goes():
+    # A wall 0.35 m ahead of a 0.3 m disc: turning about its centre it never touches it; about a
+    # point 0.131 m ahead its centre swings 0.262 m forward (at th = pi) into the wall.
+    m = load_map({"name": "wall", "size": [4.0, 4.0], "start": [2.0, 2.0, 0.0], "goal": [0.5, 0.5],
+                  "start_goal_clearance": 0.0,
+                  "obstacles": [{"type": "rect", "center": [2.0 + 0.35 + 0.05, 2.0], "size": [0.1, 3.0]}]})
+    pol = sim.PolicyController(lambda obs: np.tile(np.float32([-1.0, 1.0]), (obs.shape[0], 1)), name="spin")
+    kw = dict(max_steps=100, radius=0.3, v_max=1.0, omega_max=2.0, dt=0.05, goal_tolerance=0.3)
+    assert sim.run_episode(m, pol, **kw).outcome == "timeout"
+    e = sim.run_episode(m, pol, trace=True, icr_offset=0.131, **kw)
+    assert e.outcome == "collision"
+    # the centre's x reaches 2.05 (the rim at the wall's face) at th = acos(1 - 0.05 / 0.131): in the
+    # period that ends the run (one sub-step per period here: the centre moves 0.013 m in one)
+    th_hit = math.acos(1 - 0.05 / 0.131)
+    assert e.trace["theta"][-2] < th_hit <= e.trace["theta"][-1] + 1e-12
+    assert e.trace["x"][-2] < 2.05 <= e.trace["x"][-1]
 
 
 # ---------------------------------------------------------------- clock

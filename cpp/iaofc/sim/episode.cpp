@@ -81,6 +81,10 @@ void validate_options(const EpisodeOptions& o) {
   require(std::isfinite(d.tau_omega) && d.tau_omega >= 0, "tau_omega", d.tau_omega, ">= 0");
   require(d.latency >= 0 && d.latency <= kMaxLatency, "latency", d.latency, "in [0, 16] control periods");
   require(std::isfinite(d.slip) && d.slip > 0, "slip", d.slip, "> 0");
+  require(std::isfinite(d.icr_offset) && std::abs(d.icr_offset) <= 1e6, "icr_offset", d.icr_offset,
+          "finite, within 1e6 of the centre");
+  require(std::isfinite(d.drift_sigma) && d.drift_sigma >= 0 && d.drift_sigma <= 1e6, "drift_sigma", d.drift_sigma,
+          "in [0, 1e6]");
   require(std::isfinite(o.clock_distance) && o.clock_distance >= 0, "clock_distance", o.clock_distance, ">= 0");
   require(std::isfinite(r.sensor_hz) && r.sensor_hz >= 0 && r.sensor_hz <= 1e6, "sensor_hz", r.sensor_hz,
           "in [0, 1e6] (0: a reading every control step)");
@@ -143,10 +147,11 @@ double substeps_per_step(const EpisodeOptions& o, const Map& map) {
     fastest = std::max(fastest, Motion(d).max_speed());
   // As in World::sweep_collides.
   const double step_len = std::max(1e-6, o.substep_fraction * o.robot.radius);
+  // The centre's speed: v_max, plus the sideways drift of an ICR offset (drift_sigma's noise is unbounded).
+  const double v = o.robot.v_max + std::abs(o.robot.drive.icr_offset) * o.robot.omega_max;
   if (!o.robot.footprint.is_disc())  // any body point: |v| + |omega| * circumradius
-    return std::ceil((o.robot.v_max + o.robot.omega_max * o.robot.footprint.circumradius() + fastest) * o.robot.dt /
-                     step_len);
-  return std::ceil((o.robot.v_max + fastest) * o.robot.dt / step_len);
+    return std::ceil((v + o.robot.omega_max * o.robot.footprint.circumradius() + fastest) * o.robot.dt / step_len);
+  return std::ceil((v + fastest) * o.robot.dt / step_len);
 }
 
 void validate_options(const EpisodeOptions& o, const Map& map) {
@@ -336,7 +341,7 @@ const Observation& EpisodeStepper::observe() {
       if (step_ == 0 || !(into < robot.dt)) {
         sensor_->sense(*world_, q_, sense, obs);
       } else {
-        const Pose qs = integrate_unicycle(period_q_, period_v_, period_w_, std::max(0.0, into));
+        const Pose qs = integrate_planar(period_q_, period_v_, period_vy_, period_w_, std::max(0.0, into));
         HeadingTrig trig;
         sense.trig = &trig;
         const double now = world_->time();
@@ -410,17 +415,33 @@ bool EpisodeStepper::step(const Command& cmd) {
     exec_v_ += (applied.v - exec_v_) * lag_v_;
     exec_omega_ += (applied.omega - exec_omega_) * lag_omega_;
   }
-  // The sweep's pose at the fraction it stopped at is integrate_unicycle(q_, v_run, w_run, frac * dt).
+  // A skid's drift (DriveModel::icr_offset, drift_sigma): the centre's sideways velocity, and the
+  // period's velocity noise, keyed by (seed, step) under its own purpose word (block counter in
+  // word 2, so the normal's rejection draws never reach another step's blocks).
+  double vy_run = 0.0;
+  if (drive.skids()) {
+    vy_run = -drive.icr_offset * w_run;
+    if (drive.drift_sigma > 0) {
+      const auto k = static_cast<std::uint64_t>(step_);
+      core::Philox32Stream u(core::seed_key(o_.seed), {{static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k >> 32),
+                                                        0, 0x44524654u /* "DRFT" */}}, 2);
+      const double sd = drive.drift_sigma * std::abs(w_run);
+      v_run += sd * u.normal();
+      vy_run += sd * u.normal();
+    }
+  }
+  // The sweep's pose at the fraction it stopped at is integrate_planar(q_, v_run, vy_run, w_run, frac * dt).
   Pose end;
   const double t0 = o_.profile ? profile_clock() : 0.0;
-  const double hit = world.sweep_collides(q_, v_run, w_run, robot, o_.substep_fraction, &end, &trig_);
+  const double hit = world.sweep_collides(q_, v_run, w_run, robot, o_.substep_fraction, &end, &trig_, vy_run);
   if (o_.profile) res_.profile.collision += profile_clock() - t0;
   const double frac = hit < 0 ? 1.0 : hit;
   period_q_ = q_;
   period_v_ = v_run;
   period_w_ = w_run;
+  period_vy_ = vy_run;
   q_ = end;
-  res_.path_length += std::abs(v_run) * frac * robot.dt;
+  res_.path_length += (vy_run == 0.0 ? std::abs(v_run) : std::hypot(v_run, vy_run)) * frac * robot.dt;
   sum_heading_ += std::abs(w_run) * frac * robot.dt;
   if (step_ > 0) sum_domega_ += std::abs(w - prev_omega_);
   world.set_time(t + frac * robot.dt);

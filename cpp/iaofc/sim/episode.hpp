@@ -191,7 +191,7 @@ class EpisodeStepper {
   RayReadings last_rays_;
   const LaserScan* last_scan_ = nullptr;
   Pose period_q_;
-  double period_v_ = 0.0, period_w_ = 0.0;
+  double period_v_ = 0.0, period_w_ = 0.0, period_vy_ = 0.0;
   double min_clear_ = 0.0, sum_clear_ = 0.0, sum_heading_ = 0.0, sum_domega_ = 0.0;
   int step_ = 0;
   bool done_ = true, observed_ = false, finished_ = false;

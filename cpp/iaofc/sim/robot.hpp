@@ -25,7 +25,18 @@ struct DriveModel {
   // The skid's effective wheel separation over the one the drive controller assumes: the
   // executed omega is the tracked omega / slip (1: turns as commanded).
   double slip = 1.0;
-  bool ideal() const { return !reverse && tau_v == 0.0 && tau_omega == 0.0 && latency == 0 && slip == 1.0; }
+  // A skid-steer does not turn about its centre (docs/sim.md, "Drive"). icr_offset: the x (ahead,
+  // in the body frame) of the line its instantaneous centre of rotation lies on, so the centre
+  // moves sideways at -icr_offset * omega (a turn in place circles the point icr_offset ahead).
+  // drift_sigma: a seeded Gaussian velocity noise on the body's x and y axes, drawn per control
+  // period with a standard deviation of drift_sigma * |omega| (m/s per rad/s: the wheels'
+  // scrubbing on turns), keyed by (seed, step) like the sensor noise. 0 and 0: none.
+  double icr_offset = 0.0;
+  double drift_sigma = 0.0;
+  bool skids() const { return icr_offset != 0.0 || drift_sigma != 0.0; }
+  bool ideal() const {
+    return !reverse && tau_v == 0.0 && tau_omega == 0.0 && latency == 0 && slip == 1.0 && !skids();
+  }
 };
 constexpr int kMaxLatency = 16;  // control periods
 
@@ -106,6 +117,28 @@ inline Pose integrate_unicycle(const Pose& q, double v, double omega, double t) 
   const double dth = omega * t;
   if (std::abs(dth) < 1e-9) return integrate_unicycle(q, 0.0, 0.0, v, omega, t);
   return integrate_unicycle(q, std::sin(q.theta), std::cos(q.theta), v, omega, t);
+}
+
+// The rigid motion of a constant body velocity (v ahead, vy to the left, omega) for time t: the
+// centre moves like a unicycle heading phi = atan2(vy, v) off the body's heading at speed
+// hypot(v, vy), the body turning by omega * t. vy = 0 is integrate_unicycle (the same bits).
+// sin_q, cos_q: of q.theta (used only when vy = 0, as integrate_unicycle's).
+inline Pose integrate_planar(const Pose& q, double sin_q, double cos_q, double v, double vy, double omega, double t,
+                             HeadingTrig* trig = nullptr) {
+  if (vy == 0.0) return integrate_unicycle(q, sin_q, cos_q, v, omega, t, trig);
+  const double phi = std::atan2(vy, v);
+  const Pose a{q.x, q.y, q.theta + phi};
+  Pose out = std::abs(omega * t) < 1e-9 ? integrate_unicycle(a, 0.0, 0.0, std::hypot(v, vy), omega, t)
+                                        : integrate_unicycle(a, std::sin(a.theta), std::cos(a.theta),
+                                                             std::hypot(v, vy), omega, t);
+  out.theta = q.theta + omega * t;
+  if (trig) trig->valid = false;  // sin and cos of a.theta's arc, not of the body's heading
+  return out;
+}
+
+inline Pose integrate_planar(const Pose& q, double v, double vy, double omega, double t) {
+  if (vy == 0.0) return integrate_unicycle(q, v, omega, t);
+  return integrate_planar(q, 0.0, 0.0, v, vy, omega, t);
 }
 
 }  // namespace iaofc::sim

@@ -474,11 +474,11 @@ bool World::body_collides(const Pose& q, const RobotConfig& robot) const {
 }
 
 double World::sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
-                             double substep_fraction, Pose* end, HeadingTrig* trig) const {
+                             double substep_fraction, Pose* end, HeadingTrig* trig, double vy) const {
   Impl& w = *impl_;
-  if (!robot.footprint.is_disc()) return sweep_boxes(q, v, omega, robot, substep_fraction, end, trig);
+  if (!robot.footprint.is_disc()) return sweep_boxes(q, v, omega, robot, substep_fraction, end, trig, vy);
   const double r = robot.radius, dt = robot.dt;
-  const double travel = std::abs(v) * dt;
+  const double travel = (vy == 0.0 ? std::abs(v) : std::hypot(v, vy)) * dt;
   double obstacle_travel = 0.0;
   for (const Impl::Moving& m : w.moving) obstacle_travel = std::max(obstacle_travel, m.max_speed * dt);
   const double step_len = std::max(1e-6, substep_fraction * r);
@@ -505,7 +505,7 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
   Pose p = q;
   for (int k = 1; k <= n && hit < 0; ++k) {
     const double s = static_cast<double>(k) / n;
-    p = integrate_unicycle(q, sin_q, cos_q, v, omega, s * dt, &last);
+    p = integrate_planar(q, sin_q, cos_q, v, vy, omega, s * dt, &last);
     if (p.x - r < 0 || p.y - r < 0 || p.x + r > w.map.width || p.y + r > w.map.height) {
       hit = s;
       break;
@@ -522,11 +522,11 @@ double World::sweep_collides(const Pose& q, double v, double omega, const RobotC
 
 // A footprint of boxes: the disc's sweep with the heading and the body's farthest point.
 double World::sweep_boxes(const Pose& q, double v, double omega, const RobotConfig& robot, double substep_fraction,
-                          Pose* end, HeadingTrig* trig) const {
+                          Pose* end, HeadingTrig* trig, double vy) const {
   Impl& w = *impl_;
   const Footprint& fp = robot.footprint;
   const double dt = robot.dt, rc = fp.circumradius();
-  const double travel = std::abs(v) * dt;
+  const double travel = (vy == 0.0 ? std::abs(v) : std::hypot(v, vy)) * dt;
   double obstacle_travel = 0.0;
   for (const Impl::Moving& m : w.moving) obstacle_travel = std::max(obstacle_travel, m.max_speed * dt);
   // Any body point moves at most |v| + |omega| rc per second (rotation about the centre).
@@ -541,7 +541,7 @@ double World::sweep_boxes(const Pose& q, double v, double omega, const RobotConf
   Pose p = q;
   for (int k = 1; k <= n && hit < 0; ++k) {
     const double s = static_cast<double>(k) / n;
-    p = integrate_unicycle(q, sin_q, cos_q, v, omega, s * dt, &last);
+    p = integrate_planar(q, sin_q, cos_q, v, vy, omega, s * dt, &last);
     if (!w.moving.empty()) w.place_moving(t0 + s * dt);
     const double sn = last.valid ? last.sin : std::sin(p.theta), cs = last.valid ? last.cos : std::cos(p.theta);
     if (w.body_hits(p, sn, cs, fp)) hit = s;

@@ -93,8 +93,11 @@ class World {
   // A footprint of boxes is swept the same way with its heading: sub-steps no longer than
   // substep_fraction * radius of any body point's motion (|v| + |omega| * circumradius) plus the
   // obstacles' (so a body point moves at most that far between two tests).
+  // vy: the body's sideways velocity (a skid's drift, DriveModel): the motion is then
+  // integrate_planar's, the sub-steps bounded by hypot(v, vy) instead of |v|; 0: the arc above.
   double sweep_collides(const Pose& q, double v, double omega, const RobotConfig& robot,
-                        double substep_fraction = 0.25, Pose* end = nullptr, HeadingTrig* trig = nullptr) const;
+                        double substep_fraction = 0.25, Pose* end = nullptr, HeadingTrig* trig = nullptr,
+                        double vy = 0.0) const;
   // Distance from the disc's rim to the nearest obstacle or map edge (current time);
   // negative if overlapping the map edge, 0 if touching or overlapping an obstacle.
   double clearance(Vec2 c, double r) const;
@@ -117,7 +120,7 @@ class World {
 
  private:
   double sweep_boxes(const Pose& q, double v, double omega, const RobotConfig& robot, double substep_fraction,
-                     Pose* end, HeadingTrig* trig) const;
+                     Pose* end, HeadingTrig* trig, double vy) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -17,7 +17,8 @@ __all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_option
            "ROBOT_PRESETS"]
 
 _ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v_accel", "omega_accel",
-          "slow_distance", "min_fraction", "tau_v", "tau_omega", "slip", "sensor_hz")
+          "slow_distance", "min_fraction", "tau_v", "tau_omega", "slip", "icr_offset", "drift_sigma",
+          "sensor_hz")
 _DRIVE_FLAGS = ("reverse", "latency")  # RobotConfig's bool and int drive options
 _EPISODE_NUMBERS = ("clock_distance",)
 _NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}
@@ -118,7 +119,8 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     ``robot`` (a name of ROBOT_PRESETS, robot_presets.cpp's) sets a preset that the
     other keywords override; ``footprint`` is "disc" (the disc of ``radius``) or "jackal" (its
     chassis and wheels, swept with the heading); the drive: ``reverse``, ``tau_v``, ``tau_omega``,
-    ``latency`` (control periods), ``slip``; ``clock_distance`` starts the clock (and the time
+    ``latency`` (control periods), ``slip``, ``icr_offset`` and ``drift_sigma`` (a skid's drift on
+    turns, default off); ``clock_distance`` starts the clock (and the time
     limit) once the robot is that far from its start; ``sensor`` is "rays" (the paper's three rays) or "laser" (beams, fov_deg,
     laser_range, laser_offset, sector_deg); ``guidance`` is "goal", "path" (the known map's
     path: lookahead, path_margin, path_resolution, path_inflation, path_inflation_weight) or
@@ -238,7 +240,8 @@ def run_episode(map: Any, controller: Any, seed: int = 0, trace: bool = False, *
     :data:`iaofc.sim.controllers.CONTROLLERS`) on ``map``
     (a Map, built-in name, path or dict). ``seed`` keys the sensor noise. Options: robot
     (a name of ROBOT_PRESETS), sensor ("rays", "laser"), guidance ("goal", "path", "costmap"),
-    footprint ("disc", "jackal"), reverse, tau_v, tau_omega, latency, slip, clock_distance, radius, v_max,
+    footprint ("disc", "jackal"), reverse, tau_v, tau_omega, latency, slip, icr_offset, drift_sigma,
+    clock_distance, radius, v_max,
     omega_max, dt, v_accel, omega_accel, ray_range, ray_angle_deg, beams, fov_deg, laser_range,
     laser_offset, sector_deg, noise_sigma, dropout, goal_tolerance, max_steps, clearance,
     substep_fraction, lookahead, path_margin, path_resolution, trace_scan, cost ("paper",

@@ -146,7 +146,9 @@ def conditions(options: dict) -> str:
     drive = (f"|v|<={r.v_max:g} m/s, |w|<={r.omega_max:g} rad/s"
              + (", reverse" if r.reverse else "")
              + (f", lag {r.tau_v:g}/{r.tau_omega:g} s, latency {r.latency}, slip {r.slip:g}"
-                if (r.tau_v, r.tau_omega, r.latency, r.slip) != (0, 0, 0, 1) else ", ideal drive"))
+                if (r.tau_v, r.tau_omega, r.latency, r.slip) != (0, 0, 0, 1) else ", ideal drive")
+             + (f", ICR {r.icr_offset:g} m ahead" if r.icr_offset else "")
+             + (f", drift sd {r.drift_sigma:g}|w|" if r.drift_sigma else ""))
     hz = 1.0 / r.dt
     sensor = (f"laser {r.laser.beams} beams {r.laser.fov_deg:g} deg"
               + (f" at {r.sensor_hz:g} Hz" if r.sensor_hz > 0 else f" at {hz:g} Hz")
