@@ -165,8 +165,8 @@ void validate_options(const EpisodeOptions& o, const Map& map) {
   const double n = substeps_per_step(o, map);
   if (!(n <= kMaxSubsteps))
     throw std::invalid_argument(
-        "radius, substep_fraction, v_max, dt: the collision sweep would need " + number_text(n) +
-        " sub-steps per control step ((v_max + fastest moving obstacle speed) * dt / (substep_fraction * "
+        "radius, substep_fraction, v_max, dt, icr_offset: the collision sweep would need " + number_text(n) +
+        " sub-steps per control step ((v_max + |icr_offset| omega_max + fastest moving obstacle speed) * dt / (substep_fraction * "
         "radius)), at most " + number_text(kMaxSubsteps) + ": use a larger radius or substep_fraction, or a smaller "
         "v_max or dt");
 }

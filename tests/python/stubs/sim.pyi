@@ -394,6 +394,24 @@ class RobotConfig:
     def slip(self, arg: float, /) -> None: ...
 
     @property
+    def icr_offset(self) -> float:
+        """
+        The skid's instantaneous centre of rotation, m ahead of the centre (0: turns about the centre).
+        """
+
+    @icr_offset.setter
+    def icr_offset(self, arg: float, /) -> None: ...
+
+    @property
+    def drift_sigma(self) -> float:
+        """
+        Seeded velocity noise on the body's x and y per period, sd drift_sigma * |omega| (0: none).
+        """
+
+    @drift_sigma.setter
+    def drift_sigma(self, arg: float, /) -> None: ...
+
+    @property
     def sensor_hz(self) -> float:
         """
         The sensor's rate (readings at k / sensor_hz, the controller seeing the latest); 0: every control step.
