@@ -8,6 +8,7 @@ benchmarks/data/LICENSE-the-barn-challenge), then both summaries and the wall ti
 
     python benchmarks/bench_move_base.py                      # the 50 test worlds x 10 runs
     python benchmarks/bench_move_base.py --worlds train --limit 25 --runs 2   # for calibration
+    python benchmarks/bench_move_base.py --worlds train --runs 1 --only 4,8,14 --option icr_offset=0.131
 
 Calibrate on train worlds only: the log covers only the test worlds, so on train worlds only our
 figures are printed.
@@ -58,10 +59,22 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--threads", type=int, default=0, help="0: OpenMP's default")
     ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                     help="a MoveBase parameter (calibration on train worlds)")
+    ap.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
+                    help="an episode option over the challenge's conditions, e.g. icr_offset=0.131")
+    ap.add_argument("--only", default="", help="comma-separated world indices of the split (e.g. a calibration set)")
     a = ap.parse_args(argv)
     ws = barn.worlds(a.worlds)
+    if a.only:
+        want = {int(x) for x in a.only.split(",")}
+        ws = [w for w in ws if w.index in want]
+        if len(ws) != len(want):
+            raise SystemExit(f"--only: not all of {sorted(want)} are {a.worlds} worlds")
     if a.limit:
         ws = ws[: a.limit]
+    options = {}
+    for kv in a.option:
+        k, v = kv.split("=", 1)
+        options[k] = float(v)
     params = {}
     for kv in a.param:
         k, v = kv.split("=", 1)
@@ -73,11 +86,13 @@ def main(argv: list[str] | None = None) -> None:
 
     ctrl = MoveBase(**params) if params else barn.controller("move_base")
     t0 = time.perf_counter()
-    r = barn.evaluate(ctrl, worlds=ws, runs=a.runs, threads=a.threads or None, progress=False, **CONDITIONS)
+    r = barn.evaluate(ctrl, worlds=ws, runs=a.runs, threads=a.threads or None, progress=False,
+                      **{**CONDITIONS, **options})
     wall = time.perf_counter() - t0
     ours = {int(p["world"]): {"success": p["success"], "time": p["time"]} for p in r["per_world"]}
     log = log_per_world() if a.worlds == "test" else {}
-    print(f"conditions: {CONDITIONS}, {a.runs} runs per world; params {params or 'the challenge s'}")
+    print(f"conditions: {CONDITIONS}, options {options or 'none'}, {a.runs} runs per world; "
+          f"params {params or 'the challenge s'}")
     print(f"{'world':>5}  {'success':>7} {'time':>6}  {'log succ':>8} {'log time':>8}")
     for w in sorted(ours):
         o = ours[w]

@@ -301,7 +301,10 @@ def test_icr_offset_on_an_arc_matches_a_fine_numerical_integration():
     want = [st.copy()]
     for _ in range(steps):
         for _ in range(2000):
-            k1 = f(st); k2 = f(st + h / 2 * k1); k3 = f(st + h / 2 * k2); k4 = f(st + h * k3)
+            k1 = f(st)
+            k2 = f(st + h / 2 * k1)
+            k3 = f(st + h / 2 * k2)
+            k4 = f(st + h * k3)
             st = st + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         want.append(st.copy())
     got = np.stack([e.trace["x"], e.trace["y"], e.trace["theta"]], axis=1)
