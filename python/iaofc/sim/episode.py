@@ -17,8 +17,8 @@ __all__ = ["Episode", "BatchResult", "run_episode", "run_batch", "episode_option
            "ROBOT_PRESETS", "SENSOR_KINDS"]
 
 _ROBOT = ("radius", "v_max", "omega_max", "dt", "ray_range", "ray_angle_deg", "v_accel", "omega_accel",
-          "slow_distance", "min_fraction", "tau_v", "tau_omega", "slip", "sensor_hz", "shield_horizon",
-          "shield_margin", "shield_reverse", "shield_escape")
+          "slow_distance", "min_fraction", "tau_v", "tau_omega", "slip", "icr_offset", "drift_sigma",
+          "sensor_hz", "shield_horizon", "shield_margin", "shield_reverse", "shield_escape")
 _DRIVE_FLAGS = ("reverse", "latency")  # RobotConfig's bool and int drive options
 _EPISODE_NUMBERS = ("clock_distance",)
 _NOISE = {"noise_sigma": "sigma", "dropout": "dropout"}
@@ -151,7 +151,8 @@ def episode_options(seed: int = 0, **options: Any) -> Any:
     ``robot`` (a name of ROBOT_PRESETS, robot_presets.cpp's) sets a preset that the
     other keywords override; ``footprint`` is "disc" (the disc of ``radius``) or "jackal" (its
     chassis and wheels, swept with the heading); the drive: ``reverse``, ``tau_v``, ``tau_omega``,
-    ``latency`` (control periods), ``slip``; ``clock_distance`` starts the clock (and the time
+    ``latency`` (control periods), ``slip``, ``icr_offset`` and ``drift_sigma`` (a skid's drift on
+    turns, default off); ``clock_distance`` starts the clock (and the time
     limit) once the robot is that far from its start; ``sensor`` is a registered kind (SENSOR_KINDS):
     "rays" (the paper's three rays), "laser" (beams, fov_deg, laser_range, laser_offset, sector_deg) or
     another, configured by ``sensor_options`` (a dict of its options, SENSOR_KINDS[kind]["options"]);
@@ -282,7 +283,8 @@ def run_episode(map: Any, controller: Any, seed: int = 0, trace: bool = False, *
     (a Map, built-in name, path or dict). ``seed`` keys the sensor noise. Options: robot
     (a name of ROBOT_PRESETS), sensor (a kind of SENSOR_KINDS: "rays", "laser", ...),
     sensor_options, guidance ("goal", "path", "costmap"),
-    footprint ("disc", "jackal"), reverse, tau_v, tau_omega, latency, slip, clock_distance, radius, v_max,
+    footprint ("disc", "jackal"), reverse, tau_v, tau_omega, latency, slip, icr_offset, drift_sigma,
+    clock_distance, radius, v_max,
     omega_max, dt, v_accel, omega_accel, ray_range, ray_angle_deg, beams, fov_deg, laser_range,
     laser_offset, sector_deg, noise_sigma, dropout, goal_tolerance, max_steps, clearance,
     substep_fraction, lookahead, path_margin, path_resolution, trace_scan, cost ("paper",
