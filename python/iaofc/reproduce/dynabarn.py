@@ -57,7 +57,7 @@ class DynaBarnProfile:
 
 PROFILES = {
     "quick": DynaBarnProfile("quick", pop_size=4, max_iter=2, tune_worlds=6, tune_runs=1, test_runs=1),
-    "paper": DynaBarnProfile("paper", pop_size=8, max_iter=8, tune_worlds=36, tune_runs=1, test_runs=10),
+    "paper": DynaBarnProfile("paper", pop_size=6, max_iter=6, tune_worlds=30, tune_runs=1, test_runs=10),
 }
 #: The paper profile's measured duration (docs/dynabarn.md).
 PAPER_TIME = ("with the known map's path guidance 1084 s wall, 343 s CPU, on 2 shared cores (load "
