@@ -60,9 +60,10 @@ PROFILES = {
     "paper": DynaBarnProfile("paper", pop_size=6, max_iter=6, tune_worlds=30, tune_runs=1, test_runs=10),
 }
 #: The paper profile's measured duration (docs/dynabarn.md).
-PAPER_TIME = ("with the known map's path guidance 1084 s wall, 343 s CPU, on 2 shared cores (load "
-              "about 10; 2026-12-23); with the default costmap guidance much longer: IAO's tuning alone "
-              "had not finished after 1050 s of CPU (20 min wall at load 5), docs/dynabarn.md")
+PAPER_TIME = ("population 6 x 6 iterations on 30 train worlds, costmap guidance: at load 9-11 on 2 shared "
+              "cores (2026-12-24) IAO's tuning took 36 min wall, AO's @@AO@@ min and the seven 600-run "
+              "protocols about 1 h more (move_base's 24 min); about 2,400 CPU-s in all, so about 20 min "
+              "on 2 quiet cores (estimated), docs/dynabarn.md")
 
 
 def controller_names() -> list[str]:

@@ -23,9 +23,9 @@ from .report import markdown_table, write_index
 #: The paper profile's measured duration, quoted by the summary and the command's help.
 PAPER_PROFILE_TIME = ("688 s for `iaofc reproduce all --profile paper` on 2 cores (measured "
                       "2026-12-15 at low priority beside other builds; docs/tuning.md), before the "
-                      "dynabarn part joined it; that part's paper profile added 343 s of CPU with path "
-                      "guidance and takes far longer with the costmap default (not measured to the end; "
-                      "docs/dynabarn.md)")
+                      "dynabarn part joined it; that part's paper profile (population 6 x 6 on 30 train "
+                      "worlds, costmap guidance) adds about 2,400 CPU-s: about 2 h at load 10 on 2 "
+                      "shared cores, about 20 min on quiet ones (docs/dynabarn.md)")
 
 DESCRIPTIONS = {
     "benchmarks": "Section V.A: IAO and the comparison algorithms on F1–F23 (Tables 4–6, Figures 10–12).",
