@@ -60,10 +60,9 @@ PROFILES = {
     "paper": DynaBarnProfile("paper", pop_size=6, max_iter=6, tune_worlds=30, tune_runs=1, test_runs=10),
 }
 #: The paper profile's measured duration (docs/dynabarn.md).
-PAPER_TIME = ("population 6 x 6 iterations on 30 train worlds, costmap guidance: at load 9-11 on 2 shared "
-              "cores (2026-12-24) IAO's tuning took 36 min wall, AO's @@AO@@ min and the seven 600-run "
-              "protocols about 1 h more (move_base's 24 min); about 2,400 CPU-s in all, so about 20 min "
-              "on 2 quiet cores (estimated), docs/dynabarn.md")
+PAPER_TIME = ("population 6 x 6 iterations on 30 train worlds, costmap guidance: 4729 s wall, 2286 "
+              "CPU-s on 2 shared cores at load 4-11 (2026-12-24; tuning 4027 s at load ~10); about 20 min "
+              "on 2 quiet cores, docs/dynabarn.md")
 
 
 def controller_names() -> list[str]:

@@ -24,8 +24,8 @@ from .report import markdown_table, write_index
 PAPER_PROFILE_TIME = ("688 s for `iaofc reproduce all --profile paper` on 2 cores (measured "
                       "2026-12-15 at low priority beside other builds; docs/tuning.md), before the "
                       "dynabarn part joined it; that part's paper profile (population 6 x 6 on 30 train "
-                      "worlds, costmap guidance) adds about 2,400 CPU-s: about 2 h at load 10 on 2 "
-                      "shared cores, about 20 min on quiet ones (docs/dynabarn.md)")
+                      "worlds, costmap guidance) adds 2286 CPU-s: 79 min at load 4-11 on 2 shared "
+                      "cores (2026-12-24), about 20 min on quiet ones (docs/dynabarn.md)")
 
 DESCRIPTIONS = {
     "benchmarks": "Section V.A: IAO and the comparison algorithms on F1–F23 (Tables 4–6, Figures 10–12).",
