@@ -57,12 +57,12 @@ class DynaBarnProfile:
 
 PROFILES = {
     "quick": DynaBarnProfile("quick", pop_size=4, max_iter=2, tune_worlds=6, tune_runs=1, test_runs=1),
-    "paper": DynaBarnProfile("paper", pop_size=12, max_iter=12, tune_worlds=30, tune_runs=1, test_runs=10),
+    "paper": DynaBarnProfile("paper", pop_size=6, max_iter=6, tune_worlds=30, tune_runs=1, test_runs=10),
 }
 #: The paper profile's measured duration (docs/dynabarn.md).
-PAPER_TIME = ("with the known map's path guidance 1084 s wall, 343 s CPU, on 2 shared cores (load "
-              "about 10; 2026-12-23); with the default costmap guidance much longer: IAO's tuning alone "
-              "had not finished after 1050 s of CPU (20 min wall at load 5), docs/dynabarn.md")
+PAPER_TIME = ("population 6 x 6 iterations on 30 train worlds, costmap guidance: 4729 s wall, 2286 "
+              "CPU-s on 2 shared cores at load 4-11 (2026-12-24; tuning 4027 s at load ~10); about 20 min "
+              "on 2 quiet cores, docs/dynabarn.md")
 
 
 def controller_names() -> list[str]:
