@@ -422,3 +422,11 @@ def test_a_slower_sensor_repeats_its_reading():
     for k in range(0, e.steps - 1, 2):
         assert np.array_equal(scans[k], scans[k + 1])
     assert not np.array_equal(scans[0], scans[2])
+
+
+def test_jackal_challenge_skid_is_the_challenge_plus_the_calibrated_drift():
+    # docs/barn.md, "Calibration on train worlds": icr_offset 0.05 m, nothing else changed.
+    a, b = dict(ROBOT_PRESETS["jackal_challenge"]), dict(ROBOT_PRESETS["jackal_challenge_skid"])
+    assert b.pop("icr_offset") == 0.05 and "icr_offset" not in a and a == b
+    o = episode_options(0, robot="jackal_challenge_skid")
+    assert o.robot.icr_offset == 0.05 and o.robot.drift_sigma == 0.0

@@ -64,6 +64,14 @@ std::vector<RobotPreset> make_presets() {
                  "BARN's Jackal as the challenge runs it: chassis and wheels, control.yaml's drive limits with "
                  "lag and latency, the UST-10 (720 beams, 1 mm), the clock from 0.1 m", c});
 
+  // The same with the skid's centre of rotation 0.05 m ahead of the centre: the drift with which
+  // iaofc's move_base matches the challenge's Gazebo log (calibrated on train worlds, docs/barn.md).
+  EpisodeOptions k = c;
+  k.robot.drive.icr_offset = 0.05;
+  out.push_back({"jackal_challenge_skid",
+                 "jackal_challenge with the skid's centre of rotation 0.05 m ahead (icr_offset), calibrated on BARN "
+                 "train worlds against move_base's Gazebo log", k});
+
   // ROBOTIS's TurtleBot3 Burger (turtlebot3_description's URDF and Gazebo model, the
   // turtlebot3_navigation parameters; docs/sim.md, "The TurtleBot3 Burger").
   EpisodeOptions b;
