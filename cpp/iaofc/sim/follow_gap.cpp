@@ -51,7 +51,9 @@ class FollowGap final : public Controller {
     for (int k = 0; k < kNumRays; ++k) rays_[k] = Beam{side[k], std::cos(side[k]), std::sin(side[k]), r};
     // The scan's beams, from the scan sensor's own geometry (laser.hpp).
     scan_.clear();
-    if (ctx.scan_beams > 0 && robot_.laser.beams == ctx.scan_beams) {
+    // Only the laser's: another scan sensor's beams have other angles (a scan carries none).
+    const bool laser = robot_.sensor.empty() || robot_.sensor == "laser";
+    if (laser && ctx.scan_beams > 0 && robot_.laser.beams == ctx.scan_beams) {
       const LaserScanner scanner(robot_);
       scan_.reserve(static_cast<std::size_t>(ctx.scan_beams));
       for (int k = 0; k < ctx.scan_beams; ++k) {
