@@ -787,8 +787,8 @@ void init_sim(nb::module_ m) {
                    "guidance='costmap': cells expanded by all plans")
       .def_prop_ro("profile", [](const EpisodeResult& r) {
         const StepProfile& p = r.profile;
-        return std::array<double, 5>{p.scan, p.costmap, p.planning, p.control, p.collision};
-      }, "with profile=True: thread CPU seconds (scan, costmap, planning, control, collision)");
+        return std::array<double, 6>{p.scan, p.costmap, p.planning, p.control, p.collision, p.shield};
+      }, "with profile=True: thread CPU seconds (scan, costmap, planning, control, collision, shield)");
 
   nb::class_<Costmap>(m, "Costmap",
                       "The sensed occupancy grid with inflation (docs/sim.md, Sensed costmap). Not shared "

@@ -340,7 +340,10 @@ def test_barn_evaluate_passes_guidance_costmap_through():
 def test_profile_reports_every_phase():
     e = sim.run_episode(wall_map(gap=True), paper_controller(1), max_steps=200, profile=True, **jackal())
     assert set(e.profile) == set(sim.episode.PROFILE_PHASES)
-    assert all(v > 0 for v in e.profile.values())
+    assert all(v > 0 for k, v in e.profile.items() if k != "shield") and e.profile["shield"] == 0  # shield off
+    s = sim.run_episode(wall_map(gap=True), paper_controller(1), max_steps=200, profile=True, shield_horizon=0.3,
+                        **jackal())
+    assert s.profile["shield"] > 0
     e = sim.run_episode(wall_map(gap=True), paper_controller(1), max_steps=50, **jackal())
     assert all(v == 0 for v in e.profile.values())
 

@@ -403,7 +403,11 @@ bool EpisodeStepper::step(const Command& cmd) {
     const double dw = robot.omega_accel * robot.dt;
     w = std::clamp(w, std::max(-robot.omega_max, prev_omega_ - dw), std::min(robot.omega_max, prev_omega_ + dw));
   }
-  if (shield_.enabled() && shield_.filter(obs, prev_v_, prev_omega_, v, w)) ++res_.shield_steps;
+  if (shield_.enabled()) {
+    const double ts = o_.profile ? profile_clock() : 0.0;
+    if (shield_.filter(obs, prev_v_, prev_omega_, v, w)) ++res_.shield_steps;
+    if (o_.profile) res_.profile.shield += profile_clock() - ts;
+  }
   // What the robot executes this period (DriveModel): the ideal drive, the command itself; else
   // the command of `latency` periods ago, tracked by each axis's lag (the period's mean velocity,
   // held over the period so that the motion stays an arc), its turn divided by the slip.

@@ -73,6 +73,7 @@ struct StepProfile {
   double planning = 0.0;   // guidance = costmap: replanning
   double control = 0.0;    // the controller's command (run_episode only)
   double collision = 0.0;  // the swept collision test and the move
+  double shield = 0.0;     // the safety shield's check of each command (shield_horizon > 0)
 };
 
 struct EpisodeResult {

@@ -76,7 +76,7 @@ _METRICS = ("outcome", "steps", "time", "path_length", "cost", "min_clearance", 
             "heading_smoothness", "omega_smoothness", "compute_time_per_step", "final_distance",
             "plans", "triggered_plans", "failed_plans", "expanded_cells", "phase", "shield_steps")
 #: The phases of EpisodeResult.profile (with profile=True), CPU seconds of the thread each.
-PROFILE_PHASES = ("scan", "costmap", "planning", "control", "collision")
+PROFILE_PHASES = ("scan", "costmap", "planning", "control", "collision", "shield")
 
 
 def _resolve(options: dict) -> dict:

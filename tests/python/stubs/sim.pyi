@@ -759,7 +759,7 @@ class EpisodeResult:
     @property
     def profile(self) -> list[float]:
         """
-        with profile=True: thread CPU seconds (scan, costmap, planning, control, collision)
+        with profile=True: thread CPU seconds (scan, costmap, planning, control, collision, shield)
         """
 
 class Costmap:
