@@ -1,7 +1,8 @@
 """The move_base baseline beside the BARN challenge's own Gazebo log of the same planner.
 
-Runs ``barn.controller("move_base")`` under the challenge's conditions (robot="jackal_challenge":
-the Jackal's body, control.yaml's drive with lag and latency, the UST-10 at 50 Hz; guidance="costmap";
+Runs ``barn.controller("move_base")`` under the challenge's conditions (barn.DEFAULT_ROBOT,
+"jackal_challenge_skid": the Jackal's body, control.yaml's drive with lag and latency and the skid's
+calibrated centre of rotation, the UST-10 at 50 Hz; guidance="costmap";
 the clock from 0.1 m) and prints per world its success rate and mean time of successes beside the
 log's (benchmarks/data/barn_dwa_out.txt: the challenge repository's res/dwa_out.txt, MIT licence,
 benchmarks/data/LICENSE-the-barn-challenge), then both summaries and the wall time.
@@ -9,6 +10,7 @@ benchmarks/data/LICENSE-the-barn-challenge), then both summaries and the wall ti
     python benchmarks/bench_move_base.py                      # the 50 test worlds x 10 runs
     python benchmarks/bench_move_base.py --worlds train --limit 25 --runs 2   # for calibration
     python benchmarks/bench_move_base.py --worlds train --runs 1 --only 4,8,14 --option icr_offset=0.131
+    python benchmarks/bench_move_base.py --option robot=jackal_challenge    # exact turns in place
 
 Calibrate on train worlds only: the log covers only the test worlds, so on train worlds only our
 figures are printed.
@@ -27,7 +29,7 @@ from iaofc.sim import barn
 LOG = Path(__file__).resolve().parent / "data" / "barn_dwa_out.txt"
 
 #: The challenge's conditions (docs/barn.md, "The challenge's conditions").
-CONDITIONS = dict(robot="jackal_challenge", guidance="costmap", footprint="jackal", sensor="laser",
+CONDITIONS = dict(robot=barn.DEFAULT_ROBOT, guidance="costmap", footprint="jackal", sensor="laser",
                   clock_distance=0.1)
 
 
@@ -74,7 +76,10 @@ def main(argv: list[str] | None = None) -> None:
     options = {}
     for kv in a.option:
         k, v = kv.split("=", 1)
-        options[k] = float(v)
+        try:
+            options[k] = float(v)
+        except ValueError:  # a name (robot=jackal_challenge)
+            options[k] = v
     params = {}
     for kv in a.param:
         k, v = kv.split("=", 1)

@@ -2,7 +2,8 @@
 
 Runs the test protocol for each controller under the challenge's conditions with one condition
 changed at a time: the drive's lag (tau_v = tau_omega = 0 / 0.1 / 0.3 s), its latency (0 / 1 / 2
-control periods), the slip on turns (1.0 / 1.5), the body (the Jackal's chassis and wheels vs the
+control periods), the slip on turns (1.0 / 1.5), the skid's centre of rotation (0.05 m ahead, as
+calibrated, vs an exact turn in place), the body (the Jackal's chassis and wheels vs the
 0.267 m disc) and the laser's noise (1 mm vs 2 cm), and prints one Markdown row per condition and
 controller (Avg Success, Avg Metric under both formulas, Avg Time), with whether the ranking of
 the controllers by Avg Metric is the same as under the defaults.
@@ -19,12 +20,13 @@ from iaofc.sim import barn
 
 #: (label, options on top of the defaults): one condition changed at a time.
 CONDITIONS: list[tuple[str, dict]] = [
-    ("defaults (lag 0.1 s, latency 1, slip 1.0, Jackal body, 1 mm)", {}),
+    ("defaults (lag 0.1 s, latency 1, slip 1.0, ICR 0.05 m, Jackal body, 1 mm)", {}),
     ("lag 0 s", {"tau_v": 0.0, "tau_omega": 0.0}),
     ("lag 0.3 s", {"tau_v": 0.3, "tau_omega": 0.3}),
     ("latency 0", {"latency": 0}),
     ("latency 2", {"latency": 2}),
     ("slip 1.5", {"slip": 1.5}),
+    ("no skid drift (ICR 0)", {"icr_offset": 0.0}),
     ("disc body (0.267 m)", {"footprint": "disc"}),
     ("noise 2 cm", {"noise_m": 0.02}),
 ]

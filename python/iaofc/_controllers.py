@@ -49,13 +49,15 @@ SYSTEM_PRESETS: dict[str, SystemPreset] = {p.name: p for p in (
     SystemPreset("table1", "the paper's IT2 controller with Table 1's MFs (untuned)", lambda: paper_controller(1)),
     SystemPreset("table7", "the paper's IT2 controller with Table 7's MFs (tuned in the paper)",
                  lambda: paper_controller(7)),
-    SystemPreset("tuned", "the shipped IAO-tuned Table 1 for BARN under the challenge's conditions "
-                          "(docs/barn.md; run it with iaofc.sim.barn.tuned_options())", lambda: read_fis(TUNED_FIS)),
+    SystemPreset("tuned", "the shipped IAO-tuned Table 1 for BARN under the challenge's conditions, with "
+                          "the safety shield (docs/barn.md; run it with iaofc.sim.barn.tuned_options(), "
+                          "which turn the shield on)", lambda: read_fis(TUNED_FIS)),
     SystemPreset("tuned_known_map", "KNOWN MAP: the earlier IAO-tuned Table 1 for BARN, tuned and reported with "
                                     "the true map's path (iaofc.sim.barn.tuned_options('tuned_known_map'))",
                  lambda: read_fis(TUNED_KNOWN_MAP_FIS)),
-    SystemPreset("tuned_shield", "tuned, tuned once more on BARN's train worlds with the safety shield on (docs/barn.md; "
-                                 "run it with iaofc.sim.barn.tuned_options('tuned_shield'), which turn the shield on)",
+    SystemPreset("tuned_shield", "the earlier tuned controller with the safety shield, tuned under jackal_challenge "
+                                 "(exact turns); the start of tuned's tuning (docs/barn.md; run it with "
+                                 "iaofc.sim.barn.tuned_options('tuned_shield'))",
                  lambda: read_fis(TUNED_SHIELD_FIS)),
 )}
 #: The paper's two tables by preset name (tuning reads the table number).

@@ -175,7 +175,7 @@ def _parser() -> argparse.ArgumentParser:
     n.add_argument("--runs", type=int, default=10, help="runs per world (default: 10)")
     n.add_argument("--seed", type=int, default=0, help="protocol seed (sensor noise of the runs)")
     n.add_argument("--robot", default=None,
-                   help="robot preset (default: jackal_challenge, the Jackal as the challenge runs it)")
+                   help="robot preset (default: jackal_challenge_skid, the Jackal as the challenge runs it)")
     n.add_argument("--guidance", default=None, choices=("costmap", "path", "goal"),
                    help="global guidance (default: costmap, sensed from the laser; path: the true map's "
                         "path, a known-map result)")
@@ -196,7 +196,7 @@ def _parser() -> argparse.ArgumentParser:
     d.add_argument("--runs", type=int, default=10, help="runs per world (default: 10)")
     d.add_argument("--seed", type=int, default=0,
                    help="protocol seed (the runs' sensor noise and obstacle phase)")
-    d.add_argument("--robot", default=None, help="robot preset (default: dynabarn.evaluate's, jackal_challenge)")
+    d.add_argument("--robot", default=None, help="robot preset (default: dynabarn.evaluate's, jackal_challenge_skid)")
     d.add_argument("--guidance", default=None, choices=("costmap", "path", "goal"),
                    help="global guidance (default: the BARN protocol's, costmap; path: the true map's "
                         "path, a known-map result)")

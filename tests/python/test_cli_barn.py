@@ -28,7 +28,7 @@ def test_barn_writes_the_report(tmp_path, capsys):
     assert "| DWA (published) | Gazebo + move_base | 33.47 | n/a | 0.1693 | 0.8800 | 0.0480 | 0.0720 |" in md
     assert "kinematic 2-D simulator" in md
     # the challenge's conditions by default, stated in one line before the table
-    assert "Conditions: robot jackal_challenge (chassis + wheels;" in md and "guidance: goal direction only" in md
+    assert "Conditions: robot jackal_challenge_skid (chassis + wheels;" in md and "guidance: goal direction only" in md
     rows = list(csv.DictReader(io.StringIO((out / "per_world.csv").read_text())))
     assert [int(r["world"]) for r in rows] == [18, 6, 12, 24]
     runs = list(csv.DictReader(io.StringIO((out / "runs.csv").read_text())))

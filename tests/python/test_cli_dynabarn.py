@@ -240,7 +240,7 @@ def test_dynabarn_env_is_registered_on_the_generated_train_worlds():
     assert all(m.dynamic and "keyframes" in m.dynamic[0] for m in u.maps)
     o = u._s.options
     assert o.goal_tolerance == dynabarn.SUCCESS_RADIUS and u.observation_space.shape == (6,)
-    assert (u._cfg.robot, u._cfg.guidance) == ("jackal_challenge", "costmap")  # the challenge's conditions
+    assert (u._cfg.robot, u._cfg.guidance) == ("jackal_challenge_skid", "costmap")  # the challenge's conditions
     # the same seed, the same episode (obstacle phase included)
     a = [env.reset(seed=5)[0]] + [env.step(np.array([1.0, 0.1], np.float32))[0] for _ in range(5)]
     b = [env.reset(seed=5)[0]] + [env.step(np.array([1.0, 0.1], np.float32))[0] for _ in range(5)]

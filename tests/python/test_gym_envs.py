@@ -290,7 +290,7 @@ def test_barn_env_is_registered_under_the_challenges_conditions(monkeypatch):
     env = gym.make("iaofc/BARN-v0", max_steps=30)
     cfg = env.unwrapped._cfg
     assert [m.name for m in cfg.maps] == [barn.world(i).name for i in train[:3]]
-    assert (cfg.robot, cfg.guidance, cfg.sensor) == ("jackal_challenge", "costmap", "laser")
+    assert (cfg.robot, cfg.guidance, cfg.sensor) == ("jackal_challenge_skid", "costmap", "laser")
     obs, _ = env.reset(seed=3)
     assert env.observation_space.contains(obs)
     for _ in range(30):

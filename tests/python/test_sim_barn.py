@@ -265,7 +265,7 @@ def test_barn_cost_against_the_metric_by_hand():
 
 def test_protocol_options_are_the_presets_with_the_protocol():
     kw = barn.protocol_options()
-    assert kw["robot"] == "jackal_challenge" and kw["guidance"] == "costmap"
+    assert kw["robot"] == "jackal_challenge_skid" and kw["guidance"] == "costmap"
     assert kw["goal_tolerance"] == 1.0 and kw["max_steps"] == 2000  # 100 s at the preset's 20 Hz
     from iaofc.sim.episode import episode_options
 
@@ -286,7 +286,7 @@ def test_protocol_options_are_the_presets_with_the_protocol():
 def test_evaluate_defaults_are_the_protocol_and_take_worlds_sequences():
     ctrl = barn.controller("apf")
     a = barn.evaluate(ctrl, worlds=barn.worlds("train")[:2], runs=2, progress=False, threads=2)
-    assert a.worlds == [1, 2] and a.robot == "jackal_challenge" and a.guidance == "costmap"
+    assert a.worlds == [1, 2] and a.robot == "jackal_challenge_skid" and a.guidance == "costmap"
     assert a.options == barn.protocol_options()
     b = barn.evaluate(ctrl, worlds=[barn.world(1), 2], runs=2, progress=False, threads=1)
     assert [(r["outcome"], r["time"]) for r in a.runs] == [(r["outcome"], r["time"]) for r in b.runs]

@@ -56,13 +56,14 @@ def test_the_published_row_is_shown_under_its_own_formula():
 
 def test_the_protocol_defaults_are_the_challenges_conditions():
     kw = barn.protocol_options()
-    assert (kw["robot"], kw["guidance"]) == ("jackal_challenge", "costmap") == (barn.DEFAULT_ROBOT,
-                                                                                barn.DEFAULT_GUIDANCE)
+    assert (kw["robot"], kw["guidance"]) == ("jackal_challenge_skid", "costmap") == (barn.DEFAULT_ROBOT,
+                                                                                     barn.DEFAULT_GUIDANCE)
     from iaofc.sim.episode import episode_options
 
     o = episode_options(0, **kw)
     assert o.robot.footprint == "jackal" and o.robot.reverse and o.robot.laser.beams == 720
     assert o.robot.sensor_hz == 50 and o.clock_distance == pytest.approx(0.1)
+    assert o.robot.icr_offset == pytest.approx(0.05)  # the skid's centre of rotation, calibrated on train worlds
     assert o.noise.sigma * o.robot.ray_range == pytest.approx(0.001)  # the UST-10's 1 mm
     assert o.max_steps == 2000 and o.goal_tolerance == 1.0  # 100 s at 20 Hz, 1 m
     # A longer reading range keeps the sensor's noise in metres (the simulator's is relative).
@@ -71,12 +72,13 @@ def test_the_protocol_defaults_are_the_challenges_conditions():
     o_old = episode_options(0, **barn.protocol_options(robot="jackal", guidance="path", ray_range=5.0))
     assert o_old.noise.sigma * o_old.robot.ray_range == pytest.approx(0.02)  # the 'jackal' preset's 2 cm
     r = barn.evaluate("table1", worlds=[0], runs=1, progress=False, threads=1)
-    assert r.options["guidance"] == "costmap" and r.guidance == "costmap" and r.robot == "jackal_challenge"
+    assert r.options["guidance"] == "costmap" and r.guidance == "costmap" and r.robot == "jackal_challenge_skid"
 
 
 def test_the_conditions_line_names_a_known_map():
     line = barn.conditions(barn.protocol_options())
-    assert "jackal_challenge" in line and "chassis + wheels" in line and "720 beams" in line
+    assert "jackal_challenge_skid" in line and "chassis + wheels" in line and "720 beams" in line
+    assert "ICR 0.05 m ahead" in line
     assert "costmap sensed from the laser, replanned at 5 Hz" in line and "clock from 0.1 m" in line
     assert "KNOWN MAP" not in line
     known = barn.conditions(barn.protocol_options(**barn.tuned_options("tuned_known_map")))
@@ -89,10 +91,13 @@ def test_tuned_controllers_and_their_options():
     assert set(barn.TUNED_CONTROLLERS) == {"tuned", "tuned_known_map", "tuned_shield"}
     known = barn.tuned_options("tuned_known_map")
     assert (known["robot"], known["guidance"]) == ("jackal", "path")
-    # tuned_shield: tuned's options plus the shield it was tuned with (reproduce.barn.tune_shield).
-    from iaofc.reproduce.barn import SHIELD_OPTIONS
+    # tuned: reported with the options of iaofc reproduce barn, the safety shield on, under the
+    # defaults; tuned_shield (its start) under the robot it was tuned and reported with.
+    from iaofc.reproduce.barn import OPTIONS, PROFILES
 
-    assert barn.tuned_options("tuned_shield") == {**barn.tuned_options("tuned"), **SHIELD_OPTIONS}
+    assert barn.tuned_options("tuned") == OPTIONS and OPTIONS["shield_horizon"] > 0 and "robot" not in OPTIONS
+    assert barn.tuned_options("tuned_shield")["robot"] == "jackal_challenge" != barn.DEFAULT_ROBOT
+    assert barn.tuned_options("tuned_shield")["shield_horizon"] > 0 and PROFILES["paper"].start == "tuned_shield"
     with pytest.raises(ValueError, match="tuned_options: expected one of tuned, tuned_known_map, tuned_shield"):
         barn.tuned_options("tuned_elsewhere")
     from iaofc.sim.controllers import CONTROLLERS
@@ -125,4 +130,4 @@ def test_dynabarn_defaults_are_barns():
 
     r = dynabarn.evaluate("table1", worlds=[0], runs=1, progress=False, threads=1)
     assert (r.robot, r.guidance) == (barn.DEFAULT_ROBOT, barn.DEFAULT_GUIDANCE)
-    assert r.options["robot"] == "jackal_challenge" and "KNOWN MAP" not in r.conditions
+    assert r.options["robot"] == "jackal_challenge_skid" and "KNOWN MAP" not in r.conditions

@@ -70,14 +70,20 @@ _BARN_FIELDS = ("world", "run", "seed", "outcome", "time", "metric", "path_lengt
                 "optimal_time", "steps")
 
 
-def _barn_hash(controller: str, **conditions) -> str:
+def _barn_hash(controller: str, worlds=(0, 150, 299), runs: int = 2, **conditions) -> str:
     from iaofc.sim import barn
 
     # The protocol as it was recorded (the 'jackal' preset with the known map's path) unless given.
     kw = conditions or {"robot": "jackal", "guidance": "path"}
-    res = barn.evaluate(barn.controller(controller), worlds=[0, 150, 299], runs=2, threads=2, progress=False, **kw)
+    res = barn.evaluate(barn.controller(controller), worlds=list(worlds), runs=runs, threads=2, progress=False, **kw)
     return _h(*[tuple(sorted((k, run[k]) for k in _BARN_FIELDS
                              if not isinstance(run[k], float) or run[k] == run[k])) for run in res.runs])
+
+
+def _tuned_options() -> dict:
+    from iaofc.sim import barn
+
+    return {"robot": barn.DEFAULT_ROBOT, "guidance": barn.DEFAULT_GUIDANCE, **barn.tuned_options("tuned")}
 
 
 FIXTURES = {
@@ -97,6 +103,13 @@ FIXTURES = {
     # The challenge's conditions (recorded when they became the protocol's defaults; the shipped
     # tuned controller was tuned under them, so `reproduce barn` regenerating it depends on this).
     "barn_challenge_table1": lambda: _barn_hash("table1", robot="jackal_challenge", guidance="costmap"),
+    # The defaults from 2026-12-24 (the skid's drift) and the shipped tuned controller with its
+    # options (the shield on): `reproduce barn` regenerating it depends on these episodes.
+    "barn_skid_table1": lambda: _barn_hash("table1", robot="jackal_challenge_skid", guidance="costmap"),
+    "barn_skid_tuned": lambda: _barn_hash("tuned", **_tuned_options()),
+    # move_base, the calibrated baseline (its results moved once unnoticed: pinned since).
+    "barn_skid_move_base": lambda: _barn_hash("move_base", worlds=(0, 150), runs=1, robot="jackal_challenge_skid",
+                                              guidance="costmap"),
 }
 
 RECORDED = {
@@ -104,6 +117,9 @@ RECORDED = {
     'barn_apf': 'bf43024b7fd3ebf2',
     'barn_challenge_table1': '809733f5a0636003',
     'barn_dwa': '841105df77996e8e',
+    'barn_skid_move_base': 'b0854083a19f7f9c',
+    'barn_skid_table1': '68f46c159a7c0c75',
+    'barn_skid_tuned': 'f7d1bad6a2687abe',
     'barn_table1': '7bd59ecabc49ead4',
     'dynamic_map': '78384838fd4cc97d',
     'laser_paper': '1ec6d4add0489cb5',

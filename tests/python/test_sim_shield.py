@@ -38,7 +38,8 @@ def _policy_action(v_frac: float, w_frac: float):
 
 def test_off_by_default_and_off_is_the_same_episode():
     m = barn.world(5)
-    kw = barn.protocol_options(**barn.tuned_options("tuned"))
+    # tuned's options without its shield (they turn it on)
+    kw = barn.protocol_options(**{k: v for k, v in barn.tuned_options("tuned").items() if not k.startswith("shield_")})
     a = sim.run_episode(m, barn.controller("tuned"), trace=True, **kw)
     b = sim.run_episode(m, barn.controller("tuned"), trace=True, shield_horizon=0.0, **kw)
     assert a.shield_steps == 0 and np.array_equal(a.trace["x"], b.trace["x"]) and a.cost == b.cost
@@ -94,8 +95,8 @@ def test_it_needs_a_scan_and_valid_options():
 
 
 def test_threads_give_the_same_shielded_runs():
-    ms = [barn.world(i) for i in (47, 56, 79)]  # train worlds where the tuned controller collides
-    kw = barn.protocol_options(**barn.tuned_options("tuned"), shield_horizon=0.3, shield_escape=0.2)
+    ms = [barn.world(i) for i in (47, 56, 79)]  # train worlds where the tuned controller collides unshielded
+    kw = barn.protocol_options(**{**barn.tuned_options("tuned"), "shield_horizon": 0.3, "shield_escape": 0.2})
     one = sim.run_batch(ms, [barn.controller("tuned")], [0, 1], threads=1, **kw)
     two = sim.run_batch(ms, [barn.controller("tuned")], [0, 1], threads=2, **kw)
     assert np.array_equal(one.mean_cost(), two.mean_cost())

@@ -24,11 +24,20 @@ from .._io import atomic_write_json, atomic_write_text
 from .report import Report, write_csv
 
 #: Episode options on top of the protocol's conditions (barn.DEFAULT_ROBOT / DEFAULT_GUIDANCE:
-#: the challenge's Jackal, the sensed costmap), chosen on train worlds only (docs/barn.md, "Tuning
-#: on BARN": 16 train worlds x 2 runs, v_max 1.0 / 1.5 / 2.0 x lookahead 0.8 / 1.5).
-OPTIONS: dict[str, Any] = {"v_max": 1.5, "ray_range": 5.0, "lookahead": 0.8, "slow_distance": 0.4,
-                           "min_fraction": 0.0, "ray_angle_deg": 55.0}
-#: The options the controllers are tuned with: the same.
+#: the challenge's Jackal with its calibrated skid drift, the sensed costmap), chosen on train
+#: worlds only (docs/barn.md, "Tuning on BARN"): the fuzzy inputs' sectors and range, the look-ahead
+#: and the speed law (16 train worlds x 2 runs, v_max 1.0 / 1.5 / 2.0 x lookahead 0.8 / 1.5), the
+#: safety shield (horizon 0.3 s, escape 0.2 s) and then v_max 2.0 (40 other train worlds x 2 runs
+#: and the tuned controllers of both speeds compared on them).
+OPTIONS: dict[str, Any] = {"v_max": 2.0, "ray_range": 5.0, "lookahead": 0.8, "slow_distance": 0.4,
+                           "min_fraction": 0.0, "ray_angle_deg": 55.0,
+                           "shield_horizon": 0.3, "shield_escape": 0.2}
+#: The untuned baselines' options (Table 1, type-1, DWA, APF): the same without the tuned
+#: controllers' choices (the shield and v_max 2.0, chosen for them), i.e. the options their rows
+#: had before those choices.
+BASELINE_OPTIONS: dict[str, Any] = {**{k: v for k, v in OPTIONS.items() if not k.startswith("shield_")},
+                                    "v_max": 1.5}
+#: The options the controllers are tuned with: the same as the tuned ones are reported with.
 TUNING_OPTIONS: dict[str, Any] = dict(OPTIONS)
 #: Tuning episodes differ from the protocol's only by having no sensor noise (a third of the
 #: cost of a step: tuning runs three times as many episodes in the same time); the test
@@ -60,7 +69,7 @@ class BarnProfile:
 PROFILES = {
     "quick": BarnProfile("quick", pop_size=4, max_iter=2, tune_worlds=4, tune_runs=1, test_runs=1),
     "paper": BarnProfile("paper", pop_size=10, max_iter=8, tune_worlds=20, tune_runs=1, test_runs=10,
-                         start="tuned_known_map"),
+                         start="tuned_shield"),
 }
 
 
@@ -96,25 +105,6 @@ def tune_on_barn(method: str, profile: BarnProfile, progress: bool = True) -> li
     return out
 
 
-#: The safety shield the ``tuned_shield`` controller is tuned and reported with (docs/sim.md,
-#: "Safety shield"; chosen on BARN train worlds, docs/barn.md).
-SHIELD_OPTIONS: dict[str, Any] = {"shield_horizon": 0.3, "shield_escape": 0.2}
-
-
-def tune_shield(progress: bool = True) -> Any:
-    """The shipped ``tuned_shield`` controller again: one IAO stage (population 10 x 8 iterations,
-    seed 0, search radius 0.25) from ``tuned`` on :func:`tuning_worlds` (20, stage 0) with the
-    protocol's episodes (no noise), the safety shield on (:data:`SHIELD_OPTIONS`) and the
-    ``"barn"`` cost; returns the TuneResult (its controller's MFs are iaofc_barn_shield.fis's)."""
-    import iaofc
-    from .._controllers import SYSTEM_PRESETS
-    from ..sim import barn
-
-    kw = barn.protocol_options(**{**TUNING_OPTIONS, **TUNE_OPTIONS, **SHIELD_OPTIONS})
-    return iaofc.tune(SYSTEM_PRESETS["tuned"].build(), tuning_worlds(20, 0), method="IAO", pop_size=10, max_iter=8,
-                      seed=0, progress=progress, episode_seeds=1, search_radius=0.25, cost="barn", **kw)
-
-
 def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = True) -> Path:
     """Run the part into ``out`` (the ``barn`` folder); returns its report.md."""
     from ..sim import barn
@@ -146,8 +136,9 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
     results = []
     for name, c in controllers:
         # move_base runs with the challenge's parameters only (its own speed limits and costmap)
+        opts = {} if name == "move_base" else OPTIONS if name in tuned else BASELINE_OPTIONS
         res = barn.evaluate(c, barn.worlds("test")[:p.test_worlds], runs=p.test_runs, seed=0,
-                            progress=progress, **({} if name == "move_base" else OPTIONS))
+                            progress=progress, **opts)
         results.append((name, res))
     t_total = time.perf_counter() - t0
 
@@ -165,8 +156,9 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
     rep.text(f"Profile `{p.name}` ({', '.join(f'{k} {v}' for k, v in asdict(p).items() if k != 'name')}). "
              f"Tuned on {p.tune_worlds} train worlds per stage ({p.stages} stage(s), worlds below) "
              f"with the `barn` cost; reported on {p.test_worlds} test worlds x {p.test_runs} run(s) with "
-             f"`barn.evaluate`'s defaults, the challenge's conditions ({barn.conditions(barn.protocol_options(**OPTIONS))})"
-             f"{' and ' + str(OPTIONS) if OPTIONS else ''}. "
+             f"`barn.evaluate`'s defaults, the challenge's conditions ({barn.conditions(barn.protocol_options(**OPTIONS))}), "
+             f"the tuned controllers with {OPTIONS}, the untuned fuzzy ones, DWA and APF with {BASELINE_OPTIONS}, "
+             "move_base with the challenge's parameters alone. "
              f"Tuning {t_tune:.0f} s, total {t_total:.0f} s.")
     rep.heading("Test worlds")
     rep.table("summary_table", headers, rows,

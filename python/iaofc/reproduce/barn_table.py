@@ -3,7 +3,7 @@
 
 Every controller runs under the challenge's conditions (``barn.evaluate``'s defaults: the
 Jackal's body, drive and laser, the costmap sensed from the laser, the clock from 0.1 m), a
-tuned one with its own options (``tuned_shield``'s turn the safety shield on);
+tuned one with its own options (``tuned``'s turn the safety shield on);
 ``tuned_known_map`` is run with the true map's path, as it was tuned, and its row is labelled
 *known map*. Writes ``table.csv``, ``per_world.csv``,
 ``summary.json`` and ``report.md``.
@@ -18,7 +18,7 @@ from .._io import atomic_write_json
 from .report import Report, write_csv
 
 #: The controllers of the table, in order (move_base when the registry has it).
-CONTROLLERS = ("tuned", "tuned_shield", "move_base", "table1", "type1", "dwa", "apf", "tuned_known_map")
+CONTROLLERS = ("tuned", "move_base", "table1", "type1", "dwa", "apf", "tuned_known_map")
 #: (test worlds, runs per world): the challenge's 50 x 10 with the paper profile; with quick (a
 #: smoke test of the part, about a minute) the first 10 test worlds once.
 BUDGET = {"quick": (10, 1), "paper": (50, 10)}

@@ -25,11 +25,12 @@ from typing import Any, Sequence
 import numpy as np
 
 from .._io import atomic_write_json, atomic_write_text
-from .barn import OPTIONS
+from .barn import BASELINE_OPTIONS as OPTIONS
 from .report import Report, write_csv
 
 # OPTIONS (episode options on top of the protocol's, for every controller) are `iaofc reproduce
-# barn`'s, chosen on BARN's train worlds (docs/barn.md); none was chosen on DynaBARN's 60 worlds.
+# barn`'s for its untuned controllers (v_max 1.5, no shield), chosen on BARN's train worlds
+# (docs/barn.md); none was chosen on DynaBARN's 60 worlds.
 
 #: Tuning episodes have no sensor noise (as on BARN); the test protocol keeps the protocol's.
 TUNE_OPTIONS: dict[str, Any] = {"noise_sigma": 0.0}

@@ -350,7 +350,7 @@ def evaluate(controller: Any, worlds: Any = "all", runs: int = 10, seed: int = 0
 
     ``worlds``: ``"all"`` (the 60), ``"easy"``, ``"medium"``, ``"hard"``, indices 0-59, or maps
     (e.g. :func:`train_worlds`). ``robot`` and ``guidance``: :func:`iaofc.sim.barn.evaluate`'s by
-    default (the challenge's conditions: ``"jackal_challenge"``, ``"costmap"``).
+    default (the challenge's conditions: ``"jackal_challenge_skid"``, ``"costmap"``).
     The runs of one world differ by their seed (:func:`iaofc.sim.barn.run_seeds`): the sensor
     noise and the obstacles' phase (drawn from it unless ``phase=`` is given). Same arguments,
     same result for any thread count.

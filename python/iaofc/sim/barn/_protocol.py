@@ -17,9 +17,11 @@ from ._worlds import BarnWorld, BarnWorlds, _split, world
 SUCCESS_RADIUS: float = 1.0
 TIME_LIMIT: float = 100.0
 #: The challenge's conditions (docs/barn.md, "Conditions"): the Jackal as run.py runs it (its
-#: chassis and wheels, control.yaml's drive with lag and latency, the simulated UST-10 with its
-#: 1 mm noise, the clock from 0.1 m), knowing only its sensors: the costmap sensed from the laser.
-DEFAULT_ROBOT: str = "jackal_challenge"
+#: chassis and wheels, control.yaml's drive with lag and latency, the skid's centre of rotation
+#: 0.05 m ahead as calibrated against the challenge's Gazebo log on train worlds, the simulated
+#: UST-10 with its 1 mm noise, the clock from 0.1 m), knowing only its sensors: the costmap
+#: sensed from the laser. ``"jackal_challenge"`` is the same robot turning exactly in place.
+DEFAULT_ROBOT: str = "jackal_challenge_skid"
 DEFAULT_GUIDANCE: str = "costmap"
 
 _OUTCOMES = ("goal", "collision", "timeout")
@@ -28,11 +30,11 @@ _OUTCOMES = ("goal", "collision", "timeout")
 def protocol_options(robot: Any = DEFAULT_ROBOT, guidance: Any = DEFAULT_GUIDANCE, **options: Any) -> dict:
     """The episode keywords of the BARN protocol, as :func:`evaluate` gives them to
     :func:`iaofc.sim.run_batch` (and as ``iaofc.tune`` takes them, so tuning sees the same
-    episodes): ``robot`` (default: the challenge's Jackal, ``"jackal_challenge"``), ``guidance``
+    episodes): ``robot`` (default: the challenge's Jackal, ``"jackal_challenge_skid"``), ``guidance``
     (default: ``"costmap"``, sensed from the laser; ``"path"`` is the *known map*), the other
     ``options``, the protocol's success radius (1 m, as ``goal_tolerance``) and time limit
     (100 s, as ``max_steps`` = 100 s / dt with the dt the episodes will use). The sensor noise
-    is the robot preset's in metres (the UST-10's 1 mm for ``jackal_challenge``, 2 cm for
+    is the robot preset's in metres (the UST-10's 1 mm for ``jackal_challenge_skid``, 2 cm for
     ``jackal``), i.e. ``noise_sigma`` rescaled when ``ray_range`` is changed, unless given."""
     from ..episode import episode_options
 
@@ -155,7 +157,7 @@ def evaluate(controller: Any, worlds: Any = "test", runs: int = 10, seed: int = 
 
     ``worlds``: ``"test"`` (the 50 test worlds), ``"train"``, ``"all"``, a :class:`BarnWorlds`
     (e.g. ``worlds("train")[:10]``), BARN world maps, an index or a list of indices.
-    ``robot`` (default ``"jackal_challenge"``), ``guidance`` (default ``"costmap"``: the robot
+    ``robot`` (default ``"jackal_challenge_skid"``), ``guidance`` (default ``"costmap"``: the robot
     knows only its sensors; ``"path"`` hands it the true map's path, a *known map* result) and
     the other ``options`` (``sensor``, ``noise_sigma``, ``dt``, ...) go to
     :func:`iaofc.sim.run_batch`; the protocol fixes the success radius (1 m, as
