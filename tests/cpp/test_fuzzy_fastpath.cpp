@@ -14,13 +14,14 @@
 
 using namespace iaofc::fuzzy;
 
-TEST_CASE("max/min aggregation kernels: baseline == AVX2 == plain loop") {
+TEST_CASE("max/min aggregation kernels: baseline == AVX2 == plain loop, 0 to 14 items") {
   if (!detail::aggregate_max_min_available()) return;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u01(0, 1);
   for (int trial = 0; trial < 200; ++trial) {
+    // Up to 8 items are unrolled, more take the loop: both, and 0 items.
     const std::size_t stride = 8 * (1 + rng() % 20), curves = 1 + rng() % 10;
-    const std::size_t items = rng() % (curves + 1);
+    const std::size_t items = rng() % 15;
     std::vector<double> SU(curves * stride), SL(curves * stride), Y(stride);
     for (std::size_t i = 0; i < SU.size(); ++i) {
       SU[i] = u01(rng) < 0.2 ? 0.0 : u01(rng);
@@ -35,8 +36,9 @@ TEST_CASE("max/min aggregation kernels: baseline == AVX2 == plain loop") {
       flo[q] = fup[q] * u01(rng);
     }
     std::vector<double> AL(stride), AU(stride), bs(stride / 2), AL2(stride), AU2(stride), bs2(stride / 2);
-    detail::aggregate_max_min_baseline({stride, items, curve.data(), flo.data(), fup.data(), SL.data(),
-                                        SU.data(), Y.data(), AL.data(), AU.data(), bs.data()});
+    const Sums tot = detail::aggregate_max_min_baseline({stride, items, curve.data(), flo.data(), fup.data(),
+                                                         SL.data(), SU.data(), Y.data(), AL.data(), AU.data(),
+                                                         bs.data()});
     for (std::size_t j = 0; j < stride; ++j) {
       double l = 0, u = 0;
       for (std::size_t q = 0; q < items; ++q) {
@@ -56,9 +58,22 @@ TEST_CASE("max/min aggregation kernels: baseline == AVX2 == plain loop") {
       }
       for (int c = 0; c < 4; ++c) CHECK(std::abs(bs[4 * b + c] - s[c]) <= 1e-14);
     }
+    Sums seq;  // the totals are the block sums added in block order, exactly
+    for (std::size_t b = 0; b < stride / 8; ++b) {
+      seq.xl += bs[4 * b];
+      seq.l += bs[4 * b + 1];
+      seq.xu += bs[4 * b + 2];
+      seq.u += bs[4 * b + 3];
+    }
+    CHECK(tot.xl == seq.xl);
+    CHECK(tot.l == seq.l);
+    CHECK(tot.xu == seq.xu);
+    CHECK(tot.u == seq.u);
     if (!iaofc::core::cpu_has_avx2()) continue;
-    detail::aggregate_max_min_avx2({stride, items, curve.data(), flo.data(), fup.data(), SL.data(),
-                                    SU.data(), Y.data(), AL2.data(), AU2.data(), bs2.data()});
+    const Sums tot2 = detail::aggregate_max_min_avx2({stride, items, curve.data(), flo.data(), fup.data(),
+                                                      SL.data(), SU.data(), Y.data(), AL2.data(), AU2.data(),
+                                                      bs2.data()});
+    CHECK((tot2.xl == tot.xl && tot2.l == tot.l && tot2.xu == tot.xu && tot2.u == tot.u));
     CHECK(AL == AL2);
     CHECK(AU == AU2);
     CHECK(bs == bs2);

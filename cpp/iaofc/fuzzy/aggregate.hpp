@@ -12,7 +12,8 @@ namespace iaofc::fuzzy::detail {
 
 // Over a grid of `stride` points (a multiple of 8, zero padded), for the given items (curve
 // index, lower and upper firing): AL = max_q min(flo_q, SL_curve), AU likewise, and per block
-// of 8 points bs[4 b ..] = {sum y AL, sum AL, sum y AU, sum AU}.
+// of 8 points bs[4 b ..] = {sum y AL, sum AL, sum y AU, sum AU}. Returns the totals: the
+// block sums added up in block order.
 struct AggregateArgs {
   std::size_t stride, items;
   const int* curve;
@@ -21,10 +22,10 @@ struct AggregateArgs {
 };
 // False if this build has no SIMD kernels (not x86-64 GCC/Clang); callers then use their own.
 bool aggregate_max_min_available();
-void aggregate_max_min_baseline(const AggregateArgs& a);
-void aggregate_max_min_avx2(const AggregateArgs& a);  // only call if the CPU has AVX2
+Sums aggregate_max_min_baseline(const AggregateArgs& a);
+Sums aggregate_max_min_avx2(const AggregateArgs& a);  // only call if the CPU has AVX2
 // The one FuzzySystem uses: AVX2 when the CPU has it.
-void aggregate_max_min(const AggregateArgs& a);
+Sums aggregate_max_min(const AggregateArgs& a);
 
 // The generic aggregation (any implication and aggregation operator): AL/AU over the padded
 // grid, one block of B points at a time with the accumulators in registers: every item (a

@@ -295,13 +295,7 @@ void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method)
   Sums sums;
   if (agg_ == AggMethod::Max && imp_min && detail::aggregate_max_min_available()) {
     // The default operators: hand-vectorised kernel (AVX2 when the CPU has it).
-    detail::aggregate_max_min({stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS});
-    for (std::size_t b = 0; b < stride / kBlock; ++b) {
-      sums.xl += BS[4 * b];
-      sums.l += BS[4 * b + 1];
-      sums.xu += BS[4 * b + 2];
-      sums.u += BS[4 * b + 3];
-    }
+    sums = detail::aggregate_max_min({stride, items, item, ilo, iup, SL, SU, Y, AL, AU, BS});
   } else if (agg_ == AggMethod::Max) {
     if (imp_min) sums = aggregate(vmin, vmax);
     else sums = aggregate(vmul, vmax);
