@@ -72,9 +72,10 @@ class Workspace {
   friend class FuzzySystem;
   std::size_t num_points_ = 0;
   std::size_t stride_ = 0;                 // num_points_ rounded up to the block size
-  std::vector<double> mu_lo_, mu_up_;      // fuzzified inputs, all terms of all inputs
-  std::vector<double> ext_lo_, ext_up_;    // min/max firing: terms, negated terms, 1, 0
-  std::vector<double> exp_arg_;            // per input term: exp argument, then its exp
+  std::size_t num_terms_ = 0;              // input terms the workspace was made for
+  std::vector<double> ext_;                // (lower, upper) pairs: terms, negated terms, 1, 0
+  std::vector<double> exp_arg_;            // per plan position: exp argument, then the UMF
+  std::vector<double> group_;              // per output: (lower, upper) per curve + 1 (max)
   std::vector<double> fire_lo_, fire_up_;  // per rule
   std::vector<double> group_lo_, group_up_;  // per output curve (max/sum of firing)
   std::vector<double> agg_lo_, agg_up_;    // per output x grid point (stride_ apart)
@@ -102,10 +103,10 @@ class FuzzySystem {
   void set_rules(const std::vector<Rule>& rules);
   void clear_rules();
   void set_name(const std::string& name);  // no quotes or newlines (it goes into .fis files)
-  void set_and_method(AndMethod m) { and_ = m; }
-  void set_or_method(OrMethod m) { or_ = m; }
-  void set_imp_method(ImpMethod m) { imp_ = m; }
-  void set_agg_method(AggMethod m) { agg_ = m; }
+  void set_and_method(AndMethod m) { and_ = m; update_paths(); }
+  void set_or_method(OrMethod m) { or_ = m; update_paths(); }
+  void set_imp_method(ImpMethod m) { imp_ = m; update_paths(); }
+  void set_agg_method(AggMethod m) { agg_ = m; update_paths(); }
   void set_type_reduction(TypeReduction m) { tr_ = m; }
   // Throws std::invalid_argument for a method this system type does not take.
   void set_defuzz_method(DefuzzMethod m);
@@ -181,13 +182,17 @@ class FuzzySystem {
 
  private:
   void run(const double* x, Workspace& ws, TypeReduction method) const;
-  void run_mamdani_output(int o, Workspace& ws, TypeReduction method) const;
+  void run_mamdani_output(int o, Workspace& ws, TypeReduction method, bool grouped_by_firing) const;
   void run_sugeno_output(int o, const double* x, Workspace& ws, TypeReduction method) const;
   void resample(int output);
   void sample_term(int output, int term);
   void validate_rule(const Rule& r, std::size_t index) const;
   void check_mf_allowed(const std::string& where, VariableKind kind, const Membership& mf) const;
   void check_workspace(const Workspace& ws) const;
+  void fuzzify(const double* x, Workspace& ws) const;
+  void fire_min_max(Workspace& ws) const;
+  void update_paths();
+  void build_plan();
   // Index of the cached curve for consequent c (> 0 plain, < 0 negated): 2 per term.
   static int curve_index(int c) { return c > 0 ? 2 * (c - 1) : 2 * (-c - 1) + 1; }
 
@@ -220,12 +225,33 @@ class FuzzySystem {
   std::vector<Rule> rules_;
   std::vector<int> input_offset_;   // first term of input i in the fuzzified arrays
   std::vector<CompiledTerm> compiled_terms_;  // all input terms, input by input
-  std::vector<int> ant_term_;       // per antecedent (don't-cares dropped): term index, ~index if NOT
+  std::vector<int> ant_term_;       // per antecedent (don't-cares dropped): plan position, ~position if NOT
   std::vector<int> ant_offset_;     // rule r's antecedents: [ant_offset_[r], ant_offset_[r + 1])
-  // The same in fixed-width rows for min/max firing: slot_width_ indices per rule into the
-  // workspace's ext arrays (negated terms after the plain ones, padded with the identity).
+  // The same in fixed-width rows for min/max firing: slot_width_ offsets (in doubles) per rule
+  // of (lower, upper) pairs in the workspace's ext_ (negated terms after the plain ones, padded
+  // with the identity).
   std::vector<int> ant_slot_;
   int slot_width_ = 1;
+  // Fuzzification plan: input terms in the order Gaussians [0, plan_ng_), sigmoids [plan_ng_,
+  // plan_ng_ + plan_ns_), other shapes, padded to an even count plan_size_ (SSE2 pairs), so
+  // that the exp arguments are contiguous and no pass branches on the shape. The workspace's
+  // pairs and the rules' slots are indexed by plan position. Rebuilt when a term's kind
+  // changes or terms are added; a same-kind set_mf updates its position in place.
+  int plan_ng_ = 0, plan_ns_ = 0, plan_size_ = 0;
+  std::vector<int> plan_term_, plan_pos_, plan_in_;  // position -> term, term -> position, input
+  std::vector<double> plan_a_, plan_b_;              // Gauss: sigma, centre; Sig: -slope, midpoint
+  std::vector<double> plan_cl_, plan_cr_, plan_ll_, plan_lr_, plan_il_, plan_ir_, plan_sc_;
+  // Rules in flat form for the min/max path: weights, whether every rule is AND, every weight
+  // 1 (the product is then skipped: f * 1 == f), any NOT antecedent (else the negated pairs
+  // are not formed); per rule and output the consequent's slot in the workspace's group
+  // pairs (0: none, else curve + 1); per output the curves some rule uses, ascending.
+  std::vector<double> rule_w_;
+  bool all_and_ = true, weights_one_ = true, has_not_ = false;
+  std::vector<int> cons_slot_;
+  std::vector<std::vector<int>> used_curves_;
+  // Decided when methods or the system change: min/max firing, and (Mamdani, max
+  // aggregation) consequents grouped while the rules fire.
+  bool min_max_ = true, group_in_firing_ = true;
   std::size_t max_curves_ = 0;      // 2 x the most terms of any output (workspace size check)
   std::vector<std::vector<double>> grids_, grids_pad_;
   std::vector<std::vector<double>> samples_up_, samples_lo_;  // per output: curves x points

@@ -35,6 +35,12 @@ FuzzySystem::FuzzySystem(std::string name, SystemType type, bool type2)
     : type_(type), type2_(type2), ant_offset_(1, 0) {
   set_name(name);
   if (type == SystemType::Sugeno) defuzz_ = DefuzzMethod::WtAver;
+  update_paths();
+}
+
+void FuzzySystem::update_paths() {
+  min_max_ = and_ == AndMethod::Min && or_ == OrMethod::Max;
+  group_in_firing_ = min_max_ && type_ == SystemType::Mamdani && agg_ == AggMethod::Max;
 }
 
 // ---------------------------------------------------------------- building
@@ -86,7 +92,9 @@ int FuzzySystem::add_output(const std::string& name, double min, double max) {
   grids_pad_.emplace_back();
   samples_up_.emplace_back();
   samples_lo_.emplace_back();
+  used_curves_.emplace_back();
   resample(static_cast<int>(outputs_.size()) - 1);
+  compile_rules();  // the consequent table gets a column
   return static_cast<int>(outputs_.size()) - 1;
 }
 
@@ -131,10 +139,11 @@ int FuzzySystem::add_term(VariableKind kind, int variable_index, const std::stri
     if (variable_index + 1 == static_cast<int>(inputs_.size())) {
       compiled_terms_.emplace_back();  // the last input's terms end the flat array
       compile_term(variable_index, static_cast<int>(v.terms.size()) - 1);
+      build_plan();
+      compile_rules();  // plan positions (and the padding slots) moved
     } else {
       compile_inputs();
     }
-    if (!rules_.empty()) compile_rules();  // term indices (and the padding slots) moved
   } else {
     outputs_[variable_index].terms.push_back(Term{name, mf});
     const std::size_t curves = 2 * v.terms.size(), stride = this->stride();
@@ -204,6 +213,68 @@ void FuzzySystem::compile_term(int i, int t) {
   c.core_right = m.core_right();
   c.inv_left = 1.0 / (1.0 - c.lag_left);
   c.inv_right = 1.0 / (1.0 - c.lag_right);
+  // The plan: in place if the term keeps its kind (and its position), else rebuilt.
+  const int k = input_offset_[i] + t;
+  if (k >= static_cast<int>(plan_pos_.size())) return;  // being built: compile_inputs plans
+  const int p = plan_pos_[k];
+  const int kind = c.shape == Shape::Gauss ? 0 : c.shape == Shape::Sig ? 1 : 2;
+  const int was = p < plan_ng_ ? 0 : p < plan_ng_ + plan_ns_ ? 1 : 2;
+  if (kind != was) {
+    build_plan();
+    compile_rules();  // slots are plan positions
+    return;
+  }
+  plan_a_[p] = kind == 0 ? c.p[0] : kind == 1 ? -c.p[0] : 0.0;
+  plan_b_[p] = c.p[1];
+  plan_cl_[p] = c.core_left;
+  plan_cr_[p] = c.core_right;
+  plan_ll_[p] = c.lag_left;
+  plan_lr_[p] = c.lag_right;
+  plan_il_[p] = c.inv_left;
+  plan_ir_[p] = c.inv_right;
+  plan_sc_[p] = c.scale;
+}
+
+void FuzzySystem::build_plan() {
+  const int T = static_cast<int>(compiled_terms_.size());
+  plan_size_ = (T + 1) / 2 * 2;
+  for (auto* v : {&plan_term_, &plan_pos_, &plan_in_}) {
+    v->reserve(plan_size_);  // a later kind change then allocates nothing
+    v->assign(plan_size_, 0);
+  }
+  for (auto* v : {&plan_a_, &plan_b_, &plan_cl_, &plan_cr_, &plan_ll_, &plan_lr_, &plan_il_, &plan_ir_,
+                  &plan_sc_}) {
+    v->reserve(plan_size_);
+    v->assign(plan_size_, 1.0);  // the pad (odd T): harmless values, never read by a rule
+  }
+  // Term -> input in plan_pos_ for now; then the terms by kind, in term order within a kind.
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    for (std::size_t t = 0; t < inputs_[i].terms.size(); ++t) plan_pos_[input_offset_[i] + t] = int(i);
+  int n = 0;
+  for (int kind = 0; kind < 3; ++kind) {
+    for (int k = 0; k < T; ++k) {
+      const Shape sh = compiled_terms_[k].shape;
+      if ((sh == Shape::Gauss ? 0 : sh == Shape::Sig ? 1 : 2) == kind) plan_term_[n++] = k;
+    }
+    if (kind == 0) plan_ng_ = n;
+    if (kind == 1) plan_ns_ = n - plan_ng_;
+  }
+  for (int p = 0; p < T; ++p) plan_in_[p] = plan_pos_[plan_term_[p]];
+  plan_pos_.resize(T);
+  for (int p = 0; p < T; ++p) {
+    const int k = plan_term_[p];
+    plan_pos_[k] = p;
+    const CompiledTerm& c = compiled_terms_[k];
+    plan_a_[p] = p < plan_ng_ ? c.p[0] : p < plan_ng_ + plan_ns_ ? -c.p[0] : 0.0;
+    plan_b_[p] = c.p[1];
+    plan_cl_[p] = c.core_left;
+    plan_cr_[p] = c.core_right;
+    plan_ll_[p] = c.lag_left;
+    plan_lr_[p] = c.lag_right;
+    plan_il_[p] = c.inv_left;
+    plan_ir_[p] = c.inv_right;
+    plan_sc_[p] = c.scale;
+  }
 }
 
 void FuzzySystem::compile_inputs() {
@@ -214,14 +285,22 @@ void FuzzySystem::compile_inputs() {
     off += static_cast<int>(inputs_[i].terms.size());
   }
   compiled_terms_.resize(off);
+  plan_pos_.clear();  // compile_term leaves the plan to build_plan
   for (std::size_t i = 0; i < inputs_.size(); ++i)
     for (std::size_t t = 0; t < inputs_[i].terms.size(); ++t) compile_term(int(i), int(t));
+  build_plan();
+  compile_rules();  // slots are plan positions
 }
 
 void FuzzySystem::compile_rules() {
   ant_term_.clear();
   ant_offset_.assign(1, 0);
   ant_slot_.clear();
+  rule_w_.clear();
+  cons_slot_.clear();
+  all_and_ = weights_one_ = true;
+  has_not_ = false;
+  for (auto& u : used_curves_) u.clear();
   slot_width_ = 1;  // at least one slot, so rules without antecedents read their pad
   for (const Rule& r : rules_) append_antecedents(r);
   for (std::size_t r = 0; r < rules_.size(); ++r)
@@ -240,30 +319,43 @@ void FuzzySystem::compile_rule(std::size_t r) {
   append_slots(r);
 }
 
+// Antecedents as plan positions (~position if NOT); also the rule's flat entries.
 void FuzzySystem::append_antecedents(const Rule& r) {
   for (std::size_t i = 0; i < r.antecedents.size(); ++i) {
     const int a = r.antecedents[i];
     if (a == 0) continue;
-    const int k = input_offset_[i] + (a > 0 ? a : -a) - 1;
+    const int k = plan_pos_[input_offset_[i] + (a > 0 ? a : -a) - 1];
     ant_term_.push_back(a > 0 ? k : ~k);
+    if (a < 0) has_not_ = true;
   }
   ant_offset_.push_back(static_cast<int>(ant_term_.size()));
+  rule_w_.push_back(r.weight);
+  if (r.weight != 1.0) weights_one_ = false;
+  for (std::size_t o = 0; o < outputs_.size(); ++o) {
+    const int c = o < r.consequents.size() ? r.consequents[o] : 0;
+    cons_slot_.push_back(c == 0 ? 0 : 2 * (curve_index(c) + 1));  // offset of its group pair
+    if (c == 0) continue;
+    std::vector<int>& u = used_curves_[o];
+    const auto at = std::lower_bound(u.begin(), u.end(), curve_index(c));
+    if (at == u.end() || *at != curve_index(c)) u.insert(at, curve_index(c));
+  }
 }
 
 void FuzzySystem::append_slots(std::size_t r) {
-  const int T = static_cast<int>(compiled_terms_.size());
+  const int T = plan_size_;
   const int b = ant_offset_[r], e = ant_offset_[r + 1];
   // Pad with 1 for AND, 0 for OR. A rule whose antecedents are all "don't care" is then
   // the empty minimum 1 (AND: fires at its weight) or the empty maximum 0 (OR: never), as
   // in MathWorks' evaluator (fis.c reads a don't-care as 1 under AND, 0 under OR).
   const int pad = rules_[r].connective != Connective::And ? 2 * T + 1 : 2 * T;
+  if (rules_[r].connective != Connective::And) all_and_ = false;
   for (int q = 0; q < slot_width_; ++q) {
     if (b + q >= e) {
-      ant_slot_.push_back(pad);
+      ant_slot_.push_back(2 * pad);  // offsets of the pairs, in doubles
       continue;
     }
     const int k = ant_term_[b + q];
-    ant_slot_.push_back(k >= 0 ? k : T + ~k);
+    ant_slot_.push_back(2 * (k >= 0 ? k : T + ~k));
   }
 }
 

@@ -26,20 +26,19 @@ inline double probor(double a, double b) { return a + b - a * b; }
 
 Workspace FuzzySystem::make_workspace() const {
   Workspace ws;
-  std::size_t terms = 0;
-  for (const auto& v : inputs_) terms += v.terms.size();
+  const std::size_t P = static_cast<std::size_t>(plan_size_);
   ws.num_points_ = static_cast<std::size_t>(num_points_);
-  ws.mu_lo_.assign(terms, 0.0);
-  ws.mu_up_.assign(terms, 0.0);
-  ws.ext_lo_.assign(2 * (2 * terms + 2), 0.0);  // room for (lower, upper) pairs (run)
-  ws.ext_up_.assign(2 * terms + 2, 0.0);
-  ws.exp_arg_.assign(terms, 0.0);
+  ws.num_terms_ = compiled_terms_.size();
+  ws.ext_.assign(2 * (2 * P + 2), 0.0);
+  ws.ext_[4 * P] = ws.ext_[4 * P + 1] = 1.0;  // the AND pad (1, 1); the OR pad (0, 0) follows
+  ws.exp_arg_.assign(P, 0.0);
   ws.fire_lo_.assign(rules_.size(), 0.0);
   ws.fire_up_.assign(rules_.size(), 0.0);
   std::size_t curves = 0;
   for (const auto& v : outputs_) curves = std::max(curves, 2 * v.terms.size());
   ws.group_lo_.assign(curves, 0.0);
   ws.group_up_.assign(curves, 0.0);
+  ws.group_.assign(2 * outputs_.size() * (max_curves_ + 1), 0.0);
   ws.stride_ = stride();
   ws.agg_lo_.assign(outputs_.size() * ws.stride_, 0.0);
   ws.agg_up_.assign(outputs_.size() * ws.stride_, 0.0);
@@ -59,7 +58,8 @@ Workspace FuzzySystem::make_workspace() const {
 bool FuzzySystem::fits(const Workspace& ws) const {
   return ws.fire_lo_.size() == rules_.size() && ws.intervals_.size() == outputs_.size() &&
          ws.num_points_ == static_cast<std::size_t>(num_points_) &&
-         ws.mu_lo_.size() == compiled_terms_.size() && ws.group_lo_.size() >= max_curves_;
+         ws.num_terms_ == compiled_terms_.size() && ws.exp_arg_.size() == static_cast<std::size_t>(plan_size_) &&
+         ws.group_lo_.size() >= max_curves_ && ws.group_.size() >= 2 * outputs_.size() * (max_curves_ + 1);
 }
 
 void FuzzySystem::check_workspace(const Workspace& ws) const {
@@ -98,138 +98,216 @@ void FuzzySystem::evaluate_interval(const double* x, Interval* y, Workspace& ws,
   for (std::size_t o = 0; o < outputs_.size(); ++o) y[o] = ws.intervals_[o];
 }
 
+// 1. Fuzzify: [LMF, UMF] of every input term as (lower, upper) pairs at ext_[2 p] in plan
+// order (p = plan position), and the negated pairs (1 - UMF, 1 - LMF) at ext_[2 (P + p)] if a
+// rule has a NOT. The same expressions as the shapes and as before the plan; the exp calls in
+// one tight loop so that they overlap instead of each waiting for its argument.
+void FuzzySystem::fuzzify(const double* x, Workspace& ws) const {
+  double* ua = ws.exp_arg_.data();
+  const int ng = plan_ng_, ne = plan_ng_ + plan_ns_, T = static_cast<int>(compiled_terms_.size());
+  const int P = plan_size_;
+  const int* in = plan_in_.data();
+  const double* A = plan_a_.data();
+  const double* B = plan_b_.data();
+  for (int p = 0; p < ng; ++p) {
+    const double d = (x[in[p]] - B[p]) / A[p];
+    ua[p] = -0.5 * d * d;
+  }
+  for (int p = ng; p < ne; ++p) ua[p] = A[p] * (x[in[p]] - B[p]);  // A = -slope
+  for (int p = 0; p < ne; ++p) ua[p] = std::exp(ua[p]);
+  for (int p = ng; p < ne; ++p) ua[p] = 1.0 / (1.0 + ua[p]);
+  for (int p = ne; p < T; ++p) {
+    const CompiledTerm& c = compiled_terms_[plan_term_[p]];
+    ua[p] = upper_membership(c.shape, c.p, x[in[p]]);
+  }
+  double* ex = ws.ext_.data();
+  const double *CL = plan_cl_.data(), *CR = plan_cr_.data(), *LL = plan_ll_.data(), *LR = plan_lr_.data();
+  const double *IL = plan_il_.data(), *IR = plan_ir_.data(), *SC = plan_sc_.data();
+#ifdef __SSE2__
+  // Two terms at a time. right: x > core_right && !(x < core_left); the LMF is
+  // (u - lag) / (1 - lag) on that side, times scale where positive, else +0.
+  const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
+  for (int p = 0; p < P; p += 2) {
+    const __m128d X = _mm_loadh_pd(_mm_load_sd(x + in[p]), x + in[p + 1]);
+    const __m128d U = _mm_loadu_pd(ua + p);
+    const __m128d right =
+        _mm_andnot_pd(_mm_cmplt_pd(X, _mm_loadu_pd(CL + p)), _mm_cmpgt_pd(X, _mm_loadu_pd(CR + p)));
+    const __m128d vr = _mm_mul_pd(_mm_sub_pd(U, _mm_loadu_pd(LR + p)), _mm_loadu_pd(IR + p));
+    const __m128d vl = _mm_mul_pd(_mm_sub_pd(U, _mm_loadu_pd(LL + p)), _mm_loadu_pd(IL + p));
+    const __m128d v = _mm_or_pd(_mm_and_pd(right, vr), _mm_andnot_pd(right, vl));
+    const __m128d lo = _mm_and_pd(_mm_cmpgt_pd(v, zero), _mm_mul_pd(_mm_loadu_pd(SC + p), v));
+    _mm_storeu_pd(ex + 2 * p, _mm_unpacklo_pd(lo, U));
+    _mm_storeu_pd(ex + 2 * p + 2, _mm_unpackhi_pd(lo, U));
+    if (has_not_) {
+      const __m128d nu = _mm_sub_pd(one, U), nl = _mm_sub_pd(one, lo);
+      _mm_storeu_pd(ex + 2 * (P + p), _mm_unpacklo_pd(nu, nl));
+      _mm_storeu_pd(ex + 2 * (P + p) + 2, _mm_unpackhi_pd(nu, nl));
+    }
+  }
+#else
+  for (int p = 0; p < P; ++p) {
+    const double xi = x[in[p]], u = ua[p];
+    const bool right = xi > CR[p] && !(xi < CL[p]);
+    const double v = right ? (u - LR[p]) * IR[p] : (u - LL[p]) * IL[p];
+    const double lo = v > 0.0 ? SC[p] * v : 0.0;
+    ex[2 * p] = lo;
+    ex[2 * p + 1] = u;
+    ex[2 * (P + p)] = 1.0 - u;
+    ex[2 * (P + p) + 1] = 1.0 - lo;
+  }
+#endif
+}
+
+// 2-3. Firing intervals for AND = min, OR = max: fixed-width rows of slots over the pairs
+// [terms, NOT terms, (1, 1), (0, 0)], no per-antecedent branches. With group_in_firing_ each
+// rule's pair is also folded (max) into its consequent's group pair of every output, as
+// run_mamdani_output's grouping would (std::max(g, f) is _mm_max_pd(f, g): f > g ? f : g).
+namespace {
+struct FireRows {
+  const double* ex;
+  const int* slot;     // W offsets (in doubles) into ex per rule
+  const Rule* rules;
+  const double* w;
+  const int* cons;     // per rule and output: offset (in doubles) of its group pair
+  double *flo, *fup, *G;
+  std::size_t R, no, gs;
+  int W;
+};
+
+#ifdef __SSE2__
+// kAnd2: every rule is AND of 2 slots; kOne: every weight is 1; kGroup: 0 no grouping, 1 one
+// output, 2 several. _mm_min_pd(e, f) is (e < f ? e : f), which is std::min(f, e) exactly (NaN
+// and signed zeros included), and likewise _mm_max_pd(e, f) is std::max(f, e).
+template <bool kAnd2, bool kOne, int kGroup>
+void fire_rows(const FireRows& a) {
+  const double* const ex = a.ex;
+  const int* slot = a.slot;
+  const int* cons = a.cons;
+  double* const flo = a.flo;
+  double* const fup = a.fup;
+  double* const G = a.G;
+  const std::size_t R = a.R, no = a.no, gs = a.gs;
+  const int W = kAnd2 ? 2 : a.W;
+  for (std::size_t r = 0; r < R; ++r, slot += W) {
+    __m128d f = _mm_loadu_pd(ex + slot[0]);
+    if (kAnd2) {
+      f = _mm_min_pd(_mm_loadu_pd(ex + slot[1]), f);
+    } else if (a.rules[r].connective == Connective::And) {
+      for (int q = 1; q < W; ++q) f = _mm_min_pd(_mm_loadu_pd(ex + slot[q]), f);
+    } else {
+      for (int q = 1; q < W; ++q) f = _mm_max_pd(_mm_loadu_pd(ex + slot[q]), f);
+    }
+    if (!kOne) f = _mm_mul_pd(f, _mm_set1_pd(a.w[r]));  // f * 1 == f: skipped when all are 1
+    _mm_store_sd(flo + r, f);
+    _mm_storeh_pd(fup + r, f);
+    if (kGroup == 1) {
+      double* g = G + cons[r];
+      _mm_storeu_pd(g, _mm_max_pd(f, _mm_loadu_pd(g)));
+    } else if (kGroup == 2) {
+      for (std::size_t o = 0; o < no; ++o) {
+        double* g = G + o * gs + cons[r * no + o];
+        _mm_storeu_pd(g, _mm_max_pd(f, _mm_loadu_pd(g)));
+      }
+    }
+  }
+}
+
+template <bool kAnd2, bool kOne>
+void fire_rows_grouped(const FireRows& a, int group) {
+  if (group == 0) fire_rows<kAnd2, kOne, 0>(a);
+  else if (group == 1) fire_rows<kAnd2, kOne, 1>(a);
+  else fire_rows<kAnd2, kOne, 2>(a);
+}
+#else
+void fire_rows_scalar(const FireRows& a, int group) {
+  const int* slot = a.slot;
+  for (std::size_t r = 0; r < a.R; ++r, slot += a.W) {
+    double fl = a.ex[slot[0]], fu = a.ex[slot[0] + 1];
+    if (a.rules[r].connective == Connective::And) {
+      for (int q = 1; q < a.W; ++q) { fl = std::min(fl, a.ex[slot[q]]); fu = std::min(fu, a.ex[slot[q] + 1]); }
+    } else {
+      for (int q = 1; q < a.W; ++q) { fl = std::max(fl, a.ex[slot[q]]); fu = std::max(fu, a.ex[slot[q] + 1]); }
+    }
+    fl *= a.w[r];
+    fu *= a.w[r];
+    a.flo[r] = fl;
+    a.fup[r] = fu;
+    if (group)
+      for (std::size_t o = 0; o < a.no; ++o) {
+        double* g = a.G + o * a.gs + a.cons[r * a.no + o];
+        g[0] = std::max(g[0], fl);
+        g[1] = std::max(g[1], fu);
+      }
+  }
+}
+#endif
+}  // namespace
+
+void FuzzySystem::fire_min_max(Workspace& ws) const {
+  const std::size_t no = outputs_.size(), gs = 2 * (max_curves_ + 1);
+  double* G = ws.group_.data();
+  const int group = !group_in_firing_ ? 0 : no == 1 ? 1 : 2;
+  if (group)
+    for (std::size_t i = 0; i < no * gs; ++i) G[i] = 0.0;
+  const FireRows a{ws.ext_.data(), ant_slot_.data(), rules_.data(), rule_w_.data(), cons_slot_.data(),
+                   ws.fire_lo_.data(), ws.fire_up_.data(), G, rules_.size(), no, gs, slot_width_};
+#ifdef __SSE2__
+  const bool and2 = all_and_ && slot_width_ == 2;
+  if (and2 && weights_one_) fire_rows_grouped<true, true>(a, group);
+  else if (and2) fire_rows_grouped<true, false>(a, group);
+  else if (weights_one_) fire_rows_grouped<false, true>(a, group);
+  else fire_rows_grouped<false, false>(a, group);
+#else
+  fire_rows_scalar(a, group);
+#endif
+}
+
 void FuzzySystem::run(const double* x, Workspace& ws, TypeReduction method) const {
   check_workspace(ws);
-  // 1. Fuzzify: [LMF, UMF] of every input term.
-  // gaussmf and sigmf (nearly every term) take their exp in a separate tight loop, so the
-  // calls overlap instead of each waiting for its argument; same expressions as the shapes.
-  double* ea = ws.exp_arg_.data();
-  for (std::size_t i = 0; i < inputs_.size(); ++i) {
-    const double xi = x[i];
-    const int begin = input_offset_[i];
-    const int end = begin + static_cast<int>(inputs_[i].terms.size());
-    for (int k = begin; k < end; ++k) {
-      const CompiledTerm& c = compiled_terms_[k];
-      if (c.shape == Shape::Gauss) {
-        const double d = (xi - c.p[1]) / c.p[0];
-        ea[k] = -0.5 * d * d;
-      } else if (c.shape == Shape::Sig) {
-        ea[k] = -c.p[0] * (xi - c.p[1]);
-      }
-    }
-  }
-  for (std::size_t k = 0; k < compiled_terms_.size(); ++k) {
-    const Shape sh = compiled_terms_[k].shape;
-    if (sh == Shape::Gauss || sh == Shape::Sig) ea[k] = std::exp(ea[k]);
-  }
-  for (std::size_t i = 0; i < inputs_.size(); ++i) {
-    const double xi = x[i];
-    const int begin = input_offset_[i];
-    const int end = begin + static_cast<int>(inputs_[i].terms.size());
-    for (int k = begin; k < end; ++k) {
-      const CompiledTerm& c = compiled_terms_[k];
-      const double u = c.shape == Shape::Gauss ? ea[k]
-                       : c.shape == Shape::Sig ? 1.0 / (1.0 + ea[k])
-                                               : upper_membership(c.shape, c.p, xi);
-      const bool right = xi > c.core_right && !(xi < c.core_left);
-      const double v = right ? (u - c.lag_right) * c.inv_right : (u - c.lag_left) * c.inv_left;
-      ws.mu_up_[k] = u;
-      ws.mu_lo_[k] = v > 0.0 ? c.scale * v : 0.0;
-    }
-  }
-  // 2-3. Firing intervals, operator applied to the lower and upper ends separately.
-  const bool and_min = and_ == AndMethod::Min, or_max = or_ == OrMethod::Max;
-  const double* mlo = ws.mu_lo_.data();
-  const double* mup = ws.mu_up_.data();
-  if (and_min && or_max) {
-    // Fixed-width rows over [terms, NOT terms, 1, 0]: no per-antecedent branches.
-    const std::size_t T = compiled_terms_.size();
-    const int W = slot_width_;
-    const int* slot = ant_slot_.data();
-#ifdef __SSE2__
-    // Each slot's (lower, upper) pair side by side, so that one SSE2 min or max serves both
-    // ends. _mm_min_pd(e, f) is (e < f ? e : f), which is std::min(f, e) exactly (NaN and
-    // signed zeros included), and likewise _mm_max_pd(e, f) is std::max(f, e): same values.
-    double* ex = ws.ext_lo_.data();  // 2 (2 T + 2) values
-    for (std::size_t k = 0; k < T; ++k) {
-      ex[2 * k] = mlo[k];
-      ex[2 * k + 1] = mup[k];
-      ex[2 * (T + k)] = 1.0 - mup[k];
-      ex[2 * (T + k) + 1] = 1.0 - mlo[k];
-    }
-    ex[4 * T] = ex[4 * T + 1] = 1.0;
-    ex[4 * T + 2] = ex[4 * T + 3] = 0.0;
-    for (std::size_t r = 0; r < rules_.size(); ++r, slot += W) {
-      __m128d f = _mm_loadu_pd(ex + 2 * slot[0]);
-      if (rules_[r].connective == Connective::And) {
-        for (int q = 1; q < W; ++q) f = _mm_min_pd(_mm_loadu_pd(ex + 2 * slot[q]), f);
-      } else {
-        for (int q = 1; q < W; ++q) f = _mm_max_pd(_mm_loadu_pd(ex + 2 * slot[q]), f);
-      }
-      f = _mm_mul_pd(f, _mm_set1_pd(rules_[r].weight));
-      ws.fire_lo_[r] = _mm_cvtsd_f64(f);
-      ws.fire_up_[r] = _mm_cvtsd_f64(_mm_unpackhi_pd(f, f));
-    }
-#else
-    double* el = ws.ext_lo_.data();
-    double* eu = ws.ext_up_.data();
-    for (std::size_t k = 0; k < T; ++k) {
-      el[k] = mlo[k];
-      eu[k] = mup[k];
-      el[T + k] = 1.0 - mup[k];
-      eu[T + k] = 1.0 - mlo[k];
-    }
-    el[2 * T] = eu[2 * T] = 1.0;
-    el[2 * T + 1] = eu[2 * T + 1] = 0.0;
-    for (std::size_t r = 0; r < rules_.size(); ++r, slot += W) {
-      double fl = el[slot[0]], fu = eu[slot[0]];
-      if (rules_[r].connective == Connective::And) {
-        for (int q = 1; q < W; ++q) { fl = std::min(fl, el[slot[q]]); fu = std::min(fu, eu[slot[q]]); }
-      } else {
-        for (int q = 1; q < W; ++q) { fl = std::max(fl, el[slot[q]]); fu = std::max(fu, eu[slot[q]]); }
+  fuzzify(x, ws);
+  if (min_max_) {
+    fire_min_max(ws);
+  } else {
+    const double* ex = ws.ext_.data();
+    const bool and_min = and_ == AndMethod::Min, or_max = or_ == OrMethod::Max;
+    for (std::size_t r = 0; r < rules_.size(); ++r) {
+      const int b = ant_offset_[r], e = ant_offset_[r + 1];
+      const bool is_and = rules_[r].connective == Connective::And;
+      double fl = is_and ? 1.0 : 0.0, fu = fl;
+      for (int q = b; q < e; ++q) {
+        const int k = ant_term_[q];  // plan position, ~position if NOT
+        double l, u;
+        if (k >= 0) {
+          l = ex[2 * k];
+          u = ex[2 * k + 1];
+        } else {
+          l = 1.0 - ex[2 * ~k + 1];
+          u = 1.0 - ex[2 * ~k];
+        }
+        if (is_and) {
+          if (and_min) { fl = std::min(fl, l); fu = std::min(fu, u); }
+          else { fl *= l; fu *= u; }
+        } else {
+          if (or_max) { fl = std::max(fl, l); fu = std::max(fu, u); }
+          else { fl = probor(fl, l); fu = probor(fu, u); }
+        }
       }
       const double w = rules_[r].weight;
       ws.fire_lo_[r] = fl * w;
       ws.fire_up_[r] = fu * w;
     }
-#endif
-  } else
-  for (std::size_t r = 0; r < rules_.size(); ++r) {
-    const int b = ant_offset_[r], e = ant_offset_[r + 1];
-    const bool is_and = rules_[r].connective == Connective::And;
-    double fl = is_and ? 1.0 : 0.0, fu = fl;
-    for (int q = b; q < e; ++q) {
-      const int k = ant_term_[q];
-      double l, u;
-      if (k >= 0) {
-        l = mlo[k];
-        u = mup[k];
-      } else {
-        l = 1.0 - mup[~k];
-        u = 1.0 - mlo[~k];
-      }
-      if (is_and) {
-        if (and_min) { fl = std::min(fl, l); fu = std::min(fu, u); }
-        else { fl *= l; fu *= u; }
-      } else {
-        if (or_max) { fl = std::max(fl, l); fu = std::max(fu, u); }
-        else { fl = probor(fl, l); fu = probor(fu, u); }
-      }
-    }
-    const double w = rules_[r].weight;
-    ws.fire_lo_[r] = fl * w;
-    ws.fire_up_[r] = fu * w;
   }
   // 4-8. Per output.
   for (std::size_t o = 0; o < outputs_.size(); ++o) {
     if (type_ == SystemType::Mamdani)
-      run_mamdani_output(static_cast<int>(o), ws, method);
+      run_mamdani_output(static_cast<int>(o), ws, method, group_in_firing_);
     else
       run_sugeno_output(static_cast<int>(o), x, ws, method);
   }
 }
 
-void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method) const {
+void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method,
+                                     bool grouped_by_firing) const {
   const std::size_t n = static_cast<std::size_t>(num_points_), stride = ws.stride_;
   const std::size_t curves = 2 * outputs_[o].terms.size();
   double* AL = ws.agg_lo_.data() + o * stride;
@@ -246,7 +324,18 @@ void FuzzySystem::run_mamdani_output(int o, Workspace& ws, TypeReduction method)
   // each distinct curve once. Otherwise every fired rule is its own item.
   const bool imp_min = imp_ == ImpMethod::Min;
   const bool grouped = agg_ == AggMethod::Max || (agg_ == AggMethod::Sum && !imp_min);
-  if (grouped) {
+  if (grouped_by_firing) {
+    // Grouped while the rules fired (max aggregation): the curves some rule uses, ascending,
+    // which are the curves that can have gu > 0.
+    const double* G = ws.group_.data() + static_cast<std::size_t>(o) * 2 * (max_curves_ + 1) + 2;  // slot 0: none
+    for (const int k : used_curves_[o])
+      if (G[2 * k + 1] > 0.0) {  // fl <= fu, so a curve with fu = 0 contributes nothing
+        item[items] = k;
+        ilo[items] = G[2 * k];
+        iup[items] = G[2 * k + 1];
+        ++items;
+      }
+  } else if (grouped) {
     double* gl = ws.group_lo_.data();
     double* gu = ws.group_up_.data();
     std::fill(gl, gl + curves, 0.0);
