@@ -241,6 +241,10 @@ class FuzzySystem {
   std::vector<int> plan_term_, plan_pos_, plan_in_;  // position -> term, term -> position, input
   std::vector<double> plan_a_, plan_b_;              // Gauss: sigma, centre; Sig: -slope, midpoint
   std::vector<double> plan_cl_, plan_cr_, plan_ll_, plan_lr_, plan_il_, plan_ir_, plan_sc_;
+  // Per pair of positions: both terms have the same lag (and 1 / (1 - lag)) on both sides, bit
+  // for bit, so the LMF needs no side test.
+  std::vector<char> plan_sym_;
+  void update_plan_sym(int p);
   // Rules in flat form for the min/max path: weights, whether every rule is AND, every weight
   // 1 (the product is then skipped: f * 1 == f), any NOT antecedent (else the negated pairs
   // are not formed); per rule and output the consequent's slot in the workspace's group

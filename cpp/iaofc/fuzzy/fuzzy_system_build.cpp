@@ -3,6 +3,7 @@
 // grid.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -233,6 +234,14 @@ void FuzzySystem::compile_term(int i, int t) {
   plan_il_[p] = c.inv_left;
   plan_ir_[p] = c.inv_right;
   plan_sc_[p] = c.scale;
+  update_plan_sym(p);
+}
+
+void FuzzySystem::update_plan_sym(int p) {
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  const int q = p & ~1;
+  plan_sym_[q / 2] = same(plan_ll_[q], plan_lr_[q]) && same(plan_il_[q], plan_ir_[q]) &&
+                     same(plan_ll_[q + 1], plan_lr_[q + 1]) && same(plan_il_[q + 1], plan_ir_[q + 1]);
 }
 
 void FuzzySystem::build_plan() {
@@ -275,6 +284,9 @@ void FuzzySystem::build_plan() {
     plan_ir_[p] = c.inv_right;
     plan_sc_[p] = c.scale;
   }
+  plan_sym_.reserve(plan_size_ / 2);
+  plan_sym_.assign(plan_size_ / 2, 0);
+  for (int p = 0; p < plan_size_; p += 2) update_plan_sym(p);
 }
 
 void FuzzySystem::compile_inputs() {

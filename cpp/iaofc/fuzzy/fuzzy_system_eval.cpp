@@ -109,13 +109,35 @@ void FuzzySystem::fuzzify(const double* x, Workspace& ws) const {
   const int* in = plan_in_.data();
   const double* A = plan_a_.data();
   const double* B = plan_b_.data();
-  for (int p = 0; p < ng; ++p) {
+  int p0 = 0;
+#ifdef __SSE2__
+  // Two at a time (the same operations per lane), the odd one of a kind alone below.
+  const __m128d half = _mm_set1_pd(-0.5), one1 = _mm_set1_pd(1.0);
+  for (; p0 + 1 < ng; p0 += 2) {
+    const __m128d X = _mm_loadh_pd(_mm_load_sd(x + in[p0]), x + in[p0 + 1]);
+    const __m128d d = _mm_div_pd(_mm_sub_pd(X, _mm_loadu_pd(B + p0)), _mm_loadu_pd(A + p0));
+    _mm_storeu_pd(ua + p0, _mm_mul_pd(_mm_mul_pd(half, d), d));
+  }
+#endif
+  for (int p = p0; p < ng; ++p) {
     const double d = (x[in[p]] - B[p]) / A[p];
     ua[p] = -0.5 * d * d;
   }
-  for (int p = ng; p < ne; ++p) ua[p] = A[p] * (x[in[p]] - B[p]);  // A = -slope
+  int p1 = ng;
+#ifdef __SSE2__
+  for (; p1 + 1 < ne; p1 += 2) {
+    const __m128d X = _mm_loadh_pd(_mm_load_sd(x + in[p1]), x + in[p1 + 1]);
+    _mm_storeu_pd(ua + p1, _mm_mul_pd(_mm_loadu_pd(A + p1), _mm_sub_pd(X, _mm_loadu_pd(B + p1))));
+  }
+#endif
+  for (int p = p1; p < ne; ++p) ua[p] = A[p] * (x[in[p]] - B[p]);  // A = -slope
   for (int p = 0; p < ne; ++p) ua[p] = std::exp(ua[p]);
-  for (int p = ng; p < ne; ++p) ua[p] = 1.0 / (1.0 + ua[p]);
+  p1 = ng;
+#ifdef __SSE2__
+  for (; p1 + 1 < ne; p1 += 2)
+    _mm_storeu_pd(ua + p1, _mm_div_pd(one1, _mm_add_pd(one1, _mm_loadu_pd(ua + p1))));
+#endif
+  for (int p = p1; p < ne; ++p) ua[p] = 1.0 / (1.0 + ua[p]);
   for (int p = ne; p < T; ++p) {
     const CompiledTerm& c = compiled_terms_[plan_term_[p]];
     ua[p] = upper_membership(c.shape, c.p, x[in[p]]);
@@ -127,14 +149,17 @@ void FuzzySystem::fuzzify(const double* x, Workspace& ws) const {
   // Two terms at a time. right: x > core_right && !(x < core_left); the LMF is
   // (u - lag) / (1 - lag) on that side, times scale where positive, else +0.
   const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
+  const char* sym = plan_sym_.data();
   for (int p = 0; p < P; p += 2) {
-    const __m128d X = _mm_loadh_pd(_mm_load_sd(x + in[p]), x + in[p + 1]);
     const __m128d U = _mm_loadu_pd(ua + p);
-    const __m128d right =
-        _mm_andnot_pd(_mm_cmplt_pd(X, _mm_loadu_pd(CL + p)), _mm_cmpgt_pd(X, _mm_loadu_pd(CR + p)));
-    const __m128d vr = _mm_mul_pd(_mm_sub_pd(U, _mm_loadu_pd(LR + p)), _mm_loadu_pd(IR + p));
-    const __m128d vl = _mm_mul_pd(_mm_sub_pd(U, _mm_loadu_pd(LL + p)), _mm_loadu_pd(IL + p));
-    const __m128d v = _mm_or_pd(_mm_and_pd(right, vr), _mm_andnot_pd(right, vl));
+    __m128d v = _mm_mul_pd(_mm_sub_pd(U, _mm_loadu_pd(LL + p)), _mm_loadu_pd(IL + p));
+    if (!sym[p / 2]) {  // the right side's lag where x is right of the core
+      const __m128d X = _mm_loadh_pd(_mm_load_sd(x + in[p]), x + in[p + 1]);
+      const __m128d right =
+          _mm_andnot_pd(_mm_cmplt_pd(X, _mm_loadu_pd(CL + p)), _mm_cmpgt_pd(X, _mm_loadu_pd(CR + p)));
+      const __m128d vr = _mm_mul_pd(_mm_sub_pd(U, _mm_loadu_pd(LR + p)), _mm_loadu_pd(IR + p));
+      v = _mm_or_pd(_mm_and_pd(right, vr), _mm_andnot_pd(right, v));
+    }
     const __m128d lo = _mm_and_pd(_mm_cmpgt_pd(v, zero), _mm_mul_pd(_mm_loadu_pd(SC + p), v));
     _mm_storeu_pd(ex + 2 * p, _mm_unpacklo_pd(lo, U));
     _mm_storeu_pd(ex + 2 * p + 2, _mm_unpackhi_pd(lo, U));
