@@ -1,6 +1,9 @@
 #include "iaofc/fuzzy/type_reducer.hpp"
 
 #include <algorithm>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -259,6 +262,62 @@ namespace {
 // searched from the right. As in the generic reducers, y_l uses prefix sums and totals
 // minus prefixes of L only (its D >= sum L, so nothing cancels); y_r suffix sums.
 // Needs sum L > 0 (then every D > 0).
+#ifdef __SSE2__
+// The sums kept as pairs (x U, U) and (x L, L): each lane takes the same additions as the
+// scalar form below, in the same order ((x, 1) * U is (x U, U) exactly), two at a time.
+inline __m128d num_den(__m128d pu, __m128d pl, __m128d tl) { return _mm_add_pd(pu, _mm_sub_pd(tl, pl)); }
+inline double hi(__m128d v) { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
+
+double switch_left(const double* x, const double* L, const double* U, std::size_t n,
+                   const double* bs, std::size_t nb, std::size_t B, const Sums& t) {
+  const __m128d tl = _mm_set_pd(t.l, t.xl);
+  __m128d pu = _mm_setzero_pd(), pl = pu;  // (sum x U, sum U), (sum x L, sum L) over points < k
+  std::size_t b = 1;
+  for (; b < nb; ++b) {
+    const double* s = bs + 4 * (b - 1);
+    const __m128d qu = _mm_add_pd(pu, _mm_loadu_pd(s + 2)), ql = _mm_add_pd(pl, _mm_loadu_pd(s));
+    const __m128d nd = num_den(qu, ql, tl);
+    if (!(x[b * B] * hi(nd) < _mm_cvtsd_f64(nd))) break;
+    pu = qu;
+    pl = ql;
+  }
+  const std::size_t k1 = std::min(b * B, n);
+  for (std::size_t k = (b - 1) * B; k < k1; ++k) {
+    const __m128d x1 = _mm_unpacklo_pd(_mm_load_sd(x + k), _mm_set_sd(1.0));
+    pu = _mm_add_pd(pu, _mm_mul_pd(x1, _mm_set1_pd(U[k])));
+    pl = _mm_add_pd(pl, _mm_mul_pd(x1, _mm_set1_pd(L[k])));
+    const __m128d nd = num_den(pu, pl, tl);
+    const double num = _mm_cvtsd_f64(nd), den = hi(nd);
+    if (k + 1 == k1 || !(x[k + 1] * den < num)) return num / den;
+  }
+  return x[0];  // not reached: the block has at least one point
+}
+
+double switch_right(const double* x, const double* L, const double* U, std::size_t n,
+                    const double* bs, std::size_t nb, std::size_t B, const Sums& t) {
+  const __m128d tl = _mm_set_pd(t.l, t.xl);
+  __m128d su = _mm_setzero_pd(), sl = su;  // over points >= k
+  std::size_t b = nb - 1;
+  for (; b > 0; --b) {
+    const double* s = bs + 4 * b;
+    const __m128d qu = _mm_add_pd(su, _mm_loadu_pd(s + 2)), ql = _mm_add_pd(sl, _mm_loadu_pd(s));
+    const __m128d nd = num_den(qu, ql, tl);
+    if (!(x[b * B - 1] * hi(nd) > _mm_cvtsd_f64(nd))) break;
+    su = qu;
+    sl = ql;
+  }
+  const std::size_t k0 = b * B;
+  for (std::size_t k = std::min(k0 + B, n); k-- > k0;) {
+    const __m128d x1 = _mm_unpacklo_pd(_mm_load_sd(x + k), _mm_set_sd(1.0));
+    su = _mm_add_pd(su, _mm_mul_pd(x1, _mm_set1_pd(U[k])));
+    sl = _mm_add_pd(sl, _mm_mul_pd(x1, _mm_set1_pd(L[k])));
+    const __m128d nd = num_den(su, sl, tl);
+    const double num = _mm_cvtsd_f64(nd), den = hi(nd);
+    if (k == k0 || !(x[k - 1] * den > num)) return num / den;
+  }
+  return x[n - 1];  // not reached
+}
+#else
 double switch_left(const double* x, const double* L, const double* U, std::size_t n,
                    const double* bs, std::size_t nb, std::size_t B, const Sums& t) {
   double pxu = 0.0, pu = 0.0, pxl = 0.0, pl = 0.0;  // sums over points < k
@@ -299,6 +358,7 @@ double switch_right(const double* x, const double* L, const double* U, std::size
   }
   return x[n - 1];  // not reached
 }
+#endif
 }  // namespace
 
 Interval reduce_karnik_mendel_blocks(const double* x, const double* L, const double* U, std::size_t n,
