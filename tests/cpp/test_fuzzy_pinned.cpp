@@ -112,3 +112,66 @@ TEST_CASE("paper presets: outputs and intermediates hashed equal to the recorded
     CHECK(got == c.expected);
   }
 }
+
+namespace {
+// The same system built from scratch, term by term and rule by rule (no set_mf history).
+FuzzySystem rebuilt(const FuzzySystem& f) {
+  FuzzySystem g(f.name(), f.type(), f.is_type2());
+  for (const Variable& v : f.inputs()) {
+    const int i = g.add_input(v.name, v.min, v.max);
+    for (const Term& t : v.terms) g.add_term(VariableKind::Input, i, t.name, t.mf);
+  }
+  for (const Variable& v : f.outputs()) {
+    const int o = g.add_output(v.name, v.min, v.max);
+    for (const Term& t : v.terms) g.add_term(VariableKind::Output, o, t.name, t.mf);
+  }
+  g.set_rules(f.rules());
+  g.set_and_method(f.and_method());
+  g.set_or_method(f.or_method());
+  g.set_imp_method(f.imp_method());
+  g.set_agg_method(f.agg_method());
+  g.set_num_points(f.num_points());
+  return g;
+}
+}  // namespace
+
+TEST_CASE("set_mf keeps the compiled plan equal to a fresh build (same-kind and kind-changing MFs)") {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u01(0, 1);
+  FuzzySystem f = paper_controller(7);
+  Workspace ws = f.make_workspace();
+  for (int step = 0; step < 60; ++step) {
+    // An input MF: Gaussian, sigmoid or triangle, asymmetric lags now and then; an output MF too.
+    const int i = static_cast<int>(rng() % f.num_inputs());
+    const int t = static_cast<int>(rng() % f.input(i).terms.size());
+    const double c = u01(rng), w = 0.05 + 0.3 * u01(rng), ll = 0.6 * u01(rng);
+    const double lr = u01(rng) < 0.5 ? ll : 0.6 * u01(rng), sc = 0.3 + 0.7 * u01(rng);
+    const int kind = static_cast<int>(rng() % 3);
+    if (kind == 0) {
+      const double p[2] = {w, c};
+      f.set_mf({VariableKind::Input, i, t}, Shape::Gauss, p, 2, sc, ll, lr);
+    } else if (kind == 1) {
+      const double p[2] = {u01(rng) < 0.5 ? 25.0 : -25.0, c};
+      f.set_mf({VariableKind::Input, i, t}, Shape::Sig, p, 2, sc, ll, lr);
+    } else {
+      f.set_mf({VariableKind::Input, i, t}, Membership(Shape::Tri, {c - w, c, c + w}, sc, ll, lr));
+    }
+    const int ot = static_cast<int>(rng() % f.output(0).terms.size());
+    const double op[2] = {0.05 + 0.2 * u01(rng), -1 + 2 * u01(rng)};
+    f.set_mf({VariableKind::Output, 0, ot}, Shape::Gauss, op, 2, sc, ll, ll);
+    if (!f.fits(ws)) ws = f.make_workspace();
+    const FuzzySystem g = rebuilt(f);
+    Workspace wg = g.make_workspace();
+    for (int e = 0; e < 50; ++e) {
+      double x[6];
+      for (int k = 0; k < 6; ++k) x[k] = (k == 3 || k == 4) ? -1.2 + 2.4 * u01(rng) : -0.2 + 1.4 * u01(rng);
+      Interval a, b;
+      f.evaluate_interval(x, &a, ws, TypeReduction::KarnikMendel);
+      g.evaluate_interval(x, &b, wg, TypeReduction::KarnikMendel);
+      INFO("step " << step << " eval " << e);
+      REQUIRE(ws.firing_lower() == wg.firing_lower());
+      REQUIRE(ws.firing_upper() == wg.firing_upper());
+      REQUIRE(std::memcmp(&a, &b, sizeof a) == 0);
+    }
+  }
+}
