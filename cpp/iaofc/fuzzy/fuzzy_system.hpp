@@ -244,6 +244,7 @@ class FuzzySystem {
   // Per pair of positions: both terms have the same lag (and 1 / (1 - lag)) on both sides, bit
   // for bit, so the LMF needs no side test.
   std::vector<char> plan_sym_;
+  bool plan_all_sym_ = true, plan_unit_scale_ = true;  // every pair symmetric, every scale 1
   void update_plan_sym(int p);
   // Rules in flat form for the min/max path: weights, whether every rule is AND, every weight
   // 1 (the product is then skipped: f * 1 == f), any NOT antecedent (else the negated pairs

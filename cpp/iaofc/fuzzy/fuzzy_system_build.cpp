@@ -242,6 +242,8 @@ void FuzzySystem::update_plan_sym(int p) {
   const int q = p & ~1;
   plan_sym_[q / 2] = same(plan_ll_[q], plan_lr_[q]) && same(plan_il_[q], plan_ir_[q]) &&
                      same(plan_ll_[q + 1], plan_lr_[q + 1]) && same(plan_il_[q + 1], plan_ir_[q + 1]);
+  plan_all_sym_ = std::all_of(plan_sym_.begin(), plan_sym_.end(), [](char c) { return c != 0; });
+  plan_unit_scale_ = std::all_of(plan_sc_.begin(), plan_sc_.end(), [](double v) { return v == 1.0; });
 }
 
 void FuzzySystem::build_plan() {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include <Eigen/Core>
 #ifdef __SSE2__
@@ -148,26 +149,44 @@ void FuzzySystem::fuzzify(const double* x, Workspace& ws) const {
 #ifdef __SSE2__
   // Two terms at a time. right: x > core_right && !(x < core_left); the LMF is
   // (u - lag) / (1 - lag) on that side, times scale where positive, else +0.
-  const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
+  // Specialised on facts fixed at build time: every pair symmetric, every scale 1 (scale * v
+  // is then v exactly), any NOT antecedent.
   const char* sym = plan_sym_.data();
-  for (int p = 0; p < P; p += 2) {
-    const __m128d U = _mm_loadu_pd(ua + p);
-    __m128d v = _mm_mul_pd(_mm_sub_pd(U, _mm_loadu_pd(LL + p)), _mm_loadu_pd(IL + p));
-    if (!sym[p / 2]) {  // the right side's lag where x is right of the core
-      const __m128d X = _mm_loadh_pd(_mm_load_sd(x + in[p]), x + in[p + 1]);
-      const __m128d right =
-          _mm_andnot_pd(_mm_cmplt_pd(X, _mm_loadu_pd(CL + p)), _mm_cmpgt_pd(X, _mm_loadu_pd(CR + p)));
-      const __m128d vr = _mm_mul_pd(_mm_sub_pd(U, _mm_loadu_pd(LR + p)), _mm_loadu_pd(IR + p));
-      v = _mm_or_pd(_mm_and_pd(right, vr), _mm_andnot_pd(right, v));
+  auto pairs = [&](auto all_sym, auto unit_scale, auto with_not) {
+    const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
+    for (int p = 0; p < P; p += 2) {
+      const __m128d U = _mm_loadu_pd(ua + p);
+      __m128d v = _mm_mul_pd(_mm_sub_pd(U, _mm_loadu_pd(LL + p)), _mm_loadu_pd(IL + p));
+      if (!decltype(all_sym)::value && !sym[p / 2]) {  // the right side's lag right of the core
+        const __m128d X = _mm_loadh_pd(_mm_load_sd(x + in[p]), x + in[p + 1]);
+        const __m128d right =
+            _mm_andnot_pd(_mm_cmplt_pd(X, _mm_loadu_pd(CL + p)), _mm_cmpgt_pd(X, _mm_loadu_pd(CR + p)));
+        const __m128d vr = _mm_mul_pd(_mm_sub_pd(U, _mm_loadu_pd(LR + p)), _mm_loadu_pd(IR + p));
+        v = _mm_or_pd(_mm_and_pd(right, vr), _mm_andnot_pd(right, v));
+      }
+      const __m128d sv = decltype(unit_scale)::value ? v : _mm_mul_pd(_mm_loadu_pd(SC + p), v);
+      const __m128d lo = _mm_and_pd(_mm_cmpgt_pd(v, zero), sv);
+      _mm_storeu_pd(ex + 2 * p, _mm_unpacklo_pd(lo, U));
+      _mm_storeu_pd(ex + 2 * p + 2, _mm_unpackhi_pd(lo, U));
+      if (decltype(with_not)::value) {
+        const __m128d nu = _mm_sub_pd(one, U), nl = _mm_sub_pd(one, lo);
+        _mm_storeu_pd(ex + 2 * (P + p), _mm_unpacklo_pd(nu, nl));
+        _mm_storeu_pd(ex + 2 * (P + p) + 2, _mm_unpackhi_pd(nu, nl));
+      }
     }
-    const __m128d lo = _mm_and_pd(_mm_cmpgt_pd(v, zero), _mm_mul_pd(_mm_loadu_pd(SC + p), v));
-    _mm_storeu_pd(ex + 2 * p, _mm_unpacklo_pd(lo, U));
-    _mm_storeu_pd(ex + 2 * p + 2, _mm_unpackhi_pd(lo, U));
-    if (has_not_) {
-      const __m128d nu = _mm_sub_pd(one, U), nl = _mm_sub_pd(one, lo);
-      _mm_storeu_pd(ex + 2 * (P + p), _mm_unpacklo_pd(nu, nl));
-      _mm_storeu_pd(ex + 2 * (P + p) + 2, _mm_unpackhi_pd(nu, nl));
-    }
+  };
+  using T1 = std::true_type;
+  using F0 = std::false_type;
+  const int mode = (plan_all_sym_ ? 4 : 0) + (plan_unit_scale_ ? 2 : 0) + (has_not_ ? 1 : 0);
+  switch (mode) {
+    case 0: pairs(F0{}, F0{}, F0{}); break;
+    case 1: pairs(F0{}, F0{}, T1{}); break;
+    case 2: pairs(F0{}, T1{}, F0{}); break;
+    case 3: pairs(F0{}, T1{}, T1{}); break;
+    case 4: pairs(T1{}, F0{}, F0{}); break;
+    case 5: pairs(T1{}, F0{}, T1{}); break;
+    case 6: pairs(T1{}, T1{}, F0{}); break;
+    default: pairs(T1{}, T1{}, T1{}); break;
   }
 #else
   for (int p = 0; p < P; ++p) {
