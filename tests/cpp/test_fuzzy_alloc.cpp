@@ -59,6 +59,16 @@ TEST_CASE("evaluation and same-size set_mf allocate nothing") {
   });
   CHECK(tune == 0);
   CHECK(p.mf({VariableKind::Input, 3, 1}).scale == 0.8);
+  // A Gaussian input term turned sigmoid and back (same parameter count, another kind of the
+  // fuzzification plan: the plan and the rules' slots are rebuilt in place).
+  const double sig[2] = {20.0, 0.3};
+  const long kind = allocations_during([&] {
+    p.set_mf({VariableKind::Input, 0, 0}, Shape::Sig, sig, 2, 0.9, 0.3, 0.1);
+    y += p.evaluate(x, ws);
+    p.set_mf({VariableKind::Input, 0, 0}, Shape::Gauss, gauss, 2, 0.9, 0.3, 0.3);
+    y += p.evaluate(x, ws);
+  });
+  CHECK(kind == 0);
   FuzzySystem t1 = p.to_type1();
   Workspace w1 = t1.make_workspace();
   CHECK(allocations_during([&] { y += t1.evaluate(x, w1); }) == 0);
