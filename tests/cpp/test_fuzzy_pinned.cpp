@@ -1,7 +1,8 @@
 // The paper's presets evaluate bit for bit as recorded: a hash of every intermediate and final
 // result (firing intervals, aggregated curves, KM and exact intervals, type-1 outputs) over
-// 20,000+ random and edge inputs. Recorded before the engine's fast paths of issue 22 item 3
-// (main cc4e4a2); a change to evaluation order that moves any bit fails here.
+// 20,000+ random and edge inputs (5,000+ for the variants with other operators and rule forms).
+// Recorded with the sources of main cc4e4a2, before the engine's fast paths of issue 22 item 3;
+// a change to evaluation order that moves any bit fails here.
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -89,6 +90,48 @@ std::uint64_t hash_run(const FuzzySystem& f, const std::vector<std::vector<doubl
   return h.h;
 }
 }  // namespace
+
+namespace {
+// The presets under the other paths: NOT antecedents, OR rules, weights, negated consequents
+// (min/max rows with every flag off); product AND and probabilistic OR (generic firing);
+// product implication with sum aggregation (generic aggregation).
+FuzzySystem variant(int table, int kind) {
+  FuzzySystem f = paper_controller(table);
+  if (kind == 0) {
+    std::vector<Rule> rules = f.rules();
+    for (std::size_t k = 0; k < rules.size(); ++k) {
+      if (k % 3 == 0)
+        for (int& a : rules[k].antecedents) a = -a;
+      if (k % 4 == 1) rules[k].connective = Connective::Or;
+      if (k % 5 == 2) rules[k].weight = 0.37;
+      if (k % 7 == 3) rules[k].consequents[0] = -rules[k].consequents[0];
+    }
+    f.set_rules(rules);
+  } else if (kind == 1) {
+    f.set_and_method(AndMethod::Prod);
+    f.set_or_method(OrMethod::ProbOr);
+  } else {
+    f.set_imp_method(ImpMethod::Prod);
+    f.set_agg_method(AggMethod::Sum);
+  }
+  return f;
+}
+}  // namespace
+
+TEST_CASE("paper presets under NOT/OR/weights, prod/probor, prod/sum: hashed equal to the recorded ones") {
+  const std::uint64_t expected[2][3] = {
+      {11278973830531308517ull, 15462738644069992881ull, 13124608778511702971ull},
+      {7834929474337996282ull, 2459139128683686393ull, 14217082436828028922ull}};
+  for (int ti = 0; ti < 2; ++ti)
+    for (int kind = 0; kind < 3; ++kind) {
+      const int table = ti == 0 ? 1 : 7;
+      const FuzzySystem f = variant(table, kind);
+      const auto rows = inputs_for(f, 2000 + 10 * table + kind, 5000);
+      const std::uint64_t got = hash_run(f, rows);
+      INFO("table " << table << " variant " << kind << ": " << got);
+      CHECK(got == expected[ti][kind]);
+    }
+}
 
 TEST_CASE("paper presets: outputs and intermediates hashed equal to the recorded ones") {
   struct Case {
