@@ -249,7 +249,8 @@ class FuzzySystem {
   // Rules in flat form for the min/max path: weights, whether every rule is AND, every weight
   // 1 (the product is then skipped: f * 1 == f), any NOT antecedent (else the negated pairs
   // are not formed); per rule and output the consequent's slot in the workspace's group
-  // pairs (0: none, else curve + 1); per output the curves some rule uses, ascending.
+  // pairs, as an offset in doubles (0: none, else 2 (curve + 1)); per output the curves some
+  // rule uses, ascending.
   std::vector<double> rule_w_;
   bool all_and_ = true, weights_one_ = true, has_not_ = false;
   std::vector<int> cons_slot_;
