@@ -12,7 +12,6 @@
 namespace iaofc::fuzzy::detail {
 
 #ifdef IAOFC_X86_KERNELS
-bool aggregate_max_min_available() { return true; }
 
 // Per block of 8 points, every item folded into accumulators held in registers: u = max(u,
 // min(fu, SU)), l likewise, items in order. Up to kUnroll items are unrolled, their firing
@@ -185,7 +184,6 @@ Sums aggregate_max_min(const AggregateArgs& a) {
   return core::cpu_has_avx2() ? aggregate_max_min_avx2(a) : aggregate_max_min_baseline(a);
 }
 #else
-bool aggregate_max_min_available() { return false; }
 Sums aggregate_max_min_baseline(const AggregateArgs&) { return {}; }
 Sums aggregate_max_min_avx2(const AggregateArgs&) { return {}; }
 Sums aggregate_max_min(const AggregateArgs&) { return {}; }

@@ -21,7 +21,13 @@ struct AggregateArgs {
   double *AL, *AU, *bs;
 };
 // False if this build has no SIMD kernels (not x86-64 GCC/Clang); callers then use their own.
-bool aggregate_max_min_available();
+constexpr bool aggregate_max_min_available() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  return true;
+#else
+  return false;
+#endif
+}
 Sums aggregate_max_min_baseline(const AggregateArgs& a);
 Sums aggregate_max_min_avx2(const AggregateArgs& a);  // only call if the CPU has AVX2
 // The one FuzzySystem uses: AVX2 when the CPU has it.

@@ -132,7 +132,12 @@ void FuzzySystem::fuzzify(const double* x, Workspace& ws) const {
   }
 #endif
   for (int p = p1; p < ne; ++p) ua[p] = A[p] * (x[in[p]] - B[p]);  // A = -slope
-  for (int p = 0; p < ne; ++p) ua[p] = std::exp(ua[p]);
+  int pe = 0;
+  for (; pe + 1 < ne; pe += 2) {  // two calls per iteration: less loop per call
+    ua[pe] = std::exp(ua[pe]);
+    ua[pe + 1] = std::exp(ua[pe + 1]);
+  }
+  if (pe < ne) ua[pe] = std::exp(ua[pe]);
   p1 = ng;
 #ifdef __SSE2__
   for (; p1 + 1 < ne; p1 += 2)
