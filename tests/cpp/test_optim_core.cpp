@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <vector>
 #include <set>
 #include <stdexcept>
 
@@ -56,6 +57,27 @@ TEST_CASE("cbrt_positive agrees with std::cbrt to a few ulp over the whole range
   }
   CHECK(cbrt_positive(0.0) == 0.0);
   CHECK(cbrt_positive(8.0) == doctest::Approx(2.0).epsilon(1e-15));
+}
+
+TEST_CASE("cbrt_positive_n gives cbrt_positive's bits on every element (both kernels, every tail)") {
+  Stream r(5, 0, 0, 0, 0);
+  std::vector<double> x(203), y;
+  for (int k = 0; k < 203; ++k) {
+    const double z = r.normal();
+    x[k] = k % 3 == 0 ? z * z : std::exp(r.uniform(-600.0, 600.0));  // some outside [1e-100, 1e100]
+  }
+  x[7] = 0.0;
+  x[8] = 1e-100;
+  x[9] = 1e100;
+  for (int n : {0, 1, 2, 3, 4, 5, 7, 30, 63, 64, 65, 203}) {
+    y.assign(x.begin(), x.begin() + n);
+    cbrt_positive_n(y.data(), n);
+    for (int k = 0; k < n; ++k) {
+      CAPTURE(n);
+      CAPTURE(x[k]);
+      REQUIRE(y[k] == cbrt_positive(x[k]));
+    }
+  }
 }
 
 TEST_CASE("every function reaches its known optimum at x_opt") {

@@ -6,6 +6,7 @@
 #include <Random123/philox.h>
 
 #include <cstdint>
+#include <vector>
 
 #include "iaofc/core/counter_stream.hpp"
 #include "iaofc/optim/stream.hpp"
@@ -99,4 +100,61 @@ TEST_CASE("core stream: several blocks per refill give the same words in the sam
   core::Philox32Stream a({{3, 4}}, {{1, 2, 3, 0}}, 3), b({{3, 4}}, {{1, 2, 3, 0}}, 3);
   b.set_blocks_per_refill(4);
   for (int i = 0; i < 37; ++i) CHECK(a.bits() == b.bits());
+}
+
+#if IAOFC_PHILOX64_AVX2
+TEST_CASE("core stream: philox4x64_x4_avx2 gives Random123's Philox4x64 words (many counters, keys, words)") {
+  if (!core::cpu_has_avx2()) {
+    MESSAGE("no AVX2 on this CPU: the scalar blocks only");
+    return;
+  }
+  std::uint64_t x = 0x2545F4914F6CDD1Dull;
+  std::uint64_t out[16];
+  for (int t = 0; t < 3000; ++t) {
+    std::uint64_t v[6];
+    for (auto& w : v) {
+      x = x * 6364136223846793005ull + 1442695040888963407ull;
+      w = x ^ (x >> 29);
+    }
+    if (t % 7 == 0) v[3] = ~std::uint64_t{0} - static_cast<std::uint64_t>(t % 4);  // the draw word wraps
+    if (t % 11 == 0) v[4] = 0;
+    const int dw = t % 4;
+    const std::uint64_t ctr[4] = {v[0], v[1], v[2], v[3]}, key[2] = {v[4], v[5]};
+    core::philox4x64_x4_avx2(ctr, key, dw, out);
+    for (int b = 0; b < 4; ++b) {
+      r123::Philox4x64::ctr_type c = {{ctr[0], ctr[1], ctr[2], ctr[3]}};
+      c[dw] += static_cast<std::uint64_t>(b);
+      const r123::Philox4x64::ctr_type ref = r123::Philox4x64()(c, {{key[0], key[1]}});
+      for (int w = 0; w < 4; ++w) REQUIRE(out[4 * b + w] == ref[w]);
+    }
+  }
+}
+#endif
+
+TEST_CASE("core stream: normals(out, n) are n calls of normal(), and leave the stream where they do") {
+  // Every start: a spare pending or not, an odd or even word position, one or four blocks per
+  // refill; then the next words and normals agree too.
+  for (int n : {0, 1, 2, 3, 7, 31, 32, 33, 60, 61, 200}) {
+    for (int start = 0; start < 6; ++start) {
+      for (int blocks : {1, 4}) {
+        optim::Stream a(21, 3, 9, static_cast<std::uint64_t>(n), static_cast<std::uint64_t>(start)), b = a;
+        a.set_blocks_per_refill(blocks);
+        if (start % 2) b.set_blocks_per_refill(blocks);
+        for (int k = 0; k < start / 2; ++k) CHECK(a.bits() == b.bits());
+        if (start % 2) CHECK(a.normal() == b.normal());  // leaves a spare
+        std::vector<double> got(static_cast<std::size_t>(n) + 1, -7.0);
+        b.normals(got.data(), n);
+        for (int k = 0; k < n; ++k) {
+          CAPTURE(n);
+          CAPTURE(start);
+          CAPTURE(blocks);
+          CAPTURE(k);
+          REQUIRE(got[k] == a.normal());
+        }
+        CHECK(got[n] == -7.0);  // nothing written past n
+        CHECK(a.normal() == b.normal());
+        for (int k = 0; k < 9; ++k) CHECK(a.bits() == b.bits());
+      }
+    }
+  }
 }

@@ -10,10 +10,72 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "iaofc/core/pi.hpp"
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+
+#include "iaofc/core/cpu.hpp"
+#define IAOFC_PHILOX64_AVX2 1
+#else
+#define IAOFC_PHILOX64_AVX2 0
+#endif
+
 namespace iaofc::core {
+
+#if IAOFC_PHILOX64_AVX2
+// hi and lo of the 128-bit products a m, lane by lane: with m = mh 2^32 + ml and a = ah 2^32 + al,
+// a m = al ml + (al mh + ah ml) 2^32 + ah mh 2^64, the middle sums taken in two steps so that no
+// 64-bit lane overflows.
+__attribute__((target("avx2"), always_inline)) inline void philox64_mulhilo_avx2(__m256i a, std::uint64_t m,
+                                                                                __m256i& hi, __m256i& lo) {
+  const __m256i lo32 = _mm256_set1_epi64x(0xFFFFFFFFll);
+  const __m256i ml = _mm256_set1_epi64x(static_cast<long long>(m & 0xFFFFFFFFu));
+  const __m256i mh = _mm256_set1_epi64x(static_cast<long long>(m >> 32));
+  const __m256i ah = _mm256_srli_epi64(a, 32);
+  const __m256i ll = _mm256_mul_epu32(a, ml), lh = _mm256_mul_epu32(a, mh);
+  const __m256i hl = _mm256_mul_epu32(ah, ml), hh = _mm256_mul_epu32(ah, mh);
+  const __m256i t = _mm256_add_epi64(lh, _mm256_srli_epi64(ll, 32));
+  const __m256i u = _mm256_add_epi64(hl, _mm256_and_si256(t, lo32));
+  hi = _mm256_add_epi64(_mm256_add_epi64(hh, _mm256_srli_epi64(t, 32)), _mm256_srli_epi64(u, 32));
+  lo = _mm256_or_si256(_mm256_slli_epi64(u, 32), _mm256_and_si256(ll, lo32));
+}
+
+// Four consecutive Philox4x64-10 blocks, counters ctr with word draw_word + 0, 1, 2, 3 (wrapping
+// like ++ on the word), the same words as r123::Philox4x64 (tested equal): one block per 64-bit
+// lane of AVX2 (philox64_mulhilo_avx2: AVX2 has no 64 x 64 -> 128-bit multiply).
+// out[4 b + w] = word w of block b. Run only where cpu_has_avx2().
+__attribute__((target("avx2"))) inline void philox4x64_x4_avx2(const std::uint64_t ctr[4], const std::uint64_t key[2],
+                                                               int draw_word, std::uint64_t out[16]) {
+  __m256i c[4];
+  for (int w = 0; w < 4; ++w) c[w] = _mm256_set1_epi64x(static_cast<long long>(ctr[w]));
+  c[draw_word] = _mm256_add_epi64(c[draw_word], _mm256_set_epi64x(3, 2, 1, 0));
+  std::uint64_t k0 = key[0], k1 = key[1];
+  for (int r = 0; r < 10; ++r) {
+    __m256i hi0, lo0, hi1, lo1;
+    philox64_mulhilo_avx2(c[0], PHILOX_M4x64_0, hi0, lo0);
+    philox64_mulhilo_avx2(c[2], PHILOX_M4x64_1, hi1, lo1);
+    const __m256i n0 = _mm256_xor_si256(_mm256_xor_si256(hi1, c[1]), _mm256_set1_epi64x(static_cast<long long>(k0)));
+    const __m256i n2 = _mm256_xor_si256(_mm256_xor_si256(hi0, c[3]), _mm256_set1_epi64x(static_cast<long long>(k1)));
+    c[0] = n0;
+    c[1] = lo1;
+    c[2] = n2;
+    c[3] = lo0;
+    k0 += PHILOX_W64_0;
+    k1 += PHILOX_W64_1;
+  }
+  // Lanes are blocks, registers words: transpose to block after block.
+  const __m256i a01 = _mm256_unpacklo_epi64(c[0], c[1]), b01 = _mm256_unpackhi_epi64(c[0], c[1]);
+  const __m256i a23 = _mm256_unpacklo_epi64(c[2], c[3]), b23 = _mm256_unpackhi_epi64(c[2], c[3]);
+  auto* o = reinterpret_cast<__m256i*>(out);
+  _mm256_storeu_si256(o + 0, _mm256_permute2x128_si256(a01, a23, 0x20));  // block 0
+  _mm256_storeu_si256(o + 1, _mm256_permute2x128_si256(b01, b23, 0x20));  // block 1
+  _mm256_storeu_si256(o + 2, _mm256_permute2x128_si256(a01, a23, 0x31));  // block 2
+  _mm256_storeu_si256(o + 3, _mm256_permute2x128_si256(b01, b23, 0x31));  // block 3
+}
+#endif
 
 template <class Gen>
 class CounterStream {
@@ -37,11 +99,12 @@ class CounterStream {
   // for its ten dependent rounds. For a stream about to draw many words (a Levy step).
   void set_blocks_per_refill(int blocks) { blocks_ = blocks < 1 ? 1 : (blocks > kMaxBlocks ? kMaxBlocks : blocks); }
   // 32-bit words: (w + 1/2) 2^-32, in (0, 1). 64-bit words: the top 53 bits, in [0, 1).
-  double uniform() {
+  double uniform() { return word_uniform(bits()); }
+  static double word_uniform(word w) {
     if constexpr (kWordBits == 64) {
-      return static_cast<double>(bits() >> 11) * 0x1.0p-53;
+      return static_cast<double>(w >> 11) * 0x1.0p-53;
     } else {
-      return (static_cast<double>(bits()) + 0.5) * (1.0 / 4294967296.0);
+      return (static_cast<double>(w) + 0.5) * (1.0 / 4294967296.0);
     }
   }
   // In (0, 1]: safe for log.
@@ -78,12 +141,71 @@ class CounterStream {
     has_spare_ = true;
     return u * m;
   }
+  // out[k] = normal() for k < n: the same values, and the stream left as n calls leave it. The
+  // polar method's tries run on the words already drawn, in a loop without calls, and the logs
+  // and square roots of the accepted pairs after it (so that those overlap).
+  void normals(double* out, int n) {
+    int k = 0;
+    if (n > 0 && has_spare_) {
+      out[k++] = spare_;
+      has_spare_ = false;
+    }
+    constexpr int kPairs = 16;
+    double U[kPairs], V[kPairs], S[kPairs];
+    while (k < n) {
+      const int want = (n - k + 1) / 2 < kPairs ? (n - k + 1) / 2 : kPairs;
+      int got = 0;
+      while (got < want) {
+        if (len_ - pos_ < 2) {  // a pair across a refill: as normal() draws it
+          const double u = 2.0 * uniform() - 1.0, v = 2.0 * uniform() - 1.0, s = u * u + v * v;
+          U[got] = u;
+          V[got] = v;
+          S[got] = s;
+          got += !(s >= 1.0 || s == 0.0);
+          continue;
+        }
+        int p = pos_;
+        for (; p + 2 <= len_ && got < want; p += 2) {  // stored always, kept if accepted
+          const double u = 2.0 * word_uniform(out_[p]) - 1.0, v = 2.0 * word_uniform(out_[p + 1]) - 1.0;
+          const double s = u * u + v * v;
+          U[got] = u;
+          V[got] = v;
+          S[got] = s;
+          got += !(s >= 1.0 || s == 0.0);
+        }
+        pos_ = p;
+      }
+      double L[kPairs];
+      for (int i = 0; i < got; ++i) L[i] = std::log(S[i]);
+      for (int i = 0; i < got; ++i) S[i] = std::sqrt(-2.0 * L[i] / S[i]);
+      for (int i = 0; i < got; ++i) {
+        out[k++] = U[i] * S[i];
+        if (k < n) {
+          out[k++] = V[i] * S[i];
+        } else {
+          spare_ = V[i] * S[i];
+          has_spare_ = true;
+        }
+      }
+    }
+  }
   // Standard Cauchy by inversion.
   double cauchy() { return std::tan(kPi * (uniform() - 0.5)); }
 
  private:
   static constexpr int kMaxBlocks = 4;
   void refill() {
+#if IAOFC_PHILOX64_AVX2
+    if constexpr (std::is_same_v<Gen, r123::Philox4x64>) {
+      if (blocks_ == 4 && cpu_has_avx2()) {
+        philox4x64_x4_avx2(ctr_.v, key_.v, draw_word_, out_);
+        ctr_[draw_word_] += 4;
+        len_ = 16;
+        pos_ = 0;
+        return;
+      }
+    }
+#endif
     for (int b = 0; b < blocks_; ++b) {
       const ctr_type o = Gen()(ctr_, key_);
       for (int w = 0; w < 4; ++w) out_[4 * b + w] = o[w];

@@ -6,6 +6,14 @@
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+
+#include "iaofc/core/cpu.hpp"
+#define IAOFC_AO_AVX2 1
+#else
+#define IAOFC_AO_AVX2 0
+#endif
 
 #include "iaofc/core/pi.hpp"
 
@@ -37,6 +45,32 @@ double cbrt_positive(double x) {
   return y;
 }
 
+#if IAOFC_AO_AVX2
+namespace {
+// cbrt_positive_n's guesses and Halley steps on four lanes: the same operations (the guess's
+// division by 3 as the product by 0xAAAAAAAB >> 33, exact for 32-bit words), so the same
+// values. Returns how many leading elements it did (a multiple of 4).
+__attribute__((target("avx2"))) int cbrt_halley_avx2(const double* x, double* y, int m) {
+  const __m256d two = _mm256_set1_pd(2.0);
+  const __m256i third = _mm256_set1_epi64x(0xAAAAAAABll), bias = _mm256_set1_epi64x(715094163);
+  int k = 0;
+  for (; k + 4 <= m; k += 4) {
+    const __m256d xv = _mm256_loadu_pd(x + k);
+    const __m256i hi = _mm256_srli_epi64(_mm256_castpd_si256(xv), 32);
+    const __m256i q = _mm256_add_epi64(_mm256_srli_epi64(_mm256_mul_epu32(hi, third), 33), bias);
+    __m256d yv = _mm256_castsi256_pd(_mm256_slli_epi64(q, 32));
+    for (int it = 0; it < 3; ++it) {
+      const __m256d y3 = _mm256_mul_pd(_mm256_mul_pd(yv, yv), yv);
+      yv = _mm256_div_pd(_mm256_mul_pd(yv, _mm256_add_pd(y3, _mm256_mul_pd(two, xv))),
+                         _mm256_add_pd(_mm256_mul_pd(two, y3), xv));
+    }
+    _mm256_storeu_pd(y + k, yv);
+  }
+  return k;
+}
+}  // namespace
+#endif
+
 void cbrt_positive_n(double* x, int n) {
   // cbrt_positive on every element, the Halley steps in a loop of their own so that they
   // run on several elements at once (the same operations, so the same values).
@@ -45,14 +79,17 @@ void cbrt_positive_n(double* x, int n) {
   for (int b = 0; b < n; b += kChunk) {
     const int m = std::min(kChunk, n - b);
     double* xb = x + b;
-    for (int k = 0; k < m; ++k) {
+    int k = 0;
+#if IAOFC_AO_AVX2
+    if (core::cpu_has_avx2()) k = cbrt_halley_avx2(xb, y, m);
+#endif
+    for (int i = k; i < m; ++i) {
       std::uint64_t bits;
-      std::memcpy(&bits, &xb[k], sizeof bits);
+      std::memcpy(&bits, &xb[i], sizeof bits);
       const std::uint64_t hi = (bits >> 32) / 3 + 715094163u;
       bits = hi << 32;
-      std::memcpy(&y[k], &bits, sizeof bits);
+      std::memcpy(&y[i], &bits, sizeof bits);
     }
-    int k = 0;
 #ifdef __SSE2__
     const __m128d two = _mm_set1_pd(2.0);
     for (; k + 2 <= m; k += 2) {
@@ -126,8 +163,19 @@ AquilaFamily::AquilaFamily(const std::string& name, const Vector& lower, const V
   mean_.resize(D_);
   levy_.resize(D_);
   levy_u_.resize(D_);
+  levy_n_.resize(2 * D_);
   spiral_x_.resize(D_);
   spiral_y_.resize(D_);
+  // The spiral's angles do not change (Eq. 18: theta = -omega j + theta1): their sines and
+  // cosines once here, not per iteration or per agent (the same values).
+  spiral_sin_.resize(D_);
+  spiral_cos_.resize(D_);
+  constexpr double omega = 0.005, theta1 = 3.0 * core::kPi / 2.0;
+  for (int j = 0; j < D_; ++j) {
+    const double th = -omega * (j + 1) + theta1;
+    spiral_sin_[j] = std::sin(th);
+    spiral_cos_[j] = std::cos(th);
+  }
 }
 
 AquilaFamily::Stage AquilaFamily::stage(int step) const {
@@ -182,12 +230,10 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
   const double G1 = 2.0 * it.uniform() - 1.0;
   const double G2 = 2.0 * (1.0 - t / T);
   auto make_spiral = [&](double r1, double U) {
-    constexpr double omega = 0.005, theta1 = 3.0 * core::kPi / 2.0;
     for (int j = 0; j < D_; ++j) {
       const double r = r1 + U * (j + 1);
-      const double th = -omega * (j + 1) + theta1;
-      spiral_x_[j] = r * std::sin(th);
-      spiral_y_[j] = r * std::cos(th);
+      spiral_x_[j] = r * spiral_sin_[j];
+      spiral_y_[j] = r * spiral_cos_[j];
     }
   };
   if (reference_) make_spiral(10.0, 0.0265);
@@ -200,9 +246,10 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
     const auto xi = pop_.X.row(i);
     auto levy = [&]() {  // levy_scale u / |v|^(1/beta), beta = 1.5
       r.set_blocks_per_refill(4);  // 2 D normals: about D / 2 blocks
+      r.normals(levy_n_.data(), 2 * D_);  // the values of 2 D calls of normal()
       for (int j = 0; j < D_; ++j) {
-        levy_u_[j] = r.normal() * sigma_;
-        const double v = r.normal();
+        levy_u_[j] = levy_n_[2 * j] * sigma_;
+        const double v = levy_n_[2 * j + 1];
         levy_[j] = v * v;
       }
       cbrt_positive_n(levy_.data(), D_);

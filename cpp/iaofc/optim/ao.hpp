@@ -60,7 +60,7 @@ class AquilaFamily : public Algorithm {
   bool obl_dynamic_ = false;
   double levy_scale_, sigma_;
   std::vector<int> scouts_;
-  Vector mean_, spiral_x_, spiral_y_, levy_, levy_u_;
+  Vector mean_, spiral_x_, spiral_y_, spiral_sin_, spiral_cos_, levy_, levy_u_, levy_n_;
   int perturb_target_ = 0;
   int last_perturb_success_ = -1000000;  // iteration; only steers guess_next
 };
