@@ -102,7 +102,7 @@ TEST_CASE("core stream: several blocks per refill give the same words in the sam
   for (int i = 0; i < 37; ++i) CHECK(a.bits() == b.bits());
 }
 
-#if IAOFC_PHILOX64_AVX2
+#if IAOFC_AVX2_DISPATCH
 TEST_CASE("core stream: philox4x64_x4_avx2 gives Random123's Philox4x64 words (many counters, keys, words)") {
   if (!core::cpu_has_avx2()) {
     MESSAGE("no AVX2 on this CPU: the scalar blocks only");

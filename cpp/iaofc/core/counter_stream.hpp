@@ -14,18 +14,14 @@
 
 #include "iaofc/core/pi.hpp"
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-
 #include "iaofc/core/cpu.hpp"
-#define IAOFC_PHILOX64_AVX2 1
-#else
-#define IAOFC_PHILOX64_AVX2 0
+#if IAOFC_AVX2_DISPATCH
+#include <immintrin.h>
 #endif
 
 namespace iaofc::core {
 
-#if IAOFC_PHILOX64_AVX2
+#if IAOFC_AVX2_DISPATCH
 // hi and lo of the 128-bit products a m, lane by lane: with m = mh 2^32 + ml and a = ah 2^32 + al,
 // a m = al ml + (al mh + ah ml) 2^32 + ah mh 2^64, the middle sums taken in two steps so that no
 // 64-bit lane overflows.
@@ -50,10 +46,17 @@ __attribute__((target("avx2"), always_inline)) inline void philox64_mulhilo_avx2
 __attribute__((target("avx2"))) inline void philox4x64_x4_avx2(const std::uint64_t ctr[4], const std::uint64_t key[2],
                                                                int draw_word, std::uint64_t out[16]) {
   __m256i c[4];
-  for (int w = 0; w < 4; ++w) c[w] = _mm256_set1_epi64x(static_cast<long long>(ctr[w]));
-  c[draw_word] = _mm256_add_epi64(c[draw_word], _mm256_set_epi64x(3, 2, 1, 0));
+  const __m256i step = _mm256_set_epi64x(3, 2, 1, 0);
+  for (int w = 0; w < 4; ++w)  // no register indexed at run time: c stays in registers
+    c[w] = _mm256_add_epi64(_mm256_set1_epi64x(static_cast<long long>(ctr[w])),
+                            _mm256_and_si256(step, _mm256_set1_epi64x(w == draw_word ? -1 : 0)));
   std::uint64_t k0 = key[0], k1 = key[1];
-  for (int r = 0; r < 10; ++r) {
+#if defined(__clang__)
+#pragma clang loop unroll(full)
+#else
+#pragma GCC unroll 10
+#endif
+  for (int r = 0; r < 10; ++r) {  // unrolled: no copies of the rotated words
     __m256i hi0, lo0, hi1, lo1;
     philox64_mulhilo_avx2(c[0], PHILOX_M4x64_0, hi0, lo0);
     philox64_mulhilo_avx2(c[2], PHILOX_M4x64_1, hi1, lo1);
@@ -74,6 +77,70 @@ __attribute__((target("avx2"))) inline void philox4x64_x4_avx2(const std::uint64
   _mm256_storeu_si256(o + 1, _mm256_permute2x128_si256(b01, b23, 0x20));  // block 1
   _mm256_storeu_si256(o + 2, _mm256_permute2x128_si256(a01, a23, 0x31));  // block 2
   _mm256_storeu_si256(o + 3, _mm256_permute2x128_si256(b01, b23, 0x31));  // block 3
+}
+
+// uniform() of four 64-bit words: (w >> 11) 2^-53, the 53-bit integer converted in two exact
+// halves (AVX2 converts no 64-bit integers), so the same doubles.
+__attribute__((target("avx2"), always_inline)) inline __m256d philox64_uniform_avx2(__m256i w) {
+  const __m256i magic = _mm256_set1_epi64x(0x4330000000000000ll);  // 2^52: its low bits hold an integer
+  const __m256d magic_d = _mm256_set1_pd(0x1.0p52);
+  const __m256i x = _mm256_srli_epi64(w, 11);
+  const __m256d hi = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(x, 26), magic)), magic_d);
+  const __m256d lo = _mm256_sub_pd(
+      _mm256_castsi256_pd(_mm256_or_si256(_mm256_and_si256(x, _mm256_set1_epi64x((1ll << 26) - 1)), magic)), magic_d);
+  return _mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(hi, _mm256_set1_pd(0x1.0p26)), lo), _mm256_set1_pd(0x1.0p-53));
+}
+
+// The polar method's tries (CounterStream::normal) on the pairs of 64-bit words w[0..words), four
+// pairs at a time: u = 2 uniform - 1 and v likewise, s = u u + v v (the same operations); the accepted pairs (0 < s < 1)
+// appended to U, V, S in order and counted in got. Stops before four pairs that could take got past
+// want; returns the words used (a multiple of 8).
+__attribute__((target("avx2"))) inline int polar_tries_avx2(const std::uint64_t* w, int words, double* U, double* V,
+                                                           double* S, int& got, int want) {
+  // Lane permutations that move the accepted lanes of a 4-bit mask to the front (as 32-bit halves).
+  alignas(32) static constexpr std::int32_t kPack[16][8] = {
+      {0, 1, 0, 1, 0, 1, 0, 1}, {0, 1, 0, 1, 0, 1, 0, 1}, {2, 3, 0, 1, 0, 1, 0, 1}, {0, 1, 2, 3, 0, 1, 0, 1},
+      {4, 5, 0, 1, 0, 1, 0, 1}, {0, 1, 4, 5, 0, 1, 0, 1}, {2, 3, 4, 5, 0, 1, 0, 1}, {0, 1, 2, 3, 4, 5, 0, 1},
+      {6, 7, 0, 1, 0, 1, 0, 1}, {0, 1, 6, 7, 0, 1, 0, 1}, {2, 3, 6, 7, 0, 1, 0, 1}, {0, 1, 2, 3, 6, 7, 0, 1},
+      {4, 5, 6, 7, 0, 1, 0, 1}, {0, 1, 4, 5, 6, 7, 0, 1}, {2, 3, 4, 5, 6, 7, 0, 1}, {0, 1, 2, 3, 4, 5, 6, 7}};
+  const __m256d one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0), zero = _mm256_setzero_pd();
+  int p = 0;
+  for (; p + 8 <= words && got + 4 <= want; p += 8) {
+    const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(w + p));
+    const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(w + p + 4));
+    // (w0 w4 w2 w6), (w1 w5 w3 w7) -> pairs in order
+    const __m256i wu = _mm256_permute4x64_epi64(_mm256_unpacklo_epi64(a, b), 0xD8);
+    const __m256i wv = _mm256_permute4x64_epi64(_mm256_unpackhi_epi64(a, b), 0xD8);
+    const __m256d u = _mm256_sub_pd(_mm256_mul_pd(two, philox64_uniform_avx2(wu)), one);
+    const __m256d v = _mm256_sub_pd(_mm256_mul_pd(two, philox64_uniform_avx2(wv)), one);
+    const __m256d s = _mm256_add_pd(_mm256_mul_pd(u, u), _mm256_mul_pd(v, v));
+    const int m = _mm256_movemask_pd(
+        _mm256_and_pd(_mm256_cmp_pd(s, one, _CMP_LT_OQ), _mm256_cmp_pd(s, zero, _CMP_NEQ_OQ)));
+    const __m256i pack = _mm256_load_si256(reinterpret_cast<const __m256i*>(kPack[m]));
+    _mm256_storeu_pd(U + got, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(u), pack)));
+    _mm256_storeu_pd(V + got, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), pack)));
+    _mm256_storeu_pd(S + got, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(s), pack)));
+    got += __builtin_popcount(static_cast<unsigned>(m));
+  }
+  return p;
+}
+
+// The polar method's normals of accepted pairs i < pairs, four at a time (the operations of
+// CounterStream::normal): m = sqrt(-2 L / S), out[2 i] = U m, out[2 i + 1] = V m. Returns the pairs
+// done (a multiple of 4).
+__attribute__((target("avx2"))) inline int polar_scale_avx2(const double* U, const double* V, const double* L,
+                                                           const double* S, int pairs, double* out) {
+  const __m256d minus2 = _mm256_set1_pd(-2.0);
+  int i = 0;
+  for (; i + 4 <= pairs; i += 4) {
+    const __m256d m =
+        _mm256_sqrt_pd(_mm256_div_pd(_mm256_mul_pd(minus2, _mm256_loadu_pd(L + i)), _mm256_loadu_pd(S + i)));
+    const __m256d a = _mm256_mul_pd(_mm256_loadu_pd(U + i), m), b = _mm256_mul_pd(_mm256_loadu_pd(V + i), m);
+    const __m256d lo = _mm256_unpacklo_pd(a, b), hi = _mm256_unpackhi_pd(a, b);  // (a0 b0 a2 b2), (a1 b1 a3 b3)
+    _mm256_storeu_pd(out + 2 * i, _mm256_permute2f128_pd(lo, hi, 0x20));
+    _mm256_storeu_pd(out + 2 * i + 4, _mm256_permute2f128_pd(lo, hi, 0x31));
+  }
+  return i;
 }
 #endif
 
@@ -156,15 +223,13 @@ class CounterStream {
       const int want = (n - k + 1) / 2 < kPairs ? (n - k + 1) / 2 : kPairs;
       int got = 0;
       while (got < want) {
-        if (len_ - pos_ < 2) {  // a pair across a refill: as normal() draws it
-          const double u = 2.0 * uniform() - 1.0, v = 2.0 * uniform() - 1.0, s = u * u + v * v;
-          U[got] = u;
-          V[got] = v;
-          S[got] = s;
-          got += !(s >= 1.0 || s == 0.0);
-          continue;
-        }
+        if (len_ - pos_ < 2) refill_keeping(len_ - pos_);
         int p = pos_;
+#if IAOFC_AVX2_DISPATCH
+        if constexpr (kWordBits == 64) {
+          if (cpu_has_avx2()) p += polar_tries_avx2(out_ + p, len_ - p, U, V, S, got, want);
+        }
+#endif
         for (; p + 2 <= len_ && got < want; p += 2) {  // stored always, kept if accepted
           const double u = 2.0 * word_uniform(out_[p]) - 1.0, v = 2.0 * word_uniform(out_[p + 1]) - 1.0;
           const double s = u * u + v * v;
@@ -177,16 +242,22 @@ class CounterStream {
       }
       double L[kPairs];
       for (int i = 0; i < got; ++i) L[i] = std::log(S[i]);
-      for (int i = 0; i < got; ++i) S[i] = std::sqrt(-2.0 * L[i] / S[i]);
-      for (int i = 0; i < got; ++i) {
-        out[k++] = U[i] * S[i];
-        if (k < n) {
-          out[k++] = V[i] * S[i];
+      const int full = got < (n - k) / 2 ? got : (n - k) / 2;  // pairs that fit whole; then maybe a half
+      int i = 0;
+#if IAOFC_AVX2_DISPATCH
+      if (cpu_has_avx2()) i = polar_scale_avx2(U, V, L, S, full, out + k);
+#endif
+      for (; i < got; ++i) {
+        const double m = std::sqrt(-2.0 * L[i] / S[i]);
+        out[k + 2 * i] = U[i] * m;
+        if (i < full) {
+          out[k + 2 * i + 1] = V[i] * m;
         } else {
-          spare_ = V[i] * S[i];
+          spare_ = V[i] * m;
           has_spare_ = true;
         }
       }
+      k += full + got;  // 2 full + (got - full)
     }
   }
   // Standard Cauchy by inversion.
@@ -194,29 +265,32 @@ class CounterStream {
 
  private:
   static constexpr int kMaxBlocks = 4;
-  void refill() {
-#if IAOFC_PHILOX64_AVX2
+  void refill() { refill_keeping(0); }
+  // The next blocks after the last `keep` unread words (kept in front of them, so that a pair of
+  // words never spans two refills in normals()).
+  void refill_keeping(int keep) {
+    for (int i = 0; i < keep; ++i) out_[i] = out_[len_ - keep + i];
+    word* dst = out_ + keep;
+    pos_ = 0;
+    len_ = keep + 4 * blocks_;
+#if IAOFC_AVX2_DISPATCH
     if constexpr (std::is_same_v<Gen, r123::Philox4x64>) {
       if (blocks_ == 4 && cpu_has_avx2()) {
-        philox4x64_x4_avx2(ctr_.v, key_.v, draw_word_, out_);
+        philox4x64_x4_avx2(ctr_.v, key_.v, draw_word_, dst);
         ctr_[draw_word_] += 4;
-        len_ = 16;
-        pos_ = 0;
         return;
       }
     }
 #endif
     for (int b = 0; b < blocks_; ++b) {
       const ctr_type o = Gen()(ctr_, key_);
-      for (int w = 0; w < 4; ++w) out_[4 * b + w] = o[w];
+      for (int w = 0; w < 4; ++w) dst[4 * b + w] = o[w];
       ++ctr_[draw_word_];
     }
-    len_ = 4 * blocks_;
-    pos_ = 0;
   }
   key_type key_;
   ctr_type ctr_;
-  word out_[4 * kMaxBlocks] = {};
+  word out_[4 * kMaxBlocks + 1];  // + the word refill_keeping may keep; read only once written
   int draw_word_;
   int pos_ = 0, len_ = 0, blocks_ = 1;
   bool has_spare_ = false;

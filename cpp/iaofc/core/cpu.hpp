@@ -2,6 +2,13 @@
 // aggregation, the laser's beams, DWA's nearest points. Asked once per process.
 #pragma once
 
+// Whether this compiler can build AVX2 kernels beside the baseline ones (target attributes).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define IAOFC_AVX2_DISPATCH 1
+#else
+#define IAOFC_AVX2_DISPATCH 0
+#endif
+
 namespace iaofc::core {
 
 inline bool cpu_has_avx2() {

@@ -8,11 +8,38 @@
 #include <stdexcept>
 #include <string>
 
+#include "iaofc/core/cpu.hpp"
+#if IAOFC_AVX2_DISPATCH
+#include <immintrin.h>
+#endif
+
 namespace iaofc::optim {
 
 namespace {
 constexpr std::uint64_t kPurposeInit = 0xA11;
+
+#if IAOFC_AVX2_DISPATCH
+// clip_rows' selects on four values at a time (the same comparisons, so the same values); returns
+// how many leading values of each row it did (a multiple of 4).
+__attribute__((target("avx2"))) int clip_rows_avx2(double* X, Eigen::Index rows, Eigen::Index stride, int D,
+                                                   const double* lo, const double* hi) {
+  const int D4 = D & ~3;
+  const __m256d half = _mm256_set1_pd(0.5);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    double* x = X + i * stride;
+    for (int j = 0; j < D4; j += 4) {  // NaN -> middle, then above -> upper, below -> lower
+      const __m256d v = _mm256_loadu_pd(x + j), l = _mm256_loadu_pd(lo + j), h = _mm256_loadu_pd(hi + j);
+      const __m256d mid = _mm256_add_pd(l, _mm256_mul_pd(half, _mm256_sub_pd(h, l)));
+      __m256d r = _mm256_blendv_pd(v, mid, _mm256_cmp_pd(v, v, _CMP_UNORD_Q));
+      r = _mm256_blendv_pd(r, h, _mm256_cmp_pd(v, h, _CMP_GT_OQ));
+      r = _mm256_blendv_pd(r, l, _mm256_cmp_pd(v, l, _CMP_LT_OQ));
+      _mm256_storeu_pd(x + j, r);
+    }
+  }
+  return D4;
 }
+#endif
+}  // namespace
 
 Algorithm::Algorithm(std::string name, const Vector& lower, const Vector& upper,
                      const Settings& s)
@@ -176,9 +203,13 @@ void Algorithm::clip_rows(RowMatrix& X) const {
   // clip() on raw rows, branch-free, so that the loop runs on several values at once.
   const double* lo = lb_.data();
   const double* hi = ub_.data();
+  int j0 = 0;
+#if IAOFC_AVX2_DISPATCH
+  if (core::cpu_has_avx2() && X.rows() > 0) j0 = clip_rows_avx2(X.data(), X.rows(), X.outerStride(), D_, lo, hi);
+#endif
   for (Eigen::Index i = 0; i < X.rows(); ++i) {
     double* x = X.row(i).data();
-    int j = 0;
+    int j = j0;
 #ifdef __SSE2__
     const __m128d half = _mm_set1_pd(0.5);
     for (; j + 2 <= D_; j += 2) {  // select: NaN -> middle, then above -> upper, below -> lower

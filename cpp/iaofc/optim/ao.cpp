@@ -6,13 +6,9 @@
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-
 #include "iaofc/core/cpu.hpp"
-#define IAOFC_AO_AVX2 1
-#else
-#define IAOFC_AO_AVX2 0
+#if IAOFC_AVX2_DISPATCH
+#include <immintrin.h>
 #endif
 
 #include "iaofc/core/pi.hpp"
@@ -45,7 +41,7 @@ double cbrt_positive(double x) {
   return y;
 }
 
-#if IAOFC_AO_AVX2
+#if IAOFC_AVX2_DISPATCH
 namespace {
 // cbrt_positive_n's guesses and Halley steps on four lanes: the same operations (the guess's
 // division by 3 as the product by 0xAAAAAAAB >> 33, exact for 32-bit words), so the same
@@ -80,7 +76,7 @@ void cbrt_positive_n(double* x, int n) {
     const int m = std::min(kChunk, n - b);
     double* xb = x + b;
     int k = 0;
-#if IAOFC_AO_AVX2
+#if IAOFC_AVX2_DISPATCH
     if (core::cpu_has_avx2()) k = cbrt_halley_avx2(xb, y, m);
 #endif
     for (int i = k; i < m; ++i) {
@@ -247,6 +243,7 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
     auto levy = [&]() {  // levy_scale u / |v|^(1/beta), beta = 1.5
       r.set_blocks_per_refill(4);  // 2 D normals: about D / 2 blocks
       r.normals(levy_n_.data(), 2 * D_);  // the values of 2 D calls of normal()
+      r.set_blocks_per_refill(1);          // the two words after it: no four-block refill for them
       for (int j = 0; j < D_; ++j) {
         levy_u_[j] = levy_n_[2 * j] * sigma_;
         const double v = levy_n_[2 * j + 1];
@@ -310,8 +307,10 @@ void AquilaFamily::propose_danger(RowMatrix& cand) {
     Stream r = stream(static_cast<std::uint64_t>(i), kScout);
     auto x = cand.row(k);
     if (fit[i] > fb) {  // at the edge: move toward the best
+      r.set_blocks_per_refill(4);  // D normals (the values of D calls of normal())
+      r.normals(levy_n_.data(), D_);
       for (int j = 0; j < D_; ++j)
-        x[j] = pop_.X(ib, j) + r.normal() * std::abs(pop_.X(i, j) - pop_.X(ib, j));
+        x[j] = pop_.X(ib, j) + levy_n_[j] * std::abs(pop_.X(i, j) - pop_.X(ib, j));
     } else {  // the best itself: step away from the worst
       const double K = r.uniform(-1.0, 1.0);
       const double den = (fit[i] - fw) + kEps;
