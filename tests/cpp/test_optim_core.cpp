@@ -3,9 +3,10 @@
 #include <omp.h>
 
 #include <cmath>
-#include <vector>
+#include <limits>
 #include <set>
 #include <stdexcept>
+#include <vector>
 
 #include "iaofc/optim/ao.hpp"
 #include "iaofc/optim/driver.hpp"
@@ -76,6 +77,38 @@ TEST_CASE("cbrt_positive_n gives cbrt_positive's bits on every element (both ker
       CAPTURE(n);
       CAPTURE(x[k]);
       REQUIRE(y[k] == cbrt_positive(x[k]));
+    }
+  }
+}
+
+TEST_CASE("clip_rows_to_box is clip() on every entry, NaN and infinities included (every width, every tail)") {
+  Stream r(8, 0, 0, 0, 0);
+  for (int D = 1; D <= 11; ++D) {
+    Vector lb(D), ub(D);
+    for (int j = 0; j < D; ++j) {
+      lb[j] = r.uniform(-3.0, 1.0);
+      ub[j] = j % 5 == 4 ? lb[j] : lb[j] + r.uniform(0.0, 4.0);  // some of zero width
+    }
+    for (int rows : {0, 1, 3}) {
+      RowMatrix X(rows, D);
+      for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < D; ++j) {
+          const int kind = static_cast<int>(r.below(6));
+          X(i, j) = kind == 0   ? std::numeric_limits<double>::quiet_NaN()
+                    : kind == 1 ? (r.uniform() < 0.5 ? -1.0 : 1.0) * std::numeric_limits<double>::infinity()
+                    : kind == 2 ? lb[j]
+                                : r.uniform(-6.0, 6.0);
+        }
+      RowMatrix Y = X;
+      clip_rows_to_box(Y, lb, ub);
+      for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < D; ++j) {
+          const double v = X(i, j);
+          const double want = v < lb[j] ? lb[j] : (v > ub[j] ? ub[j] : (v == v ? v : lb[j] + 0.5 * (ub[j] - lb[j])));
+          CAPTURE(D);
+          CAPTURE(v);
+          REQUIRE(Y(i, j) == want);
+        }
     }
   }
 }

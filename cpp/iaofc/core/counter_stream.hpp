@@ -93,8 +93,8 @@ __attribute__((target("avx2"), always_inline)) inline __m256d philox64_uniform_a
 
 // The polar method's tries (CounterStream::normal) on the pairs of 64-bit words w[0..words), four
 // pairs at a time: u = 2 uniform - 1 and v likewise, s = u u + v v (the same operations); the accepted pairs (0 < s < 1)
-// appended to U, V, S in order and counted in got. Stops before four pairs that could take got past
-// want; returns the words used (a multiple of 8).
+// appended to U, V, S in order (whole groups of four stored: U, V, S need 3 entries beyond want) and
+// counted in got, up to want; returns the words used, up to the pair that made got reach want.
 __attribute__((target("avx2"))) inline int polar_tries_avx2(const std::uint64_t* w, int words, double* U, double* V,
                                                            double* S, int& got, int want) {
   // Lane permutations that move the accepted lanes of a 4-bit mask to the front (as 32-bit halves).
@@ -105,7 +105,7 @@ __attribute__((target("avx2"))) inline int polar_tries_avx2(const std::uint64_t*
       {4, 5, 6, 7, 0, 1, 0, 1}, {0, 1, 4, 5, 6, 7, 0, 1}, {2, 3, 4, 5, 6, 7, 0, 1}, {0, 1, 2, 3, 4, 5, 6, 7}};
   const __m256d one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0), zero = _mm256_setzero_pd();
   int p = 0;
-  for (; p + 8 <= words && got + 4 <= want; p += 8) {
+  for (; p + 8 <= words && got < want; p += 8) {
     const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(w + p));
     const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(w + p + 4));
     // (w0 w4 w2 w6), (w1 w5 w3 w7) -> pairs in order
@@ -120,7 +120,14 @@ __attribute__((target("avx2"))) inline int polar_tries_avx2(const std::uint64_t*
     _mm256_storeu_pd(U + got, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(u), pack)));
     _mm256_storeu_pd(V + got, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), pack)));
     _mm256_storeu_pd(S + got, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(s), pack)));
-    got += __builtin_popcount(static_cast<unsigned>(m));
+    const int c = __builtin_popcount(static_cast<unsigned>(m));
+    if (got + c >= want) {  // the last group: stop after the pair that completes want
+      unsigned rest = static_cast<unsigned>(m);
+      for (int q = got + 1; q < want; ++q) rest &= rest - 1;  // drop the lowest set bits before it
+      got = want;
+      return p + 2 * (__builtin_ctz(rest) + 1);
+    }
+    got += c;
   }
   return p;
 }
@@ -217,8 +224,11 @@ class CounterStream {
       out[k++] = spare_;
       has_spare_ = false;
     }
-    constexpr int kPairs = 16;
-    double U[kPairs], V[kPairs], S[kPairs];
+    constexpr int kPairs = 32;  // per pass (+ 3: polar_tries_avx2 stores whole groups of four)
+    double U[kPairs + 3], V[kPairs + 3], S[kPairs + 3];
+#if IAOFC_AVX2_DISPATCH
+    const bool avx2 = kWordBits == 64 && cpu_has_avx2();
+#endif
     while (k < n) {
       const int want = (n - k + 1) / 2 < kPairs ? (n - k + 1) / 2 : kPairs;
       int got = 0;
@@ -227,7 +237,7 @@ class CounterStream {
         int p = pos_;
 #if IAOFC_AVX2_DISPATCH
         if constexpr (kWordBits == 64) {
-          if (cpu_has_avx2()) p += polar_tries_avx2(out_ + p, len_ - p, U, V, S, got, want);
+          if (avx2) p += polar_tries_avx2(out_ + p, len_ - p, U, V, S, got, want);
         }
 #endif
         for (; p + 2 <= len_ && got < want; p += 2) {  // stored always, kept if accepted
@@ -245,7 +255,7 @@ class CounterStream {
       const int full = got < (n - k) / 2 ? got : (n - k) / 2;  // pairs that fit whole; then maybe a half
       int i = 0;
 #if IAOFC_AVX2_DISPATCH
-      if (cpu_has_avx2()) i = polar_scale_avx2(U, V, L, S, full, out + k);
+      if (avx2) i = polar_scale_avx2(U, V, L, S, full, out + k);
 #endif
       for (; i < got; ++i) {
         const double m = std::sqrt(-2.0 * L[i] / S[i]);

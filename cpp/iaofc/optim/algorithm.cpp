@@ -199,10 +199,13 @@ bool Algorithm::guess_next(RowMatrix& next) {
   return true;
 }
 
-void Algorithm::clip_rows(RowMatrix& X) const {
-  // clip() on raw rows, branch-free, so that the loop runs on several values at once.
-  const double* lo = lb_.data();
-  const double* hi = ub_.data();
+void Algorithm::clip_rows(RowMatrix& X) const { clip_rows_to_box(X, lb_, ub_); }
+
+void clip_rows_to_box(RowMatrix& X, const Vector& lb, const Vector& ub) {
+  // Algorithm::clip() on raw rows, branch-free, so that the loop runs on several values at once.
+  const double* lo = lb.data();
+  const double* hi = ub.data();
+  const int D_ = static_cast<int>(X.cols());
   int j0 = 0;
 #if IAOFC_AVX2_DISPATCH
   if (core::cpu_has_avx2() && X.rows() > 0) j0 = clip_rows_avx2(X.data(), X.rows(), X.outerStride(), D_, lo, hi);

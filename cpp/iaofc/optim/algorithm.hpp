@@ -141,4 +141,8 @@ class Algorithm {
   void finish_iteration();
 };
 
+// Algorithm::clip() on every entry of X (its columns the box's dimensions): into [lb, ub], a NaN to
+// the middle (on two or four values at a time, the same values).
+void clip_rows_to_box(RowMatrix& X, const Vector& lb, const Vector& ub);
+
 }  // namespace iaofc::optim
