@@ -217,6 +217,12 @@ bool AquilaFamily::propose_if_unchanged(int step, RowMatrix& next) {
   return true;
 }
 
+#if IAOFC_AVX2_DISPATCH && defined(__GNUC__) && !defined(__clang__)
+// Compiled twice, the loop over an agent's coordinates on two or four lanes (chosen when the
+// library loads): element-wise arithmetic, the same in both, and the reductions (means) are
+// Eigen's SSE2 ones in both (Eigen picks its packets from the compiler's flags, not the clone's).
+__attribute__((target_clones("avx2", "default")))
+#endif
 void AquilaFamily::propose_main(RowMatrix& cand) {
   const double t = t_, T = T_;
   const Vector& xb = best_x();
