@@ -43,24 +43,31 @@ double cbrt_positive(double x) {
 
 #if IAOFC_AVX2_DISPATCH
 namespace {
-// cbrt_positive_n's guesses and Halley steps on four lanes: the same operations (the guess's
-// division by 3 as the product by 0xAAAAAAAB >> 33, exact for 32-bit words), so the same
-// values. Returns how many leading elements it did (a multiple of 4).
-__attribute__((target("avx2"))) int cbrt_halley_avx2(const double* x, double* y, int m) {
-  const __m256d two = _mm256_set1_pd(2.0);
+// cbrt_positive_n on four lanes, in place: the same guesses (the division by 3 as the product by
+// 0xAAAAAAAB >> 33, exact for 32-bit words), the same Halley steps, std::cbrt outside
+// [1e-100, 1e100], so the same values. Returns how many leading elements it did (a multiple of 4).
+__attribute__((target("avx2"))) int cbrt_positive_avx2(double* x, int m) {
+  const __m256d two = _mm256_set1_pd(2.0), lo = _mm256_set1_pd(1e-100), hi = _mm256_set1_pd(1e100);
   const __m256i third = _mm256_set1_epi64x(0xAAAAAAABll), bias = _mm256_set1_epi64x(715094163);
   int k = 0;
   for (; k + 4 <= m; k += 4) {
     const __m256d xv = _mm256_loadu_pd(x + k);
-    const __m256i hi = _mm256_srli_epi64(_mm256_castpd_si256(xv), 32);
-    const __m256i q = _mm256_add_epi64(_mm256_srli_epi64(_mm256_mul_epu32(hi, third), 33), bias);
+    const __m256i top = _mm256_srli_epi64(_mm256_castpd_si256(xv), 32);
+    const __m256i q = _mm256_add_epi64(_mm256_srli_epi64(_mm256_mul_epu32(top, third), 33), bias);
     __m256d yv = _mm256_castsi256_pd(_mm256_slli_epi64(q, 32));
     for (int it = 0; it < 3; ++it) {
       const __m256d y3 = _mm256_mul_pd(_mm256_mul_pd(yv, yv), yv);
       yv = _mm256_div_pd(_mm256_mul_pd(yv, _mm256_add_pd(y3, _mm256_mul_pd(two, xv))),
                          _mm256_add_pd(_mm256_mul_pd(two, y3), xv));
     }
-    _mm256_storeu_pd(y + k, yv);
+    const int in = _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(xv, lo, _CMP_GE_OQ), _mm256_cmp_pd(xv, hi, _CMP_LE_OQ)));
+    if (in == 0xF) {
+      _mm256_storeu_pd(x + k, yv);
+    } else {
+      alignas(32) double y[4];
+      _mm256_store_pd(y, yv);
+      for (int l = 0; l < 4; ++l) x[k + l] = (in >> l) & 1 ? y[l] : std::cbrt(x[k + l]);
+    }
   }
   return k;
 }
@@ -75,10 +82,11 @@ void cbrt_positive_n(double* x, int n) {
   for (int b = 0; b < n; b += kChunk) {
     const int m = std::min(kChunk, n - b);
     double* xb = x + b;
-    int k = 0;
+    int k0 = 0;
 #if IAOFC_AVX2_DISPATCH
-    if (core::cpu_has_avx2()) k = cbrt_halley_avx2(xb, y, m);
+    if (core::cpu_has_avx2()) k0 = cbrt_positive_avx2(xb, m);  // elements < k0 done
 #endif
+    int k = k0;
     for (int i = k; i < m; ++i) {
       std::uint64_t bits;
       std::memcpy(&bits, &xb[i], sizeof bits);
@@ -103,7 +111,7 @@ void cbrt_positive_n(double* x, int n) {
         const double y3 = y[k] * y[k] * y[k];
         y[k] = y[k] * (y3 + 2.0 * xb[k]) / (2.0 * y3 + xb[k]);
       }
-    for (int k = 0; k < m; ++k) xb[k] = (xb[k] >= 1e-100 && xb[k] <= 1e100) ? y[k] : std::cbrt(xb[k]);
+    for (int k = k0; k < m; ++k) xb[k] = (xb[k] >= 1e-100 && xb[k] <= 1e100) ? y[k] : std::cbrt(xb[k]);
   }
 }
 
