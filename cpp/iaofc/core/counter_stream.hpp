@@ -232,24 +232,19 @@ class CounterStream {
     while (k < n) {
       const int want = (n - k + 1) / 2 < kPairs ? (n - k + 1) / 2 : kPairs;
       int got = 0;
-      while (got < want) {
-        if (len_ - pos_ < 2) refill_keeping(len_ - pos_);
-        int p = pos_;
 #if IAOFC_AVX2_DISPATCH
-        if constexpr (kWordBits == 64) {
-          if (avx2) p += polar_tries_avx2(out_ + p, len_ - p, U, V, S, got, want);
+      if constexpr (kWordBits == 64) {
+        if (avx2) {
+          collect_pairs_avx2(U, V, S, got, want);
+        } else {
+          collect_pairs(U, V, S, got, want);
         }
-#endif
-        for (; p + 2 <= len_ && got < want; p += 2) {  // stored always, kept if accepted
-          const double u = 2.0 * word_uniform(out_[p]) - 1.0, v = 2.0 * word_uniform(out_[p + 1]) - 1.0;
-          const double s = u * u + v * v;
-          U[got] = u;
-          V[got] = v;
-          S[got] = s;
-          got += !(s >= 1.0 || s == 0.0);
-        }
-        pos_ = p;
+      } else {
+        collect_pairs(U, V, S, got, want);
       }
+#else
+      collect_pairs(U, V, S, got, want);
+#endif
       double L[kPairs];
       for (int i = 0; i < got; ++i) L[i] = std::log(S[i]);
       const int full = got < (n - k) / 2 ? got : (n - k) / 2;  // pairs that fit whole; then maybe a half
@@ -275,6 +270,40 @@ class CounterStream {
 
  private:
   static constexpr int kMaxBlocks = 4;
+  // normals(): the accepted pairs of the polar method's tries appended to U, V, S until got is want.
+  void collect_pairs(double* U, double* V, double* S, int& got, int want) {
+    while (got < want) {
+      if (len_ - pos_ < 2) refill_keeping(len_ - pos_);
+      int p = pos_;
+      for (; p + 2 <= len_ && got < want; p += 2) {  // stored always, kept if accepted
+        const double u = 2.0 * word_uniform(out_[p]) - 1.0, v = 2.0 * word_uniform(out_[p + 1]) - 1.0;
+        const double s = u * u + v * v;
+        U[got] = u;
+        V[got] = v;
+        S[got] = s;
+        got += !(s >= 1.0 || s == 0.0);
+      }
+      pos_ = p;
+    }
+  }
+#if IAOFC_AVX2_DISPATCH
+  // The same, four tries at a time where a refill holds whole groups (64-bit words, four blocks).
+  __attribute__((target("avx2"))) void collect_pairs_avx2(double* U, double* V, double* S, int& got, int want) {
+    while (got < want) {
+      if (len_ - pos_ < 2) refill_keeping(len_ - pos_);
+      int p = pos_ + polar_tries_avx2(out_ + pos_, len_ - pos_, U, V, S, got, want);
+      for (; p + 2 <= len_ && got < want; p += 2) {
+        const double u = 2.0 * word_uniform(out_[p]) - 1.0, v = 2.0 * word_uniform(out_[p + 1]) - 1.0;
+        const double s = u * u + v * v;
+        U[got] = u;
+        V[got] = v;
+        S[got] = s;
+        got += !(s >= 1.0 || s == 0.0);
+      }
+      pos_ = p;
+    }
+  }
+#endif
   void refill() { refill_keeping(0); }
   // The next blocks after the last `keep` unread words (kept in front of them, so that a pair of
   // words never spans two refills in normals()).
