@@ -329,7 +329,7 @@ class CounterStream {
   }
   key_type key_;
   ctr_type ctr_;
-  word out_[4 * kMaxBlocks + 1];  // + the word refill_keeping may keep; read only once written
+  word out_[4 * kMaxBlocks + 1] = {};  // + the word refill_keeping may keep
   int draw_word_;
   int pos_ = 0, len_ = 0, blocks_ = 1;
   bool has_spare_ = false;
