@@ -246,7 +246,7 @@ class CounterStream {
       collect_pairs(U, V, S, got, want);
 #endif
       double L[kPairs];
-      for (int i = 0; i < got; ++i) L[i] = std::log(S[i]);
+      logs(S, L, got);
       const int full = got < (n - k) / 2 ? got : (n - k) / 2;  // pairs that fit whole; then maybe a half
       int i = 0;
 #if IAOFC_AVX2_DISPATCH
@@ -304,6 +304,11 @@ class CounterStream {
     }
   }
 #endif
+  // L[i] = std::log(S[i]): a loop of its own, so that the caller's constants are not reloaded
+  // around every call.
+  [[gnu::noinline]] static void logs(const double* S, double* L, int n) {
+    for (int i = 0; i < n; ++i) L[i] = std::log(S[i]);
+  }
   void refill() { refill_keeping(0); }
   // The next blocks after the last `keep` unread words (kept in front of them, so that a pair of
   // words never spans two refills in normals()).
