@@ -81,7 +81,8 @@ TEST_CASE("cbrt_positive_n gives cbrt_positive's bits on every element (both ker
   }
 }
 
-TEST_CASE("clip_rows_to_box is clip() on every entry, NaN and infinities included (every width, every tail)") {
+TEST_CASE(
+    "clip_rows_to_box is clip() on every entry, NaN and infinities included (every width, every tail)") {
   Stream r(8, 0, 0, 0, 0);
   for (int D = 1; D <= 11; ++D) {
     Vector lb(D), ub(D);
@@ -104,7 +105,8 @@ TEST_CASE("clip_rows_to_box is clip() on every entry, NaN and infinities include
       for (int i = 0; i < rows; ++i)
         for (int j = 0; j < D; ++j) {
           const double v = X(i, j);
-          const double want = v < lb[j] ? lb[j] : (v > ub[j] ? ub[j] : (v == v ? v : lb[j] + 0.5 * (ub[j] - lb[j])));
+          const double want =
+              v < lb[j] ? lb[j] : (v > ub[j] ? ub[j] : (v == v ? v : lb[j] + 0.5 * (ub[j] - lb[j])));
           CAPTURE(D);
           CAPTURE(v);
           REQUIRE(Y(i, j) == want);

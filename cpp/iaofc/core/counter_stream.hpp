@@ -12,9 +12,8 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "iaofc/core/pi.hpp"
-
 #include "iaofc/core/cpu.hpp"
+#include "iaofc/core/pi.hpp"
 #if IAOFC_AVX2_DISPATCH
 #include <immintrin.h>
 #endif
@@ -26,7 +25,7 @@ namespace iaofc::core {
 // a m = al ml + (al mh + ah ml) 2^32 + ah mh 2^64, the middle sums taken in two steps so that no
 // 64-bit lane overflows.
 __attribute__((target("avx2"), always_inline)) inline void philox64_mulhilo_avx2(__m256i a, std::uint64_t m,
-                                                                                __m256i& hi, __m256i& lo) {
+                                                                                 __m256i& hi, __m256i& lo) {
   const __m256i lo32 = _mm256_set1_epi64x(0xFFFFFFFFll);
   const __m256i ml = _mm256_set1_epi64x(static_cast<long long>(m & 0xFFFFFFFFu));
   const __m256i mh = _mm256_set1_epi64x(static_cast<long long>(m >> 32));
@@ -43,8 +42,9 @@ __attribute__((target("avx2"), always_inline)) inline void philox64_mulhilo_avx2
 // like ++ on the word), the same words as r123::Philox4x64 (tested equal): one block per 64-bit
 // lane of AVX2 (philox64_mulhilo_avx2: AVX2 has no 64 x 64 -> 128-bit multiply).
 // out[4 b + w] = word w of block b. Run only where cpu_has_avx2().
-__attribute__((target("avx2"))) inline void philox4x64_x4_avx2(const std::uint64_t ctr[4], const std::uint64_t key[2],
-                                                               int draw_word, std::uint64_t out[16]) {
+__attribute__((target("avx2"))) inline void philox4x64_x4_avx2(const std::uint64_t ctr[4],
+                                                               const std::uint64_t key[2], int draw_word,
+                                                               std::uint64_t out[16]) {
   __m256i c[4];
   const __m256i step = _mm256_set_epi64x(3, 2, 1, 0);
   for (int w = 0; w < 4; ++w)  // no register indexed at run time: c stays in registers
@@ -60,8 +60,10 @@ __attribute__((target("avx2"))) inline void philox4x64_x4_avx2(const std::uint64
     __m256i hi0, lo0, hi1, lo1;
     philox64_mulhilo_avx2(c[0], PHILOX_M4x64_0, hi0, lo0);
     philox64_mulhilo_avx2(c[2], PHILOX_M4x64_1, hi1, lo1);
-    const __m256i n0 = _mm256_xor_si256(_mm256_xor_si256(hi1, c[1]), _mm256_set1_epi64x(static_cast<long long>(k0)));
-    const __m256i n2 = _mm256_xor_si256(_mm256_xor_si256(hi0, c[3]), _mm256_set1_epi64x(static_cast<long long>(k1)));
+    const __m256i n0 =
+        _mm256_xor_si256(_mm256_xor_si256(hi1, c[1]), _mm256_set1_epi64x(static_cast<long long>(k0)));
+    const __m256i n2 =
+        _mm256_xor_si256(_mm256_xor_si256(hi0, c[3]), _mm256_set1_epi64x(static_cast<long long>(k1)));
     c[0] = n0;
     c[1] = lo1;
     c[2] = n2;
@@ -85,18 +87,22 @@ __attribute__((target("avx2"), always_inline)) inline __m256d philox64_uniform_a
   const __m256i magic = _mm256_set1_epi64x(0x4330000000000000ll);  // 2^52: its low bits hold an integer
   const __m256d magic_d = _mm256_set1_pd(0x1.0p52);
   const __m256i x = _mm256_srli_epi64(w, 11);
-  const __m256d hi = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(x, 26), magic)), magic_d);
+  const __m256d hi =
+      _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(x, 26), magic)), magic_d);
   const __m256d lo = _mm256_sub_pd(
-      _mm256_castsi256_pd(_mm256_or_si256(_mm256_and_si256(x, _mm256_set1_epi64x((1ll << 26) - 1)), magic)), magic_d);
-  return _mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(hi, _mm256_set1_pd(0x1.0p26)), lo), _mm256_set1_pd(0x1.0p-53));
+      _mm256_castsi256_pd(_mm256_or_si256(_mm256_and_si256(x, _mm256_set1_epi64x((1ll << 26) - 1)), magic)),
+      magic_d);
+  return _mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(hi, _mm256_set1_pd(0x1.0p26)), lo),
+                       _mm256_set1_pd(0x1.0p-53));
 }
 
 // The polar method's tries (CounterStream::normal) on the pairs of 64-bit words w[0..words), four
-// pairs at a time: u = 2 uniform - 1 and v likewise, s = u u + v v (the same operations); the accepted pairs (0 < s < 1)
-// appended to U, V, S in order (whole groups of four stored: U, V, S need 3 entries beyond want) and
-// counted in got, up to want; returns the words used, up to the pair that made got reach want.
-__attribute__((target("avx2"))) inline int polar_tries_avx2(const std::uint64_t* w, int words, double* U, double* V,
-                                                           double* S, int& got, int want) {
+// pairs at a time: u = 2 uniform - 1 and v likewise, s = u u + v v (the same operations); the
+// accepted pairs (0 < s < 1) appended to U, V, S in order (whole groups of four stored: U, V, S need
+// 3 entries beyond want) and counted in got, up to want; returns the words used, up to the pair that
+// made got reach want.
+__attribute__((target("avx2"))) inline int polar_tries_avx2(const std::uint64_t* w, int words, double* U,
+                                                            double* V, double* S, int& got, int want) {
   // Lane permutations that move the accepted lanes of a 4-bit mask to the front (as 32-bit halves).
   alignas(32) static constexpr std::int32_t kPack[16][8] = {
       {0, 1, 0, 1, 0, 1, 0, 1}, {0, 1, 0, 1, 0, 1, 0, 1}, {2, 3, 0, 1, 0, 1, 0, 1}, {0, 1, 2, 3, 0, 1, 0, 1},
@@ -136,14 +142,15 @@ __attribute__((target("avx2"))) inline int polar_tries_avx2(const std::uint64_t*
 // CounterStream::normal): m = sqrt(-2 L / S), out[2 i] = U m, out[2 i + 1] = V m. Returns the pairs
 // done (a multiple of 4).
 __attribute__((target("avx2"))) inline int polar_scale_avx2(const double* U, const double* V, const double* L,
-                                                           const double* S, int pairs, double* out) {
+                                                            const double* S, int pairs, double* out) {
   const __m256d minus2 = _mm256_set1_pd(-2.0);
   int i = 0;
   for (; i + 4 <= pairs; i += 4) {
     const __m256d m =
         _mm256_sqrt_pd(_mm256_div_pd(_mm256_mul_pd(minus2, _mm256_loadu_pd(L + i)), _mm256_loadu_pd(S + i)));
     const __m256d a = _mm256_mul_pd(_mm256_loadu_pd(U + i), m), b = _mm256_mul_pd(_mm256_loadu_pd(V + i), m);
-    const __m256d lo = _mm256_unpacklo_pd(a, b), hi = _mm256_unpackhi_pd(a, b);  // (a0 b0 a2 b2), (a1 b1 a3 b3)
+    const __m256d lo = _mm256_unpacklo_pd(a, b),
+                  hi = _mm256_unpackhi_pd(a, b);  // (a0 b0 a2 b2), (a1 b1 a3 b3)
     _mm256_storeu_pd(out + 2 * i, _mm256_permute2f128_pd(lo, hi, 0x20));
     _mm256_storeu_pd(out + 2 * i + 4, _mm256_permute2f128_pd(lo, hi, 0x31));
   }
@@ -288,7 +295,8 @@ class CounterStream {
   }
 #if IAOFC_AVX2_DISPATCH
   // The same, four tries at a time where a refill holds whole groups (64-bit words, four blocks).
-  __attribute__((target("avx2"))) void collect_pairs_avx2(double* U, double* V, double* S, int& got, int want) {
+  __attribute__((target("avx2"))) void collect_pairs_avx2(double* U, double* V, double* S, int& got,
+                                                          int want) {
     while (got < want) {
       if (len_ - pos_ < 2) refill_keeping(len_ - pos_);
       int p = pos_ + polar_tries_avx2(out_ + pos_, len_ - pos_, U, V, S, got, want);

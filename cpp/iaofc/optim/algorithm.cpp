@@ -208,7 +208,8 @@ void clip_rows_to_box(RowMatrix& X, const Vector& lb, const Vector& ub) {
   const int D_ = static_cast<int>(X.cols());
   int j0 = 0;
 #if IAOFC_AVX2_DISPATCH
-  if (core::cpu_has_avx2() && X.rows() > 0) j0 = clip_rows_avx2(X.data(), X.rows(), X.outerStride(), D_, lo, hi);
+  if (core::cpu_has_avx2() && X.rows() > 0)
+    j0 = clip_rows_avx2(X.data(), X.rows(), X.outerStride(), D_, lo, hi);
 #endif
   for (Eigen::Index i = 0; i < X.rows(); ++i) {
     double* x = X.row(i).data();

@@ -60,7 +60,8 @@ __attribute__((target("avx2"))) int cbrt_positive_avx2(double* x, int m) {
       yv = _mm256_div_pd(_mm256_mul_pd(yv, _mm256_add_pd(y3, _mm256_mul_pd(two, xv))),
                          _mm256_add_pd(_mm256_mul_pd(two, y3), xv));
     }
-    const int in = _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(xv, lo, _CMP_GE_OQ), _mm256_cmp_pd(xv, hi, _CMP_LE_OQ)));
+    const int in = _mm256_movemask_pd(
+        _mm256_and_pd(_mm256_cmp_pd(xv, lo, _CMP_GE_OQ), _mm256_cmp_pd(xv, hi, _CMP_LE_OQ)));
     if (in == 0xF) {
       _mm256_storeu_pd(x + k, yv);
     } else {
@@ -257,7 +258,7 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
     auto levy = [&]() {  // levy_scale u / |v|^(1/beta), beta = 1.5
       r.set_blocks_per_refill(4);  // 2 D normals: about D / 2 blocks
       r.normals(levy_n_.data(), 2 * D_);  // the values of 2 D calls of normal()
-      r.set_blocks_per_refill(1);          // the two words after it: no four-block refill for them
+      r.set_blocks_per_refill(1);         // the two words after it: no four-block refill for them
       for (int j = 0; j < D_; ++j) {
         levy_u_[j] = levy_n_[2 * j] * sigma_;
         const double v = levy_n_[2 * j + 1];
@@ -323,8 +324,7 @@ void AquilaFamily::propose_danger(RowMatrix& cand) {
     if (fit[i] > fb) {  // at the edge: move toward the best
       r.set_blocks_per_refill(4);  // D normals (the values of D calls of normal())
       r.normals(levy_n_.data(), D_);
-      for (int j = 0; j < D_; ++j)
-        x[j] = pop_.X(ib, j) + levy_n_[j] * std::abs(pop_.X(i, j) - pop_.X(ib, j));
+      for (int j = 0; j < D_; ++j) x[j] = pop_.X(ib, j) + levy_n_[j] * std::abs(pop_.X(i, j) - pop_.X(ib, j));
     } else {  // the best itself: step away from the worst
       const double K = r.uniform(-1.0, 1.0);
       const double den = (fit[i] - fw) + kEps;
