@@ -3,8 +3,10 @@
 #include <omp.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
+#include <vector>
 
 #include "iaofc/optim/ao.hpp"
 #include "iaofc/optim/driver.hpp"
@@ -56,6 +58,61 @@ TEST_CASE("cbrt_positive agrees with std::cbrt to a few ulp over the whole range
   }
   CHECK(cbrt_positive(0.0) == 0.0);
   CHECK(cbrt_positive(8.0) == doctest::Approx(2.0).epsilon(1e-15));
+}
+
+TEST_CASE("cbrt_positive_n gives cbrt_positive's bits on every element (both kernels, every tail)") {
+  Stream r(5, 0, 0, 0, 0);
+  std::vector<double> x(203), y;
+  for (int k = 0; k < 203; ++k) {
+    const double z = r.normal();
+    x[k] = k % 3 == 0 ? z * z : std::exp(r.uniform(-600.0, 600.0));  // some outside [1e-100, 1e100]
+  }
+  x[7] = 0.0;
+  x[8] = 1e-100;
+  x[9] = 1e100;
+  for (int n : {0, 1, 2, 3, 4, 5, 7, 30, 63, 64, 65, 203}) {
+    y.assign(x.begin(), x.begin() + n);
+    cbrt_positive_n(y.data(), n);
+    for (int k = 0; k < n; ++k) {
+      CAPTURE(n);
+      CAPTURE(x[k]);
+      REQUIRE(y[k] == cbrt_positive(x[k]));
+    }
+  }
+}
+
+TEST_CASE(
+    "clip_rows_to_box is clip() on every entry, NaN and infinities included (every width, every tail)") {
+  Stream r(8, 0, 0, 0, 0);
+  for (int D = 1; D <= 11; ++D) {
+    Vector lb(D), ub(D);
+    for (int j = 0; j < D; ++j) {
+      lb[j] = r.uniform(-3.0, 1.0);
+      ub[j] = j % 5 == 4 ? lb[j] : lb[j] + r.uniform(0.0, 4.0);  // some of zero width
+    }
+    for (int rows : {0, 1, 3}) {
+      RowMatrix X(rows, D);
+      for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < D; ++j) {
+          const int kind = static_cast<int>(r.below(6));
+          X(i, j) = kind == 0   ? std::numeric_limits<double>::quiet_NaN()
+                    : kind == 1 ? (r.uniform() < 0.5 ? -1.0 : 1.0) * std::numeric_limits<double>::infinity()
+                    : kind == 2 ? lb[j]
+                                : r.uniform(-6.0, 6.0);
+        }
+      RowMatrix Y = X;
+      clip_rows_to_box(Y, lb, ub);
+      for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < D; ++j) {
+          const double v = X(i, j);
+          const double want =
+              v < lb[j] ? lb[j] : (v > ub[j] ? ub[j] : (v == v ? v : lb[j] + 0.5 * (ub[j] - lb[j])));
+          CAPTURE(D);
+          CAPTURE(v);
+          REQUIRE(Y(i, j) == want);
+        }
+    }
+  }
 }
 
 TEST_CASE("every function reaches its known optimum at x_opt") {

@@ -6,6 +6,10 @@
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
+#include "iaofc/core/cpu.hpp"
+#if IAOFC_AVX2_DISPATCH
+#include <immintrin.h>
+#endif
 
 #include "iaofc/core/pi.hpp"
 
@@ -37,6 +41,40 @@ double cbrt_positive(double x) {
   return y;
 }
 
+#if IAOFC_AVX2_DISPATCH
+namespace {
+// cbrt_positive_n on four lanes, in place: the same guesses (the division by 3 as the product by
+// 0xAAAAAAAB >> 33, exact for 32-bit words), the same Halley steps, std::cbrt outside
+// [1e-100, 1e100], so the same values. Returns how many leading elements it did (a multiple of 4).
+__attribute__((target("avx2"))) int cbrt_positive_avx2(double* x, int m) {
+  const __m256d two = _mm256_set1_pd(2.0), lo = _mm256_set1_pd(1e-100), hi = _mm256_set1_pd(1e100);
+  const __m256i third = _mm256_set1_epi64x(0xAAAAAAABll), bias = _mm256_set1_epi64x(715094163);
+  int k = 0;
+  for (; k + 4 <= m; k += 4) {
+    const __m256d xv = _mm256_loadu_pd(x + k);
+    const __m256i top = _mm256_srli_epi64(_mm256_castpd_si256(xv), 32);
+    const __m256i q = _mm256_add_epi64(_mm256_srli_epi64(_mm256_mul_epu32(top, third), 33), bias);
+    __m256d yv = _mm256_castsi256_pd(_mm256_slli_epi64(q, 32));
+    for (int it = 0; it < 3; ++it) {
+      const __m256d y3 = _mm256_mul_pd(_mm256_mul_pd(yv, yv), yv);
+      yv = _mm256_div_pd(_mm256_mul_pd(yv, _mm256_add_pd(y3, _mm256_mul_pd(two, xv))),
+                         _mm256_add_pd(_mm256_mul_pd(two, y3), xv));
+    }
+    const int in = _mm256_movemask_pd(
+        _mm256_and_pd(_mm256_cmp_pd(xv, lo, _CMP_GE_OQ), _mm256_cmp_pd(xv, hi, _CMP_LE_OQ)));
+    if (in == 0xF) {
+      _mm256_storeu_pd(x + k, yv);
+    } else {
+      alignas(32) double y[4];
+      _mm256_store_pd(y, yv);
+      for (int l = 0; l < 4; ++l) x[k + l] = (in >> l) & 1 ? y[l] : std::cbrt(x[k + l]);
+    }
+  }
+  return k;
+}
+}  // namespace
+#endif
+
 void cbrt_positive_n(double* x, int n) {
   // cbrt_positive on every element, the Halley steps in a loop of their own so that they
   // run on several elements at once (the same operations, so the same values).
@@ -45,14 +83,18 @@ void cbrt_positive_n(double* x, int n) {
   for (int b = 0; b < n; b += kChunk) {
     const int m = std::min(kChunk, n - b);
     double* xb = x + b;
-    for (int k = 0; k < m; ++k) {
+    int k0 = 0;
+#if IAOFC_AVX2_DISPATCH
+    if (core::cpu_has_avx2()) k0 = cbrt_positive_avx2(xb, m);  // elements < k0 done
+#endif
+    int k = k0;
+    for (int i = k; i < m; ++i) {
       std::uint64_t bits;
-      std::memcpy(&bits, &xb[k], sizeof bits);
+      std::memcpy(&bits, &xb[i], sizeof bits);
       const std::uint64_t hi = (bits >> 32) / 3 + 715094163u;
       bits = hi << 32;
-      std::memcpy(&y[k], &bits, sizeof bits);
+      std::memcpy(&y[i], &bits, sizeof bits);
     }
-    int k = 0;
 #ifdef __SSE2__
     const __m128d two = _mm_set1_pd(2.0);
     for (; k + 2 <= m; k += 2) {
@@ -70,7 +112,7 @@ void cbrt_positive_n(double* x, int n) {
         const double y3 = y[k] * y[k] * y[k];
         y[k] = y[k] * (y3 + 2.0 * xb[k]) / (2.0 * y3 + xb[k]);
       }
-    for (int k = 0; k < m; ++k) xb[k] = (xb[k] >= 1e-100 && xb[k] <= 1e100) ? y[k] : std::cbrt(xb[k]);
+    for (int k = k0; k < m; ++k) xb[k] = (xb[k] >= 1e-100 && xb[k] <= 1e100) ? y[k] : std::cbrt(xb[k]);
   }
 }
 
@@ -126,8 +168,19 @@ AquilaFamily::AquilaFamily(const std::string& name, const Vector& lower, const V
   mean_.resize(D_);
   levy_.resize(D_);
   levy_u_.resize(D_);
+  levy_n_.resize(2 * D_);
   spiral_x_.resize(D_);
   spiral_y_.resize(D_);
+  // The spiral's angles do not change (Eq. 18: theta = -omega j + theta1): their sines and
+  // cosines once here, not per iteration or per agent (the same values).
+  spiral_sin_.resize(D_);
+  spiral_cos_.resize(D_);
+  constexpr double omega = 0.005, theta1 = 3.0 * core::kPi / 2.0;
+  for (int j = 0; j < D_; ++j) {
+    const double th = -omega * (j + 1) + theta1;
+    spiral_sin_[j] = std::sin(th);
+    spiral_cos_[j] = std::cos(th);
+  }
 }
 
 AquilaFamily::Stage AquilaFamily::stage(int step) const {
@@ -173,6 +226,12 @@ bool AquilaFamily::propose_if_unchanged(int step, RowMatrix& next) {
   return true;
 }
 
+#if IAOFC_AVX2_DISPATCH && defined(__GNUC__) && !defined(__clang__)
+// Compiled twice, the loop over an agent's coordinates on two or four lanes (chosen when the
+// library loads): element-wise arithmetic, the same in both, and the reductions (means) are
+// Eigen's SSE2 ones in both (Eigen picks its packets from the compiler's flags, not the clone's).
+__attribute__((target_clones("avx2", "default")))
+#endif
 void AquilaFamily::propose_main(RowMatrix& cand) {
   const double t = t_, T = T_;
   const Vector& xb = best_x();
@@ -182,12 +241,10 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
   const double G1 = 2.0 * it.uniform() - 1.0;
   const double G2 = 2.0 * (1.0 - t / T);
   auto make_spiral = [&](double r1, double U) {
-    constexpr double omega = 0.005, theta1 = 3.0 * core::kPi / 2.0;
     for (int j = 0; j < D_; ++j) {
       const double r = r1 + U * (j + 1);
-      const double th = -omega * (j + 1) + theta1;
-      spiral_x_[j] = r * std::sin(th);
-      spiral_y_[j] = r * std::cos(th);
+      spiral_x_[j] = r * spiral_sin_[j];
+      spiral_y_[j] = r * spiral_cos_[j];
     }
   };
   if (reference_) make_spiral(10.0, 0.0265);
@@ -200,9 +257,11 @@ void AquilaFamily::propose_main(RowMatrix& cand) {
     const auto xi = pop_.X.row(i);
     auto levy = [&]() {  // levy_scale u / |v|^(1/beta), beta = 1.5
       r.set_blocks_per_refill(4);  // 2 D normals: about D / 2 blocks
+      r.normals(levy_n_.data(), 2 * D_);  // the values of 2 D calls of normal()
+      r.set_blocks_per_refill(1);         // the two words after it: no four-block refill for them
       for (int j = 0; j < D_; ++j) {
-        levy_u_[j] = r.normal() * sigma_;
-        const double v = r.normal();
+        levy_u_[j] = levy_n_[2 * j] * sigma_;
+        const double v = levy_n_[2 * j + 1];
         levy_[j] = v * v;
       }
       cbrt_positive_n(levy_.data(), D_);
@@ -263,8 +322,9 @@ void AquilaFamily::propose_danger(RowMatrix& cand) {
     Stream r = stream(static_cast<std::uint64_t>(i), kScout);
     auto x = cand.row(k);
     if (fit[i] > fb) {  // at the edge: move toward the best
-      for (int j = 0; j < D_; ++j)
-        x[j] = pop_.X(ib, j) + r.normal() * std::abs(pop_.X(i, j) - pop_.X(ib, j));
+      r.set_blocks_per_refill(4);  // D normals (the values of D calls of normal())
+      r.normals(levy_n_.data(), D_);
+      for (int j = 0; j < D_; ++j) x[j] = pop_.X(ib, j) + levy_n_[j] * std::abs(pop_.X(i, j) - pop_.X(ib, j));
     } else {  // the best itself: step away from the worst
       const double K = r.uniform(-1.0, 1.0);
       const double den = (fit[i] - fw) + kEps;
