@@ -290,7 +290,7 @@ def test_example_export_is_the_shipped_controller(tmp_path):
 
 def _reference_commands(fis: fz.FuzzySystem, rows: np.ndarray) -> np.ndarray:
     """navigator.c's step in numpy (docs/sim.md's inputs, the speed law) with the library."""
-    ray, v_max, w_max, slow, min_frac = 5.0, 1.5, 2.0, 0.4, 0.0
+    ray, v_max, w_max, slow, min_frac = 5.0, 2.0, 2.0, 0.4, 0.0
     turn, turn_obstacle, out = 0.0, -1, []
     for front, left, right, obstacle, x, y, th, gx, gy, frac in rows:
         df, dlf, drf = (min(max(r / ray, 0.0), 1.0) for r in (front, left, right))
@@ -325,8 +325,18 @@ def test_example_control_loop_on_the_host(tmp_path):
     ref = _reference_commands(_tuned(), rows)
     dv, dw = np.abs(got[:, 0] - ref[:, 0]).max(), np.abs(got[:, 1] - ref[:, 1]).max()
     print(f"example loop: max |dv| {dv:.3g} m/s, max |domega| {dw:.3g} rad/s")
-    assert dv <= 1e-5 * 1.5
+    assert dv <= 1e-5 * 2.0
     assert dw <= 1e-5 * 2.0
+
+
+def test_example_constants_are_the_tuned_controllers_options():
+    from iaofc.sim import barn
+
+    text = (EXAMPLE / "navigator.h").read_text()
+    const = {k: float(v) for k, v in re.findall(r"#define NAV_(\w+) ([0-9.]+)f", text)}
+    o = barn.tuned_options()
+    assert (const["V_MAX"], const["RAY_RANGE"], const["SECTOR_DEG"]) == (o["v_max"], o["ray_range"], o["ray_angle_deg"])
+    assert (const["SLOW_DISTANCE"], const["MIN_FRACTION"]) == (o["slow_distance"], o["min_fraction"])
 
 
 def test_a_failed_export_leaves_the_old_pair_and_no_temporaries(tmp_path, monkeypatch):

@@ -11,7 +11,7 @@
 
 #define NAV_RAY_RANGE 5.0f      /* m: readings are normalised by it (ray_range) */
 #define NAV_SECTOR_DEG 55.0f    /* the left/right sectors are centred at +-55 deg (ray_angle_deg) */
-#define NAV_V_MAX 1.5f          /* m/s */
+#define NAV_V_MAX 2.0f          /* m/s */
 #define NAV_OMEGA_MAX 2.0f      /* rad/s */
 #define NAV_SLOW_DISTANCE 0.4f  /* speed law: v = v_max clamp(min(DF, DLF, DRF) / slow, min_fraction, 1) */
 #define NAV_MIN_FRACTION 0.0f
