@@ -123,6 +123,18 @@ def test_reproduce_all_barn_table_part(tmp_path, monkeypatch):
     row = barn_table.summary_row(s)
     assert "(1 x 1)" in row[0] and "tuned_known_map" in row[3] and "KNOWN MAP" in row[3]
     assert "known map" in report.read_text()
+    # The rows are `iaofc reproduce barn`'s: the untuned baselines with its BASELINE_OPTIONS (v_max
+    # 1.5, no shield), not evaluate's defaults; a shipped tuned controller with its own options.
+    from iaofc.reproduce import barn as rb
+
+    assert rb.report_options("table1") == rb.BASELINE_OPTIONS and rb.report_options("move_base") == {}
+    assert rb.report_options("tuned") == barn.tuned_options("tuned")
+    assert rb.report_options("table1", tuned={"table1": None}) == rb.OPTIONS
+    ref = barn.evaluate("table1", barn.worlds("test")[:1], runs=1, seed=0, progress=False, **rb.BASELINE_OPTIONS)
+    got = next(r for r in rows if r["controller"] == "table1")
+    assert float(got["Avg Metric"]) == pytest.approx(ref.summary["Avg Metric"], abs=1e-12)
+    assert float(got["Avg Success"]) == ref.summary["Avg Success"]
+    assert s["conditions"]["table1"] == ref.conditions
 
 
 def test_dynabarn_defaults_are_barns():

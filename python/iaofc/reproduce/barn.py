@@ -39,6 +39,25 @@ BASELINE_OPTIONS: dict[str, Any] = {**{k: v for k, v in OPTIONS.items() if not k
                                     "v_max": 1.5}
 #: The options the controllers are tuned with: the same as the tuned ones are reported with.
 TUNING_OPTIONS: dict[str, Any] = dict(OPTIONS)
+
+
+def report_options(name: str, tuned: Any = ()) -> dict[str, Any]:
+    """The options controller ``name``'s row is reported with, here and in ``iaofc reproduce
+    all``'s BARN table (so that the two give the same row): move_base with the challenge's
+    parameters alone; a controller tuned by this run (``tuned``: its names) with
+    :data:`OPTIONS`; a shipped tuned one with its own (``barn.tuned_options``; ``tuned_known_map``'s
+    is the known map); the untuned ones (Table 1, type-1, DWA, APF) with :data:`BASELINE_OPTIONS`."""
+    from ..sim import barn
+
+    if name == "move_base":
+        return {}
+    if name in tuned:
+        return dict(OPTIONS)
+    if name in barn.TUNED_CONTROLLERS:
+        return barn.tuned_options(name)
+    return dict(BASELINE_OPTIONS)
+
+
 #: Tuning episodes differ from the protocol's only by having no sensor noise (a third of the
 #: cost of a step: tuning runs three times as many episodes in the same time); the test
 #: protocol keeps its noise.
@@ -136,9 +155,8 @@ def run(out: str | Path, profile: str | BarnProfile = "quick", progress: bool = 
     results = []
     for name, c in controllers:
         # move_base runs with the challenge's parameters only (its own speed limits and costmap)
-        opts = {} if name == "move_base" else OPTIONS if name in tuned else BASELINE_OPTIONS
         res = barn.evaluate(c, barn.worlds("test")[:p.test_worlds], runs=p.test_runs, seed=0,
-                            progress=progress, **opts)
+                            progress=progress, **report_options(name, tuned))
         results.append((name, res))
     t_total = time.perf_counter() - t0
 

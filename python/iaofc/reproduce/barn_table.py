@@ -2,10 +2,12 @@
 (no tuning: ``iaofc reproduce barn`` tunes), so that the report carries the BARN table.
 
 Every controller runs under the challenge's conditions (``barn.evaluate``'s defaults: the
-Jackal's body, drive and laser, the costmap sensed from the laser, the clock from 0.1 m), a
-tuned one with its own options (``tuned``'s turn the safety shield on);
-``tuned_known_map`` is run with the true map's path, as it was tuned, and its row is labelled
-*known map*. Writes ``table.csv``, ``per_world.csv``,
+Jackal's body, drive and laser, the costmap sensed from the laser, the clock from 0.1 m) with
+the options ``iaofc reproduce barn`` reports it with (``reproduce.barn.report_options``): a
+tuned one with its own (``tuned``'s turn the safety shield on), the untuned ones with
+``BASELINE_OPTIONS``, move_base with the challenge's parameters alone, so that a row here is
+that command's row on the same worlds. ``tuned_known_map`` is run with the true map's path, as
+it was tuned, and its row is labelled *known map*. Writes ``table.csv``, ``per_world.csv``,
 ``summary.json`` and ``report.md``.
 """
 from __future__ import annotations
@@ -30,16 +32,11 @@ def _controllers() -> list[str]:
     return [n for n in CONTROLLERS if n in registry]
 
 
-def _options(name: str) -> dict:
-    from ..sim import barn
-
-    return dict(barn.tuned_options(name)) if name in barn.TUNED_CONTROLLERS else {}
-
-
 def run(out: str | Path, profile: str = "quick", progress: bool = True) -> Path:
     """Run the part into ``out``; returns its report.md."""
     from ..sim import barn
     from ..sim.barn import PUBLISHED_DWA, SUMMARY_KEYS
+    from .barn import report_options
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -48,7 +45,7 @@ def run(out: str | Path, profile: str = "quick", progress: bool = True) -> Path:
     results = []
     for name in _controllers():
         res = barn.evaluate(barn.controller(name), barn.worlds("test")[:n_worlds], runs=runs, seed=0,
-                            progress=progress, **_options(name))
+                            progress=progress, **report_options(name))
         results.append((name, res))
     headers = ["controller", "conditions", *SUMMARY_KEYS, "wall_time_s"]
     rows = [[name, "KNOWN MAP" if res.options.get("guidance") == "path" else "challenge",
@@ -67,7 +64,9 @@ def run(out: str | Path, profile: str = "quick", progress: bool = True) -> Path:
     challenge = next((res.conditions for _, res in results if res.options.get("guidance") != "path"), "")
     rep.text(f"{n_worlds} test worlds x {runs} run(s) (profile `{profile}`; the challenge's protocol is 50 x 10), "
              f"{time.perf_counter() - t0:.0f} s. Conditions: {challenge}. A tuned controller runs with its own "
-             "options (`barn.tuned_options`). `tuned_known_map` is the earlier controller tuned with the true "
+             "options (`barn.tuned_options`), the untuned ones with `reproduce.barn.BASELINE_OPTIONS`, "
+             "move_base with the challenge's parameters alone (the options of `iaofc reproduce barn`'s "
+             "rows). `tuned_known_map` is the earlier controller tuned with the true "
              "map's path, and runs with it: **known map**, not comparable with the published row.")
     rep.table("barn_table", headers, rows,
               caption="Avg Metric: run.py's metric (clip at 2 OT); Avg Metric 4OT: the published row's formula "
