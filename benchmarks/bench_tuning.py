@@ -9,6 +9,14 @@
    10 and 1 candidates per iteration, so every
    iteration joins the thread team three times: on a machine shared with other work the
    full-run speed-up drops far below the batch speed-up (measure on an idle machine).
+   With --rounds K: K rounds, each of fresh processes, of the 2-thread speed-up (timed as above)
+   beside the machine's own capacity for this work, measured in the same minutes: two
+   independent 1-thread copies of the same run side by side in two processes. A 2-core VM
+   does not always give its second core's full speed to either (its host shares the cores),
+   and no parallel run can beat what two independent copies get. Capacity = the two copies'
+   summed throughput over one copy's alone (in windows of --window s: alone, both, alone, the
+   work a batch of 50 of the run's episodes, so that a window holds about a hundred).
+   Efficiency = speed-up / capacity.
 3. The paper profile of the path-planning reproduction (6 algorithms x 10 repeats x static
    and dynamic, population 50, 100 iterations): estimated from 10-iteration runs on each
    environment, or measured with --paper (`iaofc reproduce static` and `dynamic`, paper profile).
@@ -18,7 +26,11 @@
 from __future__ import annotations
 
 import argparse
+import json
 import os
+import statistics
+import subprocess
+import sys
 import tempfile
 import time
 
@@ -100,17 +112,124 @@ def _timed(fn) -> float:
     return time.perf_counter() - t
 
 
+def _warm_up(threads=(1, 2)) -> None:
+    # Imports, the thread pool, first-touch of the worlds: the first run in a process is
+    # otherwise ~0.5 s slower and would bias whichever thread count goes first.
+    for th in threads:
+        iaofc.tune("table1", "static-complex", pop_size=10, max_iter=2, progress=False, threads=th)
+
+
+def _child_speedup(iters: int, repeat: int) -> dict:
+    """What a fresh bench_tuning process measures: best of `repeat` runs per thread count,
+    the thread counts alternating so that both see the same minutes."""
+    _warm_up()
+    best = {1: float("inf"), 2: float("inf")}
+    costs = set()
+    for _ in range(repeat):
+        for th in (1, 2):
+            t, r = one_run(th, iters)
+            best[th] = min(best[th], t)
+            costs.add(r.cost)
+    assert len(costs) == 1, "thread count changed the result"
+    return {"t1": best[1], "t2": best[2]}
+
+
+def _batch_problem(threads: int, rows: int):
+    """The tuning run's problem (static-complex, the paper controller's space) and `rows`
+    random candidates in its box (seed 0)."""
+    from iaofc._core import tuning as ct
+    from iaofc.tuning import ParameterSpace, TuneConfig
+    from iaofc.tuning import inputs as _inputs
+
+    space = ParameterSpace(iaofc.fuzzy.paper_controller(1), radius=0.1)
+    maps, _ = _inputs.resolve_maps(["static-complex"])
+    X = space.lower + np.random.default_rng(0).random((rows, space.dim)) * (space.upper - space.lower)
+    prob = ct.NavigationProblem(space.native, maps, TuneConfig(threads=threads).navigation_options(clearance=False))
+    return prob, X
+
+
+def _child_capacity(window: float) -> dict:
+    """One of the two side-by-side copies: for each go line on stdin, evaluate a batch of 50
+    candidates (the run's episodes, about 20 ms) on 1 thread again and again for `window` s,
+    and report how many batches it finished and in how long."""
+    prob, X = _batch_problem(1, 50)
+    prob.evaluate(X)  # warm up
+    print("ready", flush=True)
+    for _line in sys.stdin:
+        t0 = time.perf_counter()
+        n = 0
+        while time.perf_counter() - t0 < window:
+            prob.evaluate(X)
+            n += 1
+        print(json.dumps({"batches": n, "seconds": time.perf_counter() - t0}), flush=True)
+    return {}
+
+
+def _spawn(args: list[str]) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, os.path.abspath(__file__), *args], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, text=True)
+
+
+def _rounds(k: int, iters: int, repeat: int, window: float) -> None:
+    print(f"{k} rounds of fresh processes (IAO tuning, pop 50 x {iters}, static-complex)")
+    print("  round  1 thread  2 threads  speed-up | capacity (batches/s: alone, two copies, alone)  efficiency  load")
+    sp, cap, eff = [], [], []
+    for i in range(k):
+        p = _spawn(["--child", "speedup", "--iters", str(iters), "--repeat", str(repeat)])
+        out, _ = p.communicate()
+        a = json.loads(out.strip().splitlines()[-1])
+        pair = [_spawn(["--child", "capacity", "--window", str(window)]) for _ in range(2)]
+
+        def go(qs):
+            for q in qs:
+                q.stdin.write("go\n")
+                q.stdin.flush()
+            return sum(r["batches"] / r["seconds"] for r in (json.loads(q.stdout.readline()) for q in qs))
+
+        for q in pair:
+            assert q.stdout.readline().strip() == "ready"
+        # One copy alone (the other waits on its stdin, using no CPU), both, the one alone again.
+        before, both, after = go(pair[:1]), go(pair), go(pair[:1])
+        for q in pair:
+            q.communicate()
+        s = a["t1"] / a["t2"]
+        c = both / ((before + after) / 2)
+        sp.append(s)
+        cap.append(c)
+        eff.append(s / c)
+        with open("/proc/loadavg") as f:
+            load = f.read().split()[0]
+        print(f"  {i + 1:5d}  {a['t1']:7.3f} s  {a['t2']:7.3f} s  {s:7.2f}x | {c:7.2f}x "
+              f"({before:.0f}, {both:.0f}, {after:.0f} batches/s)"
+              f"  {s / c:9.3f}  {load}", flush=True)
+    print(f"  median: speed-up {statistics.median(sp):.2f}x (range {min(sp):.2f}-{max(sp):.2f}), "
+          f"capacity {statistics.median(cap):.2f}x (range {min(cap):.2f}-{max(cap):.2f}), "
+          f"efficiency {statistics.median(eff):.3f}; target >= {TARGET_SPEEDUP_22}x: "
+          f"met in {sum(v >= TARGET_SPEEDUP_22 for v in sp)} of {k} rounds; "
+          f"capacity >= {TARGET_SPEEDUP_22}x in {sum(v >= TARGET_SPEEDUP_22 for v in cap)} of {k}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--iters", type=int, default=100, help="iterations of the timed run (default 100)")
     ap.add_argument("--repeat", type=int, default=2, help="best of this many timed runs (default 2)")
     ap.add_argument("--paper", action="store_true", help="run the paper profile (takes a while)")
+    ap.add_argument("--rounds", type=int, default=0,
+                    help="only the speed-up beside the machine's capacity, in this many rounds of fresh processes")
+    ap.add_argument("--window", type=float, default=2.0, help="seconds of each capacity window (default 2)")
+    ap.add_argument("--child", choices=("speedup", "capacity"), help=argparse.SUPPRESS)
     a = ap.parse_args()
+    if a.child == "speedup":
+        print(json.dumps(_child_speedup(a.iters, a.repeat)))
+        return
+    if a.child == "capacity":
+        _child_capacity(a.window)
+        return
+    if a.rounds:
+        _rounds(a.rounds, a.iters, a.repeat, a.window)
+        return
 
-    # Warm up first (imports, the OpenMP pool, first-touch of the worlds): the first run in a
-    # process is otherwise ~0.5 s slower and would bias whichever thread count goes first.
-    for th in (1, 2):
-        iaofc.tune("table1", "static-complex", pop_size=10, max_iter=2, progress=False, threads=th)
+    _warm_up()
     (t1, r1), (t2, r2) = [min((one_run(th, a.iters) for _ in range(a.repeat)), key=lambda v: v[0])
                           for th in (1, 2)]
     assert np.array_equal(r1.x, r2.x) and r1.cost == r2.cost, "thread count changed the result"
