@@ -13,6 +13,12 @@ function(iaofc_layer_tests layer)
   # One ctest per layer executable (doctest reports every case itself);
   # doctest_discover_tests mis-parses test names containing brackets.
   add_test(NAME ${layer} COMMAND test_${layer} --no-intro=true)
+  # Again on the baseline (non-AVX2) kernels, which an AVX2 machine would otherwise never run:
+  # the pinned hashes must hold there too (core/cpu.hpp).
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+    add_test(NAME "${layer}: baseline kernels" COMMAND test_${layer} --no-intro=true)
+    set_tests_properties("${layer}: baseline kernels" PROPERTIES ENVIRONMENT "IAOFC_NO_AVX2=1")
+  endif()
 endfunction()
 
 iaofc_layer_tests(fuzzy)

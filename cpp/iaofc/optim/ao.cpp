@@ -226,13 +226,23 @@ bool AquilaFamily::propose_if_unchanged(int step, RowMatrix& next) {
   return true;
 }
 
-#if IAOFC_AVX2_DISPATCH && defined(__GNUC__) && !defined(__clang__)
-// Compiled twice, the loop over an agent's coordinates on two or four lanes (chosen when the
-// library loads): element-wise arithmetic, the same in both, and the reductions (means) are
-// Eigen's SSE2 ones in both (Eigen picks its packets from the compiler's flags, not the clone's).
-__attribute__((target_clones("avx2", "default")))
-#endif
 void AquilaFamily::propose_main(RowMatrix& cand) {
+#if IAOFC_AVX2_DISPATCH && defined(__GNUC__)
+  if (core::cpu_has_avx2()) return propose_main_avx2(cand);
+#endif
+  propose_main_body(cand);
+}
+
+#if IAOFC_AVX2_DISPATCH && defined(__GNUC__)
+// The same body compiled for AVX2: the loops over an agent's coordinates on four lanes instead
+// of two. Element-wise arithmetic, the same in both, and the reductions (means) are Eigen's SSE2
+// ones in both (Eigen picks its packets from the compiler's flags, not the function's target).
+// Chosen by cpu_has_avx2(), not an ifunc, so that IAOFC_NO_AVX2 tests the baseline body too.
+__attribute__((target("avx2"))) void AquilaFamily::propose_main_avx2(RowMatrix& cand) { propose_main_body(cand); }
+#endif
+
+// Inlined into both versions above.
+inline __attribute__((always_inline)) void AquilaFamily::propose_main_body(RowMatrix& cand) {
   const double t = t_, T = T_;
   const Vector& xb = best_x();
   mean_ = pop_.X.colwise().mean().transpose();

@@ -51,6 +51,8 @@ class AquilaFamily : public Algorithm {
   enum class Stage { Main, Danger, Perturb };
   Stage stage(int step) const;
   void propose_main(RowMatrix& cand);
+  void propose_main_avx2(RowMatrix& cand);  // propose_main_body built for AVX2 (x86-64 GCC/Clang)
+  void propose_main_body(RowMatrix& cand);
   void propose_danger(RowMatrix& cand);
   void propose_perturb(RowMatrix& cand);
 
