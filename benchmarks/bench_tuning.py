@@ -112,6 +112,19 @@ def _timed(fn) -> float:
     return time.perf_counter() - t
 
 
+def decompose(t1: float, r1, t2: float, r2) -> dict:
+    """The 2-thread run's time in parts, from its TuneResult.lanes: how busy its threads were in
+    the batches (the schedule and the pool), how much longer its episodes took than on one
+    thread (the machine: a core slower while the other one runs), and the serial rest (the
+    optimizer, the checkpoint log's hashes, Python); and the speed-up these give with cores that
+    keep their speed (the episodes' time unchanged), which is what the code allows."""
+    e1, e2 = sum(r1.lanes["lane_seconds"]), sum(r2.lanes["lane_seconds"])
+    busy = r2.lanes["busy_fraction"]
+    s1, s2 = t1 - r1.lanes["batch_seconds"], t2 - r2.lanes["batch_seconds"]
+    return {"busy": busy, "slowdown": e2 / e1, "serial_1": s1, "serial_2": s2,
+            "equal_cores": t1 / (e1 / (2 * busy) + s2)}
+
+
 def _warm_up(threads=(1, 2)) -> None:
     # Imports, the thread pool, first-touch of the worlds: the first run in a process is
     # otherwise ~0.5 s slower and would bias whichever thread count goes first.
@@ -123,15 +136,16 @@ def _child_speedup(iters: int, repeat: int) -> dict:
     """What a fresh bench_tuning process measures: best of `repeat` runs per thread count,
     the thread counts alternating so that both see the same minutes."""
     _warm_up()
-    best = {1: float("inf"), 2: float("inf")}
+    best: dict = {1: (float("inf"), None), 2: (float("inf"), None)}
     costs = set()
     for _ in range(repeat):
         for th in (1, 2):
             t, r = one_run(th, iters)
-            best[th] = min(best[th], t)
+            best[th] = min(best[th], (t, r), key=lambda v: v[0])
             costs.add(r.cost)
     assert len(costs) == 1, "thread count changed the result"
-    return {"t1": best[1], "t2": best[2]}
+    (t1, r1), (t2, r2) = best[1], best[2]
+    return {"t1": t1, "t2": t2, **decompose(t1, r1, t2, r2)}
 
 
 def _batch_problem(threads: int, rows: int):
@@ -172,8 +186,9 @@ def _spawn(args: list[str]) -> subprocess.Popen:
 
 def _rounds(k: int, iters: int, repeat: int, window: float) -> None:
     print(f"{k} rounds of fresh processes (IAO tuning, pop 50 x {iters}, static-complex)")
-    print("  round  1 thread  2 threads  speed-up | capacity (batches/s: alone, two copies, alone)  efficiency  load")
-    sp, cap, eff = [], [], []
+    print("  round  1 thread  2 threads  speed-up | capacity (batches/s: alone, two copies, alone)  efficiency "
+          "| busy  episodes x  equal cores | load")
+    sp, cap, eff, busy, slow, eq = [], [], [], [], [], []
     for i in range(k):
         p = _spawn(["--child", "speedup", "--iters", str(iters), "--repeat", str(repeat)])
         out, _ = p.communicate()
@@ -197,16 +212,23 @@ def _rounds(k: int, iters: int, repeat: int, window: float) -> None:
         sp.append(s)
         cap.append(c)
         eff.append(s / c)
+        busy.append(a["busy"])
+        slow.append(a["slowdown"])
+        eq.append(a["equal_cores"])
         with open("/proc/loadavg") as f:
             load = f.read().split()[0]
         print(f"  {i + 1:5d}  {a['t1']:7.3f} s  {a['t2']:7.3f} s  {s:7.2f}x | {c:7.2f}x "
               f"({before:.0f}, {both:.0f}, {after:.0f} batches/s)"
-              f"  {s / c:9.3f}  {load}", flush=True)
+              f"  {s / c:9.3f}  | {a['busy']:.3f}  {a['slowdown']:6.3f}  {a['equal_cores']:9.2f}x | {load}", flush=True)
     print(f"  median: speed-up {statistics.median(sp):.2f}x (range {min(sp):.2f}-{max(sp):.2f}), "
           f"capacity {statistics.median(cap):.2f}x (range {min(cap):.2f}-{max(cap):.2f}), "
           f"efficiency {statistics.median(eff):.3f}; target >= {TARGET_SPEEDUP_22}x: "
           f"met in {sum(v >= TARGET_SPEEDUP_22 for v in sp)} of {k} rounds; "
           f"capacity >= {TARGET_SPEEDUP_22}x in {sum(v >= TARGET_SPEEDUP_22 for v in cap)} of {k}")
+    print(f"  median: threads busy in the batches {statistics.median(busy):.3f} (range {min(busy):.3f}-{max(busy):.3f}), "
+          f"episodes {statistics.median(slow):.3f}x their 1-thread time on 2 threads "
+          f"(range {min(slow):.3f}-{max(slow):.3f}), speed-up with cores that keep their speed "
+          f"{statistics.median(eq):.2f}x (range {min(eq):.2f}-{max(eq):.2f})")
 
 
 def main() -> None:
@@ -242,6 +264,10 @@ def main() -> None:
     sp = t1 / t2
     print(f"  1 thread:  {t1:.2f} s   speed-up 2 vs 1 threads: {sp:.2f}x   target >= {TARGET_SPEEDUP}x "
           f"[{'OK' if sp >= TARGET_SPEEDUP else 'MISSED'}]")
+    d = decompose(t1, r1, t2, r2)
+    print(f"  the 2-thread run: threads busy in episodes {d['busy']:.3f} of the batches' time; its episodes took "
+          f"{d['slowdown']:.3f}x their 1-thread time (the machine); serial rest {1e3 * d['serial_2']:.0f} ms "
+          f"(1 thread {1e3 * d['serial_1']:.0f} ms); with cores that keep their speed: {d['equal_cores']:.2f}x")
 
     # The parallel loop alone: one batch of 200 candidates (random in the tuning box).
     from iaofc._core import tuning as ct

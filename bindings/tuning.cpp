@@ -105,6 +105,14 @@ void init_tuning(nb::module_ m) {
               "Drive with the decoded system made type-1 (lag 0, scale 1).")
       .def_rw("threads", &tuning::NavigationOptions::threads, "OpenMP threads; <= 0: OpenMP's default.");
 
+  nb::class_<tuning::LaneUse>(m, "LaneUse",
+                              "Where a NavigationProblem's threads spent its batches (summed since it was made).")
+      .def_ro("batches", &tuning::LaneUse::batches)
+      .def_ro("batch_seconds", &tuning::LaneUse::batch_seconds, "Wall time of the batches.")
+      .def_ro("lane_seconds", &tuning::LaneUse::lane_seconds, "Per thread, the wall time inside episodes.")
+      .def_prop_ro("busy_fraction", &tuning::LaneUse::busy_fraction,
+                   "sum(lane_seconds) / (threads * batch_seconds).");
+
   nb::class_<NavigationProblem>(m, "NavigationProblem")
       .def("__init__",
            [](NavigationProblem* self, std::shared_ptr<ParameterSpace> space, std::vector<sim::Map> maps,
@@ -142,6 +150,13 @@ void init_tuning(nb::module_ m) {
       .def_prop_ro("dim", &NavigationProblem::dim)
       .def_prop_ro("threads", &NavigationProblem::threads)
       .def_prop_ro("episodes_per_candidate", &NavigationProblem::episodes_per_candidate)
+      .def("lane_use",
+           [](const NavigationProblem& p) {
+             nb::gil_scoped_release release;  // waits for a batch another thread is running
+             return p.lane_use();
+           },
+           "Where the threads spent the batches so far (a copy).")
+      .def("reset_lane_use", &NavigationProblem::reset_lane_use, nb::call_guard<nb::gil_scoped_release>())
       .def("evaluate",
            [](const NavigationProblem& p, CMatrix X) {
              optim::Vector f(X.rows());

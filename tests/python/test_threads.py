@@ -370,3 +370,35 @@ def test_native_vector_env_refuses_a_second_thread():
     t.join()
     assert refused and not other
     s.step(actions)  # free again
+
+
+def test_navigation_problem_lane_use_read_while_batches_run():
+    # lane_use() from another thread waits for the running batch (the problem's lock): every
+    # snapshot is between batches, so its counts only grow and its lanes fit in its batches' time.
+    from iaofc._core import tuning as _ct
+    from iaofc.tuning import ParameterSpace
+
+    space = ParameterSpace(paper_controller(1), radius=0.1)
+    o = _ct.NavigationOptions()
+    o.episode = sim.episode.episode_options(0, max_steps=300)
+    o.seeds, o.threads = [0], 2
+    prob = _ct.NavigationProblem(space.native, [sim.load_map("static-complex").native], o)
+    X = np.vstack([space.encode()] * 4)
+    done = threading.Event()
+
+    def work():
+        for _ in range(20):
+            prob.evaluate(X)
+        done.set()
+
+    t = threading.Thread(target=work)
+    t.start()
+    seen = []
+    while not done.is_set():
+        seen.append(prob.lane_use())
+    t.join()
+    seen.append(prob.lane_use())
+    assert seen[-1].batches == 20
+    assert all(a.batches <= b.batches for a, b in zip(seen, seen[1:]))
+    for u in seen:
+        assert sum(u.lane_seconds) <= 2 * u.batch_seconds + 1e-12

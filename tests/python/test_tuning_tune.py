@@ -198,3 +198,43 @@ def test_bad_input_names_the_problem(tmp_path):
         tune("table1", "static-simple", freeze=["Nope.*"], **SMALL)
     with pytest.raises(TypeError, match="option"):
         tune("table1", "static-simple", bogus=[1], **SMALL)
+
+
+def test_lanes_say_where_the_threads_went():
+    # 1 thread: IAO's three batches an iteration (no speculation on one thread); 2 threads: the
+    # guessed main step rides on the perturbation's batch from the quiet iterations on.
+    one = tune("table1", "static-simple", seed=3, threads=1, **SMALL)
+    two = tune("table1", "static-simple", seed=3, threads=2, **SMALL)
+    assert one.lanes["threads"] == 1 and two.lanes["threads"] == 2
+    assert one.lanes["batches"] == 1 + 3 * one.nit
+    assert two.lanes["batches"] <= one.lanes["batches"]
+    for r in (one, two):
+        lanes = r.lanes
+        assert len(lanes["lane_seconds"]) == lanes["threads"]
+        assert all(0.0 < v <= lanes["batch_seconds"] for v in lanes["lane_seconds"])
+        assert lanes["batch_seconds"] <= r.wall_time
+        expect = sum(lanes["lane_seconds"]) / (lanes["threads"] * lanes["batch_seconds"])
+        assert lanes["busy_fraction"] == pytest.approx(expect, rel=1e-12)
+        assert 0.0 < lanes["busy_fraction"] <= 1.0
+
+
+def test_lane_use_counts_batches_and_resets():
+    from iaofc import sim
+    from iaofc._core import tuning as _ct
+    from iaofc.tuning import ParameterSpace
+
+    space = ParameterSpace(paper_controller(1), radius=0.1)
+    o = _ct.NavigationOptions()
+    o.episode = sim.episode.episode_options(0, max_steps=300)
+    o.seeds, o.threads = [0, 1], 2
+    prob = _ct.NavigationProblem(space.native, [sim.load_map("static-simple").native], o)
+    u = prob.lane_use()
+    assert (u.batches, u.batch_seconds, list(u.lane_seconds), u.busy_fraction) == (0, 0.0, [0.0, 0.0], 0.0)
+    X = np.vstack([space.encode()] * 3)
+    prob.evaluate(X)
+    prob.evaluate(X[:1])  # two episodes (two seeds): both lanes
+    u = prob.lane_use()
+    assert u.batches == 2 and len(u.lane_seconds) == 2 and all(v > 0 for v in u.lane_seconds)
+    assert sum(u.lane_seconds) <= 2 * u.batch_seconds
+    prob.reset_lane_use()
+    assert prob.lane_use().batches == 0 and list(prob.lane_use().lane_seconds) == [0.0, 0.0]

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <numeric>
 #include <functional>
 #include <stdexcept>
 
@@ -60,6 +62,24 @@ NavigationProblem::NavigationProblem(std::shared_ptr<const ParameterSpace> space
     for (const auto& m : maps_) w->worlds.push_back(std::make_unique<sim::World>(m));
   }
   if (threads_ > 1) pool_ = std::make_unique<core::WorkerPool>(threads_ - 1);
+  use_.lane_seconds.assign(threads_, 0.0);
+}
+
+double LaneUse::busy_fraction() const {
+  const double lanes = static_cast<double>(lane_seconds.size());
+  if (batch_seconds <= 0.0 || lanes == 0.0) return 0.0;
+  return std::accumulate(lane_seconds.begin(), lane_seconds.end(), 0.0) / (lanes * batch_seconds);
+}
+
+LaneUse NavigationProblem::lane_use() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return use_;
+}
+
+void NavigationProblem::reset_lane_use() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  use_ = LaneUse{};
+  use_.lane_seconds.assign(threads_, 0.0);
 }
 
 NavigationProblem::~NavigationProblem() = default;
@@ -84,11 +104,15 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
   const std::function<void()> poll =
       interrupt ? std::function<void()>([interrupt] { interrupt->poll(); }) : std::function<void()>();
   std::atomic<long> next{0}, finished{0};
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point batch_start = Clock::now();
   auto lane = [&](int k) {
     Workspace& w = *workspaces_[k];
     sim::EpisodeOptions eo = options_.episode;
+    Clock::duration busy{0};
     for (long j; (j = next.fetch_add(1)) < jobs; finished.fetch_add(1)) {
       if (errors.failed()) continue;
+      const Clock::time_point t0 = Clock::now();
       errors.run([&] {
         const long row = j / per, e = j % per;
         if (w.candidate != row) {
@@ -101,7 +125,9 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
         eo.seed = options_.seeds[seed];
         out[j] = sim::run_episode(*w.worlds[map], *w.controller, eo, nullptr, poll);
       });
+      busy += Clock::now() - t0;
     }
+    use_.lane_seconds[k] += std::chrono::duration<double>(busy).count();  // lane k: one thread a batch
     if (interrupt && interrupt->on_owner())
       errors.run([&] { interrupt->poll_until([&] { return finished.load() == jobs || errors.failed(); }); });
   };
@@ -111,6 +137,8 @@ void NavigationProblem::run(const optim::MatrixRef& X, std::vector<sim::EpisodeR
     pool_->run(lanes, lane);
   else
     lane(0);
+  ++use_.batches;
+  use_.batch_seconds += std::chrono::duration<double>(Clock::now() - batch_start).count();
   errors.rethrow();
 }
 

@@ -32,6 +32,18 @@ struct NavigationOptions {
   int threads = 0;               // <= 0: OpenMP's default
 };
 
+// Where a problem's threads spent the batches, summed over every batch since it was made (or
+// reset_lane_use): the batches' wall time and, per lane, the time inside episodes (wall clock,
+// so time the machine took the core away counts as busy). busy_fraction() = the lanes' sum over
+// threads x the batches' time: what the pool's schedule and overhead leave of the threads
+// (a one-candidate batch keeps one lane busy, so it counts as half busy on two threads).
+struct LaneUse {
+  long long batches = 0;
+  double batch_seconds = 0.0;
+  std::vector<double> lane_seconds;  // one per thread
+  double busy_fraction() const;
+};
+
 class NavigationProblem : public optim::Problem {
  public:
   // Validates the maps (std::invalid_argument "maps[i]: ...") and options; builds the
@@ -55,6 +67,9 @@ class NavigationProblem : public optim::Problem {
   const std::vector<sim::Map>& maps() const { return maps_; }
   const NavigationOptions& options() const { return options_; }
   int threads() const { return threads_; }
+  // A copy, taken between batches (waits for one that is running).
+  LaneUse lane_use() const;
+  void reset_lane_use();
 
  private:
   struct Workspace;
@@ -67,6 +82,7 @@ class NavigationProblem : public optim::Problem {
   mutable std::vector<std::unique_ptr<Workspace>> workspaces_;  // one per thread (lane)
   mutable std::unique_ptr<core::WorkerPool> pool_;                // threads_ - 1 workers
   mutable std::vector<sim::EpisodeResult> results_;             // reused across batches
+  mutable LaneUse use_;                                         // under mutex_
   mutable std::mutex mutex_;  // one batch at a time (workspaces are shared by batches)
 };
 

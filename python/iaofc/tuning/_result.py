@@ -42,6 +42,11 @@ class TuneResult(OptimizeResult):
     interrupted  True if stopped by Ctrl-C / a callback (the result is the best so far)
     runs         for ``repeats > 1``: the summary (cost, seed, run, history) of every repeat
     initial_cost the start controller's cost on the same episodes
+    lanes        where the episode threads spent the run's batches: threads, batches,
+                 batch_seconds (their wall time), lane_seconds (per thread, the wall time inside
+                 episodes) and busy_fraction = sum(lane_seconds) / (threads x batch_seconds); what
+                 the batches' schedule and the thread pool leave of the threads (a speed-up below
+                 it is the machine's: its cores slower when both run)
     """
 
     def table(self) -> list[list[str]]:

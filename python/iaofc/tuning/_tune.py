@@ -284,6 +284,10 @@ def _tune_once(controller: Any, maps: Any, config: TuneConfig, *, run_key: int, 
     if run.nfev == 0:
         raise KeyboardInterrupt("interrupted before the first evaluation")
 
+    use = prob.lane_use()
+    lanes = {"threads": len(use.lane_seconds), "batches": int(use.batches),
+             "batch_seconds": float(use.batch_seconds), "lane_seconds": [float(v) for v in use.lane_seconds],
+             "busy_fraction": float(use.busy_fraction)}
     x = np.asarray(run.best_x, dtype=float)
     tuned = space.decode(x)
     # Metrics of the tuned and of the start controller on the tuning episodes (clearance on).
@@ -298,7 +302,7 @@ def _tune_once(controller: Any, maps: Any, config: TuneConfig, *, run_key: int, 
         nfev=int(run.nfev), evaluated=int(run.evaluated), method=c.method, seed=c.seed,
         run=int(run_key), pop_size=c.pop_size, max_iter=c.max_iter, maps=list(names),
         episode_seeds=list(c.episode_seeds), initial_cost=initial_cost,
-        wall_time=time.perf_counter() - t0, interrupted=interrupted,
+        wall_time=time.perf_counter() - t0, lanes=lanes, interrupted=interrupted,
         success=not interrupted, status=1 if interrupted else 0,
         message="interrupted: best result so far" if interrupted else
         f"finished {run.iterations} iterations")

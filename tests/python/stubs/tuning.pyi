@@ -82,6 +82,26 @@ class NavigationOptions:
     @threads.setter
     def threads(self, arg: int, /) -> None: ...
 
+class LaneUse:
+    """
+    Where a NavigationProblem's threads spent its batches (summed since it was made).
+    """
+
+    @property
+    def batches(self) -> int: ...
+
+    @property
+    def batch_seconds(self) -> float:
+        """Wall time of the batches."""
+
+    @property
+    def lane_seconds(self) -> list[float]:
+        """Per thread, the wall time inside episodes."""
+
+    @property
+    def busy_fraction(self) -> float:
+        """sum(lane_seconds) / (threads * batch_seconds)."""
+
 class NavigationProblem:
     @overload
     def __init__(self, space: ParameterSpace, maps: Sequence[iaofc._core.sim.Map], options: NavigationOptions = ...) -> None:
@@ -107,6 +127,11 @@ class NavigationProblem:
 
     @property
     def episodes_per_candidate(self) -> int: ...
+
+    def lane_use(self) -> LaneUse:
+        """Where the threads spent the batches so far (a copy)."""
+
+    def reset_lane_use(self) -> None: ...
 
     def evaluate(self, X: Annotated[NDArray[numpy.float64], dict(shape=(None, None), writable=False)]) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C')]:
         """Mean episode cost of every row of X (N x dim)."""
