@@ -213,6 +213,10 @@ void init_tuning(nb::module_ m) {
       .def_prop_ro("best_x", [](const TuningRun& r) { return optim::Vector(idle(r).best_x()); })
       .def_prop_ro("best_f", [](const TuningRun& r) { return idle(r).best_f(); })
       .def_prop_ro("history", [](const TuningRun& r) { return idle(r).history(); })
+      .def_prop_rw(
+          "log_hashes", [](const TuningRun& r) { return idle(r).log_hashes(); },
+          [](TuningRun& r, bool on) { idle(r).set_log_hashes(on); },
+          "Whether the log keeps each batch's hash (a checkpoint needs them); set before the first step.")
       .def("get_log",
            [](const TuningRun& r) {
              const auto& l = idle(r).log();

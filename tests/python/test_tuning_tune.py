@@ -238,3 +238,30 @@ def test_lane_use_counts_batches_and_resets():
     assert sum(u.lane_seconds) <= 2 * u.batch_seconds
     prob.reset_lane_use()
     assert prob.lane_use().batches == 0 and list(prob.lane_use().lane_seconds) == [0.0, 0.0]
+
+
+def test_log_hashes_off_changes_nothing_but_the_log():
+    from iaofc import sim
+    from iaofc._core import tuning as _ct
+    from iaofc.tuning import ParameterSpace
+    from iaofc.tuning._tune import save_checkpoint
+
+    space = ParameterSpace(paper_controller(1), radius=0.1)
+    o = _ct.NavigationOptions()
+    o.episode = sim.episode.episode_options(0, max_steps=300)
+    o.seeds, o.threads = [0], 2
+    prob = _ct.NavigationProblem(space.native, [sim.load_map("static-simple").native], o)
+    runs = []
+    for on in (True, False):
+        run = _ct.TuningRun(prob, "IAO", 8, 4, 3)
+        assert run.log_hashes
+        run.log_hashes = on
+        run.step(4)
+        runs.append(run)
+        with pytest.raises(ValueError, match="log_hashes: the run has already started"):
+            run.log_hashes = True
+    (s1, h1, v1, _), (s2, h2, v2, _) = runs[0].get_log(), runs[1].get_log()
+    assert np.array_equal(s1, s2) and np.array_equal(v1, v2) and len(h1) == len(s1) and len(h2) == 0
+    assert runs[0].best_f == runs[1].best_f and np.array_equal(runs[0].best_x, runs[1].best_x)
+    with pytest.raises(RuntimeError, match="keeps no batch hashes"):
+        save_checkpoint("unused.npz", {}, runs[1])

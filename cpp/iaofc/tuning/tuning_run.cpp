@@ -33,6 +33,11 @@ TuningRun::TuningRun(std::shared_ptr<const optim::Problem> problem, const std::s
   algo_ = optim::make_algorithm(method, problem_->lower(), problem_->upper(), settings, options);
 }
 
+void TuningRun::set_log_hashes(bool on) {
+  if (!log_.batch_sizes.empty()) throw std::invalid_argument("log_hashes: the run has already started");
+  log_hashes_ = on;
+}
+
 void TuningRun::set_replay(EvaluationLog log) {
   if (log_.batch_sizes.size() > 0)
     throw std::invalid_argument("resume: the run has already started");
@@ -55,7 +60,7 @@ int TuningRun::step(int iterations) {
   while (!algo_->done() && algo_->iterations() - start < iterations) {
     optim::MatrixRef X = algo_->ask();
     if (algo_->done()) break;
-    const std::uint64_t h = hash_rows(X);
+    const std::uint64_t h = log_hashes_ || replaying() ? hash_rows(X) : 0;
     f_.resize(X.rows());
     if (replaying()) {
       const std::size_t b = replay_batch_;
@@ -73,7 +78,7 @@ int TuningRun::step(int iterations) {
       evaluated_ += X.rows();
     }
     log_.batch_sizes.push_back(X.rows());
-    log_.batch_hashes.push_back(h);
+    if (log_hashes_) log_.batch_hashes.push_back(h);
     log_.values.insert(log_.values.end(), f_.data(), f_.data() + f_.size());
     algo_->tell(f_);
   }

@@ -34,6 +34,13 @@ class TuningRun {
   TuningRun(std::shared_ptr<const optim::Problem> problem, const std::string& method,
             const optim::Settings& settings, const optim::Options& options);
 
+  // Whether the log keeps each batch's hash (on by default): a checkpoint needs them; a run
+  // that is never checkpointed may switch them off (before the first step), which saves the
+  // hashing (a byte-serial FNV-1a, about 1% of a tuning run, all of it on the calling thread).
+  // Off, log().batch_hashes stays empty; a replay still checks its batches' hashes.
+  void set_log_hashes(bool on);
+  bool log_hashes() const { return log_hashes_; }
+
   // Feed a previous run's log (before the first step): those batches are not evaluated.
   // Throws std::invalid_argument at the first batch that does not match (different
   // configuration or seed); nothing is evaluated wrongly.
@@ -65,6 +72,7 @@ class TuningRun {
   EvaluationLog log_, replay_;
   std::size_t replay_batch_ = 0, replay_value_ = 0;
   long long evaluated_ = 0;
+  bool log_hashes_ = true;
   optim::Vector f_;
   optim::BusyFlag busy_;
 };

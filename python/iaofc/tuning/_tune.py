@@ -49,6 +49,8 @@ def _log_checksum(fingerprint: str, sizes: np.ndarray, hashes: np.ndarray, value
 
 def save_checkpoint(path: str | os.PathLike, cfg: dict[str, Any], run: Any) -> Path:
     sizes, hashes, values, iters = run.get_log()
+    if len(hashes) != len(sizes):
+        raise RuntimeError("save_checkpoint: this run keeps no batch hashes (log_hashes=False)")
     sizes = np.asarray(sizes, dtype=np.int64)
     hashes = np.asarray(hashes, dtype=np.uint64)
     values = np.asarray(values, dtype=np.float64)
@@ -247,6 +249,7 @@ def _tune_once(controller: Any, maps: Any, config: TuneConfig, *, run_key: int, 
     x0 = np.ascontiguousarray(space.encode()[None, :], dtype=float) if c.seed_start else None
     run = _ct.TuningRun(prob, c.method, c.pop_size, c.max_iter, c.seed, int(run_key),
                         -1 if c.max_evals is None else int(c.max_evals), c.options, x0)
+    run.log_hashes = checkpoint is not None  # only a checkpoint reads them
     cfg = c.checkpoint_config(run_key=run_key, names=space.names, bounds=space.bounds,
                               controller_fis=_inputs.fis_text(controller),
                               map_fingerprints=[_inputs.map_fingerprint(m) for m in maps_n])

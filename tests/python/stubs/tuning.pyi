@@ -171,6 +171,15 @@ class TuningRun:
     @property
     def history(self) -> list[float]: ...
 
+    @property
+    def log_hashes(self) -> bool:
+        """
+        Whether the log keeps each batch's hash (a checkpoint needs them); set before the first step.
+        """
+
+    @log_hashes.setter
+    def log_hashes(self, arg: bool, /) -> None: ...
+
     def get_log(self) -> tuple:
         """
         (batch sizes, batch hashes, values, iterations) of every batch evaluated so far.
