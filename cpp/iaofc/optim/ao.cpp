@@ -191,7 +191,14 @@ AquilaFamily::Stage AquilaFamily::stage(int step) const {
 
 void AquilaFamily::propose(int step, RowMatrix& cand) {
   switch (stage(step)) {
-    case Stage::Main: propose_main(cand); break;
+    case Stage::Main:
+      if (guess_still_valid()) {
+        cand = guess_rows_;
+        guess_t_ = -1;
+      } else {
+        propose_main(cand);
+      }
+      break;
     case Stage::Danger: propose_danger(cand); break;
     case Stage::Perturb: propose_perturb(cand); break;
   }
@@ -223,7 +230,22 @@ bool AquilaFamily::propose_if_unchanged(int step, RowMatrix& next) {
   t_ = t + 1;  // propose_main reads the iteration (its streams, the schedule) and nothing else
   propose_main(next);
   t_ = t;
+  guess_t_ = t + 1;
+  guess_rows_ = next;  // unclipped, as propose() returns them
+  guess_X_ = pop_.X;
+  guess_best_ = best_x();
   return true;
+}
+
+bool AquilaFamily::guess_still_valid() const {
+  if (guess_t_ != t_ || guess_X_.rows() != pop_.X.rows() || guess_X_.cols() != pop_.X.cols() ||
+      guess_best_.size() != best_x().size())
+    return false;
+  const auto same = [](const double* a, const double* b, Eigen::Index n) {
+    return std::memcmp(a, b, sizeof(double) * static_cast<std::size_t>(n)) == 0;
+  };
+  return same(guess_X_.data(), pop_.X.data(), pop_.X.size()) &&
+         same(guess_best_.data(), best_x().data(), best_x().size());
 }
 
 void AquilaFamily::propose_main(RowMatrix& cand) {

@@ -65,6 +65,14 @@ class AquilaFamily : public Algorithm {
   Vector mean_, spiral_x_, spiral_y_, spiral_sin_, spiral_cos_, levy_, levy_u_, levy_n_;
   int perturb_target_ = 0;
   int last_perturb_success_ = -1000000;  // iteration; only steers guess_next
+  // The main step proposed for guess_next, kept with what it read (the iteration, the
+  // population's positions, the best): the next main step reuses it when all three are still
+  // the same bit for bit (propose_main reads nothing else that changes), instead of proposing
+  // the same rows again on the calling thread.
+  int guess_t_ = -1;
+  RowMatrix guess_rows_, guess_X_;
+  Vector guess_best_;
+  bool guess_still_valid() const;
 };
 
 }  // namespace iaofc::optim
