@@ -60,6 +60,20 @@ def _makespan(jobs: list[float], lanes: int = 2) -> float:
     return max(end)
 
 
+def batch_problem(threads: int, rows: int):
+    """The tuning run's problem (static-complex, the paper controller's space, no clearance),
+    its space, and `rows` random candidates in its box (seed 0)."""
+    from iaofc._core import tuning as ct
+    from iaofc.tuning import ParameterSpace, TuneConfig
+    from iaofc.tuning import inputs as _inputs
+
+    space = ParameterSpace(iaofc.fuzzy.paper_controller(1), radius=0.1)
+    maps, _ = _inputs.resolve_maps(["static-complex"])
+    X = space.lower + np.random.default_rng(0).random((rows, space.dim)) * (space.upper - space.lower)
+    prob = ct.NavigationProblem(space.native, maps, TuneConfig(threads=threads).navigation_options(clearance=False))
+    return prob, space, X
+
+
 def schedule_bound(iters: int) -> tuple[float, float]:
     """The 2-thread speed-up the run's batches allow, independent of the machine's load: the CPU
     time (thread_time) of every episode of the tuning run on one thread, replayed into two lanes
@@ -67,13 +81,8 @@ def schedule_bound(iters: int) -> tuple[float, float]:
     one-candidate perturbation (guessed once the perturbation failed for 10 iterations, as the
     driver does). Pool and Python overheads are left out: a measured speed-up stays below it."""
     from iaofc import optim
-    from iaofc._core import tuning as ct
-    from iaofc.tuning import ParameterSpace, TuneConfig
-    from iaofc.tuning import inputs as _inputs
 
-    space = ParameterSpace(iaofc.fuzzy.paper_controller(1), radius=0.1)
-    maps, _ = _inputs.resolve_maps(["static-complex"])
-    prob = ct.NavigationProblem(space.native, maps, TuneConfig(threads=1).navigation_options(clearance=False))
+    prob, space, _ = batch_problem(1, 0)
     opt = optim.Optimizer("IAO", bounds=np.column_stack([space.lower, space.upper]), pop_size=50,
                           max_iter=iters, seed=0, x0=space.encode()[None, :])
     batches = []  # (episode CPU times, whether the batch replaced an agent)
@@ -148,25 +157,11 @@ def _child_speedup(iters: int, repeat: int) -> dict:
     return {"t1": t1, "t2": t2, **decompose(t1, r1, t2, r2)}
 
 
-def _batch_problem(threads: int, rows: int):
-    """The tuning run's problem (static-complex, the paper controller's space) and `rows`
-    random candidates in its box (seed 0)."""
-    from iaofc._core import tuning as ct
-    from iaofc.tuning import ParameterSpace, TuneConfig
-    from iaofc.tuning import inputs as _inputs
-
-    space = ParameterSpace(iaofc.fuzzy.paper_controller(1), radius=0.1)
-    maps, _ = _inputs.resolve_maps(["static-complex"])
-    X = space.lower + np.random.default_rng(0).random((rows, space.dim)) * (space.upper - space.lower)
-    prob = ct.NavigationProblem(space.native, maps, TuneConfig(threads=threads).navigation_options(clearance=False))
-    return prob, X
-
-
 def _child_capacity(window: float) -> dict:
     """One of the two side-by-side copies: for each go line on stdin, evaluate a batch of 50
     candidates (the run's episodes, about 20 ms) on 1 thread again and again for `window` s,
     and report how many batches it finished and in how long."""
-    prob, X = _batch_problem(1, 50)
+    prob, _, X = batch_problem(1, 50)
     prob.evaluate(X)  # warm up
     print("ready", flush=True)
     for _line in sys.stdin:
@@ -270,17 +265,10 @@ def main() -> None:
           f"(1 thread {1e3 * d['serial_1']:.0f} ms); with cores that keep their speed: {d['equal_cores']:.2f}x")
 
     # The parallel loop alone: one batch of 200 candidates (random in the tuning box).
-    from iaofc._core import tuning as ct
-    from iaofc.tuning import ParameterSpace, TuneConfig
-    from iaofc.tuning import inputs as _inputs
-
-    space = ParameterSpace(iaofc.fuzzy.paper_controller(1), radius=0.1)
-    maps, _ = _inputs.resolve_maps(["static-complex"])
-    X = space.lower + np.random.default_rng(0).random((200, space.dim)) * (space.upper - space.lower)
     tb = {}
     for th in (1, 2):
-        prob = ct.NavigationProblem(space.native, maps, TuneConfig(threads=th).navigation_options(clearance=False))
-        tb[th] = min(_timed(lambda p=prob: p.evaluate(X)) for _ in range(3))
+        prob, _, X = batch_problem(th, 200)
+        tb[th] = min(_timed(lambda p=prob, x=X: p.evaluate(x)) for _ in range(3))
     print(f"  one batch of 200 candidates: 1 thread {1e3 * tb[1]:.0f} ms, 2 threads {1e3 * tb[2]:.0f} ms, "
           f"speed-up {tb[1] / tb[2]:.2f}x")
 
